@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.20)
+project(poise VERSION 0.1.0 LANGUAGES C CXX)
+
+# The single source of the version: the C header's macros are generated from it.
+set(POISE_ABI_MAJOR ${PROJECT_VERSION_MAJOR})
+
+option(POISE_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
+option(POISE_BUILD_TESTS "Build the test suite" ON)
+option(POISE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+# Static parts are linked into the shared libpoise, so everything is position independent.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Every executable lands in build/bin, libraries in build/lib.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+add_compile_options(-Wall -Wextra)
+if(POISE_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(POISE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(assimp 5 REQUIRED CONFIG)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+
+add_subdirectory(sdk)
+add_subdirectory(importers)
+add_subdirectory(capi)
+add_subdirectory(tools)
+add_subdirectory(samples)
+
+if(POISE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

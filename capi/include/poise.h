@@ -1,0 +1,241 @@
+/*
+ * poise.h - the C API of Poise, physically valid character animation.
+ *
+ * One header, C99 and C++. Every symbol is prefixed poise_. Conventions, fixed for all
+ * versions:
+ *
+ *  Status codes. Every function returns poise_status (POISE_OK = 0, errors < 0) unless it
+ *    is a pure query documented otherwise. The human-readable message of the last error is
+ *    poise_last_error(ctx): per context, or per thread for calls that have no valid context.
+ *    No C++ exception ever crosses this boundary.
+ *  Handles. Opaque and never reused: a destroyed or forged handle is detected and gets
+ *    POISE_ERROR_INVALID_HANDLE, never a crash. Destroying NULL is a no-op returning POISE_OK.
+ *  Structs. Blittable (fixed-width integers and doubles, fixed char arrays; no bool, no enums
+ *    in structs) for P/Invoke. Input "def" structs and output "info" structs begin with
+ *    struct_size, set by the caller to sizeof(the struct it was compiled with): an older,
+ *    smaller struct still works (missing fields take their defaults / are not written); a
+ *    struct larger than this library knows is refused with POISE_ERROR_STRUCT_SIZE. Always
+ *    start from the *_default() function.
+ *  Units. Metres, kilograms, seconds, radians; world Y up; the rig faces +Z.
+ *  Memory. Strings and arrays returned as pointers stay owned by the handle they came from
+ *    and valid until it is destroyed; caller-owned buffers are used where a function says so.
+ *  Threading. A context and everything created from it may be used from one thread at a
+ *    time; different contexts may be used from different threads at once. Log callbacks run
+ *    on the thread that made the call. Solves (later versions) are serialized internally
+ *    across contexts because Debian's MUMPS is not thread-safe.
+ *  Versions. POISE_HEADER_VERSION is what you compiled against; poise_version() is the
+ *    library you run with. poise_check_version(POISE_HEADER_VERSION) says whether they fit
+ *    (same major, library minor >= header minor).
+ */
+#ifndef POISE_H
+#define POISE_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#if defined(_WIN32)
+#  if defined(POISE_BUILDING_LIBRARY)
+#    define POISE_API __declspec(dllexport)
+#  else
+#    define POISE_API __declspec(dllimport)
+#  endif
+#else
+#  define POISE_API __attribute__((visibility("default")))
+#endif
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ---- Versions ---------------------------------------------------------------------- */
+
+#define POISE_VERSION_MAJOR 0
+#define POISE_VERSION_MINOR 1
+#define POISE_VERSION_PATCH 0
+#define POISE_MAKE_VERSION(major, minor, patch) \
+  ((((uint32_t)(major)) << 22) | (((uint32_t)(minor)) << 12) | ((uint32_t)(patch)))
+#define POISE_HEADER_VERSION \
+  POISE_MAKE_VERSION(POISE_VERSION_MAJOR, POISE_VERSION_MINOR, POISE_VERSION_PATCH)
+#define POISE_VERSION_GET_MAJOR(v) (((uint32_t)(v)) >> 22)
+#define POISE_VERSION_GET_MINOR(v) ((((uint32_t)(v)) >> 12) & 0x3FFu)
+#define POISE_VERSION_GET_PATCH(v) (((uint32_t)(v)) & 0xFFFu)
+
+/* The library's version, in POISE_MAKE_VERSION form, and as "0.1.0". */
+POISE_API uint32_t poise_version(void);
+POISE_API const char* poise_version_string(void);
+
+/* ---- Status codes ------------------------------------------------------------------ */
+
+typedef int32_t poise_status;
+#define POISE_OK                        0
+#define POISE_ERROR_INVALID_ARGUMENT   -1  /* NULL where not allowed, NaN, out of range */
+#define POISE_ERROR_INVALID_HANDLE     -2  /* destroyed, forged or wrong-type handle */
+#define POISE_ERROR_STRUCT_SIZE        -3  /* struct_size too small or larger than known */
+#define POISE_ERROR_VERSION_MISMATCH   -4  /* header and library are not compatible */
+#define POISE_ERROR_FILE_NOT_FOUND     -5
+#define POISE_ERROR_IMPORT_FAILED      -6  /* the file could not be parsed */
+#define POISE_ERROR_NO_ANIMATION       -7  /* no animation, or not the one asked for */
+#define POISE_ERROR_NOT_HUMANOID       -8  /* the skeleton does not map onto the rig */
+#define POISE_ERROR_IO                 -9  /* an output could not be written */
+#define POISE_ERROR_OUT_OF_RANGE      -10  /* index past the end */
+#define POISE_ERROR_BUFFER_TOO_SMALL  -11  /* caller's buffer too small; size query tells */
+#define POISE_ERROR_SOLVER_FAILED     -12
+#define POISE_ERROR_CANCELLED         -13
+#define POISE_ERROR_OUT_OF_MEMORY     -14
+#define POISE_ERROR_INTERNAL         -100  /* a bug in Poise: please report it */
+
+/* Returns POISE_OK when a program compiled against header_version may use this library,
+ * POISE_ERROR_VERSION_MISMATCH otherwise. */
+POISE_API poise_status poise_check_version(uint32_t header_version);
+
+/* A static English name of a status code, e.g. "POISE_ERROR_FILE_NOT_FOUND". Never NULL. */
+POISE_API const char* poise_status_name(poise_status status);
+
+/* ---- Context ----------------------------------------------------------------------- */
+
+typedef struct poise_context poise_context;
+
+#define POISE_LOG_ERROR   0
+#define POISE_LOG_WARNING 1
+#define POISE_LOG_INFO    2
+#define POISE_LOG_DEBUG   3
+
+/* Called with each message at or below the context's log level. `message` is valid only
+ * during the call. */
+typedef void (*poise_log_fn)(void* user_data, int32_t level, const char* message);
+
+typedef struct poise_context_def {
+  uint32_t struct_size;  /* sizeof(poise_context_def) */
+  int32_t log_level;     /* POISE_LOG_*; default POISE_LOG_WARNING */
+  poise_log_fn log_callback;  /* may be NULL: no logging */
+  void* log_user_data;
+} poise_context_def;
+
+/* Fills *def with defaults (struct_size included). NULL is ignored. */
+POISE_API void poise_context_def_default(poise_context_def* def);
+
+/* Creates a context. def may be NULL (defaults). On failure *out is set to NULL and the
+ * message is poise_last_error(NULL) on this thread. */
+POISE_API poise_status poise_context_create(const poise_context_def* def, poise_context** out);
+
+/* Destroys a context and every handle created from it. NULL is a no-op. Must not be
+ * called while another thread uses the context. */
+POISE_API poise_status poise_context_destroy(poise_context* ctx);
+
+/* The message of the last failed call on ctx (or, for ctx == NULL or an invalid ctx, on
+ * this thread). Empty string when there was none. Never NULL; valid until the next call
+ * on the same context (or thread). */
+POISE_API const char* poise_last_error(const poise_context* ctx);
+
+/* ---- Clips: import and retarget ------------------------------------------------------ */
+
+typedef struct poise_clip poise_clip;
+
+typedef struct poise_import_def {
+  uint32_t struct_size;      /* sizeof(poise_import_def) */
+  int32_t animation_index;   /* which animation of the file; default 0 */
+  const char* animation_name;/* NULL or "" = use animation_index; copied during the call */
+  double sample_rate;        /* frames per second of the sampled clip; default 60 */
+  double total_mass;         /* kg of the character; default 70 */
+  double unit_scale;         /* metres per file unit; 0 (default) = detect from height */
+} poise_import_def;
+
+POISE_API void poise_import_def_default(poise_import_def* def);
+
+/* Imports the animation file at `path` (BVH for now; FBX and glTF follow), samples it,
+ * recognises its skeleton's naming, and retargets it onto a rig sized from the skeleton.
+ * def may be NULL. The clip belongs to ctx; errors: FILE_NOT_FOUND, IMPORT_FAILED,
+ * NO_ANIMATION, NOT_HUMANOID, INVALID_ARGUMENT. */
+POISE_API poise_status poise_clip_load(poise_context* ctx, const char* path,
+                                       const poise_import_def* def, poise_clip** out);
+
+/* The same from a buffer the caller owns (read during the call only). format_hint is the
+ * file extension without the dot, e.g. "bvh". */
+POISE_API poise_status poise_clip_load_memory(poise_context* ctx, const void* data, size_t size,
+                                              const char* format_hint, const poise_import_def* def,
+                                              poise_clip** out);
+
+/* Destroys a clip. NULL is a no-op. */
+POISE_API poise_status poise_clip_destroy(poise_clip* clip);
+
+typedef struct poise_clip_info {
+  uint32_t struct_size;      /* sizeof(poise_clip_info), set by the caller */
+  int32_t frame_count;       /* frames of the reference trajectory */
+  double frame_rate;         /* frames per second */
+  double duration;           /* seconds, (frame_count - 1) / frame_rate */
+  int32_t source_bone_count; /* nodes of the source skeleton */
+  int32_t unmapped_bone_count;
+  double unit_scale;         /* metres per file unit that was used */
+  double ground_offset;      /* metres added to heights so the lowest foot corner is at 0 */
+  double retarget_max_mm;    /* worst distance rig joint - source joint over the clip */
+  double retarget_rms_mm;    /* RMS of the same over frames and joints */
+  char bone_map[64];         /* name of the bone map used, NUL-terminated */
+  char unit_name[16];        /* "cm", "cmu", "m", ... or "given" */
+  char animation_name[128];  /* as in the file (truncated), NUL-terminated */
+} poise_clip_info;
+
+POISE_API poise_status poise_clip_get_info(const poise_clip* clip, poise_clip_info* info);
+
+/* ---- The rig a clip was retargeted to --------------------------------------------- */
+
+#define POISE_SHAPE_BOX     0
+#define POISE_SHAPE_CAPSULE 1
+
+typedef struct poise_rig_info {
+  uint32_t struct_size;
+  int32_t link_count;        /* 20 */
+  int32_t joint_count;       /* 19 */
+  int32_t contact_count;     /* 8: four bottom corners per foot */
+  int32_t dof;               /* 63 */
+  double total_mass;         /* kg */
+  double height;             /* m, sole to top of head */
+  double rest_com[3];        /* whole-body COM in the rest pose, m */
+} poise_rig_info;
+
+typedef struct poise_link_info {
+  uint32_t struct_size;
+  int32_t index;
+  int32_t parent;            /* -1 for the pelvis */
+  int32_t shape;             /* POISE_SHAPE_* */
+  double mass;               /* kg */
+  double inertia[9];         /* about the COM, body frame, row-major, kg m^2 */
+  double shape_size[3];      /* box: extents x,y,z; capsule: length, radius, 0 (m) */
+  double shape_orientation[4];  /* shape frame in body frame, w x y z */
+  double rest_com[3];        /* m, world, rest pose (body frame = world axes at rest) */
+  double joint_anchor_child[3];   /* joint to parent, in this link's frame (0 for pelvis) */
+  double joint_anchor_parent[3];  /* the same joint in the parent's frame */
+  char name[32];             /* "pelvis", "spine_lower", ..., NUL-terminated */
+} poise_link_info;
+
+typedef struct poise_contact_info {
+  uint32_t struct_size;
+  int32_t link;              /* foot link index */
+  double body_point[3];      /* corner in the foot's body frame, m */
+  char name[48];             /* "foot_l.front_outer", ... */
+} poise_contact_info;
+
+POISE_API poise_status poise_clip_get_rig(const poise_clip* clip, poise_rig_info* info);
+POISE_API poise_status poise_clip_get_link(const poise_clip* clip, int32_t link, poise_link_info* info);
+POISE_API poise_status poise_clip_get_contact(const poise_clip* clip, int32_t contact,
+                                              poise_contact_info* info);
+
+/* The reference trajectory, into a caller-owned buffer of 7 doubles per link per frame:
+ * [frame][link] = px py pz qw qx qy qz. capacity is in doubles. With buffer == NULL,
+ * *required is set to the needed capacity and POISE_OK returned. required may be NULL. */
+POISE_API poise_status poise_clip_get_reference(const poise_clip* clip, double* buffer,
+                                                size_t capacity, size_t* required);
+
+/* Name of the i-th source bone no link uses; handle-owned, valid until the clip is
+ * destroyed. */
+POISE_API poise_status poise_clip_get_unmapped_bone(const poise_clip* clip, int32_t index,
+                                                    const char** name);
+
+/* Writes the JSON report of the clip's current state (rig, reference, retarget quality) to
+ * path, atomically: on failure the file that was there is left untouched. */
+POISE_API poise_status poise_clip_write_report(const poise_clip* clip, const char* path);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* POISE_H */

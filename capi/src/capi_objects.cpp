@@ -1,0 +1,48 @@
+#include "capi_objects.hpp"
+
+#include <cstring>
+
+namespace poise::capi {
+
+namespace {
+thread_local std::string t_last_error;
+}
+
+void Context::log(int32_t level, const std::string& message) const {
+  if (log_callback && level <= log_level) log_callback(log_user_data, level, message.c_str());
+}
+
+poise_status toStatus(ErrorCode code) {
+  switch (code) {
+    case ErrorCode::InvalidArgument: return POISE_ERROR_INVALID_ARGUMENT;
+    case ErrorCode::FileNotFound: return POISE_ERROR_FILE_NOT_FOUND;
+    case ErrorCode::ImportFailed: return POISE_ERROR_IMPORT_FAILED;
+    case ErrorCode::NotHumanoid: return POISE_ERROR_NOT_HUMANOID;
+    case ErrorCode::NoAnimation: return POISE_ERROR_NO_ANIMATION;
+    case ErrorCode::IoFailed: return POISE_ERROR_IO;
+    case ErrorCode::SolverFailed: return POISE_ERROR_SOLVER_FAILED;
+    case ErrorCode::Cancelled: return POISE_ERROR_CANCELLED;
+    case ErrorCode::Internal: return POISE_ERROR_INTERNAL;
+  }
+  return POISE_ERROR_INTERNAL;
+}
+
+poise_status fail(Context* ctx, poise_status status, const std::string& message) {
+  if (ctx) {
+    ctx->last_error = message;
+    ctx->log(POISE_LOG_ERROR, message);
+  } else {
+    t_last_error = message;
+  }
+  return status;
+}
+
+const char* threadLastError() { return t_last_error.c_str(); }
+
+void copyString(char* dst, size_t capacity, const std::string& src) {
+  const size_t n = std::min(capacity - 1, src.size());
+  std::memcpy(dst, src.data(), n);
+  std::memset(dst + n, 0, capacity - n);
+}
+
+}  // namespace poise::capi

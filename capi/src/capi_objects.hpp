@@ -1,0 +1,78 @@
+// What the C handles stand for, and the error plumbing every entry point goes through.
+#pragma once
+#include <exception>
+#include <memory>
+#include <new>
+#include <cstring>
+#include <string>
+
+#include "handle_registry.hpp"
+#include "poise.h"
+#include "poise/error.hpp"
+#include "poise/importers/retarget.hpp"
+#include "poise/source_clip.hpp"
+
+namespace poise::capi {
+
+struct Context {
+  uintptr_t id = 0;
+  int32_t log_level = POISE_LOG_WARNING;
+  poise_log_fn log_callback = nullptr;
+  void* log_user_data = nullptr;
+  std::string last_error;
+
+  void log(int32_t level, const std::string& message) const;
+};
+
+struct Clip {
+  uintptr_t id = 0;
+  uintptr_t context = 0;
+  SourceClip source;
+  RetargetResult retarget;
+};
+
+poise_status toStatus(ErrorCode code);
+
+// Records a failure on the context (or this thread when ctx is null) and returns status.
+poise_status fail(Context* ctx, poise_status status, const std::string& message);
+const char* threadLastError();
+
+// Runs f, turning every exception into a status and a message; nothing escapes.
+template <class F>
+poise_status guarded(Context* ctx, F&& f) noexcept {
+  try {
+    return f();
+  } catch (const Error& e) {
+    return fail(ctx, toStatus(e.code()), e.what());
+  } catch (const std::bad_alloc&) {
+    return fail(ctx, POISE_ERROR_OUT_OF_MEMORY, "out of memory");
+  } catch (const std::exception& e) {
+    return fail(ctx, POISE_ERROR_INTERNAL, std::string("internal error: ") + e.what());
+  } catch (...) {
+    return fail(ctx, POISE_ERROR_INTERNAL, "internal error: unknown exception");
+  }
+}
+
+// Copies a caller's def struct over `out` (which holds the defaults). Returns false when
+// struct_size is below `min_size` (the first published layout) or above what we know.
+template <class T>
+bool readDef(const T* in, T& out, size_t min_size) {
+  if (in->struct_size < min_size || in->struct_size > sizeof(T)) return false;
+  std::memcpy(&out, in, in->struct_size);
+  out.struct_size = sizeof(T);
+  return true;
+}
+
+// Copies a filled info struct into the caller's, as much as its struct_size holds.
+template <class T>
+bool writeInfo(const T& filled, T* out, size_t min_size) {
+  const uint32_t size = out->struct_size;
+  if (size < min_size || size > sizeof(T)) return false;
+  std::memcpy(out, &filled, size);
+  out->struct_size = size;
+  return true;
+}
+
+void copyString(char* dst, size_t capacity, const std::string& src);
+
+}  // namespace poise::capi

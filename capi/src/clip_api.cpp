@@ -1,0 +1,295 @@
+// Clips: import + retarget, and read-only views of the rig and reference they hold.
+#include <cmath>
+#include <functional>
+
+#include "capi_objects.hpp"
+#include "poise/importers/import.hpp"
+#include "poise/json_writer.hpp"
+#include "poise/report.hpp"
+
+using namespace poise;
+using namespace poise::capi;
+
+namespace {
+
+constexpr size_t kImportDefV1 = sizeof(poise_import_def);
+constexpr size_t kClipInfoV1 = sizeof(poise_clip_info);
+constexpr size_t kRigInfoV1 = sizeof(poise_rig_info);
+constexpr size_t kLinkInfoV1 = sizeof(poise_link_info);
+constexpr size_t kContactInfoV1 = sizeof(poise_contact_info);
+
+// Resolves a clip handle and the context its errors go to. Returns a status != OK (already
+// recorded) when the handle is bad.
+struct ClipCall {
+  std::shared_ptr<Clip> clip;
+  std::shared_ptr<Context> ctx;
+};
+
+poise_status openClip(const poise_clip* handle, const char* fn, ClipCall& call) {
+  if (!handle) return fail(nullptr, POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": clip is NULL");
+  call.clip = findHandle<Clip>(handle, HandleKind::Clip);
+  if (!call.clip) return fail(nullptr, POISE_ERROR_INVALID_HANDLE, std::string(fn) + ": not a live clip handle");
+  call.ctx = findHandle<Context>(reinterpret_cast<const void*>(call.clip->context), HandleKind::Context);
+  return POISE_OK;
+}
+
+poise_status loadWith(poise_context* handle, const poise_import_def* def, poise_clip** out, const char* fn,
+                      const std::function<SourceClip(const ImportOptions&)>& import) {
+  if (out) *out = nullptr;
+  auto ctx = handle ? findHandle<Context>(handle, HandleKind::Context) : nullptr;
+  if (!handle) return fail(nullptr, POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": ctx is NULL");
+  if (!ctx) return fail(nullptr, POISE_ERROR_INVALID_HANDLE, std::string(fn) + ": not a live context handle");
+  return guarded(ctx.get(), [&]() -> poise_status {
+    if (!out) return fail(ctx.get(), POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": out is NULL");
+    poise_import_def d;
+    poise_import_def_default(&d);
+    if (def && !readDef(def, d, kImportDefV1))
+      return fail(ctx.get(), POISE_ERROR_STRUCT_SIZE,
+                  std::string(fn) + ": def->struct_size is " + std::to_string(def->struct_size) +
+                      ", expected " + std::to_string(sizeof d));
+    if (!(d.total_mass > 0.0) || !std::isfinite(d.total_mass) || d.total_mass > 1000.0)
+      return fail(ctx.get(), POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": total_mass must be in (0, 1000] kg");
+    if (!(d.unit_scale >= 0.0) || !std::isfinite(d.unit_scale))
+      return fail(ctx.get(), POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": unit_scale must be >= 0");
+    ImportOptions io;
+    io.animation_index = d.animation_index;
+    if (d.animation_name) io.animation_name = d.animation_name;
+    io.sample_rate = d.sample_rate;
+
+    auto clip = std::make_shared<Clip>();
+    clip->source = import(io);
+    RetargetOptions ro;
+    ro.total_mass = d.total_mass;
+    ro.unit_scale = d.unit_scale;
+    clip->retarget = retarget(clip->source, detectBoneMap(clip->source.skeleton), ro);
+    clip->context = ctx->id;
+    clip->id = HandleRegistry::instance().add(HandleKind::Clip, clip, ctx->id);
+    *out = reinterpret_cast<poise_clip*>(clip->id);
+    ctx->log(POISE_LOG_INFO, "loaded '" + clip->source.source_path + "': " + std::to_string(clip->source.frames) +
+                                 " frames at " + std::to_string(clip->source.rate) + " Hz, bone map " +
+                                 clip->retarget.map.name + ", unit " + clip->source.unit_name);
+    return POISE_OK;
+  });
+}
+
+ReportHeader headerOf(const Clip& c) {
+  ReportHeader h;
+  h.status = "retargeted";
+  h.message = "stopped after retargeting: the optimizer is not part of this build yet";
+  h.source_path = c.source.source_path;
+  h.animation = c.source.animation_name;
+  h.bone_map = c.retarget.map.name;
+  h.unit_name = c.source.unit_name;
+  h.unit_scale = c.source.unit_scale;
+  h.ground_offset_m = c.retarget.ground_offset;
+  return h;
+}
+
+void put3(double* dst, const Eigen::Vector3d& v) {
+  for (int i = 0; i < 3; ++i) dst[i] = v[i];
+}
+
+}  // namespace
+
+extern "C" {
+
+POISE_API void poise_import_def_default(poise_import_def* def) {
+  if (!def) return;
+  std::memset(def, 0, sizeof *def);
+  def->struct_size = sizeof *def;
+  def->animation_index = 0;
+  def->animation_name = nullptr;
+  def->sample_rate = 60.0;
+  def->total_mass = 70.0;
+  def->unit_scale = 0.0;
+}
+
+POISE_API poise_status poise_clip_load(poise_context* ctx, const char* path, const poise_import_def* def,
+                                       poise_clip** out) {
+  return loadWith(ctx, def, out, "poise_clip_load", [&](const ImportOptions& io) {
+    if (!path) throw Error(ErrorCode::InvalidArgument, "poise_clip_load: path is NULL");
+    return importClip(path, io);
+  });
+}
+
+POISE_API poise_status poise_clip_load_memory(poise_context* ctx, const void* data, size_t size,
+                                              const char* format_hint, const poise_import_def* def,
+                                              poise_clip** out) {
+  return loadWith(ctx, def, out, "poise_clip_load_memory", [&](const ImportOptions& io) {
+    if (!data || size == 0) throw Error(ErrorCode::InvalidArgument, "poise_clip_load_memory: data is NULL or empty");
+    if (!format_hint) throw Error(ErrorCode::InvalidArgument, "poise_clip_load_memory: format_hint is NULL");
+    return importClipFromMemory(data, size, format_hint, io);
+  });
+}
+
+POISE_API poise_status poise_clip_destroy(poise_clip* handle) {
+  if (!handle) return POISE_OK;
+  return guarded(nullptr, [&]() -> poise_status {
+    if (!HandleRegistry::instance().remove(reinterpret_cast<uintptr_t>(handle), HandleKind::Clip))
+      return fail(nullptr, POISE_ERROR_INVALID_HANDLE, "poise_clip_destroy: not a live clip handle");
+    return POISE_OK;
+  });
+}
+
+POISE_API poise_status poise_clip_get_info(const poise_clip* handle, poise_clip_info* info) {
+  ClipCall call;
+  if (poise_status s = openClip(handle, "poise_clip_get_info", call)) return s;
+  return guarded(call.ctx.get(), [&]() -> poise_status {
+    if (!info) return fail(call.ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_clip_get_info: info is NULL");
+    const Clip& c = *call.clip;
+    poise_clip_info f{};
+    f.struct_size = sizeof f;
+    f.frame_count = c.retarget.reference.frames();
+    f.frame_rate = 1.0 / c.retarget.reference.dt();
+    f.duration = c.retarget.reference.duration();
+    f.source_bone_count = static_cast<int32_t>(c.source.skeleton.bones.size());
+    f.unmapped_bone_count = static_cast<int32_t>(c.retarget.unmapped_bones.size());
+    f.unit_scale = c.source.unit_scale;
+    f.ground_offset = c.retarget.ground_offset;
+    f.retarget_max_mm = c.retarget.quality.max_mm;
+    f.retarget_rms_mm = c.retarget.quality.rms_mm;
+    copyString(f.bone_map, sizeof f.bone_map, c.retarget.map.name);
+    copyString(f.unit_name, sizeof f.unit_name, c.source.unit_name);
+    copyString(f.animation_name, sizeof f.animation_name, c.source.animation_name);
+    if (!writeInfo(f, info, kClipInfoV1))
+      return fail(call.ctx.get(), POISE_ERROR_STRUCT_SIZE, "poise_clip_get_info: info->struct_size is " +
+                                                               std::to_string(info->struct_size) + ", expected " +
+                                                               std::to_string(sizeof f));
+    return POISE_OK;
+  });
+}
+
+POISE_API poise_status poise_clip_get_rig(const poise_clip* handle, poise_rig_info* info) {
+  ClipCall call;
+  if (poise_status s = openClip(handle, "poise_clip_get_rig", call)) return s;
+  return guarded(call.ctx.get(), [&]() -> poise_status {
+    if (!info) return fail(call.ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_clip_get_rig: info is NULL");
+    const Rig& rig = call.clip->retarget.rig;
+    poise_rig_info f{};
+    f.struct_size = sizeof f;
+    f.link_count = static_cast<int32_t>(rig.links.size());
+    f.joint_count = static_cast<int32_t>(rig.joints.size());
+    f.contact_count = static_cast<int32_t>(rig.contacts.size());
+    f.dof = rig.dof();
+    f.total_mass = rig.total_mass;
+    f.height = rig.height;
+    put3(f.rest_com, rig.restCom());
+    if (!writeInfo(f, info, kRigInfoV1))
+      return fail(call.ctx.get(), POISE_ERROR_STRUCT_SIZE, "poise_clip_get_rig: info->struct_size is " +
+                                                               std::to_string(info->struct_size) + ", expected " +
+                                                               std::to_string(sizeof f));
+    return POISE_OK;
+  });
+}
+
+POISE_API poise_status poise_clip_get_link(const poise_clip* handle, int32_t link, poise_link_info* info) {
+  ClipCall call;
+  if (poise_status s = openClip(handle, "poise_clip_get_link", call)) return s;
+  return guarded(call.ctx.get(), [&]() -> poise_status {
+    if (!info) return fail(call.ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_clip_get_link: info is NULL");
+    const Rig& rig = call.clip->retarget.rig;
+    if (link < 0 || link >= static_cast<int32_t>(rig.links.size()))
+      return fail(call.ctx.get(), POISE_ERROR_OUT_OF_RANGE,
+                  "poise_clip_get_link: link " + std::to_string(link) + " is not in [0, " +
+                      std::to_string(rig.links.size()) + ")");
+    const RigLink& l = rig.links[link];
+    poise_link_info f{};
+    f.struct_size = sizeof f;
+    f.index = link;
+    f.parent = l.parent;
+    f.shape = l.shape.kind == Shape::Kind::Box ? POISE_SHAPE_BOX : POISE_SHAPE_CAPSULE;
+    f.mass = l.mass;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) f.inertia[3 * r + c] = l.inertia(r, c);
+    put3(f.shape_size, l.shape.size);
+    f.shape_orientation[0] = l.shape.orientation.w();
+    f.shape_orientation[1] = l.shape.orientation.x();
+    f.shape_orientation[2] = l.shape.orientation.y();
+    f.shape_orientation[3] = l.shape.orientation.z();
+    put3(f.rest_com, l.rest_com);
+    if (link > 0) {
+      put3(f.joint_anchor_child, rig.joints[link - 1].anchor_child);
+      put3(f.joint_anchor_parent, rig.joints[link - 1].anchor_parent);
+    }
+    copyString(f.name, sizeof f.name, l.name);
+    if (!writeInfo(f, info, kLinkInfoV1))
+      return fail(call.ctx.get(), POISE_ERROR_STRUCT_SIZE, "poise_clip_get_link: info->struct_size is " +
+                                                               std::to_string(info->struct_size) + ", expected " +
+                                                               std::to_string(sizeof f));
+    return POISE_OK;
+  });
+}
+
+POISE_API poise_status poise_clip_get_contact(const poise_clip* handle, int32_t contact, poise_contact_info* info) {
+  ClipCall call;
+  if (poise_status s = openClip(handle, "poise_clip_get_contact", call)) return s;
+  return guarded(call.ctx.get(), [&]() -> poise_status {
+    if (!info) return fail(call.ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_clip_get_contact: info is NULL");
+    const Rig& rig = call.clip->retarget.rig;
+    if (contact < 0 || contact >= static_cast<int32_t>(rig.contacts.size()))
+      return fail(call.ctx.get(), POISE_ERROR_OUT_OF_RANGE,
+                  "poise_clip_get_contact: contact " + std::to_string(contact) + " is not in [0, " +
+                      std::to_string(rig.contacts.size()) + ")");
+    const ContactPoint& c = rig.contacts[contact];
+    poise_contact_info f{};
+    f.struct_size = sizeof f;
+    f.link = c.link;
+    put3(f.body_point, c.body_point);
+    copyString(f.name, sizeof f.name, c.name);
+    if (!writeInfo(f, info, kContactInfoV1))
+      return fail(call.ctx.get(), POISE_ERROR_STRUCT_SIZE, "poise_clip_get_contact: info->struct_size is " +
+                                                               std::to_string(info->struct_size) + ", expected " +
+                                                               std::to_string(sizeof f));
+    return POISE_OK;
+  });
+}
+
+POISE_API poise_status poise_clip_get_reference(const poise_clip* handle, double* buffer, size_t capacity,
+                                                size_t* required) {
+  ClipCall call;
+  if (poise_status s = openClip(handle, "poise_clip_get_reference", call)) return s;
+  return guarded(call.ctx.get(), [&]() -> poise_status {
+    const LinkTrajectory& ref = call.clip->retarget.reference;
+    const size_t need = static_cast<size_t>(ref.frames()) * kLinkCount * 7;
+    if (required) *required = need;
+    if (!buffer) return POISE_OK;
+    if (capacity < need)
+      return fail(call.ctx.get(), POISE_ERROR_BUFFER_TOO_SMALL,
+                  "poise_clip_get_reference: capacity " + std::to_string(capacity) + " < " + std::to_string(need));
+    double* o = buffer;
+    for (int t = 0; t < ref.frames(); ++t)
+      for (int l = 0; l < kLinkCount; ++l) {
+        const LinkPose& p = ref.pose(t, l);
+        *o++ = p.p.x(); *o++ = p.p.y(); *o++ = p.p.z();
+        *o++ = p.q.w(); *o++ = p.q.x(); *o++ = p.q.y(); *o++ = p.q.z();
+      }
+    return POISE_OK;
+  });
+}
+
+POISE_API poise_status poise_clip_get_unmapped_bone(const poise_clip* handle, int32_t index, const char** name) {
+  ClipCall call;
+  if (poise_status s = openClip(handle, "poise_clip_get_unmapped_bone", call)) return s;
+  return guarded(call.ctx.get(), [&]() -> poise_status {
+    if (!name) return fail(call.ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_clip_get_unmapped_bone: name is NULL");
+    *name = nullptr;
+    const auto& bones = call.clip->retarget.unmapped_bones;
+    if (index < 0 || index >= static_cast<int32_t>(bones.size()))
+      return fail(call.ctx.get(), POISE_ERROR_OUT_OF_RANGE, "poise_clip_get_unmapped_bone: index out of range");
+    *name = bones[index].c_str();
+    return POISE_OK;
+  });
+}
+
+POISE_API poise_status poise_clip_write_report(const poise_clip* handle, const char* path) {
+  ClipCall call;
+  if (poise_status s = openClip(handle, "poise_clip_write_report", call)) return s;
+  return guarded(call.ctx.get(), [&]() -> poise_status {
+    if (!path || !*path) return fail(call.ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_clip_write_report: path is NULL or empty");
+    const Clip& c = *call.clip;
+    writeFileAtomically(path, reportJson(headerOf(c), c.retarget.rig, c.retarget.reference, c.retarget.quality));
+    return POISE_OK;
+  });
+}
+
+}  // extern "C"

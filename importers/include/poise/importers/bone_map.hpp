@@ -1,0 +1,45 @@
+// Which source bones each rig link follows. A link's proximal joint sits at `joint`'s
+// position; its orientation follows `driver`'s (default: the joint bone); leaf links take
+// their far end (head top, hand tip, toe tip) from `end` when the skeleton has it. Source
+// bones between mapped ones (CMU's Neck, LHipJoint, toes) are merged into the link above.
+#pragma once
+#include <array>
+#include <string>
+#include <vector>
+
+#include "poise/rig.hpp"
+#include "poise/source_clip.hpp"
+
+namespace poise {
+
+struct LinkBones {
+  std::string joint;
+  std::string driver;  // empty: same as joint
+  std::string end;     // optional, leaf links only
+};
+
+struct BoneMap {
+  std::string name;
+  std::array<LinkBones, kLinkCount> links;
+};
+
+const std::vector<BoneMap>& boneMapPresets();
+
+// Bone names compare case-insensitively, ignoring a namespace prefix such as "mixamorig:".
+bool boneNamesMatch(const std::string& a, const std::string& b);
+int findBone(const SourceSkeleton& skeleton, const std::string& name);
+
+// Source bone indices a map resolves to on a skeleton; -1 where absent.
+struct ResolvedBoneMap {
+  std::array<int, kLinkCount> joint{};
+  std::array<int, kLinkCount> driver{};
+  std::array<int, kLinkCount> end{};
+  std::vector<std::string> missing;  // required bones (joint/driver) not found
+};
+ResolvedBoneMap resolveBoneMap(const SourceSkeleton& skeleton, const BoneMap& map);
+
+// The preset that maps every link of this skeleton. Throws Error(NotHumanoid) naming the
+// closest preset and the bones it lacks when none does.
+BoneMap detectBoneMap(const SourceSkeleton& skeleton);
+
+}  // namespace poise

@@ -1,0 +1,131 @@
+// Retargeting: the rig is sized from the source's rest pose, each link follows the world
+// rotation of its driver bone through a constant offset calibrated in the rest pose, and the
+// link positions come from the rig's own forward kinematics (so the reference has no joint
+// gaps), rooted at the source's root bone.
+#include "poise/importers/retarget.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "poise/error.hpp"
+#include "units.hpp"
+
+namespace poise {
+
+namespace {
+
+Eigen::Vector3d pos(const std::vector<Eigen::Affine3d>& w, int bone) { return w[bone].translation(); }
+
+Eigen::Quaterniond rot(const std::vector<Eigen::Affine3d>& w, int bone) {
+  return Eigen::Quaterniond(w[bone].rotation()).normalized();  // polar part: drops scale
+}
+
+RigLandmarks landmarksFrom(const std::vector<Eigen::Affine3d>& w, const ResolvedBoneMap& m) {
+  RigLandmarks lm;
+  for (int l = 0; l < kLinkCount; ++l) lm.joint[l] = pos(w, m.joint[l]);
+  const double leg = (lm.joint[kThighL] - lm.joint[kShinL]).norm() + (lm.joint[kShinL] - lm.joint[kFootL]).norm();
+  // Fallbacks use anthropometric ratios to the segment before (Winter's table).
+  lm.head_top = m.end[kHead] >= 0 ? pos(w, m.end[kHead])
+                                  : lm.joint[kHead] + Eigen::Vector3d::UnitY() * 0.13 / 0.49 * leg;
+  const int hands[2] = {kHandL, kHandR}, feet[2] = {kFootL, kFootR};
+  for (int s = 0; s < 2; ++s) {
+    const int h = hands[s], f = feet[s];
+    lm.hand_tip[s] = m.end[h] >= 0 ? pos(w, m.end[h])
+                                   : lm.joint[h] + 0.108 / 0.146 * (lm.joint[h] - lm.joint[h - 1]);
+    lm.toe_tip[s] = m.end[f] >= 0 ? pos(w, m.end[f]) : lm.joint[f];  // rig builder falls back
+  }
+  return lm;
+}
+
+}  // namespace
+
+RetargetResult retarget(SourceClip& clip, const BoneMap& map, const RetargetOptions& options) {
+  if (clip.frames < 1) throw Error(ErrorCode::NoAnimation, "the clip has no frames");
+  const ResolvedBoneMap resolved = resolveBoneMap(clip.skeleton, map);
+  if (!resolved.missing.empty()) {
+    std::string msg = "bone map '" + map.name + "' does not fit this skeleton: missing";
+    for (const auto& b : resolved.missing) msg += " " + b;
+    throw Error(ErrorCode::NotHumanoid, msg);
+  }
+
+  const UnitChoice units = detectUnits(clip, resolved, options.unit_scale);
+  clip.unit_scale = units.scale;
+  clip.unit_name = units.name;
+  clip.to_rig_space = Eigen::Affine3d::Identity();
+  clip.to_rig_space.scale(units.scale);
+  clip.to_rig_space.prerotate(units.up_rotation);
+
+  RetargetResult out;
+  out.map = map;
+  const auto rest = clip.restWorld();
+  out.rig = buildRig(landmarksFrom(rest, resolved), options.total_mass);
+  const Rig& rig = out.rig;
+
+  // Link orientation = driver's world rotation * offset; identity at rest by construction.
+  std::array<Eigen::Quaterniond, kLinkCount> offset;
+  for (int l = 0; l < kLinkCount; ++l) offset[l] = rot(rest, resolved.driver[l]).conjugate();
+  // The pelvis COM relative to the root bone, in the pelvis body frame.
+  const Eigen::Vector3d root_to_com = rig.links[kPelvis].rest_com - rig.root_point;
+
+  out.reference = LinkTrajectory(clip.frames, 1.0 / clip.rate);
+  std::vector<std::vector<Eigen::Vector3d>> source_joints(clip.frames);
+  for (int t = 0; t < clip.frames; ++t) {
+    const auto world = clip.worldAt(t);
+    JointPose jp;
+    std::array<Eigen::Quaterniond, kLinkCount> q;
+    for (int l = 0; l < kLinkCount; ++l) q[l] = (rot(world, resolved.driver[l]) * offset[l]).normalized();
+    jp.root_orientation = q[kPelvis];
+    jp.root_position = pos(world, resolved.joint[kPelvis]) + q[kPelvis] * root_to_com;
+    jp.rotation.resize(kJointCount);
+    for (int j = 0; j < kJointCount; ++j) jp.rotation[j] = q[rig.joints[j].parent].conjugate() * q[j + 1];
+    out.reference.setFrame(t, forwardKinematics(rig, jp));
+    for (int l = 0; l < kLinkCount; ++l) source_joints[t].push_back(pos(world, resolved.joint[l]));
+  }
+  out.reference.alignHemispheres();
+
+  if (options.ground_calibration) {
+    double lowest = 1e300;
+    for (int t = 0; t < clip.frames; ++t)
+      for (const ContactPoint& c : rig.contacts) {
+        const LinkPose& p = out.reference.pose(t, c.link);
+        lowest = std::min(lowest, (p.p + p.q * c.body_point).y());
+      }
+    out.ground_offset = -lowest;
+    for (int t = 0; t < clip.frames; ++t) {
+      for (int l = 0; l < kLinkCount; ++l) out.reference.pose(t, l).p.y() += out.ground_offset;
+      for (auto& p : source_joints[t]) p.y() += out.ground_offset;
+    }
+  }
+
+  // Quality: rig joints (and the root point) against the source joints they stand for.
+  double sum_sq = 0.0;
+  for (int t = 0; t < clip.frames; ++t) {
+    const RigPose pose = out.reference.frame(t);
+    double frame_sq = 0.0, frame_max = 0.0;
+    for (int l = 0; l < kLinkCount; ++l) {
+      const Eigen::Vector3d rig_point = l == kPelvis ? Eigen::Vector3d(pose[kPelvis].p - pose[kPelvis].q * root_to_com)
+                                                     : jointPositionFromChild(rig, pose, l - 1);
+      const double d = 1000.0 * (rig_point - source_joints[t][l]).norm();
+      frame_sq += d * d;
+      frame_max = std::max(frame_max, d);
+    }
+    out.quality.frame_max_mm.push_back(frame_max);
+    out.quality.frame_rms_mm.push_back(std::sqrt(frame_sq / kLinkCount));
+    out.quality.max_mm = std::max(out.quality.max_mm, frame_max);
+    sum_sq += frame_sq;
+  }
+  out.quality.rms_mm = std::sqrt(sum_sq / (kLinkCount * clip.frames));
+
+  std::set<int> used;
+  for (int l = 0; l < kLinkCount; ++l) {
+    used.insert(resolved.joint[l]);
+    used.insert(resolved.driver[l]);
+    if (resolved.end[l] >= 0) used.insert(resolved.end[l]);
+  }
+  for (size_t b = 0; b < clip.skeleton.bones.size(); ++b)
+    if (!used.count(static_cast<int>(b))) out.unmapped_bones.push_back(clip.skeleton.bones[b].name);
+  return out;
+}
+
+}  // namespace poise

@@ -1,0 +1,36 @@
+// The JSON report of a run. The keys named in the optimizer issue are fixed once written;
+// this first version covers what exists before the optimizer: the rig and the reference.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "poise/motion.hpp"
+#include "poise/rig.hpp"
+
+namespace poise {
+
+// How closely the rig follows the source skeleton: distance between each rig joint and the
+// source joint it stands for.
+struct RetargetQuality {
+  std::vector<double> frame_max_mm;  // per frame, worst joint
+  std::vector<double> frame_rms_mm;  // per frame, RMS over joints
+  double max_mm = 0.0;
+  double rms_mm = 0.0;               // RMS over all frames and joints
+};
+
+struct ReportHeader {
+  std::string status;    // "retargeted" until the optimizer runs; later "solved", ...
+  std::string message;   // one human sentence about the status
+  std::string source_path;
+  std::string animation;
+  std::string bone_map;
+  std::string unit_name;
+  double unit_scale = 1.0;
+  double ground_offset_m = 0.0;
+  bool cyclic = false;
+};
+
+std::string reportJson(const ReportHeader& header, const Rig& rig, const LinkTrajectory& trajectory,
+                       const RetargetQuality& quality);
+
+}  // namespace poise

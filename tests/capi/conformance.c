@@ -1,0 +1,285 @@
+/* C-API conformance test: compiled as C99 with -pedantic -Werror, linked against the shared
+ * library only. Every check prints what failed; the last line is the plain "N passed, N failed". */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "poise.h"
+
+static int g_passed = 0, g_failed = 0;
+
+#define CHECK(cond)                                                        \
+  do {                                                                     \
+    if (cond) {                                                            \
+      ++g_passed;                                                          \
+    } else {                                                               \
+      ++g_failed;                                                          \
+      fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #cond); \
+    }                                                                      \
+  } while (0)
+
+#define CHECK_STATUS(call, expected)                                                   \
+  do {                                                                                 \
+    poise_status s_ = (call);                                                          \
+    if (s_ == (expected)) {                                                            \
+      ++g_passed;                                                                      \
+    } else {                                                                           \
+      ++g_failed;                                                                      \
+      fprintf(stderr, "%s:%d: %s returned %s, expected %s\n", __FILE__, __LINE__, #call, \
+              poise_status_name(s_), poise_status_name(expected));                     \
+    }                                                                                  \
+  } while (0)
+
+static const char* default_clip(void) { return POISE_TEST_DATA "/cmu_01_01_jump.bvh"; }
+
+static int g_log_calls = 0;
+static void count_log(void* user, int32_t level, const char* message) {
+  int* calls = (int*)user;
+  (void)level;
+  CHECK(message != NULL && message[0] != '\0');
+  ++*calls;
+}
+
+static void test_versions(void) {
+  CHECK(poise_version() == POISE_HEADER_VERSION);
+  CHECK(strcmp(poise_version_string(), "0.1.0") == 0);
+  CHECK_STATUS(poise_check_version(POISE_HEADER_VERSION), POISE_OK);
+  CHECK_STATUS(poise_check_version(POISE_MAKE_VERSION(POISE_VERSION_MAJOR + 1, 0, 0)), POISE_ERROR_VERSION_MISMATCH);
+  CHECK_STATUS(poise_check_version(POISE_MAKE_VERSION(POISE_VERSION_MAJOR, POISE_VERSION_MINOR + 1, 0)),
+               POISE_ERROR_VERSION_MISMATCH);
+  CHECK(strcmp(poise_status_name(POISE_ERROR_FILE_NOT_FOUND), "POISE_ERROR_FILE_NOT_FOUND") == 0);
+  CHECK(poise_status_name(12345) != NULL);
+}
+
+static void test_abi_layout(void) {
+  /* Sizes and offsets of the published structs: a change here is an ABI break. */
+  CHECK(sizeof(poise_context_def) == 24);
+  CHECK(offsetof(poise_context_def, log_callback) == 8);
+  CHECK(sizeof(poise_import_def) == 40);
+  CHECK(offsetof(poise_import_def, animation_name) == 8);
+  CHECK(offsetof(poise_import_def, unit_scale) == 32);
+  CHECK(sizeof(poise_clip_info) == 272);
+  CHECK(offsetof(poise_clip_info, retarget_rms_mm) == 56);
+  CHECK(offsetof(poise_clip_info, animation_name) == 144);
+  CHECK(sizeof(poise_rig_info) == 64);
+  CHECK(offsetof(poise_rig_info, rest_com) == 40);
+  CHECK(sizeof(poise_link_info) == 256);
+  CHECK(offsetof(poise_link_info, mass) == 16);
+  CHECK(offsetof(poise_link_info, name) == 224);
+  CHECK(sizeof(poise_contact_info) == 80);
+}
+
+static void test_context(void) {
+  poise_context* ctx = (poise_context*)1;
+  poise_context_def def;
+  poise_context* forged = (poise_context*)(size_t)0xdeadbee0u;
+
+  CHECK_STATUS(poise_context_create(NULL, NULL), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK(strstr(poise_last_error(NULL), "out is NULL") != NULL);
+
+  poise_context_def_default(NULL); /* ignored, no crash */
+  poise_context_def_default(&def);
+  CHECK(def.struct_size == sizeof def);
+  CHECK(def.log_level == POISE_LOG_WARNING);
+  def.struct_size = 4;
+  CHECK_STATUS(poise_context_create(&def, &ctx), POISE_ERROR_STRUCT_SIZE);
+  CHECK(ctx == NULL);
+  CHECK(strstr(poise_last_error(NULL), "struct_size") != NULL);
+  def.struct_size = sizeof def + 8;
+  CHECK_STATUS(poise_context_create(&def, &ctx), POISE_ERROR_STRUCT_SIZE);
+  poise_context_def_default(&def);
+  def.log_level = 17;
+  CHECK_STATUS(poise_context_create(&def, &ctx), POISE_ERROR_INVALID_ARGUMENT);
+
+  CHECK_STATUS(poise_context_create(NULL, &ctx), POISE_OK);
+  CHECK(ctx != NULL);
+  CHECK(poise_last_error(ctx) != NULL && poise_last_error(ctx)[0] == '\0');
+  CHECK_STATUS(poise_context_destroy(ctx), POISE_OK);
+  CHECK_STATUS(poise_context_destroy(ctx), POISE_ERROR_INVALID_HANDLE); /* double destroy */
+  CHECK_STATUS(poise_context_destroy(NULL), POISE_OK);
+  CHECK_STATUS(poise_context_destroy(forged), POISE_ERROR_INVALID_HANDLE);
+  CHECK(strstr(poise_last_error(forged), "not a live context") != NULL);
+}
+
+static void test_clip_errors(poise_context* ctx) {
+  poise_clip* clip = (poise_clip*)1;
+  poise_import_def def;
+  poise_clip_info info;
+  CHECK_STATUS(poise_clip_load(NULL, default_clip(), NULL, &clip), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK(clip == NULL);
+  CHECK_STATUS(poise_clip_load(ctx, NULL, NULL, &clip), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK(strstr(poise_last_error(ctx), "path is NULL") != NULL);
+  CHECK_STATUS(poise_clip_load(ctx, default_clip(), NULL, NULL), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_STATUS(poise_clip_load(ctx, "/no/such/clip.bvh", NULL, &clip), POISE_ERROR_FILE_NOT_FOUND);
+  CHECK(strstr(poise_last_error(ctx), "/no/such/clip.bvh") != NULL);
+  CHECK(clip == NULL);
+  CHECK_STATUS(poise_clip_load((poise_context*)(size_t)0x1230u, default_clip(), NULL, &clip),
+               POISE_ERROR_INVALID_HANDLE);
+
+  poise_import_def_default(&def);
+  def.struct_size = 3;
+  CHECK_STATUS(poise_clip_load(ctx, default_clip(), &def, &clip), POISE_ERROR_STRUCT_SIZE);
+  poise_import_def_default(&def);
+  def.total_mass = -1.0;
+  CHECK_STATUS(poise_clip_load(ctx, default_clip(), &def, &clip), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK(strstr(poise_last_error(ctx), "total_mass") != NULL);
+  poise_import_def_default(&def);
+  def.animation_name = "NoSuchTake";
+  CHECK_STATUS(poise_clip_load(ctx, default_clip(), &def, &clip), POISE_ERROR_NO_ANIMATION);
+  CHECK(strstr(poise_last_error(ctx), "NoSuchTake") != NULL);
+
+  {
+    static const char garbage[] = "HIERARCHY\nROOT Hips\n{\n OFFSET 1 2\n";
+    CHECK_STATUS(poise_clip_load_memory(ctx, garbage, sizeof garbage - 1, "bvh", NULL, &clip),
+                 POISE_ERROR_IMPORT_FAILED);
+    CHECK_STATUS(poise_clip_load_memory(ctx, NULL, 10, "bvh", NULL, &clip), POISE_ERROR_INVALID_ARGUMENT);
+    CHECK_STATUS(poise_clip_load_memory(ctx, garbage, sizeof garbage - 1, NULL, NULL, &clip),
+                 POISE_ERROR_INVALID_ARGUMENT);
+  }
+  {
+    /* A skeleton that is no humanoid. */
+    static const char spider[] =
+        "HIERARCHY\nROOT Body\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation\n"
+        " JOINT Leg1\n {\n  OFFSET 1 0 0\n  CHANNELS 3 Zrotation Yrotation Xrotation\n  End Site\n  {\n   OFFSET 1 0 0\n  }\n }\n}\n"
+        "MOTION\nFrames: 2\nFrame Time: 0.0333333\n0 1 0 0 0 0 0 0 0\n0 1 0 0 0 0 10 0 0\n";
+    CHECK_STATUS(poise_clip_load_memory(ctx, spider, sizeof spider - 1, "bvh", NULL, &clip),
+                 POISE_ERROR_NOT_HUMANOID);
+    CHECK(strstr(poise_last_error(ctx), "humanoid") != NULL);
+  }
+
+  info.struct_size = sizeof info;
+  CHECK_STATUS(poise_clip_get_info(NULL, &info), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_STATUS(poise_clip_get_info((poise_clip*)(size_t)0x7770u, &info), POISE_ERROR_INVALID_HANDLE);
+  CHECK_STATUS(poise_clip_destroy(NULL), POISE_OK);
+  CHECK_STATUS(poise_clip_destroy((poise_clip*)(size_t)0x7770u), POISE_ERROR_INVALID_HANDLE);
+  /* A context handle is not a clip handle. */
+  CHECK_STATUS(poise_clip_get_info((const poise_clip*)(const void*)ctx, &info), POISE_ERROR_INVALID_HANDLE);
+}
+
+static void test_clip(poise_context* ctx) {
+  poise_clip* clip = NULL;
+  poise_clip_info info;
+  poise_rig_info rig;
+  poise_link_info link;
+  poise_contact_info contact;
+  size_t need = 0;
+  double* buffer;
+  double mass = 0.0;
+  int32_t i;
+  const char* name = NULL;
+
+  CHECK_STATUS(poise_clip_load(ctx, default_clip(), NULL, &clip), POISE_OK);
+  if (!clip) return;
+
+  memset(&info, 0, sizeof info);
+  CHECK_STATUS(poise_clip_get_info(clip, NULL), POISE_ERROR_INVALID_ARGUMENT);
+  info.struct_size = 0;
+  CHECK_STATUS(poise_clip_get_info(clip, &info), POISE_ERROR_STRUCT_SIZE);
+  CHECK(strstr(poise_last_error(ctx), "struct_size") != NULL);
+  info.struct_size = sizeof info;
+  CHECK_STATUS(poise_clip_get_info(clip, &info), POISE_OK);
+  CHECK(info.frame_count == 108);
+  CHECK(info.frame_rate == 60.0);
+  CHECK(strcmp(info.bone_map, "cmu_motionbuilder") == 0);
+  CHECK(strcmp(info.unit_name, "cmu") == 0);
+  CHECK(info.retarget_rms_mm > 0.0 && info.retarget_rms_mm < 15.0);
+  CHECK(info.unmapped_bone_count > 0);
+
+  rig.struct_size = sizeof rig;
+  CHECK_STATUS(poise_clip_get_rig(clip, &rig), POISE_OK);
+  CHECK(rig.link_count == 20 && rig.joint_count == 19 && rig.contact_count == 8 && rig.dof == 63);
+  CHECK(rig.total_mass == 70.0);
+  CHECK(rig.height > 1.4 && rig.height < 1.95);
+  CHECK(rig.rest_com[1] > 0.5 * rig.height && rig.rest_com[1] < 0.6 * rig.height);
+
+  for (i = 0; i < rig.link_count; ++i) {
+    link.struct_size = sizeof link;
+    CHECK_STATUS(poise_clip_get_link(clip, i, &link), POISE_OK);
+    CHECK(link.index == i);
+    CHECK(link.parent < i);
+    CHECK(link.inertia[1] == link.inertia[3] && link.inertia[0] > 0.0);
+    mass += link.mass;
+  }
+  CHECK(mass > 69.999 && mass < 70.001);
+  link.struct_size = sizeof link;
+  CHECK_STATUS(poise_clip_get_link(clip, 0, &link), POISE_OK);
+  CHECK(strcmp(link.name, "pelvis") == 0 && link.parent == -1);
+  CHECK_STATUS(poise_clip_get_link(clip, 20, &link), POISE_ERROR_OUT_OF_RANGE);
+  CHECK_STATUS(poise_clip_get_link(clip, -1, &link), POISE_ERROR_OUT_OF_RANGE);
+  CHECK(strstr(poise_last_error(ctx), "-1") != NULL);
+  {
+    /* A caller whose struct ends earlier gets exactly the bytes it asked for... */
+    unsigned char bytes[sizeof(poise_link_info)];
+    poise_link_info* small = (poise_link_info*)(void*)bytes;
+    memset(bytes, 0xAB, sizeof bytes);
+    small->struct_size = (uint32_t)offsetof(poise_link_info, name);
+    CHECK_STATUS(poise_clip_get_link(clip, 0, small), POISE_ERROR_STRUCT_SIZE);
+    /* ... but only down to the first published layout; a larger one is refused. */
+    small->struct_size = sizeof(poise_link_info) + 16;
+    CHECK_STATUS(poise_clip_get_link(clip, 0, small), POISE_ERROR_STRUCT_SIZE);
+  }
+
+  contact.struct_size = sizeof contact;
+  CHECK_STATUS(poise_clip_get_contact(clip, 0, &contact), POISE_OK);
+  CHECK(strncmp(contact.name, "foot_l.", 7) == 0);
+  CHECK_STATUS(poise_clip_get_contact(clip, 8, &contact), POISE_ERROR_OUT_OF_RANGE);
+
+  CHECK_STATUS(poise_clip_get_reference(clip, NULL, 0, &need), POISE_OK);
+  CHECK(need == (size_t)108 * 20 * 7);
+  buffer = (double*)malloc(need * sizeof(double));
+  CHECK_STATUS(poise_clip_get_reference(clip, buffer, need - 1, NULL), POISE_ERROR_BUFFER_TOO_SMALL);
+  CHECK_STATUS(poise_clip_get_reference(clip, buffer, need, NULL), POISE_OK);
+  {
+    /* quaternions are unit */
+    double w = buffer[3], x = buffer[4], y = buffer[5], z = buffer[6];
+    double n = w * w + x * x + y * y + z * z;
+    CHECK(n > 0.999999 && n < 1.000001);
+  }
+  free(buffer);
+
+  CHECK_STATUS(poise_clip_get_unmapped_bone(clip, 0, &name), POISE_OK);
+  CHECK(name != NULL && name[0] != '\0');
+  CHECK_STATUS(poise_clip_get_unmapped_bone(clip, info.unmapped_bone_count, &name), POISE_ERROR_OUT_OF_RANGE);
+  CHECK_STATUS(poise_clip_get_unmapped_bone(clip, 0, NULL), POISE_ERROR_INVALID_ARGUMENT);
+
+  CHECK_STATUS(poise_clip_write_report(clip, NULL), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_STATUS(poise_clip_write_report(clip, "/no/such/dir/report.json"), POISE_ERROR_IO);
+  CHECK(strstr(poise_last_error(ctx), "/no/such/dir/report.json") != NULL);
+
+  CHECK_STATUS(poise_clip_destroy(clip), POISE_OK);
+  CHECK_STATUS(poise_clip_destroy(clip), POISE_ERROR_INVALID_HANDLE);
+  info.struct_size = sizeof info;
+  CHECK_STATUS(poise_clip_get_info(clip, &info), POISE_ERROR_INVALID_HANDLE); /* stale */
+}
+
+static void test_context_owns_clips(void) {
+  poise_context* ctx = NULL;
+  poise_clip* clip = NULL;
+  poise_clip_info info;
+  poise_context_def def;
+  poise_context_def_default(&def);
+  def.log_level = POISE_LOG_DEBUG;
+  def.log_callback = count_log;
+  def.log_user_data = &g_log_calls;
+  CHECK_STATUS(poise_context_create(&def, &ctx), POISE_OK);
+  CHECK_STATUS(poise_clip_load(ctx, default_clip(), NULL, &clip), POISE_OK);
+  CHECK(g_log_calls > 0);
+  CHECK_STATUS(poise_context_destroy(ctx), POISE_OK);
+  info.struct_size = sizeof info;
+  CHECK_STATUS(poise_clip_get_info(clip, &info), POISE_ERROR_INVALID_HANDLE); /* died with its context */
+  CHECK_STATUS(poise_clip_destroy(clip), POISE_ERROR_INVALID_HANDLE);
+}
+
+int main(void) {
+  poise_context* ctx = NULL;
+  test_versions();
+  test_abi_layout();
+  test_context();
+  CHECK_STATUS(poise_context_create(NULL, &ctx), POISE_OK);
+  test_clip_errors(ctx);
+  test_clip(ctx);
+  CHECK_STATUS(poise_context_destroy(ctx), POISE_OK);
+  test_context_owns_clips();
+  printf("conformance: %d passed, %d failed\n", g_passed, g_failed);
+  return g_failed == 0 ? 0 : 1;
+}

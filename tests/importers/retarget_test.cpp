@@ -1,0 +1,198 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "poise/error.hpp"
+#include "poise/importers/bone_map.hpp"
+#include "poise/importers/import.hpp"
+#include "poise/importers/retarget.hpp"
+#include "test_paths.hpp"
+
+using namespace poise;
+
+namespace {
+
+std::string readFile(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+// The default clip with every length multiplied by `factor` (OFFSETs and root positions).
+std::string scaledBvh(double factor) {
+  std::istringstream in(readFile(defaultClip()));
+  std::ostringstream out;
+  std::string line;
+  bool motion = false;
+  int header_lines = 0;
+  while (std::getline(in, line)) {
+    if (line.rfind("MOTION", 0) == 0) motion = true;
+    std::istringstream ls(line);
+    std::string word;
+    ls >> word;
+    if (!motion && word == "OFFSET") {
+      double x, y, z;
+      ls >> x >> y >> z;
+      out << "OFFSET " << x * factor << " " << y * factor << " " << z * factor << "\n";
+    } else if (motion && header_lines < 3) {
+      ++header_lines;
+      out << line << "\n";
+    } else if (motion) {
+      std::istringstream vs(line);
+      std::vector<double> v;
+      double d;
+      while (vs >> d) v.push_back(d);
+      for (size_t i = 0; i < v.size(); ++i) out << (i < 3 ? v[i] * factor : v[i]) << (i + 1 < v.size() ? " " : "\n");
+    } else {
+      out << line << "\n";
+    }
+  }
+  return out.str();
+}
+
+struct Loaded {
+  SourceClip clip;
+  RetargetResult result;
+};
+
+Loaded loadDefault() {
+  Loaded l;
+  l.clip = importClip(defaultClip());
+  l.result = retarget(l.clip, detectBoneMap(l.clip.skeleton));
+  return l;
+}
+
+double lowestCorner(const Rig& rig, const LinkTrajectory& traj, int t) {
+  double lowest = 1e300;
+  for (const ContactPoint& c : rig.contacts) {
+    const LinkPose& p = traj.pose(t, c.link);
+    lowest = std::min(lowest, (p.p + p.q * c.body_point).y());
+  }
+  return lowest;
+}
+
+}  // namespace
+
+TEST(BoneMap, DetectsCmuMotionBuilderNaming) {
+  const SourceClip clip = importClip(defaultClip());
+  const BoneMap map = detectBoneMap(clip.skeleton);
+  EXPECT_EQ(map.name, "cmu_motionbuilder");
+  EXPECT_TRUE(boneNamesMatch("mixamorig:LeftArm", "leftarm"));
+  EXPECT_FALSE(boneNamesMatch("LeftArm", "LeftForeArm"));
+}
+
+TEST(BoneMap, RefusesANonHumanoidWithTheMissingBones) {
+  SourceSkeleton spider;
+  spider.bones.push_back({"Body", -1, {}});
+  for (int i = 0; i < 8; ++i) spider.bones.push_back({"Leg" + std::to_string(i), 0, {}});
+  try {
+    detectBoneMap(spider);
+    FAIL() << "a spider was taken for a humanoid";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::NotHumanoid);
+    EXPECT_NE(std::string(e.what()).find("not a humanoid"), std::string::npos) << e.what();
+  }
+  // A skeleton that has most CMU bones but lacks one names what it lacks.
+  SourceClip clip = importClip(defaultClip());
+  for (auto& b : clip.skeleton.bones)
+    if (b.name == "LeftForeArm") b.name = "Elbow";
+  try {
+    detectBoneMap(clip.skeleton);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("LeftForeArm"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Retarget, DefaultClipIsACmuJumpInMetres) {
+  const Loaded l = loadDefault();
+  EXPECT_EQ(l.clip.unit_name, "cmu");
+  EXPECT_NEAR(l.clip.unit_scale, 0.0254 / 0.45, 1e-12);
+  EXPECT_GT(l.result.rig.height, 1.4);
+  EXPECT_LT(l.result.rig.height, 1.95);
+  EXPECT_EQ(l.result.reference.frames(), 108);
+  EXPECT_DOUBLE_EQ(l.result.reference.dt(), 1.0 / 60.0);
+  // It is a jump: the pelvis rises well above its standing height, then comes back.
+  const double standing = l.result.reference.pose(0, kPelvis).p.y();
+  double peak = standing;
+  for (int t = 0; t < l.result.reference.frames(); ++t) peak = std::max(peak, l.result.reference.pose(t, kPelvis).p.y());
+  EXPECT_GT(peak - standing, 0.15);
+  EXPECT_NEAR(l.result.reference.pose(107, kPelvis).p.y(), standing, 0.05);
+  // ... and it travels forward (the CMU subject jumps along +Z here) by a few tens of cm.
+  const Eigen::Vector3d travel = l.result.reference.pose(107, kPelvis).p - l.result.reference.pose(0, kPelvis).p;
+  EXPECT_GT(std::hypot(travel.x(), travel.z()), 0.3);
+}
+
+TEST(Retarget, ReferenceHasNoJointGapsAndFollowsTheSource) {
+  const Loaded l = loadDefault();
+  const Rig& rig = l.result.rig;
+  for (int t = 0; t < l.result.reference.frames(); ++t) {
+    const RigPose pose = l.result.reference.frame(t);
+    for (int j = 0; j < kJointCount; ++j)
+      ASSERT_LT((jointPositionFromChild(rig, pose, j) - jointPositionFromParent(rig, pose, j)).norm(), 1e-9);
+    if (t > 0) {
+      for (int k = 0; k < kLinkCount; ++k)
+        EXPECT_GE(l.result.reference.pose(t - 1, k).q.dot(pose[k].q), 0.0) << "same hemisphere";
+    }
+  }
+  // Rig joints stand within a few centimetres of the source joints they represent.
+  EXPECT_LT(l.result.quality.rms_mm, 15.0);
+  EXPECT_LT(l.result.quality.max_mm, 60.0);
+  EXPECT_GT(l.result.quality.max_mm, 0.0) << "merged bones (CMU Neck) cannot be followed exactly";
+  ASSERT_EQ(l.result.quality.frame_max_mm.size(), 108u);
+  const auto& unused = l.result.unmapped_bones;
+  for (const char* merged : {"LHipJoint", "Neck", "LeftToeBase"})
+    EXPECT_NE(std::find(unused.begin(), unused.end(), merged), unused.end()) << merged;
+}
+
+TEST(Retarget, GroundCalibrationPutsTheLowestCornerOnTheFloor) {
+  const Loaded l = loadDefault();
+  double lowest = 1e300;
+  for (int t = 0; t < l.result.reference.frames(); ++t)
+    lowest = std::min(lowest, lowestCorner(l.result.rig, l.result.reference, t));
+  EXPECT_NEAR(lowest, 0.0, 1e-9);
+  // Standing at the start, both feet are near the floor (within 3 cm).
+  EXPECT_LT(lowestCorner(l.result.rig, l.result.reference, 0), 0.03);
+}
+
+TEST(Retarget, UnitIsDetectedFromHeight) {
+  // The same skeleton written in centimetres gives the same rig.
+  const std::string cm = scaledBvh(0.0254 / 0.45 * 100.0);
+  SourceClip clip = importClipFromMemory(cm.data(), cm.size(), "bvh");
+  const RetargetResult r = retarget(clip, detectBoneMap(clip.skeleton));
+  EXPECT_EQ(clip.unit_name, "cm");
+  const Loaded ref = loadDefault();
+  EXPECT_NEAR(r.rig.height, ref.result.rig.height, 1e-3);
+  EXPECT_LT((r.reference.pose(60, kHandL).p - ref.result.reference.pose(60, kHandL).p).norm(), 1e-3);
+  // A given unit overrides detection.
+  RetargetOptions given;
+  given.unit_scale = 0.01;
+  SourceClip again = importClipFromMemory(cm.data(), cm.size(), "bvh");
+  retarget(again, detectBoneMap(again.skeleton), given);
+  EXPECT_EQ(again.unit_name, "given");
+}
+
+TEST(Retarget, MassScalesTheRig) {
+  SourceClip clip = importClip(defaultClip());
+  RetargetOptions heavy;
+  heavy.total_mass = 95.0;
+  const RetargetResult r = retarget(clip, detectBoneMap(clip.skeleton), heavy);
+  double sum = 0.0;
+  for (const RigLink& link : r.rig.links) sum += link.mass;
+  EXPECT_NEAR(sum, 95.0, 1e-9);
+}
+
+TEST(Retarget, RealCmuWalkFromSharedData) {
+  POISE_REQUIRE_SHARED("cmu_02_01_walk_mb.bvh", path);
+  SourceClip clip = importClip(path);
+  const RetargetResult r = retarget(clip, detectBoneMap(clip.skeleton));
+  EXPECT_EQ(clip.unit_name, "cmu");
+  EXPECT_LT(r.quality.rms_mm, 15.0);
+  // ~1.2 m/s over 172 frames (2.85 s): a few metres of travel.
+  const Eigen::Vector3d travel = r.reference.pose(171, kPelvis).p - r.reference.pose(0, kPelvis).p;
+  EXPECT_GT(std::hypot(travel.x(), travel.z()), 2.0);
+}

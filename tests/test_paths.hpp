@@ -1,0 +1,16 @@
+// Paths of test inputs, and the skip for files that live outside the repository.
+#pragma once
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+inline std::string testData(const std::string& name) { return std::string(POISE_TEST_DATA) + "/" + name; }
+inline std::string defaultClip() { return testData("cmu_01_01_jump.bvh"); }
+
+// ../shared/data beside the checkout: present in CI and on developer machines, absent in a
+// user's fresh clone. Tests call this and skip with the reason when it is not there.
+#define POISE_REQUIRE_SHARED(name, var)                                                        \
+  const std::string var = std::string(POISE_SHARED_DATA) + "/" + (name);                       \
+  if (!std::filesystem::exists(var))                                                           \
+    GTEST_SKIP() << "needs " << var << " (../shared/data beside the checkout); not present here"

@@ -1,0 +1,7 @@
+# The `poise` command-line tool; it links only the shared library and its C header.
+add_executable(poise_cli poise/main.cpp)
+set_target_properties(poise_cli PROPERTIES OUTPUT_NAME poise
+  BUILD_RPATH "${CMAKE_BINARY_DIR}/lib")
+target_link_libraries(poise_cli PRIVATE poise_shared)
+target_compile_definitions(poise_cli PRIVATE
+  POISE_DEFAULT_CLIP="${PROJECT_SOURCE_DIR}/tests/data/cmu_01_01_jump.bvh")
