@@ -38,6 +38,39 @@ RigLandmarks landmarksFrom(const std::vector<Eigen::Affine3d>& w, const Resolved
   return lm;
 }
 
+// A frame in which the foot stands: among the frames whose ankle is within 2 cm of its lowest,
+// the one where it moves least.
+int stanceFrame(const std::vector<std::vector<Eigen::Vector3d>>& joints, int foot) {
+  const int frames = static_cast<int>(joints.size());
+  double lowest = 1e300;
+  for (int t = 0; t < frames; ++t) lowest = std::min(lowest, joints[t][foot].y());
+  int best = 0;
+  double best_speed = 1e300;
+  for (int t = 0; t < frames; ++t) {
+    if (joints[t][foot].y() > lowest + 0.02) continue;
+    const int a = std::max(t - 1, 0), b = std::min(t + 1, frames - 1);
+    const double speed = (joints[b][foot] - joints[a][foot]).norm();
+    if (speed < best_speed) {
+      best_speed = speed;
+      best = t;
+    }
+  }
+  return best;
+}
+
+// The sole frame, expressed in the rest pose, that is level in the world when the foot has
+// orientation `foot` (x toward the toes, y up, z to the right).
+Eigen::Quaterniond soleInRest(const Eigen::Quaterniond& foot, const Eigen::Vector3d& toe_in_rest) {
+  Eigen::Vector3d dir = foot * toe_in_rest;
+  dir.y() = 0.0;
+  if (dir.norm() < 1e-9) dir = foot * Eigen::Vector3d::UnitZ();
+  dir.y() = 0.0;
+  dir.normalize();
+  Eigen::Matrix3d level;
+  level << dir, Eigen::Vector3d::UnitY(), dir.cross(Eigen::Vector3d::UnitY());
+  return (foot.conjugate() * Eigen::Quaterniond(level)).normalized();
+}
+
 }  // namespace
 
 RetargetResult retarget(SourceClip& clip, const BoneMap& map, const RetargetOptions& options) {
@@ -59,28 +92,39 @@ RetargetResult retarget(SourceClip& clip, const BoneMap& map, const RetargetOpti
   RetargetResult out;
   out.map = map;
   const auto rest = clip.restWorld();
-  out.rig = buildRig(landmarksFrom(rest, resolved), options.total_mass);
-  const Rig& rig = out.rig;
 
   // Link orientation = driver's world rotation * offset; identity at rest by construction.
   std::array<Eigen::Quaterniond, kLinkCount> offset;
   for (int l = 0; l < kLinkCount; ++l) offset[l] = rot(rest, resolved.driver[l]).conjugate();
+  std::vector<std::array<Eigen::Quaterniond, kLinkCount>> q(clip.frames);
+  std::vector<std::vector<Eigen::Vector3d>> source_joints(clip.frames);
+  for (int t = 0; t < clip.frames; ++t) {
+    const auto world = clip.worldAt(t);
+    for (int l = 0; l < kLinkCount; ++l) {
+      q[t][l] = (rot(world, resolved.driver[l]) * offset[l]).normalized();
+      source_joints[t].push_back(pos(world, resolved.joint[l]));
+    }
+  }
+
+  RigLandmarks landmarks = landmarksFrom(rest, resolved);
+  const int feet[2] = {kFootL, kFootR};
+  for (int s = 0; s < 2; ++s) {
+    const int t = stanceFrame(source_joints, feet[s]);
+    landmarks.sole[s] = soleInRest(q[t][feet[s]], landmarks.toe_tip[s] - landmarks.joint[feet[s]]);
+  }
+  out.rig = buildRig(landmarks, options.total_mass);
+  const Rig& rig = out.rig;
   // The pelvis COM relative to the root bone, in the pelvis body frame.
   const Eigen::Vector3d root_to_com = rig.links[kPelvis].rest_com - rig.root_point;
 
   out.reference = LinkTrajectory(clip.frames, 1.0 / clip.rate);
-  std::vector<std::vector<Eigen::Vector3d>> source_joints(clip.frames);
   for (int t = 0; t < clip.frames; ++t) {
-    const auto world = clip.worldAt(t);
     JointPose jp;
-    std::array<Eigen::Quaterniond, kLinkCount> q;
-    for (int l = 0; l < kLinkCount; ++l) q[l] = (rot(world, resolved.driver[l]) * offset[l]).normalized();
-    jp.root_orientation = q[kPelvis];
-    jp.root_position = pos(world, resolved.joint[kPelvis]) + q[kPelvis] * root_to_com;
+    jp.root_orientation = q[t][kPelvis];
+    jp.root_position = source_joints[t][kPelvis] + q[t][kPelvis] * root_to_com;
     jp.rotation.resize(kJointCount);
-    for (int j = 0; j < kJointCount; ++j) jp.rotation[j] = q[rig.joints[j].parent].conjugate() * q[j + 1];
+    for (int j = 0; j < kJointCount; ++j) jp.rotation[j] = q[t][rig.joints[j].parent].conjugate() * q[t][j + 1];
     out.reference.setFrame(t, forwardKinematics(rig, jp));
-    for (int l = 0; l < kLinkCount; ++l) source_joints[t].push_back(pos(world, resolved.joint[l]));
   }
   out.reference.alignHemispheres();
 

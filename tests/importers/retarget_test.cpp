@@ -159,6 +159,25 @@ TEST(Retarget, GroundCalibrationPutsTheLowestCornerOnTheFloor) {
   EXPECT_LT(lowestCorner(l.result.rig, l.result.reference, 0), 0.03);
 }
 
+TEST(Retarget, SolesAreLevelWhenStanding) {
+  // CMU's zero pose has the legs splayed ~20 degrees, so a foot box built level in that pose
+  // would roll by as much when the subject stands; the sole frame comes from a stance frame.
+  const Loaded l = loadDefault();
+  for (int t : {0, 10, 100}) {
+    for (int foot : {kFootL, kFootR}) {
+      double lo = 1e300, hi = -1e300;
+      for (const ContactPoint& c : l.result.rig.contacts) {
+        if (c.link != foot) continue;
+        const LinkPose& p = l.result.reference.pose(t, foot);
+        const double y = (p.p + p.q * c.body_point).y();
+        lo = std::min(lo, y);
+        hi = std::max(hi, y);
+      }
+      EXPECT_LT(hi - lo, 0.015) << "frame " << t << " foot " << linkName(foot);
+    }
+  }
+}
+
 TEST(Retarget, UnitIsDetectedFromHeight) {
   // The same skeleton written in centimetres gives the same rig.
   const std::string cm = scaledBvh(0.0254 / 0.45 * 100.0);

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -89,7 +90,10 @@ struct RigLandmarks {
   Eigen::Vector3d head_top = Eigen::Vector3d::Zero();
   std::array<Eigen::Vector3d, 2> hand_tip{};  // [0] left, [1] right
   std::array<Eigen::Vector3d, 2> toe_tip{};
-  Eigen::Vector3d up = Eigen::Vector3d::UnitY();
+  // Orientation of each sole in the rest pose (x toward the toes, y out of the sole, z to the
+  // character's right), for skeletons whose rest pose is not flat-footed (CMU's has the legs
+  // splayed by ~20 degrees): the retarget measures it in a stance frame. Unset: level soles.
+  std::array<std::optional<Eigen::Quaterniond>, 2> sole{};
 };
 
 // Segment lengths of a standing body, metres. standard(h) gives the usual anthropometric

@@ -161,7 +161,6 @@ Rig buildRig(const RigLandmarks& given, double total_mass) {
   const double shift = ankle_y - kAnkleHeightFraction * height;
   for (auto& p : lm.joint) p.y() -= shift;
   for (auto* p : {&lm.head_top, &lm.hand_tip[0], &lm.hand_tip[1], &lm.toe_tip[0], &lm.toe_tip[1]}) p->y() -= shift;
-  const double sole_y = 0.0;
   const double min_len = 0.02 * height;  // keeps every shape solid even for coincident joints
 
   Eigen::Vector3d left = lm.joint[kThighL] - lm.joint[kThighR];
@@ -198,24 +197,25 @@ Rig buildRig(const RigLandmarks& given, double total_mass) {
       shape.orientation = Eigen::Quaterniond(R);
       link.rest_com = Eigen::Vector3d(lm.joint[kPelvis].x(), 0.5 * (top + bottom), lm.joint[kPelvis].z());
     } else if (l == kFootL || l == kFootR) {
-      // A box from heel to toe tip, from the sole up to the ankle.
+      // A box from heel to toe tip, from the sole up to the ankle, in the sole's frame.
       const int side = l == kFootL ? 0 : 1;
       const Eigen::Vector3d ankle = lm.joint[l];
-      Eigen::Vector3d reach = lm.toe_tip[side] - ankle;
-      reach.y() = 0.0;
-      if (reach.dot(forward) < 0.05 * height) reach = 0.118 * height * forward;  // no usable toe
-      const double toe = reach.norm();
+      Eigen::Matrix3d S;
+      if (lm.sole[side]) {
+        S = lm.sole[side]->normalized().toRotationMatrix();
+      } else {
+        Eigen::Vector3d reach = lm.toe_tip[side] - ankle;
+        reach.y() = 0.0;
+        const Eigen::Vector3d dir = reach.norm() > 0.05 * height ? Eigen::Vector3d(reach.normalized()) : forward;
+        S << dir, up, dir.cross(up);
+      }
+      double toe = (lm.toe_tip[side] - ankle).dot(S.col(0));
+      if (toe < 0.05 * height) toe = 0.118 * height;  // no usable toe landmark
       const double length = toe / (1.0 - kHeelFraction);
-      const Eigen::Vector3d dir = reach / toe;
-      const Eigen::Vector3d heel = ankle - kHeelFraction * length * dir;
-      const double box_height = std::max(ankle.y() - sole_y, min_len);
+      const double box_height = kAnkleHeightFraction * height;
       shape.size = Eigen::Vector3d(length, box_height, sec.width * height);
-      Eigen::Matrix3d R;
-      R << dir, up, dir.cross(up);
-      shape.orientation = Eigen::Quaterniond(R);
-      Eigen::Vector3d c = heel + 0.5 * length * dir;
-      c.y() = sole_y + 0.5 * box_height;
-      link.rest_com = c;
+      shape.orientation = Eigen::Quaterniond(S);
+      link.rest_com = ankle + S.col(0) * ((0.5 - kHeelFraction) * length) - S.col(1) * (0.5 * box_height);
     } else {
       const Eigen::Vector3d a = lm.joint[l], b = distalPoint(lm, l);
       Eigen::Vector3d axis = b - a;
