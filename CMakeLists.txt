@@ -1,8 +1,15 @@
 cmake_minimum_required(VERSION 3.20)
 project(poise VERSION 0.1.0 LANGUAGES C CXX)
 
-# The single source of the version: the C header's macros are generated from it.
+# The version lives in two places that must agree: project() here and the macros in poise.h.
 set(POISE_ABI_MAJOR ${PROJECT_VERSION_MAJOR})
+file(STRINGS ${PROJECT_SOURCE_DIR}/capi/include/poise.h _poise_version_lines
+     REGEX "^#define POISE_VERSION_(MAJOR|MINOR|PATCH) ")
+string(REGEX REPLACE ".*MAJOR ([0-9]+).*MINOR ([0-9]+).*PATCH ([0-9]+).*" "\\1.\\2.\\3"
+       _poise_header_version "${_poise_version_lines}")
+if(NOT _poise_header_version VERSION_EQUAL PROJECT_VERSION)
+  message(FATAL_ERROR "poise.h says ${_poise_header_version}, CMakeLists.txt says ${PROJECT_VERSION}")
+endif()
 
 option(POISE_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 option(POISE_BUILD_TESTS "Build the test suite" ON)
