@@ -7,10 +7,21 @@ add_library(poise_sdk STATIC
   src/motion/link_trajectory.cpp
   src/motion/forward_kinematics.cpp
   src/motion/source_clip.cpp
+  src/motion/cyclic_offset.cpp
+  src/validation/nnls.cpp
+  src/validation/residual_check.cpp
+  src/validation/hand_of_god.cpp
+  src/validation/deviation.cpp
   src/report/json_writer.cpp
   src/report/report.cpp
+  src/motion/cyclic_offset_fit.cpp
+  src/nlp/problem.cpp
+  src/formulation/cleanup_problem.cpp
+  src/formulation/scaling.cpp
+  src/solver/ipopt_adapter.cpp
+  src/solver/cleanup.cpp
 )
 target_include_directories(poise_sdk
   PUBLIC  ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(poise_sdk PUBLIC Eigen3::Eigen)
+target_link_libraries(poise_sdk PUBLIC Eigen3::Eigen PRIVATE PkgConfig::IPOPT)

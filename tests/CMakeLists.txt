@@ -9,10 +9,14 @@ add_executable(poise_tests
   sdk/rig_test.cpp
   sdk/motion_test.cpp
   sdk/json_writer_test.cpp
+  sdk/formulation_test.cpp
+  sdk/cleanup_test.cpp
+  sdk/validation_test.cpp
+  sdk/nnls_test.cpp
   importers/import_test.cpp
   importers/retarget_test.cpp
 )
-target_include_directories(poise_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(poise_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/sdk/src)
 target_link_libraries(poise_tests PRIVATE poise_importers poise_sdk GTest::gtest_main)
 target_compile_definitions(poise_tests PRIVATE
   POISE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -47,4 +51,5 @@ add_test(NAME capi.exported_symbols
 # The command-line tool end to end on the default clip.
 add_test(NAME cli.clean_default_clip
   COMMAND ${CMAKE_COMMAND} -DPOISE=$<TARGET_FILE:poise_cli> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_out
+          -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/clean_default.cmake)

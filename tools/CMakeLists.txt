@@ -5,3 +5,7 @@ set_target_properties(poise_cli PROPERTIES OUTPUT_NAME poise
 target_link_libraries(poise_cli PRIVATE poise_shared)
 target_compile_definitions(poise_cli PRIVATE
   POISE_DEFAULT_CLIP="${PROJECT_SOURCE_DIR}/tests/data/cmu_01_01_jump.bvh")
+
+# Benchmarks (not tests): they use the C++ core directly to report where time goes.
+add_executable(poise_cleanup_bench bench/cleanup_bench.cpp)
+target_link_libraries(poise_cleanup_bench PRIVATE poise_importers poise_sdk)

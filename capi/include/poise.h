@@ -234,6 +234,143 @@ POISE_API poise_status poise_clip_get_unmapped_bone(const poise_clip* clip, int3
  * path, atomically: on failure the file that was there is left untouched. */
 POISE_API poise_status poise_clip_write_report(const poise_clip* clip, const char* path);
 
+
+/* ---- Cleanup: the physically valid motion ----------------------------------------- */
+
+typedef struct poise_result poise_result;
+
+#define POISE_METHOD_PENALTY    0  /* exact penalty, rho 1e5 -> 1e6 -> 1e7 (default) */
+#define POISE_METHOD_RELAXATION 1  /* relaxation, alpha 1e-4 -> 1e-8 */
+
+#define POISE_MAX_SCHEDULE 16
+
+/* Objective weights, in this order in poise_cleanup_def.weights (chapter Table 4.6.1). */
+#define POISE_WEIGHT_LINK_POSITION       0  /* 50 */
+#define POISE_WEIGHT_COM_POSITION        1  /* 10 */
+#define POISE_WEIGHT_LINK_ORIENTATION    2  /* 10 */
+#define POISE_WEIGHT_ANGULAR_VELOCITY    3  /* 0.1 */
+#define POISE_WEIGHT_TORQUE              4  /* 1e-5 */
+#define POISE_WEIGHT_CONTACT_VARIABILITY 5  /* 2e-5 */
+#define POISE_WEIGHT_TORQUE_VARIABILITY  6  /* 2e-6 */
+#define POISE_WEIGHT_COUNT               7
+
+typedef struct poise_progress {
+  uint32_t struct_size;
+  int32_t step;           /* continuation step, 0-based */
+  int32_t step_count;
+  int32_t iteration;      /* solver iteration within the step */
+  double objective;
+  double infeasibility;   /* largest constraint violation, solver units */
+  double fraction;        /* rough overall fraction done, 0..1 */
+} poise_progress;
+
+/* Called after every solver iteration on the calling thread. Return nonzero to cancel: the
+ * solve stops within one iteration and poise_clip_clean returns POISE_ERROR_CANCELLED with
+ * the best point so far in its result. */
+typedef int32_t (*poise_progress_fn)(void* user_data, const poise_progress* progress);
+
+typedef struct poise_cleanup_def {
+  uint32_t struct_size;          /* sizeof(poise_cleanup_def) */
+  int32_t method;                /* POISE_METHOD_*; default PENALTY */
+  int32_t cyclic;                /* 1: the motion repeats (all frames obey the dynamics) */
+  int32_t offset_from_reference; /* cyclic: 1 (default) takes the offset between cycles from
+                                    the range's last frame (the next cycle's first), which
+                                    is then not optimized; 0 uses cyclic_yaw/translation */
+  int32_t scaling;               /* 1 (default): characteristic units (chapter 4.6.4) */
+  int32_t schedule_count;        /* 0: the method's default schedule */
+  double schedule[POISE_MAX_SCHEDULE]; /* rho (penalty) or alpha (relaxation) per step */
+  double weights[POISE_WEIGHT_COUNT];
+  double friction;               /* Coulomb coefficient; default 1.0 */
+  double gravity[3];             /* m/s^2; default (0, -9.81, 0) */
+  double cyclic_yaw;             /* radians about +Y, when offset_from_reference = 0 */
+  double cyclic_translation[3];  /* metres (horizontal), idem */
+  double range_start;            /* seconds of the clip; range_end <= range_start = whole clip */
+  double range_end;
+  double orientation_limit_deg;  /* search limit per joint; default 10 */
+  double position_limit_m;       /* search cube half-side per link; default 0.2 */
+  int32_t max_iterations;        /* per continuation step; default 3000 */
+  int32_t reserved;              /* must be 0 */
+  double max_seconds;            /* whole solve, wall clock; 0 = no limit */
+  double tolerance;              /* solver tolerance; default 1e-8 */
+  double unit_mass;              /* scaling: characteristic units to use instead of the fit, */
+  double unit_length;            /*   all three > 0 to take effect; default 0 (fit them) */
+  double unit_time;
+  poise_progress_fn progress;    /* may be NULL */
+  void* progress_user_data;
+} poise_cleanup_def;
+
+POISE_API void poise_cleanup_def_default(poise_cleanup_def* def);
+
+/* Optimizes the clip's reference into a physically valid motion and validates it.
+ * Blocks until done. Solves are serialized process-wide (Debian's MUMPS is not thread-safe):
+ * a second thread's call waits. Returns POISE_OK when every continuation step reached the
+ * solver's optimal status; POISE_ERROR_SOLVER_FAILED when a step did not (iteration or time
+ * limit, solver failure) and POISE_ERROR_CANCELLED when the progress callback stopped it: in
+ * both cases *out still receives a result holding the best point found and its residuals.
+ * The result belongs to the clip's context. */
+POISE_API poise_status poise_clip_clean(poise_clip* clip, const poise_cleanup_def* def, poise_result** out);
+
+POISE_API poise_status poise_result_destroy(poise_result* result);
+
+typedef struct poise_result_info {
+  uint32_t struct_size;
+  int32_t solved;                /* 1 when every step reached the optimal status */
+  int32_t frame_count;           /* optimized frames */
+  int32_t cyclic;
+  int32_t step_count;
+  int32_t total_iterations;
+  int32_t variables, constraints, jacobian_nonzeros, hessian_nonzeros;
+  double total_seconds;
+  double scaling_mass, scaling_length, scaling_time;  /* units used (1,1,1 when off) */
+  double force_max_bw;           /* independent check: max Newton residual / body weight */
+  double torque_max_bwm;         /* max Euler residual / (body weight x 1 m) */
+  double joint_gap_max_mm;
+  double penetration_max_mm;
+  double complementarity_max;    /* solver units */
+  double friction_cone_max_n;
+  double input_hand_of_god_max_bw;   /* the raw input's external wrench need */
+  double input_hand_of_god_mean_bw;
+  double output_hand_of_god_max_bw;
+  double link_position_rms_mm;   /* deviation from the reference */
+  double com_rms_mm;
+  double orientation_rms_deg;
+  double cyclic_yaw;             /* offset used between cycles */
+  double cyclic_translation[3];
+  char status[32];               /* "solved", "max_iterations", "time_limit", "cancelled", ... */
+  char message[224];
+} poise_result_info;
+
+typedef struct poise_solver_step {
+  uint32_t struct_size;
+  int32_t iterations;
+  double param;                  /* rho or alpha */
+  double seconds;
+  double objective;
+  double complementarity_max;
+  double eval_seconds;           /* function and derivative evaluations */
+  double linear_solver_seconds;
+  char solver_status[48];
+} poise_solver_step;
+
+POISE_API poise_status poise_result_get_info(const poise_result* result, poise_result_info* info);
+POISE_API poise_status poise_result_get_step(const poise_result* result, int32_t step, poise_solver_step* info);
+
+/* Optimized link poses, 7 doubles per link per frame (px py pz qw qx qy qz), caller-owned
+ * buffer of `capacity` doubles; buffer == NULL: *required set, POISE_OK. */
+POISE_API poise_status poise_result_get_trajectory(const poise_result* result, double* buffer, size_t capacity,
+                                                   size_t* required);
+/* Joint wrenches on the child link, world frame, 6 doubles per joint per frame
+ * (fx fy fz tx ty tz); same buffer rules. */
+POISE_API poise_status poise_result_get_joint_wrenches(const poise_result* result, double* buffer,
+                                                       size_t capacity, size_t* required);
+/* Ground forces at the foot corners, world frame, 4 doubles per corner per frame
+ * (fx fy fz gap_m); same buffer rules. */
+POISE_API poise_status poise_result_get_contacts(const poise_result* result, double* buffer, size_t capacity,
+                                                 size_t* required);
+
+/* The JSON report of the cleanup (keys documented in docs/report.md), written atomically. */
+POISE_API poise_status poise_result_write_report(const poise_result* result, const char* path);
+
 #ifdef __cplusplus
 }
 #endif

@@ -9,7 +9,9 @@
 #include "handle_registry.hpp"
 #include "poise.h"
 #include "poise/error.hpp"
+#include "poise/cleanup.hpp"
 #include "poise/importers/retarget.hpp"
+#include "poise/validation.hpp"
 #include "poise/source_clip.hpp"
 
 namespace poise::capi {
@@ -29,6 +31,18 @@ struct Clip {
   uintptr_t context = 0;
   SourceClip source;
   RetargetResult retarget;
+};
+
+struct Result {
+  uintptr_t id = 0;
+  uintptr_t context = 0;
+  std::string report_json;     // built once, when the result is made
+  CleanupResult cleanup;
+  ResidualReport residuals;
+  HandOfGod input_hand_of_god, output_hand_of_god;
+  Deviation deviation;
+  Rig rig;
+  int contacts = 0;
 };
 
 poise_status toStatus(ErrorCode code);

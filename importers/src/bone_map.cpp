@@ -32,6 +32,9 @@ ResolvedBoneMap resolveBoneMap(const SourceSkeleton& skeleton, const BoneMap& ma
     r.joint[l] = findBone(skeleton, lb.joint);
     r.driver[l] = lb.driver.empty() ? r.joint[l] : findBone(skeleton, lb.driver);
     r.end[l] = findBone(skeleton, lb.end);
+    r.toward[l] = findBone(skeleton, lb.joint_toward);
+    r.fraction[l] = r.toward[l] >= 0 ? lb.joint_fraction : 0.0;
+    if (!lb.joint_toward.empty() && r.toward[l] < 0) r.missing.push_back(lb.joint_toward);
     if (r.joint[l] < 0) r.missing.push_back(lb.joint.empty() ? std::string(linkName(l)) + " (unmapped)" : lb.joint);
     else if (r.driver[l] < 0) r.missing.push_back(lb.driver);
   }

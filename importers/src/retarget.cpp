@@ -17,13 +17,19 @@ namespace {
 
 Eigen::Vector3d pos(const std::vector<Eigen::Affine3d>& w, int bone) { return w[bone].translation(); }
 
+// A link's joint position: its joint bone, or part of the way toward another bone.
+Eigen::Vector3d jointPos(const std::vector<Eigen::Affine3d>& w, const ResolvedBoneMap& m, int link) {
+  const Eigen::Vector3d a = pos(w, m.joint[link]);
+  return m.toward[link] >= 0 ? Eigen::Vector3d(a + m.fraction[link] * (pos(w, m.toward[link]) - a)) : a;
+}
+
 Eigen::Quaterniond rot(const std::vector<Eigen::Affine3d>& w, int bone) {
   return Eigen::Quaterniond(w[bone].rotation()).normalized();  // polar part: drops scale
 }
 
 RigLandmarks landmarksFrom(const std::vector<Eigen::Affine3d>& w, const ResolvedBoneMap& m) {
   RigLandmarks lm;
-  for (int l = 0; l < kLinkCount; ++l) lm.joint[l] = pos(w, m.joint[l]);
+  for (int l = 0; l < kLinkCount; ++l) lm.joint[l] = jointPos(w, m, l);
   const double leg = (lm.joint[kThighL] - lm.joint[kShinL]).norm() + (lm.joint[kShinL] - lm.joint[kFootL]).norm();
   // Fallbacks use anthropometric ratios to the segment before (Winter's table).
   lm.head_top = m.end[kHead] >= 0 ? pos(w, m.end[kHead])
@@ -102,7 +108,7 @@ RetargetResult retarget(SourceClip& clip, const BoneMap& map, const RetargetOpti
     const auto world = clip.worldAt(t);
     for (int l = 0; l < kLinkCount; ++l) {
       q[t][l] = (rot(world, resolved.driver[l]) * offset[l]).normalized();
-      source_joints[t].push_back(pos(world, resolved.joint[l]));
+      source_joints[t].push_back(jointPos(world, resolved, l));
     }
   }
 
@@ -166,6 +172,7 @@ RetargetResult retarget(SourceClip& clip, const BoneMap& map, const RetargetOpti
     used.insert(resolved.joint[l]);
     used.insert(resolved.driver[l]);
     if (resolved.end[l] >= 0) used.insert(resolved.end[l]);
+    if (resolved.toward[l] >= 0) used.insert(resolved.toward[l]);
   }
   for (size_t b = 0; b < clip.skeleton.bones.size(); ++b)
     if (!used.count(static_cast<int>(b))) out.unmapped_bones.push_back(clip.skeleton.bones[b].name);

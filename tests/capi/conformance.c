@@ -67,6 +67,12 @@ static void test_abi_layout(void) {
   CHECK(offsetof(poise_link_info, mass) == 16);
   CHECK(offsetof(poise_link_info, name) == 224);
   CHECK(sizeof(poise_contact_info) == 80);
+  CHECK(sizeof(poise_progress) == 40);
+  CHECK(sizeof(poise_cleanup_def) == 368);
+  CHECK(offsetof(poise_cleanup_def, schedule) == 24);
+  CHECK(offsetof(poise_cleanup_def, progress) == 352);
+  CHECK(sizeof(poise_result_info) == 456);
+  CHECK(sizeof(poise_solver_step) == 104);
 }
 
 static void test_context(void) {
@@ -252,6 +258,98 @@ static void test_clip(poise_context* ctx) {
   CHECK_STATUS(poise_clip_get_info(clip, &info), POISE_ERROR_INVALID_HANDLE); /* stale */
 }
 
+static int32_t cancel_at_first(void* user, const poise_progress* p) {
+  int* calls = (int*)user;
+  ++*calls;
+  return p->iteration >= 1; /* cancel */
+}
+
+static void test_cleanup(poise_context* ctx) {
+  poise_clip* clip = NULL;
+  poise_result* result = (poise_result*)1;
+  poise_cleanup_def def;
+  poise_result_info info;
+  poise_solver_step step;
+  int calls = 0;
+  size_t need = 0;
+  double* buffer;
+
+  CHECK_STATUS(poise_clip_load(ctx, default_clip(), NULL, &clip), POISE_OK);
+  if (!clip) return;
+  poise_cleanup_def_default(NULL);
+  poise_cleanup_def_default(&def);
+  CHECK(def.struct_size == sizeof def && def.method == POISE_METHOD_PENALTY && def.scaling == 1);
+  CHECK(def.weights[POISE_WEIGHT_LINK_POSITION] == 50.0 && def.weights[POISE_WEIGHT_TORQUE] == 1e-5);
+  CHECK(def.friction == 1.0 && def.gravity[1] == -9.81);
+
+  CHECK_STATUS(poise_clip_clean(NULL, &def, &result), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK(result == NULL);
+  CHECK_STATUS(poise_clip_clean(clip, &def, NULL), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_STATUS(poise_clip_clean((poise_clip*)(size_t)0x9990u, &def, &result), POISE_ERROR_INVALID_HANDLE);
+  def.struct_size = 8;
+  CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_STRUCT_SIZE);
+  poise_cleanup_def_default(&def);
+  def.method = 7;
+  CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK(strstr(poise_last_error(ctx), "method") != NULL);
+  poise_cleanup_def_default(&def);
+  def.friction = -1.0;
+  CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_INVALID_ARGUMENT);
+  poise_cleanup_def_default(&def);
+  def.range_start = 50.0;
+  def.range_end = 60.0;
+  CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK(strstr(poise_last_error(ctx), "outside the clip") != NULL);
+  poise_cleanup_def_default(&def);
+  def.range_start = 0.0;
+  def.range_end = 0.02; /* two frames: too short for the dynamics */
+  CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK(strstr(poise_last_error(ctx), "at least") != NULL);
+  poise_cleanup_def_default(&def);
+  def.schedule_count = POISE_MAX_SCHEDULE + 1;
+  CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_INVALID_ARGUMENT);
+
+  /* A cancel from the progress callback stops within one iteration and keeps the best point. */
+  poise_cleanup_def_default(&def);
+  def.range_start = 0.0;
+  def.range_end = 0.2;
+  def.progress = cancel_at_first;
+  def.progress_user_data = &calls;
+  CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_CANCELLED);
+  CHECK(calls == 2); /* iterations 0 and 1 */
+  CHECK(result != NULL);
+  if (result) {
+    info.struct_size = sizeof info;
+    CHECK_STATUS(poise_result_get_info(result, &info), POISE_OK);
+    CHECK(strcmp(info.status, "cancelled") == 0);
+    CHECK(info.solved == 0);
+    CHECK(info.frame_count == 13);
+    CHECK(info.step_count == 1);
+    CHECK(info.variables > 0 && info.hessian_nonzeros > 0);
+    step.struct_size = sizeof step;
+    CHECK_STATUS(poise_result_get_step(result, 0, &step), POISE_OK);
+    CHECK(step.iterations <= 2);
+    CHECK_STATUS(poise_result_get_step(result, 1, &step), POISE_ERROR_OUT_OF_RANGE);
+    CHECK_STATUS(poise_result_get_trajectory(result, NULL, 0, &need), POISE_OK);
+    CHECK(need == (size_t)13 * 20 * 7);
+    buffer = (double*)malloc(need * sizeof(double));
+    CHECK_STATUS(poise_result_get_trajectory(result, buffer, need - 1, NULL), POISE_ERROR_BUFFER_TOO_SMALL);
+    CHECK_STATUS(poise_result_get_trajectory(result, buffer, need, NULL), POISE_OK);
+    free(buffer);
+    CHECK_STATUS(poise_result_get_joint_wrenches(result, NULL, 0, &need), POISE_OK);
+    CHECK(need == (size_t)13 * 19 * 6);
+    CHECK_STATUS(poise_result_get_contacts(result, NULL, 0, &need), POISE_OK);
+    CHECK(need == (size_t)13 * 8 * 4);
+    CHECK_STATUS(poise_result_write_report(result, "/no/such/dir/r.json"), POISE_ERROR_IO);
+    CHECK_STATUS(poise_result_destroy(result), POISE_OK);
+    CHECK_STATUS(poise_result_destroy(result), POISE_ERROR_INVALID_HANDLE);
+    CHECK_STATUS(poise_result_get_info(result, &info), POISE_ERROR_INVALID_HANDLE);
+  }
+  CHECK_STATUS(poise_result_get_info(NULL, &info), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_STATUS(poise_result_destroy(NULL), POISE_OK);
+  CHECK_STATUS(poise_clip_destroy(clip), POISE_OK);
+}
+
 static void test_context_owns_clips(void) {
   poise_context* ctx = NULL;
   poise_clip* clip = NULL;
@@ -278,6 +376,7 @@ int main(void) {
   CHECK_STATUS(poise_context_create(NULL, &ctx), POISE_OK);
   test_clip_errors(ctx);
   test_clip(ctx);
+  test_cleanup(ctx);
   CHECK_STATUS(poise_context_destroy(ctx), POISE_OK);
   test_context_owns_clips();
   printf("conformance: %d passed, %d failed\n", g_passed, g_failed);

@@ -1,13 +1,14 @@
-# `poise clean` with no input runs on the default clip and writes a parseable report.
+# The command-line tool end to end: retarget report of the default clip, a short real cleanup,
+# and its errors.
 file(REMOVE_RECURSE ${OUT})
 file(MAKE_DIRECTORY ${OUT})
-execute_process(COMMAND ${POISE} clean --report ${OUT}/jump.json
+execute_process(COMMAND ${POISE} retarget ${CLIP} --report ${OUT}/jump.json
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "poise clean failed (${rc}): ${out} ${err}")
+  message(FATAL_ERROR "poise retarget failed (${rc}): ${out} ${err}")
 endif()
 if(NOT out MATCHES "report: ${OUT}/jump.json")
-  message(FATAL_ERROR "poise clean did not say where the report is: ${out}")
+  message(FATAL_ERROR "poise retarget did not say where the report is: ${out}")
 endif()
 file(READ ${OUT}/jump.json json)
 string(JSON frames GET "${json}" frames)
@@ -16,14 +17,42 @@ string(JSON bone_map GET "${json}" source bone_map)
 if(NOT frames EQUAL 108 OR NOT links EQUAL 20 OR NOT bone_map STREQUAL "cmu_motionbuilder")
   message(FATAL_ERROR "unexpected report: frames=${frames} links=${links} bone_map=${bone_map}")
 endif()
+
+# A short window of the default clip through the whole cleanup, with the fixed report keys.
+execute_process(COMMAND ${POISE} clean --range 0:0.15 --report ${OUT}/short.json --quiet
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "poise clean --range 0:0.15 failed (${rc}): ${out} ${err}")
+endif()
+file(READ ${OUT}/short.json json)
+string(JSON status GET "${json}" status)
+string(JSON frames GET "${json}" frames)
+string(JSON steps LENGTH "${json}" solver steps)
+string(JSON force GET "${json}" residuals force_max_bw)
+string(JSON corners LENGTH "${json}" contacts)
+string(JSON mass GET "${json}" solver scaling mass_kg)
+string(JSON hog GET "${json}" input_residuals hand_of_god_max_bw)
+string(JSON dev GET "${json}" deviation link_position_rms_mm)
+if(NOT status STREQUAL "solved" OR NOT frames EQUAL 10 OR NOT steps EQUAL 3 OR NOT corners EQUAL 8)
+  message(FATAL_ERROR "unexpected cleanup report: status=${status} frames=${frames} steps=${steps}")
+endif()
+if(force GREATER 0.001)
+  message(FATAL_ERROR "Newton residual ${force} bw")
+endif()
+message(STATUS "short cleanup: residual ${force} bw, scaling ${mass} kg, input hand of god ${hog} bw, deviation ${dev} mm")
+
 # A missing input is an error with a message and exit code 1, and writes nothing.
 execute_process(COMMAND ${POISE} clean ${OUT}/missing.bvh --report ${OUT}/missing.json
                 RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 1 OR NOT err MATCHES "no such file" OR EXISTS ${OUT}/missing.json)
   message(FATAL_ERROR "missing input not reported properly (${rc}): ${err}")
 endif()
-# Bad usage exits 2.
+# Bad usage exits 2; so does asking for the glTF export this build lacks.
 execute_process(COMMAND ${POISE} clean --bogus RESULT_VARIABLE rc ERROR_QUIET)
 if(NOT rc EQUAL 2)
   message(FATAL_ERROR "bad usage should exit 2, got ${rc}")
+endif()
+execute_process(COMMAND ${POISE} clean -o ${OUT}/x.glb RESULT_VARIABLE rc ERROR_QUIET)
+if(NOT rc EQUAL 2 OR EXISTS ${OUT}/x.glb)
+  message(FATAL_ERROR "-o should be refused in this build, got ${rc}")
 endif()

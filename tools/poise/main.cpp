@@ -14,19 +14,36 @@ const char* kUsage =
     "usage: poise <command> [options]\n"
     "\n"
     "commands:\n"
-    "  clean [IN] [--report R.json] [--mass KG]\n"
-    "        import IN (default: the bundled CMU 01_01 jump), retarget it onto the rig and\n"
-    "        write the JSON report (default: <name>.report.json in the current folder).\n"
-    "        This build stops after retargeting: the optimizer comes in a later version.\n"
+    "  clean [IN] [--report R.json] [--range START:END] [--cyclic] [--method penalty|relaxation]\n"
+    "        [--no-scaling] [--friction MU] [--max-iterations N] [--max-seconds S] [--mass KG]\n"
+    "        [--quiet]\n"
+    "        import IN (default: the bundled CMU 01_01 jump), retarget it, optimize it into a\n"
+    "        physically valid motion and write the JSON report (default: <name>.report.json).\n"
+    "        START and END are seconds of the clip; with --cyclic the range's last frame is\n"
+    "        the first frame of the next cycle. (-o OUT.glb: glTF export is not in this build.)\n"
+    "  retarget IN [--report R.json] [--mass KG]\n"
+    "        import and retarget only; the report holds the rig and the reference\n"
     "  info IN [--mass KG]\n"
     "        print the clip, the bone map and the rig it was retargeted to\n"
     "  version\n"
     "        print the library version\n";
 
 struct Args {
-  std::string command, input, report;
+  std::string command, input, report, output;
   double mass = 70.0;
+  double range_start = 0.0, range_end = 0.0;
+  bool cyclic = false, scaling = true, quiet = false;
+  int method = POISE_METHOD_PENALTY;
+  double friction = 0.0;  // 0: library default
+  int max_iterations = 0;
+  double max_seconds = 0.0;
 };
+
+bool number(const std::string& v, double& out) {
+  char* end = nullptr;
+  out = std::strtod(v.c_str(), &end);
+  return end && !*end && !v.empty();
+}
 
 bool parse(int argc, char** argv, Args& a) {
   if (argc < 2) return false;
@@ -42,10 +59,32 @@ bool parse(int argc, char** argv, Args& a) {
     if (s == "--report") {
       if (!next(a.report)) return false;
     } else if (s == "--mass") {
+      if (!next(v) || !number(v, a.mass)) return false;
+    } else if (s == "-o" || s == "--output") {
+      if (!next(a.output)) return false;
+    } else if (s == "--range") {
       if (!next(v)) return false;
-      char* end = nullptr;
-      a.mass = std::strtod(v.c_str(), &end);
-      if (!end || *end) return false;
+      const size_t colon = v.find(':');
+      if (colon == std::string::npos || !number(v.substr(0, colon), a.range_start) ||
+          !number(v.substr(colon + 1), a.range_end) || a.range_end <= a.range_start)
+        return false;
+    } else if (s == "--cyclic") {
+      a.cyclic = true;
+    } else if (s == "--no-scaling") {
+      a.scaling = false;
+    } else if (s == "--quiet") {
+      a.quiet = true;
+    } else if (s == "--method") {
+      if (!next(v) || (v != "penalty" && v != "relaxation")) return false;
+      a.method = v == "penalty" ? POISE_METHOD_PENALTY : POISE_METHOD_RELAXATION;
+    } else if (s == "--friction") {
+      if (!next(v) || !number(v, a.friction)) return false;
+    } else if (s == "--max-iterations") {
+      double n;
+      if (!next(v) || !number(v, n) || n < 1) return false;
+      a.max_iterations = static_cast<int>(n);
+    } else if (s == "--max-seconds") {
+      if (!next(v) || !number(v, a.max_seconds)) return false;
     } else if (!s.empty() && s[0] == '-') {
       std::fprintf(stderr, "poise: unknown option '%s'\n", s.c_str());
       return false;
@@ -66,6 +105,7 @@ std::string stem(const std::string& path) {
 }
 
 void logToStderr(void*, int32_t level, const char* message) {
+  if (level == POISE_LOG_ERROR) return;  // errors are printed once, from poise_last_error
   static const char* names[] = {"error", "warning", "info", "debug"};
   std::fprintf(stderr, "poise %s: %s\n", names[level < 0 || level > 3 ? 0 : level], message);
 }
@@ -133,18 +173,77 @@ int runInfo(poise_context* ctx, const Args& a) {
   return 0;
 }
 
+int runRetarget(poise_context* ctx, Args a) {
+  if (a.report.empty()) a.report = stem(a.input) + ".report.json";
+  int rc = 0;
+  poise_clip* clip = load(ctx, a, rc);
+  if (!clip) return rc;
+  printSummary(clip);
+  if (poise_status s = poise_clip_write_report(clip, a.report.c_str())) rc = failWith(ctx, s);
+  else std::printf("report: %s\n", a.report.c_str());
+  poise_clip_destroy(clip);
+  return rc;
+}
+
+int32_t printProgress(void* user, const poise_progress* p) {
+  const Args* a = static_cast<const Args*>(user);
+  if (!a->quiet && p->iteration % 10 == 0)
+    std::fprintf(stderr, "\rstep %d/%d  iteration %4d  objective %-12.6g infeasibility %-9.2g", p->step + 1,
+                 p->step_count, p->iteration, p->objective, p->infeasibility);
+  return 0;
+}
+
 int runClean(poise_context* ctx, Args a) {
+  if (!a.output.empty()) {
+    std::fprintf(stderr, "poise: -o: glTF export is not part of this build yet; nothing would be written\n");
+    return 2;
+  }
   if (a.input.empty()) a.input = POISE_DEFAULT_CLIP;
   if (a.report.empty()) a.report = stem(a.input) + ".report.json";
   int rc = 0;
   poise_clip* clip = load(ctx, a, rc);
   if (!clip) return rc;
   printSummary(clip);
-  if (poise_status s = poise_clip_write_report(clip, a.report.c_str())) {
+  poise_cleanup_def def;
+  poise_cleanup_def_default(&def);
+  def.method = a.method;
+  def.cyclic = a.cyclic ? 1 : 0;
+  def.scaling = a.scaling ? 1 : 0;
+  def.range_start = a.range_start;
+  def.range_end = a.range_end;
+  if (a.friction > 0.0) def.friction = a.friction;
+  if (a.max_iterations > 0) def.max_iterations = a.max_iterations;
+  def.max_seconds = a.max_seconds;
+  def.progress = printProgress;
+  def.progress_user_data = &a;
+  poise_result* result = nullptr;
+  const poise_status s = poise_clip_clean(clip, &def, &result);
+  if (!a.quiet) std::fprintf(stderr, "\n");
+  if (!result) {
     rc = failWith(ctx, s);
   } else {
-    std::printf("stopped after retargeting: this build has no optimizer yet, so nothing was cleaned\n");
-    std::printf("report: %s\n", a.report.c_str());
+    poise_result_info info;
+    info.struct_size = sizeof info;
+    poise_result_get_info(result, &info);
+    std::printf("%s in %.1f s, %d iterations, %d steps: %s\n", info.status, info.total_seconds,
+                info.total_iterations, info.step_count, info.message);
+    for (int32_t i = 0; i < info.step_count; ++i) {
+      poise_solver_step st;
+      st.struct_size = sizeof st;
+      if (poise_result_get_step(result, i, &st) == POISE_OK)
+        std::printf("  step %d: param %-8g %4d iterations %7.2f s  objective %-10.5g complementarity %.2g\n", i + 1,
+                    st.param, st.iterations, st.seconds, st.objective, st.complementarity_max);
+    }
+    std::printf("residuals: force %.2g bw, torque %.2g bw m, joint gap %.3g mm, penetration %.3g mm\n",
+                info.force_max_bw, info.torque_max_bwm, info.joint_gap_max_mm, info.penetration_max_mm);
+    std::printf("hand of god: input max %.3f bw (mean %.3f), output max %.3g bw\n", info.input_hand_of_god_max_bw,
+                info.input_hand_of_god_mean_bw, info.output_hand_of_god_max_bw);
+    std::printf("deviation: link position %.1f mm, COM %.1f mm, orientation %.2f deg (RMS)\n",
+                info.link_position_rms_mm, info.com_rms_mm, info.orientation_rms_deg);
+    if (poise_status w = poise_result_write_report(result, a.report.c_str())) rc = failWith(ctx, w);
+    else std::printf("report: %s\n", a.report.c_str());
+    if (s != POISE_OK) rc = failWith(ctx, s);
+    poise_result_destroy(result);
   }
   poise_clip_destroy(clip);
   return rc;
@@ -158,7 +257,8 @@ int main(int argc, char** argv) {
     return 1;
   }
   Args a;
-  if (!parse(argc, argv, a) || (a.command != "clean" && a.command != "info" && a.command != "version")) {
+  if (!parse(argc, argv, a) || (a.command != "clean" && a.command != "info" && a.command != "retarget" &&
+                                 a.command != "version")) {
     std::fputs(kUsage, stderr);
     return 2;
   }
@@ -166,7 +266,7 @@ int main(int argc, char** argv) {
     std::printf("poise %s\n", poise_version_string());
     return 0;
   }
-  if (a.command == "info" && a.input.empty()) {
+  if ((a.command == "info" || a.command == "retarget") && a.input.empty()) {
     std::fputs(kUsage, stderr);
     return 2;
   }
@@ -176,7 +276,7 @@ int main(int argc, char** argv) {
   def.log_level = POISE_LOG_WARNING;
   poise_context* ctx = nullptr;
   if (poise_status s = poise_context_create(&def, &ctx)) return failWith(nullptr, s);
-  const int rc = a.command == "info" ? runInfo(ctx, a) : runClean(ctx, a);
+  const int rc = a.command == "info" ? runInfo(ctx, a) : a.command == "retarget" ? runRetarget(ctx, a) : runClean(ctx, a);
   poise_context_destroy(ctx);
   return rc;
 }

@@ -4,7 +4,9 @@
 #include <string>
 #include <vector>
 
+#include "poise/cleanup.hpp"
 #include "poise/motion.hpp"
+#include "poise/validation.hpp"
 #include "poise/rig.hpp"
 
 namespace poise {
@@ -28,9 +30,25 @@ struct ReportHeader {
   double unit_scale = 1.0;
   double ground_offset_m = 0.0;
   bool cyclic = false;
+  std::string method;    // "penalty" or "relaxation" for cleanup reports
 };
 
 std::string reportJson(const ReportHeader& header, const Rig& rig, const LinkTrajectory& trajectory,
                        const RetargetQuality& quality);
+
+// Everything a cleanup run reports; the keys of the optimizer issue are fixed.
+struct CleanupReport {
+  ReportHeader header;
+  const Rig* rig = nullptr;
+  const LinkTrajectory* reference = nullptr;  // the frames that were optimized
+  const CleanupResult* result = nullptr;
+  ResidualReport residuals;
+  HandOfGod input_hand_of_god;   // the raw retargeted input
+  HandOfGod output_hand_of_god;  // the cleaned motion, same measure
+  Deviation deviation;
+  RetargetQuality quality;
+};
+
+std::string cleanupReportJson(const CleanupReport& report);
 
 }  // namespace poise

@@ -60,3 +60,117 @@ std::string reportJson(const ReportHeader& h, const Rig& rig, const LinkTrajecto
 }
 
 }  // namespace poise
+
+namespace poise {
+
+namespace {
+void writeRig(JsonWriter& w, const Rig& rig, const Eigen::Vector3d& gravity) {
+  w.key("rig").beginObject();
+  w.field("gravity", gravity).field("total_mass_kg", rig.total_mass).field("height_m", rig.height);
+  w.key("links").beginArray();
+  for (const RigLink& l : rig.links)
+    w.beginObject().field("name", l.name)
+        .field("parent", l.parent >= 0 ? std::string(rig.links[l.parent].name) : std::string())
+        .field("mass_kg", l.mass).field("inertia", l.inertia).endObject();
+  w.endArray().key("joints").beginArray();
+  for (const RigJoint& j : rig.joints)
+    w.beginObject().field("child", rig.links[j.child].name).field("parent", rig.links[j.parent].name)
+        .field("anchor_child", j.anchor_child).field("anchor_parent", j.anchor_parent).endObject();
+  w.endArray().endObject();
+}
+}  // namespace
+
+std::string cleanupReportJson(const CleanupReport& r) {
+  const CleanupResult& res = *r.result;
+  const Rig& rig = *r.rig;
+  const Solution& sol = res.solution;
+  const LinkTrajectory& traj = sol.trajectory;
+  const int contacts = static_cast<int>(rig.contacts.size());
+  JsonWriter w;
+  w.beginObject();
+  w.field("status", res.status).field("message", res.message);
+  w.field("frames", traj.frames()).field("cyclic", res.physics.cyclic);
+  w.key("source").beginObject()
+      .field("path", r.header.source_path).field("animation", r.header.animation)
+      .field("bone_map", r.header.bone_map).field("unit", r.header.unit_name)
+      .field("unit_scale_m", r.header.unit_scale).field("ground_offset_m", r.header.ground_offset_m)
+      .field("retarget_joint_distance_rms_mm", r.quality.rms_mm).endObject();
+  if (res.physics.cyclic)
+    w.key("cyclic_offset").beginObject().field("yaw_deg", res.physics.offset.yaw * 180.0 / M_PI)
+        .field("translation", res.physics.offset.translation).endObject();
+
+  double eval = 0.0, linear = 0.0;
+  w.key("solver").beginObject().field("method", r.header.method);
+  w.key("steps").beginArray();
+  for (const SolverStep& s : res.steps) {
+    eval += s.eval_seconds;
+    linear += s.linear_solver_seconds;
+    w.beginObject().field("param", s.param).field("iterations", s.iterations).field("seconds", s.seconds)
+        .field("objective", s.objective).field("complementarity_max", s.complementarity_max)
+        .field("ipopt_status", s.ipopt_status).endObject();
+  }
+  w.endArray();
+  w.field("total_seconds", res.total_seconds).field("total_iterations", res.total_iterations);
+  w.field("eval_seconds", eval).field("linear_solver_seconds", linear);
+  w.key("scaling").beginObject().field("enabled", res.scaling.enabled).field("mass_kg", res.scaling.mass_kg)
+      .field("length_m", res.scaling.length_m).field("time_s", res.scaling.time_s).endObject();
+  w.key("size").beginObject().field("variables", res.size.variables).field("constraints", res.size.constraints)
+      .field("jacobian_nonzeros", res.size.jacobian_nonzeros).field("hessian_nonzeros", res.size.hessian_nonzeros)
+      .endObject();
+  w.key("objective_terms").beginObject();
+  for (const auto& [name, value] : res.objective_terms) w.field(name, value);
+  w.endObject().endObject();
+
+  const ResidualReport& rr = r.residuals;
+  w.key("residuals").beginObject()
+      .field("force_max_bw", rr.force_max_bw).field("torque_max_bwm", rr.torque_max_bwm)
+      .field("force_max_n", rr.force_max_n).field("torque_max_nm", rr.torque_max_nm)
+      .field("joint_gap_max_mm", rr.joint_gap_max_mm).field("penetration_max_mm", rr.penetration_max_mm)
+      .field("friction_cone_max_n", rr.friction_cone_max_n)
+      .field("complementarity_max", res.steps.empty() ? 0.0 : res.steps.back().complementarity_max)
+      .field("complementarity_units", "solver units (products of the scaled pair variables)")
+      .field("complementarity_gap_max_nm", rr.complementarity_gap_max)
+      .field("complementarity_slip_max_w", rr.complementarity_slip_max)
+      .field("hand_of_god_max_bw", r.output_hand_of_god.force_max_bw)
+      .endObject();
+  w.key("input_residuals").beginObject()
+      .field("hand_of_god_max_bw", r.input_hand_of_god.force_max_bw)
+      .field("hand_of_god_mean_bw", r.input_hand_of_god.force_mean_bw)
+      .field("hand_of_god_torque_max_bwm", r.input_hand_of_god.torque_max_bwm).endObject();
+  w.key("deviation").beginObject()
+      .field("link_position_rms_mm", r.deviation.link_position_rms_mm)
+      .field("com_rms_mm", r.deviation.com_rms_mm)
+      .field("orientation_rms_deg", r.deviation.orientation_rms_deg).endObject();
+
+  w.key("contacts").beginArray();
+  for (int k = 0; k < contacts; ++k) {
+    const ContactPoint& c = rig.contacts[k];
+    w.beginObject().field("link", rig.links[c.link].name).field("name", c.name).key("frames").beginArray();
+    for (int t = 0; t < traj.frames(); ++t) {
+      const LinkPose& p = traj.pose(t, c.link);
+      const Eigen::Vector3d x = p.p + p.q * c.body_point;
+      const LinkPose& pr = r.reference->pose(t, c.link);
+      const Eigen::Vector3d xr = pr.p + pr.q * c.body_point;
+      w.beginObject().field("position", x).field("gap_mm", 1000.0 * x.y())
+          .field("reference_gap_mm", 1000.0 * xr.y()).field("force", sol.contactForce(t, k, contacts)).endObject();
+    }
+    w.endArray().endObject();
+  }
+  w.endArray();
+  writeRig(w, rig, res.physics.gravity);
+  w.key("trajectory").beginObject().field("dt", traj.dt()).key("frames").beginArray();
+  for (int t = 0; t < traj.frames(); ++t) {
+    w.beginObject().key("links").beginArray();
+    for (int l = 0; l < kLinkCount; ++l)
+      w.beginObject().field("p", traj.pose(t, l).p).field("q", traj.pose(t, l).q).endObject();
+    w.endArray().key("joints").beginArray();
+    for (int j = 0; j < kJointCount; ++j)
+      w.beginObject().field("force", sol.jointForce(t, j)).field("torque", sol.jointTorque(t, j)).endObject();
+    w.endArray().endObject();
+  }
+  w.endArray().endObject();
+  w.endObject();
+  return w.str();
+}
+
+}  // namespace poise

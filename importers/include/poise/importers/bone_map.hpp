@@ -16,6 +16,10 @@ struct LinkBones {
   std::string joint;
   std::string driver;  // empty: same as joint
   std::string end;     // optional, leaf links only
+  // Skeletons with fewer spine bones than the rig (Daz/Poser: abdomen, chest) place a link's
+  // joint part of the way from `joint` toward `joint_toward`.
+  std::string joint_toward;
+  double joint_fraction = 0.0;
 };
 
 struct BoneMap {
@@ -34,6 +38,8 @@ struct ResolvedBoneMap {
   std::array<int, kLinkCount> joint{};
   std::array<int, kLinkCount> driver{};
   std::array<int, kLinkCount> end{};
+  std::array<int, kLinkCount> toward{};          // -1 when the joint is the bone itself
+  std::array<double, kLinkCount> fraction{};
   std::vector<std::string> missing;  // required bones (joint/driver) not found
 };
 ResolvedBoneMap resolveBoneMap(const SourceSkeleton& skeleton, const BoneMap& map);

@@ -1,0 +1,335 @@
+// Cleanup: the optimizer and the independent validation behind one call, and read access to
+// the result.
+#include <cmath>
+
+#include "capi_objects.hpp"
+#include "poise/json_writer.hpp"
+#include "poise/report.hpp"
+
+using namespace poise;
+using namespace poise::capi;
+
+namespace {
+
+constexpr size_t kCleanupDefV1 = sizeof(poise_cleanup_def);
+constexpr size_t kResultInfoV1 = sizeof(poise_result_info);
+constexpr size_t kSolverStepV1 = sizeof(poise_solver_step);
+
+struct ResultCall {
+  std::shared_ptr<Result> result;
+  std::shared_ptr<Context> ctx;
+};
+
+poise_status openResult(const poise_result* handle, const char* fn, ResultCall& call) {
+  if (!handle) return fail(nullptr, POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": result is NULL");
+  call.result = findHandle<Result>(handle, HandleKind::Result);
+  if (!call.result) return fail(nullptr, POISE_ERROR_INVALID_HANDLE, std::string(fn) + ": not a live result handle");
+  call.ctx = findHandle<Context>(reinterpret_cast<const void*>(call.result->context), HandleKind::Context);
+  return POISE_OK;
+}
+
+// Translates the C options into the core's, refusing what makes no sense.
+CleanupOptions optionsFrom(const poise_cleanup_def& d) {
+  auto bad = [](const std::string& m) { throw Error(ErrorCode::InvalidArgument, "poise_clip_clean: " + m); };
+  CleanupOptions o;
+  if (d.method != POISE_METHOD_PENALTY && d.method != POISE_METHOD_RELAXATION) bad("unknown method");
+  o.method = d.method == POISE_METHOD_PENALTY ? ComplementarityMethod::ExactPenalty : ComplementarityMethod::Relaxation;
+  if (d.schedule_count < 0 || d.schedule_count > POISE_MAX_SCHEDULE) bad("schedule_count out of range");
+  if (d.schedule_count > 0) {
+    std::vector<double> sched(d.schedule, d.schedule + d.schedule_count);
+    (o.method == ComplementarityMethod::ExactPenalty ? o.penalty_schedule : o.relaxation_schedule) = sched;
+  }
+  ObjectiveWeights& w = o.weights;
+  double* fields[POISE_WEIGHT_COUNT] = {&w.link_position, &w.com_position, &w.link_orientation, &w.angular_velocity,
+                                        &w.torque, &w.contact_variability, &w.torque_variability};
+  for (int i = 0; i < POISE_WEIGHT_COUNT; ++i) *fields[i] = d.weights[i];
+  o.physics.friction = d.friction;
+  o.physics.gravity = Eigen::Vector3d(d.gravity[0], d.gravity[1], d.gravity[2]);
+  o.physics.cyclic = d.cyclic != 0;
+  o.offset_from_reference = d.offset_from_reference != 0;
+  o.physics.offset.yaw = d.cyclic_yaw;
+  o.physics.offset.translation = Eigen::Vector3d(d.cyclic_translation[0], 0.0, d.cyclic_translation[2]);
+  if (!std::isfinite(d.cyclic_yaw) || !o.physics.offset.translation.allFinite()) bad("cyclic offset must be finite");
+  o.scaling = d.scaling != 0;
+  o.unit_mass_kg = d.unit_mass;
+  o.unit_length_m = d.unit_length;
+  o.unit_time_s = d.unit_time;
+  o.orientation_limit_deg = d.orientation_limit_deg;
+  o.position_limit_m = d.position_limit_m;
+  o.max_iterations = d.max_iterations;
+  if (!(d.max_seconds >= 0.0) || !std::isfinite(d.max_seconds)) bad("max_seconds must be >= 0");
+  o.max_seconds = d.max_seconds;
+  if (!(d.tolerance > 0.0) || d.tolerance > 1.0) bad("tolerance must be in (0, 1]");
+  o.tolerance = d.tolerance;
+  if (d.reserved != 0) bad("reserved must be 0");
+  return o;
+}
+
+LinkTrajectory cut(const LinkTrajectory& ref, double start, double end) {
+  if (!std::isfinite(start) || !std::isfinite(end))
+    throw Error(ErrorCode::InvalidArgument, "poise_clip_clean: range must be finite");
+  if (end <= start) return ref;
+  const double rate = 1.0 / ref.dt();
+  const int first = static_cast<int>(std::lround(start * rate));
+  const int last = std::min(ref.frames() - 1, static_cast<int>(std::lround(end * rate)));
+  if (first < 0 || first > last)
+    throw Error(ErrorCode::InvalidArgument, "poise_clip_clean: range " + std::to_string(start) + ":" +
+                                                std::to_string(end) + " s lies outside the clip (0:" +
+                                                std::to_string(ref.duration()) + " s)");
+  LinkTrajectory out(last - first + 1, ref.dt());
+  for (int t = first; t <= last; ++t) out.setFrame(t - first, ref.frame(t));
+  return out;
+}
+
+void put(double* dst, const Eigen::Vector3d& v) {
+  for (int i = 0; i < 3; ++i) dst[i] = v[i];
+}
+
+}  // namespace
+
+namespace {
+template <class Fill>
+poise_status copyOut(const poise_result* handle, const char* fn, double* buffer, size_t capacity, size_t* required,
+                     size_t per_frame, Fill fill) {
+  ResultCall call;
+  if (poise_status s = openResult(handle, fn, call)) return s;
+  return guarded(call.ctx.get(), [&]() -> poise_status {
+    const Result& r = *call.result;
+    const int frames = r.cleanup.solution.trajectory.frames();
+    const size_t need = static_cast<size_t>(frames) * per_frame;
+    if (required) *required = need;
+    if (!buffer) return POISE_OK;
+    if (capacity < need)
+      return fail(call.ctx.get(), POISE_ERROR_BUFFER_TOO_SMALL,
+                  std::string(fn) + ": capacity " + std::to_string(capacity) + " < " + std::to_string(need));
+    for (int t = 0; t < frames; ++t) fill(r, t, buffer + t * per_frame);
+    return POISE_OK;
+  });
+}
+}  // namespace
+
+extern "C" {
+
+POISE_API void poise_cleanup_def_default(poise_cleanup_def* def) {
+  if (!def) return;
+  std::memset(def, 0, sizeof *def);
+  const CleanupOptions o;
+  def->struct_size = sizeof *def;
+  def->method = POISE_METHOD_PENALTY;
+  def->cyclic = 0;
+  def->offset_from_reference = 1;
+  def->scaling = 1;
+  const double w[POISE_WEIGHT_COUNT] = {o.weights.link_position, o.weights.com_position, o.weights.link_orientation,
+                                        o.weights.angular_velocity, o.weights.torque, o.weights.contact_variability,
+                                        o.weights.torque_variability};
+  for (int i = 0; i < POISE_WEIGHT_COUNT; ++i) def->weights[i] = w[i];
+  def->friction = o.physics.friction;
+  put(def->gravity, o.physics.gravity);
+  def->orientation_limit_deg = o.orientation_limit_deg;
+  def->position_limit_m = o.position_limit_m;
+  def->max_iterations = o.max_iterations;
+  def->tolerance = o.tolerance;
+}
+
+POISE_API poise_status poise_clip_clean(poise_clip* handle, const poise_cleanup_def* def, poise_result** out) {
+  if (out) *out = nullptr;
+  if (!handle) return fail(nullptr, POISE_ERROR_INVALID_ARGUMENT, "poise_clip_clean: clip is NULL");
+  auto clip = findHandle<Clip>(handle, HandleKind::Clip);
+  if (!clip) return fail(nullptr, POISE_ERROR_INVALID_HANDLE, "poise_clip_clean: not a live clip handle");
+  auto ctx = findHandle<Context>(reinterpret_cast<const void*>(clip->context), HandleKind::Context);
+  return guarded(ctx.get(), [&]() -> poise_status {
+    if (!out) return fail(ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_clip_clean: out is NULL");
+    poise_cleanup_def d;
+    poise_cleanup_def_default(&d);
+    if (def && !readDef(def, d, kCleanupDefV1))
+      return fail(ctx.get(), POISE_ERROR_STRUCT_SIZE, "poise_clip_clean: def->struct_size is " +
+                                                          std::to_string(def->struct_size) + ", expected " +
+                                                          std::to_string(sizeof d));
+    const CleanupOptions options = optionsFrom(d);
+    const Rig& rig = clip->retarget.rig;
+    const LinkTrajectory reference = cut(clip->retarget.reference, d.range_start, d.range_end);
+
+    CleanupProgressFn progress;
+    if (d.progress) {
+      progress = [&](const CleanupProgress& p) {
+        poise_progress cp{sizeof(poise_progress), p.step, p.steps, p.iteration, p.objective, p.infeasibility,
+                          p.fraction};
+        return d.progress(d.progress_user_data, &cp) == 0;
+      };
+    }
+    if (ctx) ctx->log(POISE_LOG_INFO, "cleanup of " + std::to_string(reference.frames()) + " frames started");
+    auto result = std::make_shared<Result>();
+    result->cleanup = cleanup(rig, reference, options, progress);
+    const CleanupResult& res = result->cleanup;
+    // The optimized frames' reference (cyclic: without the next cycle's first frame).
+    LinkTrajectory optimized_ref(res.solution.trajectory.frames(), reference.dt());
+    for (int t = 0; t < optimized_ref.frames(); ++t) optimized_ref.setFrame(t, reference.frame(t));
+    result->residuals = checkResiduals(rig, res.solution, res.physics);
+    result->input_hand_of_god = handOfGod(rig, optimized_ref, res.physics);
+    result->output_hand_of_god = handOfGod(rig, res.solution.trajectory, res.physics);
+    result->deviation = deviationFrom(rig, res.solution.trajectory, optimized_ref);
+    result->contacts = static_cast<int>(rig.contacts.size());
+    result->rig = rig;
+
+    CleanupReport report;
+    report.header.source_path = clip->source.source_path;
+    report.header.animation = clip->source.animation_name;
+    report.header.bone_map = clip->retarget.map.name;
+    report.header.unit_name = clip->source.unit_name;
+    report.header.unit_scale = clip->source.unit_scale;
+    report.header.ground_offset_m = clip->retarget.ground_offset;
+    report.header.method = options.method == ComplementarityMethod::ExactPenalty ? "penalty" : "relaxation";
+    report.rig = &rig;
+    report.reference = &optimized_ref;
+    report.result = &res;
+    report.residuals = result->residuals;
+    report.input_hand_of_god = result->input_hand_of_god;
+    report.output_hand_of_god = result->output_hand_of_god;
+    report.deviation = result->deviation;
+    report.quality = clip->retarget.quality;
+    result->report_json = cleanupReportJson(report);
+
+    result->context = clip->context;
+    result->id = HandleRegistry::instance().add(HandleKind::Result, result, clip->context);
+    *out = reinterpret_cast<poise_result*>(result->id);
+    if (res.solved()) return POISE_OK;
+    const poise_status s = res.status == "cancelled" ? POISE_ERROR_CANCELLED : POISE_ERROR_SOLVER_FAILED;
+    return fail(ctx.get(), s, "poise_clip_clean: " + res.status + ": " + res.message);
+  });
+}
+
+POISE_API poise_status poise_result_destroy(poise_result* handle) {
+  if (!handle) return POISE_OK;
+  return guarded(nullptr, [&]() -> poise_status {
+    if (!HandleRegistry::instance().remove(reinterpret_cast<uintptr_t>(handle), HandleKind::Result))
+      return fail(nullptr, POISE_ERROR_INVALID_HANDLE, "poise_result_destroy: not a live result handle");
+    return POISE_OK;
+  });
+}
+
+POISE_API poise_status poise_result_get_info(const poise_result* handle, poise_result_info* info) {
+  ResultCall call;
+  if (poise_status s = openResult(handle, "poise_result_get_info", call)) return s;
+  return guarded(call.ctx.get(), [&]() -> poise_status {
+    if (!info) return fail(call.ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_result_get_info: info is NULL");
+    const Result& r = *call.result;
+    const CleanupResult& c = r.cleanup;
+    poise_result_info f{};
+    f.struct_size = sizeof f;
+    f.solved = c.solved() ? 1 : 0;
+    f.frame_count = c.solution.trajectory.frames();
+    f.cyclic = c.physics.cyclic ? 1 : 0;
+    f.step_count = static_cast<int32_t>(c.steps.size());
+    f.total_iterations = c.total_iterations;
+    f.variables = c.size.variables;
+    f.constraints = c.size.constraints;
+    f.jacobian_nonzeros = c.size.jacobian_nonzeros;
+    f.hessian_nonzeros = c.size.hessian_nonzeros;
+    f.total_seconds = c.total_seconds;
+    f.scaling_mass = c.scaling.mass_kg;
+    f.scaling_length = c.scaling.length_m;
+    f.scaling_time = c.scaling.time_s;
+    f.force_max_bw = r.residuals.force_max_bw;
+    f.torque_max_bwm = r.residuals.torque_max_bwm;
+    f.joint_gap_max_mm = r.residuals.joint_gap_max_mm;
+    f.penetration_max_mm = r.residuals.penetration_max_mm;
+    f.complementarity_max = c.steps.empty() ? 0.0 : c.steps.back().complementarity_max;
+    f.friction_cone_max_n = r.residuals.friction_cone_max_n;
+    f.input_hand_of_god_max_bw = r.input_hand_of_god.force_max_bw;
+    f.input_hand_of_god_mean_bw = r.input_hand_of_god.force_mean_bw;
+    f.output_hand_of_god_max_bw = r.output_hand_of_god.force_max_bw;
+    f.link_position_rms_mm = r.deviation.link_position_rms_mm;
+    f.com_rms_mm = r.deviation.com_rms_mm;
+    f.orientation_rms_deg = r.deviation.orientation_rms_deg;
+    f.cyclic_yaw = c.physics.offset.yaw;
+    put(f.cyclic_translation, c.physics.offset.translation);
+    copyString(f.status, sizeof f.status, c.status);
+    copyString(f.message, sizeof f.message, c.message);
+    if (!writeInfo(f, info, kResultInfoV1))
+      return fail(call.ctx.get(), POISE_ERROR_STRUCT_SIZE, "poise_result_get_info: info->struct_size is " +
+                                                               std::to_string(info->struct_size) + ", expected " +
+                                                               std::to_string(sizeof f));
+    return POISE_OK;
+  });
+}
+
+POISE_API poise_status poise_result_get_step(const poise_result* handle, int32_t step, poise_solver_step* info) {
+  ResultCall call;
+  if (poise_status s = openResult(handle, "poise_result_get_step", call)) return s;
+  return guarded(call.ctx.get(), [&]() -> poise_status {
+    if (!info) return fail(call.ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_result_get_step: info is NULL");
+    const auto& steps = call.result->cleanup.steps;
+    if (step < 0 || step >= static_cast<int32_t>(steps.size()))
+      return fail(call.ctx.get(), POISE_ERROR_OUT_OF_RANGE, "poise_result_get_step: step " + std::to_string(step) +
+                                                                " is not in [0, " + std::to_string(steps.size()) + ")");
+    const SolverStep& s = steps[step];
+    poise_solver_step f{};
+    f.struct_size = sizeof f;
+    f.iterations = s.iterations;
+    f.param = s.param;
+    f.seconds = s.seconds;
+    f.objective = s.objective;
+    f.complementarity_max = s.complementarity_max;
+    f.eval_seconds = s.eval_seconds;
+    f.linear_solver_seconds = s.linear_solver_seconds;
+    copyString(f.solver_status, sizeof f.solver_status, s.ipopt_status);
+    if (!writeInfo(f, info, kSolverStepV1))
+      return fail(call.ctx.get(), POISE_ERROR_STRUCT_SIZE, "poise_result_get_step: info->struct_size is " +
+                                                               std::to_string(info->struct_size) + ", expected " +
+                                                               std::to_string(sizeof f));
+    return POISE_OK;
+  });
+}
+
+
+POISE_API poise_status poise_result_get_trajectory(const poise_result* handle, double* buffer, size_t capacity,
+                                                   size_t* required) {
+  return copyOut(handle, "poise_result_get_trajectory", buffer, capacity, required, kLinkCount * 7,
+                 [](const Result& r, int t, double* o) {
+                   for (int l = 0; l < kLinkCount; ++l) {
+                     const LinkPose& p = r.cleanup.solution.trajectory.pose(t, l);
+                     const double v[7] = {p.p.x(), p.p.y(), p.p.z(), p.q.w(), p.q.x(), p.q.y(), p.q.z()};
+                     std::memcpy(o + 7 * l, v, sizeof v);
+                   }
+                 });
+}
+
+POISE_API poise_status poise_result_get_joint_wrenches(const poise_result* handle, double* buffer, size_t capacity,
+                                                       size_t* required) {
+  return copyOut(handle, "poise_result_get_joint_wrenches", buffer, capacity, required, kJointCount * 6,
+                 [](const Result& r, int t, double* o) {
+                   for (int j = 0; j < kJointCount; ++j) {
+                     put(o + 6 * j, r.cleanup.solution.jointForce(t, j));
+                     put(o + 6 * j + 3, r.cleanup.solution.jointTorque(t, j));
+                   }
+                 });
+}
+
+POISE_API poise_status poise_result_get_contacts(const poise_result* handle, double* buffer, size_t capacity,
+                                                 size_t* required) {
+  ResultCall probe;
+  if (poise_status s = openResult(handle, "poise_result_get_contacts", probe)) return s;
+  const size_t contacts = static_cast<size_t>(probe.result->contacts);
+  return copyOut(handle, "poise_result_get_contacts", buffer, capacity, required, contacts * 4,
+                 [contacts](const Result& r, int t, double* o) {
+                   for (size_t k = 0; k < contacts; ++k) {
+                     put(o + 4 * k, r.cleanup.solution.contactForce(t, static_cast<int>(k), static_cast<int>(contacts)));
+                     const ContactPoint& c = r.rig.contacts[k];
+                     const LinkPose& p = r.cleanup.solution.trajectory.pose(t, c.link);
+                     o[4 * k + 3] = (p.p + p.q * c.body_point).y();
+                   }
+                 });
+}
+
+POISE_API poise_status poise_result_write_report(const poise_result* handle, const char* path) {
+  ResultCall call;
+  if (poise_status s = openResult(handle, "poise_result_write_report", call)) return s;
+  return guarded(call.ctx.get(), [&]() -> poise_status {
+    if (!path || !*path)
+      return fail(call.ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_result_write_report: path is NULL or empty");
+    writeFileAtomically(path, call.result->report_json);
+    return POISE_OK;
+  });
+}
+
+}  // extern "C"

@@ -1,0 +1,104 @@
+// Physical cleanup of a reference motion by trajectory optimization with contacts
+// (DESIGN.md section 3; the chapter's sections 4.6.2-4.6.4).
+#pragma once
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "poise/motion.hpp"
+#include "poise/rig.hpp"
+#include "poise/solution.hpp"
+
+namespace poise {
+
+enum class ComplementarityMethod { ExactPenalty, Relaxation };
+
+// The chapter's Table 4.6.1, unscaled (SI) weights.
+struct ObjectiveWeights {
+  double link_position = 50.0;       // sum m_l |p - p_ref|^2          (kg m^2)
+  double com_position = 10.0;        // sum |c - c_ref|^2              (m^2)
+  double link_orientation = 10.0;    // sum m_l (1 - S(q q_ref*))      (kg)
+  double angular_velocity = 0.1;     // sum |w - w_ref|^2              (rad^2/s^2)
+  double torque = 1e-5;              // sum |tau|^2                    (N^2 m^2)
+  double contact_variability = 2e-5; // sum |f_t - f_t-1|^2            (N^2)
+  double torque_variability = 2e-6;  // sum |tau_t - tau_t-1|^2        (N^2 m^2)
+};
+
+struct CleanupOptions {
+  ComplementarityMethod method = ComplementarityMethod::ExactPenalty;
+  std::vector<double> penalty_schedule = {1e5, 1e6, 1e7};                  // rho per step
+  std::vector<double> relaxation_schedule = {1e-4, 1e-5, 1e-6, 1e-7, 1e-8}; // alpha per step
+  ObjectiveWeights weights;
+  PhysicsSettings physics;             // gravity, friction, cyclic and its offset
+  bool offset_from_reference = true;   // cyclic: take the offset from the reference's ends
+  bool scaling = true;                 // characteristic units (chapter 4.6.4)
+  // Characteristic mass, length and time to use instead of the fit (when scaling is on);
+  // zero = fit them.
+  double unit_mass_kg = 0.0, unit_length_m = 0.0, unit_time_s = 0.0;
+  double orientation_limit_deg = 10.0; // each joint within this of its initialization
+  double position_limit_m = 0.20;      // each link COM inside this half-side cube
+  int max_iterations = 3000;           // per continuation step
+  double max_seconds = 0.0;            // whole cleanup, wall clock; 0 = none
+  double tolerance = 1e-8;
+};
+
+struct Scaling {
+  bool enabled = true;
+  double mass_kg = 1.0, length_m = 1.0, time_s = 1.0;
+};
+
+struct SolverStep {
+  double param = 0.0;                // rho or alpha
+  int iterations = 0;
+  double seconds = 0.0;
+  double objective = 0.0;
+  double complementarity_max = 0.0;  // largest product of a complementarity pair, solver units
+  double eval_seconds = 0.0;
+  double linear_solver_seconds = 0.0;
+  std::string ipopt_status;
+};
+
+struct ProblemSize {
+  int variables = 0, constraints = 0, jacobian_nonzeros = 0, hessian_nonzeros = 0;
+};
+
+struct CleanupProgress {
+  int step = 0, steps = 0;  // continuation step (0-based) of how many
+  int iteration = 0;        // Ipopt iteration within the step
+  double objective = 0.0;
+  double infeasibility = 0.0;
+  double fraction = 0.0;    // rough overall fraction done, 0..1
+};
+// Return false to cancel.
+using CleanupProgressFn = std::function<bool(const CleanupProgress&)>;
+
+struct CleanupResult {
+  // "solved": every step reached Ipopt's optimal status. Otherwise "max_iterations",
+  // "time_limit", "cancelled", "restoration_failed", "failed": the best point found is kept.
+  std::string status;
+  std::string message;
+  Solution solution;
+  std::vector<SolverStep> steps;
+  Scaling scaling;
+  ProblemSize size;
+  PhysicsSettings physics;  // with the cyclic offset actually used
+  double total_seconds = 0.0;
+  int total_iterations = 0;
+  // The objective at the result, term by term (weighted; SI-valued except "complementarity").
+  std::vector<std::pair<std::string, double>> objective_terms;
+  bool solved() const { return status == "solved"; }
+};
+
+// Typical magnitudes of the problem's terms and the least-squares fit of characteristic
+// units to them (chapter eq. 4.14-4.15).
+Scaling fitScaling(const Rig& rig, const LinkTrajectory& reference, const PhysicsSettings& physics,
+                   const ObjectiveWeights& weights);
+
+// The cyclic offset that best maps the reference's first frame onto the frame after its last
+// (extrapolated by one step), as rotation about vertical + horizontal translation.
+CyclicOffset cyclicOffsetFromReference(const LinkTrajectory& reference);
+
+CleanupResult cleanup(const Rig& rig, const LinkTrajectory& reference, const CleanupOptions& options,
+                      const CleanupProgressFn& progress = {});
+
+}  // namespace poise

@@ -1,0 +1,65 @@
+// Independent checks of a motion's physical validity. This code deliberately shares nothing
+// with the optimizer's formulation: it recomputes everything from the trajectory, the forces
+// and the rig, so a bug in the formulation cannot hide itself.
+#pragma once
+#include <vector>
+
+#include "poise/rig.hpp"
+#include "poise/solution.hpp"
+
+namespace poise {
+
+struct ResidualReport {
+  // Maxima over frames where the dynamics are defined (t = 1..T-2, or all t when cyclic).
+  double force_max_n = 0.0;          // Newton residual, N, worst link and frame
+  double torque_max_nm = 0.0;        // Euler residual, N m
+  double force_max_bw = 0.0;         // force_max_n / (total mass * |g|)
+  double torque_max_bwm = 0.0;       // torque_max_nm / (total mass * |g| * 1 m)
+  double joint_gap_max_mm = 0.0;     // distance between a joint's child and parent points
+  double penetration_max_mm = 0.0;   // deepest foot corner below the ground
+  double friction_cone_max_n = 0.0;  // how far a contact force lies outside the Coulomb cone
+                                     // (tangential magnitude - mu * normal, or a pulling normal)
+  double complementarity_gap_max = 0.0;   // max over corners/frames of gap(m) * normal force(N)
+  double complementarity_slip_max = 0.0;  // max of slip speed(m/s) * (mu*normal - |tangential|)(N)
+  // Whole-body balance: sum over links of the Newton residuals (joint forces cancel).
+  double whole_body_force_max_n = 0.0;
+  // Per link (kLinkCount entries, indexed by Link): the worst Newton and Euler residual over
+  // the dynamics frames, to tell which link is out of balance.
+  std::vector<double> force_max_per_link_n;
+  std::vector<double> torque_max_per_link_nm;
+};
+
+// Body-weight fractions are left at 0 when gravity is zero (no body weight to divide by).
+// Throws poise::Error(InvalidArgument) when the force arrays do not match the trajectory.
+ResidualReport checkResiduals(const Rig& rig, const Solution& solution, const PhysicsSettings& physics);
+
+// The "hand of god" of a motion without forces (the raw input): per frame, the smallest
+// external wrench at the pelvis that the whole body needs beyond what the foot corners
+// within `contact_distance` of the ground can supply with forces inside the friction cone.
+// "Smallest" is in the least-squares sense over the 6-vector (force in N, moment about the
+// whole-body COM in N m); the cone is the 4-sided pyramid of DESIGN.md section 3a.
+struct HandOfGod {
+  std::vector<double> force_bw;   // per frame (dynamics frames only), |residual force| / body weight
+  std::vector<double> torque_bwm; // per frame, |residual moment about the COM| / (body weight * 1 m)
+  double force_max_bw = 0.0;
+  double force_mean_bw = 0.0;
+  double torque_max_bwm = 0.0;
+};
+
+HandOfGod handOfGod(const Rig& rig, const LinkTrajectory& motion, const PhysicsSettings& physics,
+                    double contact_distance = 0.05);
+
+}  // namespace poise
+
+namespace poise {
+
+// Typical deviation of a result from its reference (chapter Table 4.7.5): RMS over frames and
+// links of link COM distance and of orientation angle, and RMS over frames of the COM distance.
+struct Deviation {
+  double link_position_rms_mm = 0.0;
+  double com_rms_mm = 0.0;
+  double orientation_rms_deg = 0.0;
+};
+Deviation deviationFrom(const Rig& rig, const LinkTrajectory& result, const LinkTrajectory& reference);
+
+}  // namespace poise

@@ -1,0 +1,79 @@
+// The cleanup NLP (DESIGN.md 3, 3a) in characteristic units: its variable layout, the terms it
+// lists, and the map from a solution vector back to a physical Solution in SI units.
+#pragma once
+#include <vector>
+
+#include "formulation/quat.hpp"
+#include "nlp/problem.hpp"
+#include "poise/cleanup.hpp"
+
+namespace poise::formulation {
+
+struct Units {
+  double mass = 1.0, length = 1.0, time = 1.0;
+  double force() const { return mass * length / (time * time); }
+  double torque() const { return force() * length; }
+  double velocity() const { return length / time; }
+};
+
+// The chapter's rounded characteristic units (section 4.6.4). Complementarity products, and so
+// the penalty weights and relaxation bounds of its schedules, are expressed in these units.
+constexpr Units kReferenceUnits{8.0, 0.5, 0.025};
+
+// Per contact corner and frame: lambda, beta_1..4 (d = +X, -X, +Z, -Z), gamma, then the slacks
+// s_gap, s_1..4, s_mu.
+constexpr int kContactVars = 12;
+constexpr int kLambda = 0, kBeta = 1, kGamma = 5, kSlackGap = 6, kSlackSlip = 7, kSlackCone = 11;
+
+class CleanupProblem {
+ public:
+  // `reference` holds exactly the frames to optimize; `offset` is used when physics.cyclic.
+  CleanupProblem(const Rig& rig, const LinkTrajectory& reference, const CleanupOptions& options, const Units& units,
+                 const CyclicOffset& offset);
+
+  nlp::Problem& nlp() { return nlp_; }
+  const nlp::Problem& nlp() const { return nlp_; }
+  int frames() const { return frames_; }
+
+  void setPenalty(double rho);        // exact penalty weight (solver units)
+  void setRelaxation(double alpha);   // bound on each product (solver units)
+  // Largest complementarity product at x, solver units.
+  double complementarityMax(const double* x) const;
+  Solution solution(const double* x) const;
+
+  int p(int t, int l) const { return frameBase(t) + 7 * l; }
+  int q(int t, int l) const { return p(t, l) + 3; }
+  int f(int t, int j) const { return frameBase(t) + 7 * kLinkCount + 6 * j; }
+  int tau(int t, int j) const { return f(t, j) + 3; }
+  int contact(int t, int k) const { return frameBase(t) + 7 * kLinkCount + 6 * kJointCount + kContactVars * k; }
+
+ private:
+  int frameBase(int t) const { return t * vars_per_frame_; }
+  int wrap(int t) const { return (t + frames_) % frames_; }
+  FrameMap mapFor(int t) const;  // for a neighbour index t in -1..T
+  void addVariables();
+  void addKinematics();
+  void addDynamics(int t);
+  void addContacts(int t);
+  void addObjective();
+
+  const Rig& rig_;
+  const LinkTrajectory& ref_;
+  CleanupOptions options_;
+  Units units_;
+  CyclicOffset offset_;
+  int frames_ = 0;
+  int contacts_ = 0;
+  int vars_per_frame_ = 0;
+  double dt_ = 0.0;  // scaled
+  nlp::Problem nlp_;
+  int penalty_group_ = -1;
+  struct Pair {
+    int a, b;     // the two variables
+    double k;     // converts their product into reference units
+    int row;      // relaxation: the row bounded by alpha / k; -1 for the penalty
+  };
+  std::vector<Pair> complementarity_pairs_;
+};
+
+}  // namespace poise::formulation

@@ -1,0 +1,140 @@
+// The cleanup driver: builds the problem, runs the continuation (penalty weights up or
+// relaxation bounds down), each step warm-started from the last, and reports every step.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "formulation/cleanup_problem.hpp"
+#include "poise/cleanup.hpp"
+#include "poise/error.hpp"
+#include "solver/ipopt_adapter.hpp"
+
+namespace poise {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+
+void validate(const Rig& rig, const LinkTrajectory& ref, const CleanupOptions& o) {
+  auto bad = [](const std::string& m) { throw Error(ErrorCode::InvalidArgument, "cleanup: " + m); };
+  if (rig.links.size() != static_cast<size_t>(kLinkCount)) bad("the rig is not the 20-link rig");
+  for (int t = 0; t < ref.frames(); ++t)
+    for (int l = 0; l < kLinkCount; ++l)
+      if (!ref.pose(t, l).p.allFinite() || !ref.pose(t, l).q.coeffs().allFinite())
+        bad("the reference has non-finite values at frame " + std::to_string(t));
+  const auto& sched = o.method == ComplementarityMethod::ExactPenalty ? o.penalty_schedule : o.relaxation_schedule;
+  if (sched.empty()) bad("the continuation schedule is empty");
+  for (double v : sched)
+    if (!(v > 0.0) || !std::isfinite(v)) bad("schedule values must be positive");
+  if (!(o.physics.friction > 0.0) || !std::isfinite(o.physics.friction)) bad("friction must be positive");
+  if (!o.physics.gravity.allFinite()) bad("gravity must be finite");
+  if (!(o.orientation_limit_deg > 0.0) || !(o.position_limit_m > 0.0)) bad("search limits must be positive");
+  if (o.max_iterations < 1) bad("max_iterations must be at least 1");
+  const ObjectiveWeights& w = o.weights;
+  for (double v : {w.link_position, w.com_position, w.link_orientation, w.angular_velocity, w.torque,
+                   w.contact_variability, w.torque_variability})
+    if (!(v >= 0.0) || !std::isfinite(v)) bad("objective weights must be >= 0");
+}
+}  // namespace
+
+CleanupResult cleanup(const Rig& rig, const LinkTrajectory& reference, const CleanupOptions& options,
+                      const CleanupProgressFn& progress) {
+  validate(rig, reference, options);
+  const auto t0 = Clock::now();
+  CleanupResult result;
+  result.physics = options.physics;
+
+  // Cyclic with the offset from the reference: the reference's last frame is the first frame
+  // of the next cycle; it fixes the offset and is not optimized.
+  LinkTrajectory frames = reference;
+  if (options.physics.cyclic && options.offset_from_reference) {
+    result.physics.offset = cyclicOffsetFromReference(reference);
+    frames = LinkTrajectory(reference.frames() - 1, reference.dt());
+    for (int t = 0; t < frames.frames(); ++t) frames.setFrame(t, reference.frame(t));
+  }
+
+  result.scaling = options.scaling ? fitScaling(rig, frames, options.physics, options.weights) : Scaling{false, 1.0, 1.0, 1.0};
+  if (options.scaling && options.unit_mass_kg > 0.0 && options.unit_length_m > 0.0 && options.unit_time_s > 0.0)
+    result.scaling = Scaling{true, options.unit_mass_kg, options.unit_length_m, options.unit_time_s};
+  formulation::Units units{result.scaling.mass_kg, result.scaling.length_m, result.scaling.time_s};
+  CleanupOptions opts = options;
+  opts.physics = result.physics;
+  formulation::CleanupProblem problem(rig, frames, opts, units, result.physics.offset);
+  const nlp::Problem& nlp = problem.nlp();
+  result.size = {nlp.variableCount(), nlp.rowCount(), static_cast<int>(nlp.jacobianRows().size()),
+                 static_cast<int>(nlp.hessianRows().size())};
+
+  const bool penalty = options.method == ComplementarityMethod::ExactPenalty;
+  const auto& schedule = penalty ? options.penalty_schedule : options.relaxation_schedule;
+  solver::IpoptStart start;
+  result.status = "solved";
+  for (size_t step = 0; step < schedule.size(); ++step) {
+    if (penalty) problem.setPenalty(schedule[step]);
+    else problem.setRelaxation(schedule[step]);
+    solver::IpoptSettings s;
+    s.max_iterations = options.max_iterations;
+    s.tolerance = options.tolerance;
+    s.warm_start = step > 0;
+    if (options.max_seconds > 0.0) {
+      const double left = options.max_seconds - std::chrono::duration<double>(Clock::now() - t0).count();
+      s.max_seconds = std::max(left, 1e-3);
+    }
+    const int steps = static_cast<int>(schedule.size());
+    auto cb = [&](const solver::IterationInfo& it) {
+      if (!progress) return true;
+      CleanupProgress p;
+      p.step = static_cast<int>(step);
+      p.steps = steps;
+      p.iteration = it.iteration;
+      p.objective = it.objective;
+      p.infeasibility = it.primal_infeasibility;
+      p.fraction = (step + std::min(1.0, it.iteration / 200.0)) / steps;
+      return progress(p);
+    };
+    solver::IpoptResult r = solver::solveWithIpopt(nlp, start, s, cb);
+    SolverStep rec;
+    rec.param = schedule[step];
+    rec.iterations = r.iterations;
+    rec.seconds = r.seconds;
+    rec.objective = r.objective;
+    rec.eval_seconds = r.eval_seconds;
+    rec.linear_solver_seconds = r.linear_solver_seconds;
+    rec.ipopt_status = r.status_name;
+    if (!r.solution.x.empty()) {
+      rec.complementarity_max = problem.complementarityMax(r.solution.x.data());
+      start = r.solution;
+    }
+    result.steps.push_back(rec);
+    result.total_iterations += r.iterations;
+    if (!r.optimal) {
+      result.status = r.cancelled ? "cancelled" : r.time_limit ? "time_limit"
+                    : r.status_name == "Maximum_Iterations_Exceeded" ? "max_iterations"
+                    : r.status_name == "Restoration_Failed" ? "restoration_failed" : "failed";
+      result.message = "continuation step " + std::to_string(step + 1) + " of " + std::to_string(steps) +
+                       " ended with Ipopt status " + r.status_name + "; the best point found is kept";
+      break;
+    }
+  }
+  if (result.solved()) result.message = "every continuation step reached Ipopt's optimal status";
+  const std::vector<double>& x = start.x.empty() ? nlp.initial() : start.x;
+  result.solution = problem.solution(x.data());
+  if (std::getenv("POISE_DEBUG_OBJECTIVE")) {
+    double lo = 1e300;
+    int arg = -1;
+    for (int i = 0; i < nlp.variableCount(); ++i)
+      if (x[i] - nlp.lower()[i] < lo) { lo = x[i] - nlp.lower()[i]; arg = i; }
+    std::fprintf(stderr, "debug: objective %.6g, closest to lower bound: var %d by %.3g (x=%.3g)\n",
+                 nlp.objective(x.data()), arg, lo, x[arg]);
+    int zeros = 0;
+    for (int i = 0; i < nlp.variableCount(); ++i) zeros += x[i] == 0.0;
+    std::fprintf(stderr, "debug: %d of %d variables exactly 0; x[254..266]:", zeros, nlp.variableCount());
+    for (int i = 254; i < 266; ++i) std::fprintf(stderr, " %.3g", x[i]);
+    std::fprintf(stderr, "\n");
+  }
+  for (int g = 0; g < nlp.groupCount(); ++g)
+    result.objective_terms.push_back({nlp.groupName(g), nlp.groupObjective(x.data(), g)});
+  result.total_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  return result;
+}
+
+}  // namespace poise

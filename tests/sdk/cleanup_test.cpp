@@ -1,0 +1,143 @@
+// The assembled cleanup problem: sparse derivatives against finite differences of the whole
+// NLP, and short real solves checked by the independent validation.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "formulation/cleanup_problem.hpp"
+#include "poise/cleanup.hpp"
+#include "poise/importers/bone_map.hpp"
+#include "poise/importers/import.hpp"
+#include "poise/importers/retarget.hpp"
+#include "poise/validation.hpp"
+#include "test_paths.hpp"
+
+using namespace poise;
+
+namespace {
+
+struct Clip {
+  RetargetResult r;
+};
+
+const RetargetResult& defaultRetarget() {
+  static const RetargetResult r = [] {
+    SourceClip clip = importClip(defaultClip());
+    return retarget(clip, detectBoneMap(clip.skeleton));
+  }();
+  return r;
+}
+
+LinkTrajectory window(const LinkTrajectory& ref, int first, int count) {
+  LinkTrajectory w(count, ref.dt());
+  for (int t = 0; t < count; ++t) w.setFrame(t, ref.frame(first + t));
+  return w;
+}
+
+void checkWholeProblem(const CleanupOptions& o) {
+  const RetargetResult& r = defaultRetarget();
+  const LinkTrajectory ref = window(r.reference, 10, 5);
+  formulation::Units units{8.0, 0.5, 0.025};
+  formulation::CleanupProblem cp(r.rig, ref, o, units, cyclicOffsetFromReference(ref));
+  cp.setPenalty(10.0);
+  const nlp::Problem& p = cp.nlp();
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-0.05, 0.05);
+  std::vector<double> x = p.initial();
+  for (double& v : x) v += u(rng);
+  const int n = p.variableCount(), m = p.rowCount();
+  std::vector<double> lambda(m);
+  for (double& v : lambda) v = u(rng) * 20;
+  std::vector<double> grad(n), jac(p.jacobianRows().size()), hess(p.hessianRows().size());
+  p.gradient(x.data(), grad.data());
+  p.jacobianValues(x.data(), jac.data());
+  p.hessianValues(x.data(), 0.7, lambda.data(), hess.data());
+  // Dense references by central differences over a sample of columns.
+  const double h = 1e-6;
+  std::uniform_int_distribution<int> pick(0, n - 1);
+  for (int s = 0; s < 60; ++s) {
+    const int c = pick(rng);
+    std::vector<double> xp = x, xm = x;
+    xp[c] += h;
+    xm[c] -= h;
+    const double dfd = (p.objective(xp.data()) - p.objective(xm.data())) / (2 * h);
+    EXPECT_NEAR(grad[c], dfd, 1e-5 * (1 + std::abs(dfd))) << "gradient " << c;
+    std::vector<double> gp(m), gm(m);
+    p.constraints(xp.data(), gp.data());
+    p.constraints(xm.data(), gm.data());
+    std::vector<double> col(m, 0.0);
+    for (size_t k = 0; k < jac.size(); ++k)
+      if (p.jacobianCols()[k] == c) col[p.jacobianRows()[k]] += jac[k];
+    for (int r2 = 0; r2 < m; ++r2) EXPECT_NEAR(col[r2], (gp[r2] - gm[r2]) / (2 * h), 1e-5) << "J(" << r2 << "," << c << ")";
+    // Hessian column c: d/dx_c of (0.7 grad f + J^T lambda).
+    std::vector<double> lp(n, 0.0), lm(n, 0.0), jp(jac.size()), jm(jac.size());
+    p.gradient(xp.data(), lp.data());
+    p.gradient(xm.data(), lm.data());
+    p.jacobianValues(xp.data(), jp.data());
+    p.jacobianValues(xm.data(), jm.data());
+    std::vector<double> fd(n);
+    for (int i = 0; i < n; ++i) fd[i] = 0.7 * (lp[i] - lm[i]) / (2 * h);
+    for (size_t k = 0; k < jac.size(); ++k)
+      fd[p.jacobianCols()[k]] += lambda[p.jacobianRows()[k]] * (jp[k] - jm[k]) / (2 * h);
+    std::vector<double> hc(n, 0.0);
+    for (size_t k = 0; k < hess.size(); ++k) {
+      const int a = p.hessianRows()[k], b = p.hessianCols()[k];
+      if (b == c) hc[a] += hess[k];
+      else if (a == c) hc[b] += hess[k];
+    }
+    for (int i = 0; i < n; ++i) EXPECT_NEAR(hc[i], fd[i], 1e-4 * (1 + std::abs(fd[i]))) << "H(" << i << "," << c << ")";
+  }
+}
+
+}  // namespace
+
+TEST(CleanupProblem, WholeProblemDerivativesPenaltyOpen) {
+  CleanupOptions o;
+  checkWholeProblem(o);
+}
+
+TEST(CleanupProblem, WholeProblemDerivativesRelaxationCyclic) {
+  CleanupOptions o;
+  o.method = ComplementarityMethod::Relaxation;
+  o.physics.cyclic = true;
+  checkWholeProblem(o);
+}
+
+TEST(CleanupProblem, ScalingFitGivesCharacteristicUnitsOfTheBody) {
+  const RetargetResult& r = defaultRetarget();
+  const Scaling s = fitScaling(r.rig, r.reference, PhysicsSettings{}, ObjectiveWeights{});
+  std::printf("scaling: %.3g kg, %.3g m, %.3g s\n", s.mass_kg, s.length_m, s.time_s);
+  // The chapter's rounded fit for its rig at 60 Hz: 8 kg, 0.5 m, 0.025 s. Ours lands at about
+  // 9 kg, 1 m, 0.17 s (docs/solver.md says why the time unit differs).
+  EXPECT_GT(s.mass_kg, 4.0);
+  EXPECT_LT(s.mass_kg, 20.0);
+  EXPECT_GT(s.length_m, 0.25);
+  EXPECT_LT(s.length_m, 2.0);
+  EXPECT_GT(s.time_s, 0.02);
+  EXPECT_LT(s.time_s, 0.4);
+  // The fit is a least-squares optimum: nudging any unit makes the sum of squared logs worse
+  // is checked implicitly by it being the normal-equation solution; here check it responds
+  // to the body: a heavier rig gives a heavier mass unit.
+  Rig heavy = r.rig;
+  for (RigLink& l : heavy.links) l.mass *= 2.0;
+  heavy.total_mass *= 2.0;
+  EXPECT_GT(fitScaling(heavy, r.reference, PhysicsSettings{}, ObjectiveWeights{}).mass_kg, s.mass_kg);
+}
+
+TEST(Cleanup, ShortStandingWindowSolvesAndValidates) {
+  const RetargetResult& r = defaultRetarget();
+  const LinkTrajectory ref = window(r.reference, 0, 12);
+  CleanupOptions o;
+  const CleanupResult res = cleanup(r.rig, ref, o);
+  for (const SolverStep& s : res.steps)
+    std::printf("rho %g: %d iterations, %.2f s, objective %.4g, compl %.2g, %s\n", s.param, s.iterations, s.seconds,
+                s.objective, s.complementarity_max, s.ipopt_status.c_str());
+  EXPECT_EQ(res.status, "solved") << res.message;
+  const ResidualReport rr = checkResiduals(r.rig, res.solution, res.physics);
+  std::printf("residuals: force %.3g bw, torque %.3g bwm, gap %.3g mm, penetration %.3g mm\n", rr.force_max_bw,
+              rr.torque_max_bwm, rr.joint_gap_max_mm, rr.penetration_max_mm);
+  EXPECT_LT(rr.force_max_bw, 1e-3);
+  EXPECT_LT(rr.torque_max_bwm, 1e-3);
+  EXPECT_LT(rr.joint_gap_max_mm, 0.1);
+  EXPECT_LT(rr.penetration_max_mm, 1.0);
+}

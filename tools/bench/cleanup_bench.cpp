@@ -1,0 +1,58 @@
+// Benchmark of the cleanup solve (not a test): prints problem size and, per continuation
+// step, iterations, seconds, objective and complementarity, plus where the time goes.
+// usage: poise_cleanup_bench FILE [--range A:B] [--cyclic] [--method penalty|relaxation]
+//                            [--no-scaling] [--max-iter N]
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include "poise/cleanup.hpp"
+#include "poise/importers/bone_map.hpp"
+#include "poise/importers/import.hpp"
+#include "poise/importers/retarget.hpp"
+#include "poise/validation.hpp"
+
+using namespace poise;
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: %s FILE [--range A:B] [--cyclic] [--method penalty|relaxation] [--no-scaling] [--max-iter N]\n", argv[0]);
+    return 2;
+  }
+  CleanupOptions o;
+  double a = 0.0, b = 1e9;
+  for (int i = 2; i < argc; ++i) {
+    const std::string s = argv[i];
+    if (s == "--range" && i + 1 < argc) std::sscanf(argv[++i], "%lf:%lf", &a, &b);
+    else if (s == "--cyclic") o.physics.cyclic = true;
+    else if (s == "--no-scaling") o.scaling = false;
+    else if (s == "--method" && i + 1 < argc) o.method = std::strcmp(argv[++i], "relaxation") == 0 ? ComplementarityMethod::Relaxation : ComplementarityMethod::ExactPenalty;
+    else if (s == "--max-iter" && i + 1 < argc) o.max_iterations = std::atoi(argv[++i]);
+    else if (s == "--units" && i + 1 < argc)
+      std::sscanf(argv[++i], "%lf,%lf,%lf", &o.unit_mass_kg, &o.unit_length_m, &o.unit_time_s);
+  }
+  SourceClip clip = importClip(argv[1]);
+  RetargetResult r = retarget(clip, detectBoneMap(clip.skeleton));
+  const int first = std::max(0, static_cast<int>(std::lround(a * clip.rate)));
+  const int last = std::min(r.reference.frames() - 1, static_cast<int>(std::lround(b * clip.rate)));
+  LinkTrajectory ref(last - first + 1, r.reference.dt());
+  for (int t = first; t <= last; ++t) ref.setFrame(t - first, r.reference.frame(t));
+  const CleanupResult res = cleanup(r.rig, ref, o);
+  std::printf("frames %d  variables %d  constraints %d  jacobian nnz %d  hessian nnz %d\n", ref.frames() - (o.physics.cyclic ? 1 : 0),
+              res.size.variables, res.size.constraints, res.size.jacobian_nonzeros, res.size.hessian_nonzeros);
+  std::printf("scaling %s: %.3g kg %.3g m %.3g s\n", res.scaling.enabled ? "on" : "off", res.scaling.mass_kg,
+              res.scaling.length_m, res.scaling.time_s);
+  std::printf("| param | iterations | seconds | objective | complementarity | s/iter | eval share | linear solver share | status |\n");
+  for (const SolverStep& s : res.steps)
+    std::printf("| %g | %d | %.2f | %.4g | %.2g | %.3f | %.0f%% | %.0f%% | %s |\n", s.param, s.iterations, s.seconds,
+                s.objective, s.complementarity_max, s.seconds / std::max(1, s.iterations),
+                100 * s.eval_seconds / s.seconds, 100 * s.linear_solver_seconds / s.seconds, s.ipopt_status.c_str());
+  std::printf("status %s: %s; total %.2f s, %d iterations\n", res.status.c_str(), res.message.c_str(), res.total_seconds,
+              res.total_iterations);
+  for (const auto& [name, value] : res.objective_terms) std::printf("  objective %-20s %.6g\n", name.c_str(), value);
+  const ResidualReport rr = checkResiduals(r.rig, res.solution, res.physics);
+  std::printf("residuals: force %.3g bw, torque %.3g bwm, joint gap %.3g mm, penetration %.3g mm, cone %.3g N\n",
+              rr.force_max_bw, rr.torque_max_bwm, rr.joint_gap_max_mm, rr.penetration_max_mm, rr.friction_cone_max_n);
+  return res.solved() ? 0 : 1;
+}
