@@ -260,7 +260,7 @@ typedef struct poise_progress {
   int32_t step_count;
   int32_t iteration;      /* solver iteration within the step */
   double objective;
-  double infeasibility;   /* largest constraint violation, solver units */
+  double infeasibility;   /* largest constraint violation, in the solver's scaled units */
   double fraction;        /* rough overall fraction done, 0..1 */
 } poise_progress;
 
@@ -326,7 +326,7 @@ typedef struct poise_result_info {
   double torque_max_bwm;         /* max Euler residual / (body weight x 1 m) */
   double joint_gap_max_mm;
   double penetration_max_mm;
-  double complementarity_max;    /* solver units */
+  double complementarity_max;    /* independent check, reference units (docs/report.md) */
   double friction_cone_max_n;
   double input_hand_of_god_max_bw;   /* the raw input's external wrench need */
   double input_hand_of_god_mean_bw;

@@ -233,7 +233,7 @@ POISE_API poise_status poise_result_get_info(const poise_result* handle, poise_r
     f.torque_max_bwm = r.residuals.torque_max_bwm;
     f.joint_gap_max_mm = r.residuals.joint_gap_max_mm;
     f.penetration_max_mm = r.residuals.penetration_max_mm;
-    f.complementarity_max = c.steps.empty() ? 0.0 : c.steps.back().complementarity_max;
+    f.complementarity_max = r.residuals.complementarity_max_reference;
     f.friction_cone_max_n = r.residuals.friction_cone_max_n;
     f.input_hand_of_god_max_bw = r.input_hand_of_god.force_max_bw;
     f.input_hand_of_god_mean_bw = r.input_hand_of_god.force_mean_bw;

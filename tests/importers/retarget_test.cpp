@@ -5,6 +5,7 @@
 #include <regex>
 #include <sstream>
 
+#include "poise/cleanup.hpp"
 #include "poise/error.hpp"
 #include "poise/importers/bone_map.hpp"
 #include "poise/importers/import.hpp"
@@ -214,4 +215,37 @@ TEST(Retarget, RealCmuWalkFromSharedData) {
   // ~1.2 m/s over 172 frames (2.85 s): a few metres of travel.
   const Eigen::Vector3d travel = r.reference.pose(171, kPelvis).p - r.reference.pose(0, kPelvis).p;
   EXPECT_GT(std::hypot(travel.x(), travel.z()), 2.0);
+}
+
+TEST(Retarget, DazPoserJogFromSharedData) {
+  POISE_REQUIRE_SHARED("cmu_02_03_runjog_daz.bvh", path);
+  SourceClip clip = importClip(path);
+  const BoneMap map = detectBoneMap(clip.skeleton);
+  EXPECT_EQ(map.name, "daz_poser");
+  const RetargetResult r = retarget(clip, map);
+  EXPECT_EQ(clip.unit_name, "cm");
+  EXPECT_GT(r.rig.height, 1.5);
+  EXPECT_LT(r.rig.height, 1.95);
+  // Two source spine bones for three rig links: the middle joint sits between them.
+  const Eigen::Vector3d a = r.rig.joints[kSpineLower - 1].rest_position, b = r.rig.joints[kSpineUpper - 1].rest_position,
+                        c = r.rig.joints[kChest - 1].rest_position;
+  EXPECT_NEAR((b - a).norm(), (c - b).norm(), 1e-9);
+  // ~2.5 m/s jog: over 87 frames (1.43 s) a few metres.
+  const Eigen::Vector3d travel = r.reference.pose(86, kPelvis).p - r.reference.pose(0, kPelvis).p;
+  EXPECT_GT(std::hypot(travel.x(), travel.z()), 2.5);
+}
+
+TEST(Retarget, CyclicOffsetOfAWalkCycleIsAStride) {
+  POISE_REQUIRE_SHARED("cmu_02_01_walk_mb.bvh", path);
+  SourceClip clip = importClip(path);
+  const RetargetResult r = retarget(clip, detectBoneMap(clip.skeleton));
+  // One gait cycle from 60 Hz frame 51, 67 frames long, plus the next cycle's first frame.
+  LinkTrajectory cycle(68, r.reference.dt());
+  for (int t = 0; t < 68; ++t) cycle.setFrame(t, r.reference.frame(51 + t));
+  const CyclicOffset off = cyclicOffsetFromReference(cycle);
+  // A straight walk at ~1.2 m/s: one 1.12 s cycle is a stride of ~1.3 m, with little turning.
+  EXPECT_GT(off.translation.norm(), 1.0);
+  EXPECT_LT(off.translation.norm(), 1.7);
+  EXPECT_LT(std::abs(off.yaw), 0.2);
+  EXPECT_DOUBLE_EQ(off.translation.y(), 0.0);
 }

@@ -16,11 +16,13 @@ const char* kUsage =
     "commands:\n"
     "  clean [IN] [--report R.json] [--range START:END] [--cyclic] [--method penalty|relaxation]\n"
     "        [--no-scaling] [--friction MU] [--max-iterations N] [--max-seconds S] [--mass KG]\n"
-    "        [--quiet]\n"
+    "        [--cyclic-offset YAW_DEG,DX,DZ] [--quiet]\n"
     "        import IN (default: the bundled CMU 01_01 jump), retarget it, optimize it into a\n"
     "        physically valid motion and write the JSON report (default: <name>.report.json).\n"
     "        START and END are seconds of the clip; with --cyclic the range's last frame is\n"
-    "        the first frame of the next cycle. (-o OUT.glb: glTF export is not in this build.)\n"
+    "        the first frame of the next cycle, unless --cyclic-offset gives the rotation about\n"
+    "        vertical (degrees) and translation (m) between cycles; then every frame of the\n"
+    "        range is optimized. (-o OUT.glb: glTF export is not in this build.)\n"
     "  retarget IN [--report R.json] [--mass KG]\n"
     "        import and retarget only; the report holds the rig and the reference\n"
     "  info IN [--mass KG]\n"
@@ -37,6 +39,8 @@ struct Args {
   double friction = 0.0;  // 0: library default
   int max_iterations = 0;
   double max_seconds = 0.0;
+  bool given_offset = false;
+  double yaw_deg = 0.0, dx = 0.0, dz = 0.0;
 };
 
 bool number(const std::string& v, double& out) {
@@ -70,6 +74,9 @@ bool parse(int argc, char** argv, Args& a) {
         return false;
     } else if (s == "--cyclic") {
       a.cyclic = true;
+    } else if (s == "--cyclic-offset") {
+      if (!next(v) || std::sscanf(v.c_str(), "%lf,%lf,%lf", &a.yaw_deg, &a.dx, &a.dz) != 3) return false;
+      a.given_offset = a.cyclic = true;
     } else if (s == "--no-scaling") {
       a.scaling = false;
     } else if (s == "--quiet") {
@@ -208,6 +215,12 @@ int runClean(poise_context* ctx, Args a) {
   poise_cleanup_def_default(&def);
   def.method = a.method;
   def.cyclic = a.cyclic ? 1 : 0;
+  if (a.given_offset) {
+    def.offset_from_reference = 0;
+    def.cyclic_yaw = a.yaw_deg * 3.14159265358979323846 / 180.0;
+    def.cyclic_translation[0] = a.dx;
+    def.cyclic_translation[2] = a.dz;
+  }
   def.scaling = a.scaling ? 1 : 0;
   def.range_start = a.range_start;
   def.range_end = a.range_end;

@@ -52,7 +52,7 @@ struct SolverStep {
   int iterations = 0;
   double seconds = 0.0;
   double objective = 0.0;
-  double complementarity_max = 0.0;  // largest product of a complementarity pair, solver units
+  double complementarity_max = 0.0;  // largest complementarity product, reference units (8 kg, 0.5 m, 0.025 s)
   double eval_seconds = 0.0;
   double linear_solver_seconds = 0.0;
   std::string ipopt_status;

@@ -21,6 +21,7 @@ struct ResidualReport {
                                      // (tangential magnitude - mu * normal, or a pulling normal)
   double complementarity_gap_max = 0.0;   // max over corners/frames of gap(m) * normal force(N)
   double complementarity_slip_max = 0.0;  // max of slip speed(m/s) * (mu*normal - |tangential|)(N)
+  double complementarity_max_reference = 0.0;  // the larger of the two in reference units (docs/report.md)
   // Whole-body balance: sum over links of the Newton residuals (joint forces cancel).
   double whole_body_force_max_n = 0.0;
   // Per link (kLinkCount entries, indexed by Link): the worst Newton and Euler residual over

@@ -100,8 +100,16 @@ void CleanupProblem::addVariables() {
         return Eigen::Vector3d((pose.p + pose.q * cp.body_point) / L);
       };
       const Eigen::Vector3d x = corner(t);
-      const int a = t == 0 ? 0 : t - 1, b = t == 0 ? std::min(1, frames_ - 1) : t;
-      const Eigen::Vector3d v = (corner(b) - corner(a)) / dt_;
+      // The slip velocity as its constraint defines it (addContacts).
+      Eigen::Vector3d v;
+      if (t > 0) {
+        v = (corner(t) - corner(t - 1)) / dt_;
+      } else if (options_.physics.cyclic) {
+        const FrameMap m = mapFor(-1);
+        v = (corner(0) - (m.rot * corner(frames_ - 1) + m.shift)) / dt_;
+      } else {
+        v = (corner(std::min(1, frames_ - 1)) - corner(0)) / dt_;
+      }
       double gamma = 0.0;
       for (const auto& d : kTangent) gamma = std::max(gamma, -d.dot(v));
       nlp_.setInitial(c + kSlackGap, std::max(x.y(), 0.0));

@@ -54,9 +54,10 @@ Scaling fitScaling(const Rig& rig, const LinkTrajectory& ref, const PhysicsSetti
       {g, 0, 1, -2},                       // gravity
       {mean_inertia, 1, 2, 0},             // link inertias
       {spin, 0, 0, -1},                    // angular velocities
-      {positive(w.link_position * mean_mass), 1, 2, 0},  // weight per m^2, mass-weighted
-      {positive(w.com_position), 0, 2, 0},
-      {positive(w.link_orientation * mean_mass), 1, 0, 0},
+      // The orientation term m (1 - S) is in kg, so its weight times a mass is dimensionless
+      // and says nothing about units; it is left out.
+      {positive(w.link_position * mean_mass), 0, -2, 0},  // w m: 1 / m^2
+      {positive(w.com_position), 0, -2, 0},               // 1 / m^2
       {positive(w.angular_velocity), 0, 0, 2},
       {positive(w.torque), -2, -4, 4},
       {positive(w.contact_variability), -2, -2, 4},

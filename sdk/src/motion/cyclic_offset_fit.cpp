@@ -1,6 +1,6 @@
 // The offset between cycles, fitted to the reference: the rotation about vertical and the
-// horizontal translation that best carry the first frame onto the last (mass-weighted
-// Procrustes in the ground plane).
+// horizontal translation that best carry the first frame onto the last (Procrustes in the
+// ground plane over the link COMs, equally weighted).
 #include <cmath>
 
 #include "poise/cleanup.hpp"

@@ -83,27 +83,56 @@ void Problem::addCost(std::unique_ptr<Term> term, std::vector<int> vars, int gro
   costs_.push_back(std::move(in));
 }
 
+namespace {
+// Which local Jacobian and Hessian entries can be nonzero: the union over two random points
+// (random weights for the Hessian). Every term is a polynomial in its inputs with fixed
+// coefficients, so an entry that vanishes at random points is zero everywhere. Dropping
+// those keeps them out of the KKT matrix that MUMPS factors.
+struct Pattern {
+  std::vector<char> jac, hess;
+};
+Pattern probe(const Term& term, uint32_t seed) {
+  const int n = term.inputs(), m = term.outputs();
+  Pattern p{std::vector<char>(static_cast<size_t>(m) * n, 0), std::vector<char>(static_cast<size_t>(n) * n, 0)};
+  std::vector<double> x(n), w(m), f(m), J(static_cast<size_t>(m) * n), H(static_cast<size_t>(n) * n);
+  for (int trial = 0; trial < 2; ++trial) {
+    for (int i = 0; i < n; ++i) x[i] = 0.3 + 0.7 * ((seed = seed * 1664525u + 1013904223u) >> 8) / 16777216.0;
+    for (int r = 0; r < m; ++r) w[r] = 0.5 + ((seed = seed * 1664525u + 1013904223u) >> 8) / 16777216.0;
+    term.jacobian(x.data(), f.data(), J.data());
+    for (size_t i = 0; i < J.size(); ++i) p.jac[i] |= J[i] != 0.0;
+    if (term.linear()) continue;
+    term.hessian(x.data(), w.data(), H.data());
+    for (size_t i = 0; i < H.size(); ++i) p.hess[i] |= H[i] != 0.0;
+  }
+  return p;
+}
+}  // namespace
+
 void Problem::finalize() {
   SlotMap jac{{}, &jac_rows_, &jac_cols_};
   SlotMap hess{{}, &hess_rows_, &hess_cols_};
-  auto hessianSlots = [&](Instance& in) {
+  uint32_t seed = 12345u;
+  auto hessianSlots = [&](Instance& in, const Pattern& pattern) {
     const int n = in.term->inputs();
     in.hess_slot.assign(static_cast<size_t>(n) * n, -1);
     if (in.term->linear()) return;
     for (int a = 0; a < n; ++a)
       for (int b = 0; b < n; ++b) {
         const int ra = in.vars[a], cb = in.vars[b];
-        if (ra >= cb) in.hess_slot[a * n + b] = hess.slot(ra, cb);  // lower triangle once
+        // Lower triangle once; a structural zero only if both halves of the pair are.
+        if (ra >= cb && (pattern.hess[a * n + b] || pattern.hess[b * n + a])) in.hess_slot[a * n + b] = hess.slot(ra, cb);
       }
   };
   for (Instance& in : constraints_) {
     const int n = in.term->inputs(), m = in.term->outputs();
-    in.jac_slot.resize(static_cast<size_t>(m) * n);
+    const Pattern pattern = probe(*in.term, seed++);
+    in.jac_slot.assign(static_cast<size_t>(m) * n, -1);
     for (int r = 0; r < m; ++r)
-      for (int c = 0; c < n; ++c) in.jac_slot[r * n + c] = jac.slot(in.row + r, in.vars[c]);
-    hessianSlots(in);
+      for (int c = 0; c < n; ++c)
+        if (pattern.jac[r * n + c]) in.jac_slot[r * n + c] = jac.slot(in.row + r, in.vars[c]);
+    hessianSlots(in, pattern);
   }
-  for (Instance& in : costs_) hessianSlots(in);
+  for (Instance& in : costs_) hessianSlots(in, probe(*in.term, seed++));
   finalized_ = true;
 }
 
@@ -161,7 +190,8 @@ void Problem::jacobianValues(const double* x, double* values) const {
     gather(in, x, local);
     J.resize(in.jac_slot.size());
     in.term->jacobian(local, out, J.data());
-    for (size_t i = 0; i < J.size(); ++i) values[in.jac_slot[i]] += J[i];
+    for (size_t i = 0; i < J.size(); ++i)
+      if (in.jac_slot[i] >= 0) values[in.jac_slot[i]] += J[i];
   }
 }
 

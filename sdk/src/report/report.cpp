@@ -1,5 +1,7 @@
 #include "poise/report.hpp"
 
+#include <cmath>
+
 #include "poise/json_writer.hpp"
 
 namespace poise {
@@ -127,8 +129,9 @@ std::string cleanupReportJson(const CleanupReport& r) {
       .field("force_max_n", rr.force_max_n).field("torque_max_nm", rr.torque_max_nm)
       .field("joint_gap_max_mm", rr.joint_gap_max_mm).field("penetration_max_mm", rr.penetration_max_mm)
       .field("friction_cone_max_n", rr.friction_cone_max_n)
-      .field("complementarity_max", res.steps.empty() ? 0.0 : res.steps.back().complementarity_max)
-      .field("complementarity_units", "solver units (products of the scaled pair variables)")
+      .field("complementarity_max", rr.complementarity_max_reference)
+      .field("complementarity_units", "reference units (8 kg, 0.5 m, 0.025 s: force x length or force x velocity)")
+      .field("solver_complementarity_max", res.steps.empty() ? std::nan("") : res.steps.back().complementarity_max)
       .field("complementarity_gap_max_nm", rr.complementarity_gap_max)
       .field("complementarity_slip_max_w", rr.complementarity_slip_max)
       .field("hand_of_god_max_bw", r.output_hand_of_god.force_max_bw)

@@ -30,6 +30,8 @@ void validate(const Rig& rig, const LinkTrajectory& ref, const CleanupOptions& o
   if (!o.physics.gravity.allFinite()) bad("gravity must be finite");
   if (!(o.orientation_limit_deg > 0.0) || !(o.position_limit_m > 0.0)) bad("search limits must be positive");
   if (o.max_iterations < 1) bad("max_iterations must be at least 1");
+  for (double u : {o.unit_mass_kg, o.unit_length_m, o.unit_time_s})
+    if (!(u >= 0.0) || !std::isfinite(u)) bad("characteristic units must be finite and >= 0");
   const ObjectiveWeights& w = o.weights;
   for (double v : {w.link_position, w.com_position, w.link_orientation, w.angular_velocity, w.torque,
                    w.contact_variability, w.torque_variability})
@@ -100,18 +102,21 @@ CleanupResult cleanup(const Rig& rig, const LinkTrajectory& reference, const Cle
     rec.eval_seconds = r.eval_seconds;
     rec.linear_solver_seconds = r.linear_solver_seconds;
     rec.ipopt_status = r.status_name;
-    if (!r.solution.x.empty()) {
-      rec.complementarity_max = problem.complementarityMax(r.solution.x.data());
-      start = r.solution;
-    }
+    if (!r.solution.x.empty()) rec.complementarity_max = problem.complementarityMax(r.solution.x.data());
+    // A failed later step keeps the last optimal point: its iterate may be far from feasible.
+    const bool keep_previous = !r.optimal && step > 0 && !start.x.empty();
+    if (!r.solution.x.empty() && !keep_previous) start = r.solution;
     result.steps.push_back(rec);
     result.total_iterations += r.iterations;
     if (!r.optimal) {
       result.status = r.cancelled ? "cancelled" : r.time_limit ? "time_limit"
                     : r.status_name == "Maximum_Iterations_Exceeded" ? "max_iterations"
+                    : r.status_name == "Solved_To_Acceptable_Level" ? "acceptable"
                     : r.status_name == "Restoration_Failed" ? "restoration_failed" : "failed";
       result.message = "continuation step " + std::to_string(step + 1) + " of " + std::to_string(steps) +
-                       " ended with Ipopt status " + r.status_name + "; the best point found is kept";
+                       " ended with Ipopt status " + r.status_name +
+                       (keep_previous ? "; the result is the optimum of step " + std::to_string(step)
+                                      : "; the result is its last iterate");
       break;
     }
   }

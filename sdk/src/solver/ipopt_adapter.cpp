@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <mutex>
+#include <string>
 
 #include "poise/error.hpp"
 
@@ -214,13 +215,26 @@ IpoptResult solveWithIpopt(const nlp::Problem& problem, const IpoptStart& start,
   // POISE_MUMPS_SCALING (ICNTL(8)) override the defaults.
   if (const char* v = std::getenv("POISE_MUMPS_ORDERING")) o.SetIntegerValue("mumps_pivot_order", std::atoi(v));
   if (const char* v = std::getenv("POISE_MUMPS_SCALING")) o.SetIntegerValue("mumps_scaling", std::atoi(v));
+  // POISE_IPOPT_NUMERIC="name=value,name=value": numeric Ipopt options for solver experiments.
+  if (const char* v = std::getenv("POISE_IPOPT_NUMERIC")) {
+    std::string spec(v);
+    size_t pos = 0;
+    while (pos < spec.size()) {
+      const size_t comma = std::min(spec.find(',', pos), spec.size());
+      const std::string item = spec.substr(pos, comma - pos);
+      const size_t eq = item.find('=');
+      if (eq != std::string::npos) o.SetNumericValue(item.substr(0, eq), std::atof(item.c_str() + eq + 1));
+      pos = comma + 1;
+    }
+  }
   if (app->Initialize() != Ipopt::Solve_Succeeded) throw Error(ErrorCode::Internal, "Ipopt failed to initialize");
 
   Ipopt::SmartPtr<Ipopt::TNLP> tnlp = new ProblemTnlp(problem, start, on_iteration, s.max_seconds, result);
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(tnlp);
   result.status = static_cast<int>(status);
   result.status_name = statusName(status);
-  result.optimal = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
+  // Only Ipopt's optimal status counts; "acceptable" is a stall at a looser tolerance.
+  result.optimal = status == Ipopt::Solve_Succeeded;
   if (result.time_limit) result.status_name = "Time_Limit_Exceeded";
   if (Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics(); Ipopt::IsValid(stats))
     result.iterations = stats->IterationCount();

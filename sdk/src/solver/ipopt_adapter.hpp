@@ -37,7 +37,7 @@ struct IpoptStart {
 struct IpoptResult {
   int status = 0;               // Ipopt's ApplicationReturnStatus value
   std::string status_name;      // "Solve_Succeeded", "Maximum_Iterations_Exceeded", ...
-  bool optimal = false;         // Solve_Succeeded or Solved_To_Acceptable_Level
+  bool optimal = false;         // Solve_Succeeded only
   bool cancelled = false;
   bool time_limit = false;
   int iterations = 0;

@@ -163,6 +163,11 @@ ResidualReport checkResiduals(const Rig& rig, const Solution& solution,
       }
     }
   }
+  // The same two products in the chapter's reference units (8 kg, 0.5 m, 0.025 s: force unit
+  // 6400 N, length 0.5 m, velocity 20 m/s), comparable with the solver's schedule values.
+  const double ref_force = 8.0 * 0.5 / (0.025 * 0.025);
+  report.complementarity_max_reference = std::max(report.complementarity_gap_max / (ref_force * 0.5),
+                                                  report.complementarity_slip_max / (ref_force * 20.0));
   return report;
 }
 
