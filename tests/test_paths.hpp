@@ -3,9 +3,17 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 inline std::string testData(const std::string& name) { return std::string(POISE_TEST_DATA) + "/" + name; }
+inline std::string readFile(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
 inline std::string defaultClip() { return testData("cmu_01_01_jump.bvh"); }
 
 // ../shared/data beside the checkout: present in CI and on developer machines, absent in a

@@ -39,6 +39,12 @@ poise_status fail(Context* ctx, poise_status status, const std::string& message)
 
 const char* threadLastError() { return t_last_error.c_str(); }
 
+poise_status structSizeError(Context* ctx, const std::string& where, uint32_t got, size_t expected) {
+  return fail(ctx, POISE_ERROR_STRUCT_SIZE,
+              where + "->struct_size is " + std::to_string(got) + ", expected " + std::to_string(expected) +
+                  " (set it to sizeof the struct, from the same poise.h as the library)");
+}
+
 void copyString(char* dst, size_t capacity, const std::string& src) {
   const size_t n = std::min(capacity - 1, src.size());
   std::memcpy(dst, src.data(), n);

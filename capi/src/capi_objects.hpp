@@ -89,4 +89,7 @@ bool writeInfo(const T& filled, T* out, size_t min_size) {
 
 void copyString(char* dst, size_t capacity, const std::string& src);
 
+// The failure for a struct whose struct_size this library cannot take.
+poise_status structSizeError(Context* ctx, const std::string& where, uint32_t got, size_t expected);
+
 }  // namespace poise::capi

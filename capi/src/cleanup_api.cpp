@@ -142,9 +142,7 @@ POISE_API poise_status poise_clip_clean(poise_clip* handle, const poise_cleanup_
     poise_cleanup_def d;
     poise_cleanup_def_default(&d);
     if (def && !readDef(def, d, kCleanupDefV1))
-      return fail(ctx.get(), POISE_ERROR_STRUCT_SIZE, "poise_clip_clean: def->struct_size is " +
-                                                          std::to_string(def->struct_size) + ", expected " +
-                                                          std::to_string(sizeof d));
+      return structSizeError(ctx.get(), "poise_clip_clean: def", def->struct_size, sizeof d);
     const CleanupOptions options = optionsFrom(d);
     const Rig& rig = clip->retarget.rig;
     const LinkTrajectory reference = cut(clip->retarget.reference, d.range_start, d.range_end);
@@ -246,9 +244,7 @@ POISE_API poise_status poise_result_get_info(const poise_result* handle, poise_r
     copyString(f.status, sizeof f.status, c.status);
     copyString(f.message, sizeof f.message, c.message);
     if (!writeInfo(f, info, kResultInfoV1))
-      return fail(call.ctx.get(), POISE_ERROR_STRUCT_SIZE, "poise_result_get_info: info->struct_size is " +
-                                                               std::to_string(info->struct_size) + ", expected " +
-                                                               std::to_string(sizeof f));
+      return structSizeError(call.ctx.get(), "poise_result_get_info: info", info->struct_size, sizeof f);
     return POISE_OK;
   });
 }
@@ -274,9 +270,7 @@ POISE_API poise_status poise_result_get_step(const poise_result* handle, int32_t
     f.linear_solver_seconds = s.linear_solver_seconds;
     copyString(f.solver_status, sizeof f.solver_status, s.ipopt_status);
     if (!writeInfo(f, info, kSolverStepV1))
-      return fail(call.ctx.get(), POISE_ERROR_STRUCT_SIZE, "poise_result_get_step: info->struct_size is " +
-                                                               std::to_string(info->struct_size) + ", expected " +
-                                                               std::to_string(sizeof f));
+      return structSizeError(call.ctx.get(), "poise_result_get_step: info", info->struct_size, sizeof f);
     return POISE_OK;
   });
 }

@@ -44,9 +44,7 @@ poise_status loadWith(poise_context* handle, const poise_import_def* def, poise_
     poise_import_def d;
     poise_import_def_default(&d);
     if (def && !readDef(def, d, kImportDefV1))
-      return fail(ctx.get(), POISE_ERROR_STRUCT_SIZE,
-                  std::string(fn) + ": def->struct_size is " + std::to_string(def->struct_size) +
-                      ", expected " + std::to_string(sizeof d));
+      return structSizeError(ctx.get(), std::string(fn) + ": def", def->struct_size, sizeof d);
     if (!(d.total_mass > 0.0) || !std::isfinite(d.total_mass) || d.total_mass > 1000.0)
       return fail(ctx.get(), POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": total_mass must be in (0, 1000] kg");
     if (!(d.unit_scale >= 0.0) || !std::isfinite(d.unit_scale))
@@ -152,9 +150,7 @@ POISE_API poise_status poise_clip_get_info(const poise_clip* handle, poise_clip_
     copyString(f.unit_name, sizeof f.unit_name, c.source.unit_name);
     copyString(f.animation_name, sizeof f.animation_name, c.source.animation_name);
     if (!writeInfo(f, info, kClipInfoV1))
-      return fail(call.ctx.get(), POISE_ERROR_STRUCT_SIZE, "poise_clip_get_info: info->struct_size is " +
-                                                               std::to_string(info->struct_size) + ", expected " +
-                                                               std::to_string(sizeof f));
+      return structSizeError(call.ctx.get(), "poise_clip_get_info: info", info->struct_size, sizeof f);
     return POISE_OK;
   });
 }
@@ -175,9 +171,7 @@ POISE_API poise_status poise_clip_get_rig(const poise_clip* handle, poise_rig_in
     f.height = rig.height;
     put3(f.rest_com, rig.restCom());
     if (!writeInfo(f, info, kRigInfoV1))
-      return fail(call.ctx.get(), POISE_ERROR_STRUCT_SIZE, "poise_clip_get_rig: info->struct_size is " +
-                                                               std::to_string(info->struct_size) + ", expected " +
-                                                               std::to_string(sizeof f));
+      return structSizeError(call.ctx.get(), "poise_clip_get_rig: info", info->struct_size, sizeof f);
     return POISE_OK;
   });
 }
@@ -213,9 +207,7 @@ POISE_API poise_status poise_clip_get_link(const poise_clip* handle, int32_t lin
     }
     copyString(f.name, sizeof f.name, l.name);
     if (!writeInfo(f, info, kLinkInfoV1))
-      return fail(call.ctx.get(), POISE_ERROR_STRUCT_SIZE, "poise_clip_get_link: info->struct_size is " +
-                                                               std::to_string(info->struct_size) + ", expected " +
-                                                               std::to_string(sizeof f));
+      return structSizeError(call.ctx.get(), "poise_clip_get_link: info", info->struct_size, sizeof f);
     return POISE_OK;
   });
 }
@@ -237,9 +229,7 @@ POISE_API poise_status poise_clip_get_contact(const poise_clip* handle, int32_t 
     put3(f.body_point, c.body_point);
     copyString(f.name, sizeof f.name, c.name);
     if (!writeInfo(f, info, kContactInfoV1))
-      return fail(call.ctx.get(), POISE_ERROR_STRUCT_SIZE, "poise_clip_get_contact: info->struct_size is " +
-                                                               std::to_string(info->struct_size) + ", expected " +
-                                                               std::to_string(sizeof f));
+      return structSizeError(call.ctx.get(), "poise_clip_get_contact: info", info->struct_size, sizeof f);
     return POISE_OK;
   });
 }

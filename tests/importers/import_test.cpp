@@ -10,13 +10,6 @@
 using namespace poise;
 
 namespace {
-std::string readFile(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-
 ErrorCode codeOf(const std::function<void()>& f) {
   try {
     f();

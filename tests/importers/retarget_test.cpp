@@ -16,13 +16,6 @@ using namespace poise;
 
 namespace {
 
-std::string readFile(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-
 // The default clip with every length multiplied by `factor` (OFFSETs and root positions).
 std::string scaledBvh(double factor) {
   std::istringstream in(readFile(defaultClip()));

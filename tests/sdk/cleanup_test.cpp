@@ -2,10 +2,12 @@
 // NLP, and short real solves checked by the independent validation.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "formulation/cleanup_problem.hpp"
 #include "poise/cleanup.hpp"
+#include "poise/error.hpp"
 #include "poise/importers/bone_map.hpp"
 #include "poise/importers/import.hpp"
 #include "poise/importers/retarget.hpp"
@@ -140,4 +142,55 @@ TEST(Cleanup, ShortStandingWindowSolvesAndValidates) {
   EXPECT_LT(rr.torque_max_bwm, 1e-3);
   EXPECT_LT(rr.joint_gap_max_mm, 0.1);
   EXPECT_LT(rr.penetration_max_mm, 1.0);
+}
+
+TEST(Cleanup, TimeLimitIsAResultNotACrash) {
+  const RetargetResult& r = defaultRetarget();
+  const LinkTrajectory ref = window(r.reference, 0, 10);
+  CleanupOptions o;
+  o.max_seconds = 0.3;
+  const CleanupResult res = cleanup(r.rig, ref, o);
+  EXPECT_EQ(res.status, "time_limit") << res.message;
+  EXPECT_FALSE(res.solved());
+  ASSERT_EQ(res.solution.trajectory.frames(), 10);
+  ASSERT_EQ(res.steps.size(), 1u);
+  // The best point found is still a motion that can be checked.
+  const ResidualReport rr = checkResiduals(r.rig, res.solution, res.physics);
+  EXPECT_TRUE(std::isfinite(rr.force_max_bw));
+}
+
+TEST(Cleanup, RelaxationMethodSolvesAShortWindow) {
+  const RetargetResult& r = defaultRetarget();
+  const LinkTrajectory ref = window(r.reference, 0, 10);
+  CleanupOptions o;
+  o.method = ComplementarityMethod::Relaxation;
+  const CleanupResult res = cleanup(r.rig, ref, o);
+  for (const SolverStep& s : res.steps)
+    std::printf("alpha %g: %d iterations, %.2f s, objective %.4g, compl %.2g, %s\n", s.param, s.iterations, s.seconds,
+                s.objective, s.complementarity_max, s.ipopt_status.c_str());
+  EXPECT_EQ(res.status, "solved") << res.message;
+  ASSERT_EQ(res.steps.size(), 5u);
+  // Each product is bounded by alpha; the last alpha is 1e-8 (reference units).
+  EXPECT_LE(res.steps.back().complementarity_max, 1.01e-8);
+  const ResidualReport rr = checkResiduals(r.rig, res.solution, res.physics);
+  EXPECT_LT(rr.force_max_bw, 1e-3);
+  EXPECT_LT(rr.penetration_max_mm, 1.0);
+}
+
+TEST(Cleanup, RefusesBadOptions) {
+  const RetargetResult& r = defaultRetarget();
+  const LinkTrajectory ref = window(r.reference, 0, 10);
+  CleanupOptions o;
+  o.penalty_schedule.clear();
+  EXPECT_THROW(cleanup(r.rig, ref, o), Error);
+  o = CleanupOptions{};
+  o.physics.friction = std::nan("");
+  EXPECT_THROW(cleanup(r.rig, ref, o), Error);
+  o = CleanupOptions{};
+  o.weights.torque = -1.0;
+  EXPECT_THROW(cleanup(r.rig, ref, o), Error);
+  LinkTrajectory bad = ref;
+  bad.pose(3, kHandL).p.x() = std::nan("");
+  EXPECT_THROW(cleanup(r.rig, bad, CleanupOptions{}), Error);
+  EXPECT_THROW(cleanup(r.rig, window(r.reference, 0, 2), CleanupOptions{}), Error) << "too short";
 }
