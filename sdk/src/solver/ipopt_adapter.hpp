@@ -16,7 +16,7 @@ struct IpoptSettings {
   double constraint_tolerance = 1e-8;
   int print_level = 0;
   bool warm_start = false;          // start from the multipliers of `start`
-  std::string mumps_ordering = "amd";  // measured fastest for our KKT systems (docs/solver.md)
+  std::string mumps_ordering = "scotch";  // measured fastest at 45 frames (docs/solver.md)
 };
 
 struct IterationInfo {
