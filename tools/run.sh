@@ -7,4 +7,7 @@ bash "$root/tools/build.sh"
 mkdir -p "$root/build/out"
 input="${1:-$root/tests/data/cmu_01_01_jump.bvh}"
 name="$(basename "${input%.*}")"
-exec "$root/build/bin/poise" clean "$input" --report "$root/build/out/$name.report.json"
+# A whole clip is still slow to solve (docs/solver.md): bound the wall time, 10 minutes by
+# default (POISE_MAX_SECONDS=0 for none). On the limit the report holds the best point found.
+exec "$root/build/bin/poise" clean "$input" --report "$root/build/out/$name.report.json" \
+  --max-seconds "${POISE_MAX_SECONDS:-600}"
