@@ -2,8 +2,6 @@
 // relaxation bounds down), each step warm-started from the last, and reports every step.
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "formulation/cleanup_problem.hpp"
 #include "poise/cleanup.hpp"
@@ -123,19 +121,6 @@ CleanupResult cleanup(const Rig& rig, const LinkTrajectory& reference, const Cle
   if (result.solved()) result.message = "every continuation step reached Ipopt's optimal status";
   const std::vector<double>& x = start.x.empty() ? nlp.initial() : start.x;
   result.solution = problem.solution(x.data());
-  if (std::getenv("POISE_DEBUG_OBJECTIVE")) {
-    double lo = 1e300;
-    int arg = -1;
-    for (int i = 0; i < nlp.variableCount(); ++i)
-      if (x[i] - nlp.lower()[i] < lo) { lo = x[i] - nlp.lower()[i]; arg = i; }
-    std::fprintf(stderr, "debug: objective %.6g, closest to lower bound: var %d by %.3g (x=%.3g)\n",
-                 nlp.objective(x.data()), arg, lo, x[arg]);
-    int zeros = 0;
-    for (int i = 0; i < nlp.variableCount(); ++i) zeros += x[i] == 0.0;
-    std::fprintf(stderr, "debug: %d of %d variables exactly 0; x[254..266]:", zeros, nlp.variableCount());
-    for (int i = 254; i < 266; ++i) std::fprintf(stderr, " %.3g", x[i]);
-    std::fprintf(stderr, "\n");
-  }
   for (int g = 0; g < nlp.groupCount(); ++g)
     result.objective_terms.push_back({nlp.groupName(g), nlp.groupObjective(x.data(), g)});
   result.total_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
