@@ -73,7 +73,7 @@ poise_status loadWith(poise_context* handle, const poise_import_def* def, poise_
 ReportHeader headerOf(const Clip& c) {
   ReportHeader h;
   h.status = "retargeted";
-  h.message = "stopped after retargeting: the optimizer is not part of this build yet";
+  h.message = "import and retarget only; poise_clip_clean (poise clean) makes the physically valid motion";
   h.source_path = c.source.source_path;
   h.animation = c.source.animation_name;
   h.bone_map = c.retarget.map.name;

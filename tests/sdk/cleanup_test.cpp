@@ -18,10 +18,6 @@ using namespace poise;
 
 namespace {
 
-struct Clip {
-  RetargetResult r;
-};
-
 const RetargetResult& defaultRetarget() {
   static const RetargetResult r = [] {
     SourceClip clip = importClip(defaultClip());
@@ -110,16 +106,14 @@ TEST(CleanupProblem, ScalingFitGivesCharacteristicUnitsOfTheBody) {
   const Scaling s = fitScaling(r.rig, r.reference, PhysicsSettings{}, ObjectiveWeights{});
   std::printf("scaling: %.3g kg, %.3g m, %.3g s\n", s.mass_kg, s.length_m, s.time_s);
   // The chapter's rounded fit for its rig at 60 Hz: 8 kg, 0.5 m, 0.025 s. Ours lands at about
-  // 9 kg, 1 m, 0.17 s (docs/solver.md says why the time unit differs).
+  // 12.5 kg, 0.26 m, 0.08 s (docs/solver.md says why it differs).
   EXPECT_GT(s.mass_kg, 4.0);
   EXPECT_LT(s.mass_kg, 20.0);
   EXPECT_GT(s.length_m, 0.25);
   EXPECT_LT(s.length_m, 2.0);
   EXPECT_GT(s.time_s, 0.02);
   EXPECT_LT(s.time_s, 0.4);
-  // The fit is a least-squares optimum: nudging any unit makes the sum of squared logs worse
-  // is checked implicitly by it being the normal-equation solution; here check it responds
-  // to the body: a heavier rig gives a heavier mass unit.
+  // The fit responds to the body: a heavier rig gives a heavier mass unit.
   Rig heavy = r.rig;
   for (RigLink& l : heavy.links) l.mass *= 2.0;
   heavy.total_mass *= 2.0;

@@ -70,7 +70,6 @@ FrameMap CleanupProblem::mapFor(int t) const {
 
 void CleanupProblem::addVariables() {
   const double L = units_.length;
-  const double mu = options_.physics.friction;
   for (int t = 0; t < frames_; ++t) {
     nlp_.addVariables(vars_per_frame_, 0.0);
     for (int l = 0; l < kLinkCount; ++l) {
@@ -116,7 +115,6 @@ void CleanupProblem::addVariables() {
       nlp_.setInitial(c + kGamma, gamma);
       for (int i = 0; i < 4; ++i) nlp_.setInitial(c + kSlackSlip + i, gamma + kTangent[i].dot(v));
       nlp_.setInitial(c + kSlackCone, 0.0);
-      (void)mu;
     }
   }
 }
