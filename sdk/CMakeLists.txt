@@ -8,7 +8,7 @@ add_library(poise_sdk STATIC
   src/motion/forward_kinematics.cpp
   src/motion/source_clip.cpp
   src/motion/cyclic_offset.cpp
-  src/validation/nnls.cpp
+  src/util/nnls.cpp
   src/validation/residual_check.cpp
   src/validation/hand_of_god.cpp
   src/validation/deviation.cpp
@@ -18,10 +18,12 @@ add_library(poise_sdk STATIC
   src/nlp/problem.cpp
   src/formulation/cleanup_problem.cpp
   src/formulation/scaling.cpp
+  src/formulation/initial_forces.cpp
   src/solver/ipopt_adapter.cpp
   src/solver/cleanup.cpp
+  src/solver/blas_kernel.cpp
 )
 target_include_directories(poise_sdk
   PUBLIC  ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(poise_sdk PUBLIC Eigen3::Eigen PRIVATE PkgConfig::IPOPT)
+target_link_libraries(poise_sdk PUBLIC Eigen3::Eigen PRIVATE PkgConfig::IPOPT ${CMAKE_DL_LIBS})

@@ -289,7 +289,9 @@ typedef struct poise_cleanup_def {
   double orientation_limit_deg;  /* search limit per joint; default 10 */
   double position_limit_m;       /* search cube half-side per link; default 0.2 */
   int32_t max_iterations;        /* per continuation step; default 3000 */
-  int32_t reserved;              /* must be 0 */
+  int32_t keep_ground;           /* 0 (default): move the range so its lowest foot corner
+                                    touches the ground (the clip's own ground can sit under a
+                                    T-pose far away); 1: keep the ground of the whole clip */
   double max_seconds;            /* whole solve, wall clock; 0 = no limit */
   double tolerance;              /* solver tolerance; default 1e-8 */
   double unit_mass;              /* scaling: characteristic units to use instead of the fit, */

@@ -47,6 +47,7 @@ CleanupOptions optionsFrom(const poise_cleanup_def& d) {
   o.physics.gravity = Eigen::Vector3d(d.gravity[0], d.gravity[1], d.gravity[2]);
   o.physics.cyclic = d.cyclic != 0;
   o.offset_from_reference = d.offset_from_reference != 0;
+  o.ground_from_frames = d.keep_ground == 0;
   o.physics.offset.yaw = d.cyclic_yaw;
   o.physics.offset.translation = Eigen::Vector3d(d.cyclic_translation[0], 0.0, d.cyclic_translation[2]);
   if (!std::isfinite(d.cyclic_yaw) || !o.physics.offset.translation.allFinite()) bad("cyclic offset must be finite");
@@ -61,7 +62,7 @@ CleanupOptions optionsFrom(const poise_cleanup_def& d) {
   o.max_seconds = d.max_seconds;
   if (!(d.tolerance > 0.0) || d.tolerance > 1.0) bad("tolerance must be in (0, 1]");
   o.tolerance = d.tolerance;
-  if (d.reserved != 0) bad("reserved must be 0");
+  if (d.keep_ground != 0 && d.keep_ground != 1) bad("keep_ground must be 0 or 1");
   return o;
 }
 
@@ -159,9 +160,9 @@ POISE_API poise_status poise_clip_clean(poise_clip* handle, const poise_cleanup_
     auto result = std::make_shared<Result>();
     result->cleanup = cleanup(rig, reference, options, progress);
     const CleanupResult& res = result->cleanup;
-    // The optimized frames' reference (cyclic: without the next cycle's first frame).
-    LinkTrajectory optimized_ref(res.solution.trajectory.frames(), reference.dt());
-    for (int t = 0; t < optimized_ref.frames(); ++t) optimized_ref.setFrame(t, reference.frame(t));
+    // The optimized frames' reference (cyclic: without the next cycle's first frame), on the
+    // ground the cleanup calibrated.
+    const LinkTrajectory& optimized_ref = res.reference;
     result->residuals = checkResiduals(rig, res.solution, res.physics);
     result->input_hand_of_god = handOfGod(rig, optimized_ref, res.physics);
     result->output_hand_of_god = handOfGod(rig, res.solution.trajectory, res.physics);
@@ -175,7 +176,7 @@ POISE_API poise_status poise_clip_clean(poise_clip* handle, const poise_cleanup_
     report.header.bone_map = clip->retarget.map.name;
     report.header.unit_name = clip->source.unit_name;
     report.header.unit_scale = clip->source.unit_scale;
-    report.header.ground_offset_m = clip->retarget.ground_offset;
+    report.header.ground_offset_m = clip->retarget.ground_offset + res.ground_shift_m;
     report.header.method = options.method == ComplementarityMethod::ExactPenalty ? "penalty" : "relaxation";
     report.rig = &rig;
     report.reference = &optimized_ref;

@@ -1,5 +1,6 @@
 // Contexts: creation, destruction, last error, logging.
 #include "capi_objects.hpp"
+#include "poise/cleanup.hpp"
 
 using namespace poise::capi;
 
@@ -33,6 +34,8 @@ POISE_API poise_status poise_context_create(const poise_context_def* def, poise_
     ctx->id = HandleRegistry::instance().add(HandleKind::Context, ctx, 0);
     *out = reinterpret_cast<poise_context*>(ctx->id);
     ctx->log(POISE_LOG_DEBUG, std::string("poise ") + poise_version_string() + ": context created");
+    const std::string blas = poise::blasKernelName();
+    if (blas.find("fallback") != std::string::npos) ctx->log(POISE_LOG_WARNING, "slow BLAS kernels: " + blas);
     return POISE_OK;
   });
 }

@@ -135,17 +135,10 @@ RetargetResult retarget(SourceClip& clip, const BoneMap& map, const RetargetOpti
   out.reference.alignHemispheres();
 
   if (options.ground_calibration) {
-    double lowest = 1e300;
+    out.ground_offset = -out.reference.lowestFootCorner(rig);
+    out.reference.raise(out.ground_offset);
     for (int t = 0; t < clip.frames; ++t)
-      for (const ContactPoint& c : rig.contacts) {
-        const LinkPose& p = out.reference.pose(t, c.link);
-        lowest = std::min(lowest, (p.p + p.q * c.body_point).y());
-      }
-    out.ground_offset = -lowest;
-    for (int t = 0; t < clip.frames; ++t) {
-      for (int l = 0; l < kLinkCount; ++l) out.reference.pose(t, l).p.y() += out.ground_offset;
       for (auto& p : source_joints[t]) p.y() += out.ground_offset;
-    }
   }
 
   // Quality: rig joints (and the root point) against the source joints they stand for.

@@ -4,7 +4,7 @@
 #include <random>
 
 // A private header of poise_sdk (not installed): reached by path from the source tree.
-#include "../../sdk/src/validation/nnls.hpp"
+#include "../../sdk/src/util/nnls.hpp"
 
 using poise::nonnegativeLeastSquares;
 

@@ -12,10 +12,12 @@
 #include "poise/importers/import.hpp"
 #include "poise/importers/retarget.hpp"
 #include "poise/validation.hpp"
+#include "../common/openblas_kernel.hpp"
 
 using namespace poise;
 
 int main(int argc, char** argv) {
+  poise_tools::useFastOpenBlasKernel(argv);
   if (argc < 2) {
     std::fprintf(stderr, "usage: %s FILE [--range A:B] [--cyclic] [--method penalty|relaxation] [--no-scaling] [--max-iter N]\n", argv[0]);
     return 2;

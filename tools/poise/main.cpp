@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "poise.h"
+#include "../common/openblas_kernel.hpp"
 
 namespace {
 
@@ -16,13 +17,15 @@ const char* kUsage =
     "commands:\n"
     "  clean [IN] [--report R.json] [--range START:END] [--cyclic] [--method penalty|relaxation]\n"
     "        [--no-scaling] [--friction MU] [--max-iterations N] [--max-seconds S] [--mass KG]\n"
-    "        [--cyclic-offset YAW_DEG,DX,DZ] [--quiet]\n"
+    "        [--cyclic-offset YAW_DEG,DX,DZ] [--keep-ground] [--quiet]\n"
     "        import IN (default: the bundled CMU 01_01 jump), retarget it, optimize it into a\n"
     "        physically valid motion and write the JSON report (default: <name>.report.json).\n"
     "        START and END are seconds of the clip; with --cyclic the range's last frame is\n"
     "        the first frame of the next cycle, unless --cyclic-offset gives the rotation about\n"
     "        vertical (degrees) and translation (m) between cycles; then every frame of the\n"
-    "        range is optimized. (-o OUT.glb: glTF export is not in this build.)\n"
+    "        range is optimized. The range is moved so its lowest foot corner touches the\n"
+    "        ground, unless --keep-ground keeps the whole clip's ground.\n"
+    "        (-o OUT.glb: glTF export is not in this build.)\n"
     "  retarget IN [--report R.json] [--mass KG]\n"
     "        import and retarget only; the report holds the rig and the reference\n"
     "  info IN [--mass KG]\n"
@@ -34,7 +37,7 @@ struct Args {
   std::string command, input, report, output;
   double mass = 70.0;
   double range_start = 0.0, range_end = 0.0;
-  bool cyclic = false, scaling = true, quiet = false;
+  bool cyclic = false, scaling = true, quiet = false, keep_ground = false;
   int method = POISE_METHOD_PENALTY;
   double friction = 0.0;  // 0: library default
   int max_iterations = 0;
@@ -79,6 +82,8 @@ bool parse(int argc, char** argv, Args& a) {
       a.given_offset = a.cyclic = true;
     } else if (s == "--no-scaling") {
       a.scaling = false;
+    } else if (s == "--keep-ground") {
+      a.keep_ground = true;
     } else if (s == "--quiet") {
       a.quiet = true;
     } else if (s == "--method") {
@@ -215,6 +220,7 @@ int runClean(poise_context* ctx, Args a) {
   poise_cleanup_def_default(&def);
   def.method = a.method;
   def.cyclic = a.cyclic ? 1 : 0;
+  def.keep_ground = a.keep_ground ? 1 : 0;
   if (a.given_offset) {
     def.offset_from_reference = 0;
     def.cyclic_yaw = a.yaw_deg * 3.14159265358979323846 / 180.0;
@@ -265,6 +271,7 @@ int runClean(poise_context* ctx, Args a) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  poise_tools::useFastOpenBlasKernel(argv);
   if (poise_check_version(POISE_HEADER_VERSION) != POISE_OK) {
     std::fprintf(stderr, "poise: library %s does not match this program's header\n", poise_version_string());
     return 1;

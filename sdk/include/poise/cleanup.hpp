@@ -31,6 +31,11 @@ struct CleanupOptions {
   ObjectiveWeights weights;
   PhysicsSettings physics;             // gravity, friction, cyclic and its offset
   bool offset_from_reference = true;   // cyclic: take the offset from the reference's ends
+  // Move the frames to optimize vertically so that their lowest foot corner touches the
+  // ground. Retargeting puts the ground under the whole clip's lowest corner, which can be a
+  // T-pose or a stumble far from the range cleaned (CMU 02_01 and 02_03: stance feet 40-90 mm
+  // up); the cleanup then starts from feet that float.
+  bool ground_from_frames = true;
   bool scaling = true;                 // characteristic units (chapter 4.6.4)
   // Characteristic mass, length and time to use instead of the fit (when scaling is on);
   // zero = fit them.
@@ -82,10 +87,15 @@ struct CleanupResult {
   Scaling scaling;
   ProblemSize size;
   PhysicsSettings physics;  // with the cyclic offset actually used
+  // The frames optimized, as the solve saw them (cyclic: without the next cycle's first
+  // frame; moved by ground_shift_m): deviations and the input's residuals refer to these.
+  LinkTrajectory reference;
+  double ground_shift_m = 0.0;
   double total_seconds = 0.0;
   int total_iterations = 0;
   // The objective at the result, term by term (weighted; SI-valued except "complementarity").
   std::vector<std::pair<std::string, double>> objective_terms;
+  std::string blas_kernel;  // blasKernelName() during the solve
   bool solved() const { return status == "solved"; }
 };
 
@@ -97,6 +107,10 @@ Scaling fitScaling(const Rig& rig, const LinkTrajectory& reference, const Physic
 // The cyclic offset that best maps the reference's first frame onto the frame after its last
 // (extrapolated by one step), as rotation about vertical + horizontal translation.
 CyclicOffset cyclicOffsetFromReference(const LinkTrajectory& reference);
+
+// The dense kernels in use, e.g. "OpenBLAS Haswell"; names the slow fallback of Debian's
+// OpenBLAS on processors it does not know, with the remedy.
+std::string blasKernelName();
 
 CleanupResult cleanup(const Rig& rig, const LinkTrajectory& reference, const CleanupOptions& options,
                       const CleanupProgressFn& progress = {});

@@ -44,6 +44,10 @@ class LinkTrajectory {
   void alignHemispheres();
   // Whole-body centre of mass at frame t.
   Eigen::Vector3d com(const Rig& rig, int t) const;
+  // Height of the lowest foot contact corner over all frames.
+  double lowestFootCorner(const Rig& rig) const;
+  // Moves every frame up by dy (metres).
+  void raise(double dy);
 
  private:
   int frames_ = 0;

@@ -27,9 +27,6 @@ std::vector<int> concat(std::initializer_list<std::vector<int>> parts) {
   for (const auto& p : parts) v.insert(v.end(), p.begin(), p.end());
   return v;
 }
-// Tangent directions of the friction pyramid, in the order of the beta variables.
-const Eigen::Vector3d kTangent[4] = {Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ(),
-                                     -Eigen::Vector3d::UnitZ()};
 constexpr double kMaxSlipSpeed = 20.0;  // m/s
 }  // namespace
 
@@ -45,6 +42,7 @@ CleanupProblem::CleanupProblem(const Rig& rig, const LinkTrajectory& reference, 
   vars_per_frame_ = 7 * kLinkCount + 6 * kJointCount + kContactVars * contacts_;
   dt_ = reference.dt() / units.time;
   addVariables();
+  initializeForces();
   addKinematics();
   const bool cyclic = options.physics.cyclic;
   for (int t = cyclic ? 0 : 1; t < (cyclic ? frames_ : frames_ - 1); ++t) addDynamics(t);

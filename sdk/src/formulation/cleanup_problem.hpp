@@ -23,6 +23,9 @@ constexpr Units kReferenceUnits{8.0, 0.5, 0.025};
 // Per contact corner and frame: lambda, beta_1..4 (d = +X, -X, +Z, -Z), gamma, then the slacks
 // s_gap, s_1..4, s_mu.
 constexpr int kContactVars = 12;
+// Tangent directions of the friction pyramid, in the order of the beta variables.
+inline const Eigen::Vector3d kTangent[4] = {Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitX(),
+                                            Eigen::Vector3d::UnitZ(), -Eigen::Vector3d::UnitZ()};
 constexpr int kLambda = 0, kBeta = 1, kGamma = 5, kSlackGap = 6, kSlackSlip = 7, kSlackCone = 11;
 
 class CleanupProblem {
@@ -52,6 +55,7 @@ class CleanupProblem {
   int wrap(int t) const { return (t + frames_) % frames_; }
   FrameMap mapFor(int t) const;  // for a neighbour index t in -1..T
   void addVariables();
+  void initializeForces();  // initial_forces.cpp
   void addKinematics();
   void addDynamics(int t);
   void addContacts(int t);

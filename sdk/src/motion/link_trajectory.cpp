@@ -1,3 +1,4 @@
+#include <limits>
 #include <algorithm>
 #include <cmath>
 
@@ -32,6 +33,20 @@ Eigen::Vector3d LinkTrajectory::com(const Rig& rig, int t) const {
   Eigen::Vector3d c = Eigen::Vector3d::Zero();
   for (int l = 0; l < kLinkCount; ++l) c += rig.links[l].mass * pose(t, l).p;
   return c / rig.total_mass;
+}
+
+double LinkTrajectory::lowestFootCorner(const Rig& rig) const {
+  double lowest = std::numeric_limits<double>::infinity();
+  for (int t = 0; t < frames_; ++t)
+    for (const ContactPoint& c : rig.contacts) {
+      const LinkPose& p = pose(t, c.link);
+      lowest = std::min(lowest, (p.p + p.q * c.body_point).y());
+    }
+  return lowest;
+}
+
+void LinkTrajectory::raise(double dy) {
+  for (LinkPose& p : poses_) p.p.y() += dy;
 }
 
 LinkTrajectory resample(const LinkTrajectory& in, double new_dt) {

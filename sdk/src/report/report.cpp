@@ -97,6 +97,7 @@ std::string cleanupReportJson(const CleanupReport& r) {
       .field("bone_map", r.header.bone_map).field("unit", r.header.unit_name)
       .field("unit_scale_m", r.header.unit_scale).field("ground_offset_m", r.header.ground_offset_m)
       .field("retarget_joint_distance_rms_mm", r.quality.rms_mm).endObject();
+  w.field("ground_shift_m", res.ground_shift_m);  // the range's own ground, over the clip's
   if (res.physics.cyclic)
     w.key("cyclic_offset").beginObject().field("yaw_deg", res.physics.offset.yaw * 180.0 / M_PI)
         .field("translation", res.physics.offset.translation).endObject();
@@ -113,7 +114,7 @@ std::string cleanupReportJson(const CleanupReport& r) {
   }
   w.endArray();
   w.field("total_seconds", res.total_seconds).field("total_iterations", res.total_iterations);
-  w.field("eval_seconds", eval).field("linear_solver_seconds", linear);
+  w.field("eval_seconds", eval).field("linear_solver_seconds", linear).field("blas_kernel", res.blas_kernel);
   w.key("scaling").beginObject().field("enabled", res.scaling.enabled).field("mass_kg", res.scaling.mass_kg)
       .field("length_m", res.scaling.length_m).field("time_s", res.scaling.time_s).endObject();
   w.key("size").beginObject().field("variables", res.size.variables).field("constraints", res.size.constraints)

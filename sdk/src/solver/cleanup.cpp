@@ -42,6 +42,7 @@ CleanupResult cleanup(const Rig& rig, const LinkTrajectory& reference, const Cle
   validate(rig, reference, options);
   const auto t0 = Clock::now();
   CleanupResult result;
+  result.blas_kernel = blasKernelName();
   result.physics = options.physics;
 
   // Cyclic with the offset from the reference: the reference's last frame is the first frame
@@ -52,6 +53,11 @@ CleanupResult cleanup(const Rig& rig, const LinkTrajectory& reference, const Cle
     frames = LinkTrajectory(reference.frames() - 1, reference.dt());
     for (int t = 0; t < frames.frames(); ++t) frames.setFrame(t, reference.frame(t));
   }
+  if (options.ground_from_frames) {
+    result.ground_shift_m = -frames.lowestFootCorner(rig);
+    frames.raise(result.ground_shift_m);
+  }
+  result.reference = frames;
 
   result.scaling = options.scaling ? fitScaling(rig, frames, options.physics, options.weights) : Scaling{false, 1.0, 1.0, 1.0};
   if (options.scaling && options.unit_mass_kg > 0.0 && options.unit_length_m > 0.0 && options.unit_time_s > 0.0)

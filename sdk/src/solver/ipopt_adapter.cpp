@@ -211,6 +211,9 @@ IpoptResult solveWithIpopt(const nlp::Problem& problem, const IpoptStart& start,
   const int ordering = s.mumps_ordering == "amd" ? 0 : s.mumps_ordering == "amf" ? 2 : s.mumps_ordering == "scotch" ? 3
                        : s.mumps_ordering == "qamd" ? 6 : 4;  // 4 = PORD
   o.SetIntegerValue("mumps_pivot_order", ordering);
+  // Ipopt's default MUMPS scaling (77, "automatic") made each factorization of the 45-frame
+  // jog cost 0.75 s; the iterative row/column scaling (8) 0.45 s, same iterates (docs/solver.md).
+  o.SetIntegerValue("mumps_scaling", 8);
   // Experiment hooks for the benchmark: POISE_MUMPS_ORDERING (MUMPS ICNTL(7) value) and
   // POISE_MUMPS_SCALING (ICNTL(8)) override the defaults.
   if (const char* v = std::getenv("POISE_MUMPS_ORDERING")) o.SetIntegerValue("mumps_pivot_order", std::atoi(v));

@@ -6,7 +6,7 @@
 
 #include "poise/error.hpp"
 #include "poise/validation.hpp"
-#include "validation/nnls.hpp"
+#include "util/nnls.hpp"
 
 namespace poise {
 

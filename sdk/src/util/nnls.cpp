@@ -1,4 +1,4 @@
-#include "validation/nnls.hpp"
+#include "util/nnls.hpp"
 
 #include <Eigen/QR>
 #include <algorithm>
