@@ -18,7 +18,6 @@ add_library(poise_sdk STATIC
   src/nlp/problem.cpp
   src/formulation/cleanup_problem.cpp
   src/formulation/scaling.cpp
-  src/formulation/initial_forces.cpp
   src/solver/ipopt_adapter.cpp
   src/solver/cleanup.cpp
   src/solver/blas_kernel.cpp

@@ -9,3 +9,12 @@ target_compile_definitions(poise_cli PRIVATE
 # Benchmarks (not tests): they use the C++ core directly to report where time goes.
 add_executable(poise_cleanup_bench bench/cleanup_bench.cpp common/openblas_kernel.cpp)
 target_link_libraries(poise_cleanup_bench PRIVATE poise_importers poise_sdk ${CMAKE_DL_LIBS})
+
+# Benchmark aid: times the MUMPS calls of a run it is preloaded into (tools/benchmark.sh).
+find_path(POISE_DMUMPS_INCLUDE dmumps_c.h)
+if(POISE_DMUMPS_INCLUDE)
+  add_library(poise_mumps_timer MODULE bench/mumps_timer.c)
+  target_include_directories(poise_mumps_timer PRIVATE ${POISE_DMUMPS_INCLUDE})
+  target_link_libraries(poise_mumps_timer PRIVATE ${CMAKE_DL_LIBS})
+  set_target_properties(poise_mumps_timer PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+endif()

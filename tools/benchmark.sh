@@ -1,61 +1,70 @@
 #!/usr/bin/env bash
-# Solver benchmark (not a test): the chapter's three kinds of case through `poise clean`,
-# printing per continuation step iterations, seconds, objective and complementarity, the
-# problem size and where the time goes. Reports land in build/bench/.
-#   bash tools/benchmark.sh [penalty|relaxation] [case ...]    cases: jump walk jog
+# Solver benchmark (not a test). Runs the chapter's cases through `poise clean`, each with the
+# MUMPS timer preloaded, then regenerates docs/benchmarks.md from the reports
+# (tools/bench/tables.py). Reports, logs and timings land in build/bench/.
+#   bash tools/benchmark.sh [RUN ...]
+# RUN: walk-penalty walk-penalty-noscaling walk-relaxation jog-penalty jog-relaxation
+#      jump-penalty scale-64 scale-128 scale-256 (default: all), or "tables" to only rebuild the
+#      document from the reports there are.
+# POISE_BENCH_SECONDS: time limit per run (default 1800); POISE_BENCH_JOBS: runs at once
+# (default 1; each is single-threaded, so 2 fits this machine's 2 cores).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-method="${1:-penalty}"; shift || true
-cases=("${@:-jump walk jog}")
-[ ${#cases[@]} -eq 1 ] && read -r -a cases <<<"${cases[0]}"
 data="$root/../shared/data"
-out="$root/build/bench"; mkdir -p "$out"
-bash "$root/tools/build.sh"
+out="$root/build/bench"
 limit="${POISE_BENCH_SECONDS:-1800}"
+jobs="${POISE_BENCH_JOBS:-1}"
+all=(walk-penalty walk-penalty-noscaling walk-relaxation jog-penalty jog-relaxation jump-penalty
+     scale-64 scale-128 scale-256)
+runs=("$@")
+[ ${#runs[@]} -eq 0 ] && runs=("${all[@]}")
 
-run() {  # name file range cyclic
-  local name="$1" file="$2" range="$3" cyclic="$4"
-  if [ ! -f "$file" ]; then echo "$name: skipped, $file not found"; return; fi
-  local args=(clean "$file" --method "$method" --report "$out/$name-$method.json" --max-seconds "$limit" --quiet)
-  [ -n "$range" ] && args+=(--range "$range")
-  [ "$cyclic" = 1 ] && args+=(--cyclic)
-  echo "## $name ($method): poise ${args[*]}"
-  "$root/build/bin/poise" "${args[@]}" >"$out/$name-$method.log" 2>&1 || true
-  python3 - "$out/$name-$method.json" <<'PY'
-import json, sys
-try:
-    r = json.load(open(sys.argv[1]))
-except Exception as e:
-    print("no report:", e); sys.exit(0)
-s = r["solver"]
-z = s["size"]
-print(f"frames {r['frames']}, cyclic {r['cyclic']}, status {r['status']}")
-print(f"variables {z['variables']}, constraints {z['constraints']}, jacobian nnz {z['jacobian_nonzeros']}, hessian nnz {z['hessian_nonzeros']}")
-sc = s["scaling"]
-print(f"scaling {'on' if sc['enabled'] else 'off'}: {sc['mass_kg']:.3g} kg, {sc['length_m']:.3g} m, {sc['time_s']:.3g} s")
-print("| param | iterations | seconds | objective | complementarity | s / iteration |")
-print("|---|---|---|---|---|---|")
-for st in s["steps"]:
-    it = max(st["iterations"], 1)
-    print(f"| {st['param']:g} | {st['iterations']} | {st['seconds']:.1f} | {st['objective']:.5g} | {st['complementarity_max']:.2g} | {st['seconds']/it:.3f} |")
-tot = s["total_seconds"]
-print(f"total {tot:.1f} s, {s['total_iterations']} iterations; evaluations {100*s['eval_seconds']/max(tot,1e-9):.0f} %, Ipopt+MUMPS {100*s['linear_solver_seconds']/max(tot,1e-9):.0f} %")
-res, d, h = r["residuals"], r["deviation"], r["input_residuals"]
-print(f"residuals: force {res['force_max_bw']:.2g} bw, torque {res['torque_max_bwm']:.2g} bwm, joint gap {res['joint_gap_max_mm']:.3g} mm, penetration {res['penetration_max_mm']:.3g} mm, complementarity {res['complementarity_max']:.2g}")
-print(f"hand of god: input max {h['hand_of_god_max_bw']:.3f} bw (mean {h['hand_of_god_mean_bw']:.3f}), output {res['hand_of_god_max_bw']:.2g} bw")
-print(f"deviation: link position {d['link_position_rms_mm']:.1f} mm, COM {d['com_rms_mm']:.2f} mm, orientation {d['orientation_rms_deg']:.2f} deg")
-print()
-PY
-}
-
-for c in "${cases[@]}"; do
-  case "$c" in
-    jump) run jump "$root/tests/data/cmu_01_01_jump.bvh" "" 0 ;;
+args_for() {  # the clean options of one run
+  case "$1" in
     # One gait cycle of 02_01 from 120 Hz frame 102 (60 Hz frame 51) to the next cycle's first
     # frame, 67 frames later (the period is 134 frames at 120 Hz).
-    walk) run walk "$data/cmu_02_01_walk_mb.bvh" "0.85:1.9667" 1 ;;
+    walk-*) echo "$data/cmu_02_01_walk_mb.bvh --range 0.85:1.9667 --cyclic" ;;
     # One jog cycle of 02_03 from 120 Hz frame 46 (60 Hz 23), period 90 frames at 120 Hz.
-    jog) run jog "$data/cmu_02_03_runjog_daz.bvh" "0.3833:1.1333" 1 ;;
-    *) echo "unknown case $c" ;;
+    jog-*) echo "$data/cmu_02_03_runjog_daz.bvh --range 0.3833:1.1333 --cyclic" ;;
+    jump-*) echo "$root/tests/data/cmu_01_01_jump.bvh" ;;
+    # Open segments of 131_01 from 2 s: 64, 128, 256 frames at 60 Hz; a few iterations only.
+    scale-64) echo "$data/cmu_131_01_start_walk_stop_max.bvh --range 2:3.05 --max-iterations 12" ;;
+    scale-128) echo "$data/cmu_131_01_start_walk_stop_max.bvh --range 2:4.1167 --max-iterations 12" ;;
+    scale-256) echo "$data/cmu_131_01_start_walk_stop_max.bvh --range 2:6.25 --max-iterations 12" ;;
+    *) return 1 ;;
   esac
-done
+}
+
+run_one() {
+  local name="$1" extra
+  extra="$(args_for "$name")" || { echo "unknown run $name" >&2; return 0; }
+  case "$name" in
+    *-relaxation) extra="$extra --method relaxation" ;;
+    *-noscaling) extra="$extra --no-scaling" ;;
+  esac
+  local file="${extra%% *}"
+  if [ ! -f "$file" ]; then echo "$name: skipped, $file not found"; return 0; fi
+  # shellcheck disable=SC2086
+  local cmd="poise clean $extra --report $out/$name.json --max-seconds $limit --quiet"
+  echo "$cmd" >"$out/$name.cmd"
+  echo "## $name: $cmd"
+  rm -f "$out/$name.json" "$out/$name.mumps.json"
+  # shellcheck disable=SC2086
+  OPENBLAS_NUM_THREADS=1 POISE_MUMPS_STATS="$out/$name.mumps.json" LD_PRELOAD="$root/build/lib/poise_mumps_timer.so" \
+    "$root/build/bin/poise" clean $extra --report "$out/$name.json" --max-seconds "$limit" --quiet \
+    >"$out/$name.log" 2>&1 || true
+  tail -n 4 "$out/$name.log"
+}
+
+mkdir -p "$out"
+if [ "${runs[0]}" != tables ]; then
+  bash "$root/tools/build.sh"
+  pids=()
+  for r in "${runs[@]}"; do
+    run_one "$r" &
+    pids+=($!)
+    while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do sleep 2; done
+  done
+  wait
+fi
+python3 "$root/tools/bench/tables.py" "$out" "$root/docs/benchmarks.md"

@@ -255,8 +255,12 @@ TEST(ValidationResiduals, FrictionConeViolation) {
   EXPECT_NEAR(checkResiduals(rig, s, physics).friction_cone_max_n, 5.0, 1e-9);
   s.contact_force[1] = Eigen::Vector3d(0.0, -3.0, 0.0);  // pulling on the ground
   EXPECT_NEAR(checkResiduals(rig, s, physics).friction_cone_max_n, 3.0, 1e-12);
-  s.contact_force[1] = Eigen::Vector3d(3.0, 100.0, -3.0);  // inside the cone
+  s.contact_force[1] = Eigen::Vector3d(2.0, 100.0, -2.0);  // inside the pyramid
   EXPECT_EQ(checkResiduals(rig, s, physics).friction_cone_max_n, 0.0);
+  // Inside the round cone (|f_t| = 4.95 N < 5 N) but outside the pyramid the solver uses
+  // (|f_x| + |f_z| = 7 N).
+  s.contact_force[1] = Eigen::Vector3d(3.5, 100.0, 3.5);
+  EXPECT_NEAR(checkResiduals(rig, s, physics).friction_cone_max_n, 2.0, 1e-9);
 }
 
 TEST(ValidationResiduals, ComplementarityOfGapAndOfSlip) {

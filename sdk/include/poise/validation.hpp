@@ -17,7 +17,7 @@ struct ResidualReport {
   double torque_max_bwm = 0.0;       // torque_max_nm / (total mass * |g| * 1 m)
   double joint_gap_max_mm = 0.0;     // distance between a joint's child and parent points
   double penetration_max_mm = 0.0;   // deepest foot corner below the ground
-  double friction_cone_max_n = 0.0;  // how far a contact force lies outside the Coulomb cone
+  double friction_cone_max_n = 0.0;  // how far a contact force lies outside the friction pyramid (|f_x|+|f_z| <= mu f_y)
                                      // (tangential magnitude - mu * normal, or a pulling normal)
   double complementarity_gap_max = 0.0;   // max over corners/frames of gap(m) * normal force(N)
   double complementarity_slip_max = 0.0;  // max of slip speed(m/s) * (mu*normal - |tangential|)(N)

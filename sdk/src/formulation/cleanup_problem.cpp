@@ -42,7 +42,6 @@ CleanupProblem::CleanupProblem(const Rig& rig, const LinkTrajectory& reference, 
   vars_per_frame_ = 7 * kLinkCount + 6 * kJointCount + kContactVars * contacts_;
   dt_ = reference.dt() / units.time;
   addVariables();
-  initializeForces();
   addKinematics();
   const bool cyclic = options.physics.cyclic;
   for (int t = cyclic ? 0 : 1; t < (cyclic ? frames_ : frames_ - 1); ++t) addDynamics(t);

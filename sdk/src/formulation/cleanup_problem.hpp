@@ -55,7 +55,6 @@ class CleanupProblem {
   int wrap(int t) const { return (t + frames_) % frames_; }
   FrameMap mapFor(int t) const;  // for a neighbour index t in -1..T
   void addVariables();
-  void initializeForces();  // initial_forces.cpp
   void addKinematics();
   void addDynamics(int t);
   void addContacts(int t);

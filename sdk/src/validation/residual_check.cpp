@@ -148,7 +148,10 @@ ResidualReport checkResiduals(const Rig& rig, const Solution& solution,
       const double height = kUp.dot(x);
       const Eigen::Vector3d& f = solution.contactForce(t, k, contacts);
       const double normal = kUp.dot(f);
-      const double tangential = (f - normal * kUp).norm();
+      // The friction model is the pyramid of DESIGN.md 3a (directions +-X, +-Z): its bound is
+      // on |f_x| + |f_z|, which a sliding corner's force reaches; the round cone's |f_t| does not
+      // when it slides off the axes.
+      const double tangential = std::abs(f.x()) + std::abs(f.z());
       report.penetration_max_mm = std::max(report.penetration_max_mm, -1000.0 * height);
       report.friction_cone_max_n =
           std::max({report.friction_cone_max_n, tangential - mu * normal, -normal});

@@ -1,0 +1,69 @@
+/* Benchmark aid (not part of the product): preloaded into a benchmark run, it times every
+ * MUMPS call Ipopt makes and writes, at exit, the count and seconds of analyses,
+ * factorizations and back-solves, the factor size and the peak resident memory as one JSON
+ * object to $POISE_MUMPS_STATS. Ipopt 3.11's own linear-solver timers read 0 with MUMPS,
+ * so this is the only way to split a solve's time (docs/benchmarks.md).
+ *   POISE_MUMPS_STATS=out.json LD_PRELOAD=build/lib/poise_mumps_timer.so poise clean ... */
+#define _GNU_SOURCE
+#include <dlfcn.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <sys/resource.h>
+#include <time.h>
+
+#include "dmumps_c.h"
+
+static double seconds[4];
+static long calls[4];
+static long long factor_entries, analysis_estimate;
+static double factor_flops;
+static int order_n;
+
+static double now(void) {
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static void report(void) {
+  const char* path = getenv("POISE_MUMPS_STATS");
+  FILE* f = path ? fopen(path, "w") : NULL;
+  struct rusage ru;
+  if (!f) return;
+  getrusage(RUSAGE_SELF, &ru);
+  fprintf(f,
+          "{\"kkt_order\": %d, \"analyses\": %ld, \"analysis_seconds\": %.4f, \"factorizations\": %ld, "
+          "\"factorization_seconds\": %.4f, \"solves\": %ld, \"solve_seconds\": %.4f, "
+          "\"factor_entries\": %lld, \"factor_entries_estimate\": %lld, \"factorization_flops\": %.4g, "
+          "\"peak_rss_mb\": %.1f}\n",
+          order_n, calls[1], seconds[1], calls[2], seconds[2], calls[3], seconds[3], factor_entries,
+          analysis_estimate, factor_flops, (double)ru.ru_maxrss / 1024.0);
+  fclose(f);
+}
+
+void dmumps_c(DMUMPS_STRUC_C* id) {
+  static void (*real)(DMUMPS_STRUC_C*) = NULL;
+  if (!real) {
+    real = (void (*)(DMUMPS_STRUC_C*))dlsym(RTLD_NEXT, "dmumps_c");
+    atexit(report);
+  }
+  const int job = id->job;
+  const double t0 = now();
+  real(id);
+  const double dt = now() - t0;
+  /* job 4 = analysis + factorization, 5 = factorization + solve, 6 = all: counted as the first */
+  const int k = job == 4 || job == 6 ? 1 : job == 5 ? 2 : job;
+  if (k >= 1 && k <= 3) {
+    seconds[k] += dt;
+    calls[k]++;
+  }
+  if (job == 1 || job == 4 || job == 6) {
+    order_n = id->n;
+    /* INFOG(20): estimated factor entries (negative: millions) */
+    analysis_estimate = id->infog[19] >= 0 ? id->infog[19] : -1000000LL * id->infog[19];
+  }
+  if (job == 2 || job == 4 || job == 5 || job == 6) {
+    factor_entries = id->infog[28] >= 0 ? id->infog[28] : -1000000LL * id->infog[28]; /* INFOG(29) */
+    factor_flops = id->rinfog[2];                                                    /* RINFOG(3) */
+  }
+}
