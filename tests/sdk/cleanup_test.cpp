@@ -101,6 +101,34 @@ TEST(CleanupProblem, WholeProblemDerivativesRelaxationCyclic) {
   checkWholeProblem(o);
 }
 
+// Raising the penalty weight changes the objective's gradient only in the pair variables, by
+// exactly what shiftPenaltyMultipliers adds to their bound multipliers: a warm start stays
+// dual feasible.
+TEST(CleanupProblem, PenaltyMultiplierShiftMatchesTheGradientChange) {
+  const RetargetResult& r = defaultRetarget();
+  const LinkTrajectory ref = window(r.reference, 10, 4);
+  CleanupOptions o;
+  formulation::CleanupProblem cp(r.rig, ref, o, formulation::Units{8.0, 0.5, 0.025}, CyclicOffset{});
+  const nlp::Problem& p = cp.nlp();
+  const int n = p.variableCount();
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 0.3);
+  std::vector<double> x = p.initial();
+  for (double& v : x) v += u(rng);
+  std::vector<double> g1(n), g2(n), z(n, 0.0);
+  cp.setPenalty(1e3);
+  p.gradient(x.data(), g1.data());
+  cp.setPenalty(1e5);
+  p.gradient(x.data(), g2.data());
+  cp.shiftPenaltyMultipliers(1e5 - 1e3, x, z);
+  int shifted = 0;
+  for (int i = 0; i < n; ++i) {
+    EXPECT_NEAR(z[i], g2[i] - g1[i], 1e-8 * (1.0 + std::abs(g2[i]))) << "variable " << i;
+    if (z[i] != 0.0) ++shifted;
+  }
+  EXPECT_EQ(shifted, 4 * 12 * static_cast<int>(r.rig.contacts.size()));  // 6 pairs per corner and frame
+}
+
 TEST(CleanupProblem, ScalingFitGivesCharacteristicUnitsOfTheBody) {
   const RetargetResult& r = defaultRetarget();
   const Scaling s = fitScaling(r.rig, r.reference, PhysicsSettings{}, ObjectiveWeights{});

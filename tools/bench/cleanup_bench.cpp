@@ -29,9 +29,17 @@ int main(int argc, char** argv) {
     if (s == "--range" && i + 1 < argc) std::sscanf(argv[++i], "%lf:%lf", &a, &b);
     else if (s == "--cyclic") o.physics.cyclic = true;
     else if (s == "--no-scaling") o.scaling = false;
+    else if (s == "--keep-ground") o.ground_from_frames = false;
     else if (s == "--method" && i + 1 < argc) o.method = std::strcmp(argv[++i], "relaxation") == 0 ? ComplementarityMethod::Relaxation : ComplementarityMethod::ExactPenalty;
     else if (s == "--max-iter" && i + 1 < argc) o.max_iterations = std::atoi(argv[++i]);
-    else if (s == "--units" && i + 1 < argc)
+    else if (s == "--schedule" && i + 1 < argc) {  // comma-separated rho or alpha values
+      o.penalty_schedule.clear();
+      o.relaxation_schedule.clear();
+      for (char* tok = std::strtok(argv[++i], ","); tok; tok = std::strtok(nullptr, ",")) {
+        o.penalty_schedule.push_back(std::atof(tok));
+        o.relaxation_schedule.push_back(std::atof(tok));
+      }
+    } else if (s == "--units" && i + 1 < argc)
       std::sscanf(argv[++i], "%lf,%lf,%lf", &o.unit_mass_kg, &o.unit_length_m, &o.unit_time_s);
   }
   SourceClip clip = importClip(argv[1]);
@@ -43,6 +51,7 @@ int main(int argc, char** argv) {
   const CleanupResult res = cleanup(r.rig, ref, o);
   std::printf("frames %d  variables %d  constraints %d  jacobian nnz %d  hessian nnz %d\n", ref.frames() - (o.physics.cyclic ? 1 : 0),
               res.size.variables, res.size.constraints, res.size.jacobian_nonzeros, res.size.hessian_nonzeros);
+  std::printf("ground shift of the range %.1f mm\n", 1000 * res.ground_shift_m);
   std::printf("scaling %s: %.3g kg %.3g m %.3g s\n", res.scaling.enabled ? "on" : "off", res.scaling.mass_kg,
               res.scaling.length_m, res.scaling.time_s);
   std::printf("| param | iterations | seconds | objective | complementarity | s/iter | eval share | linear solver share | status |\n");

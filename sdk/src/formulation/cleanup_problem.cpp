@@ -386,6 +386,15 @@ void CleanupProblem::setPenalty(double rho) {
   if (penalty_group_ >= 0) nlp_.setGroupWeight(penalty_group_, rho);
 }
 
+void CleanupProblem::shiftPenaltyMultipliers(double delta, const std::vector<double>& x,
+                                             std::vector<double>& z_lower) const {
+  if (x.size() != z_lower.size()) return;
+  for (const Pair& p : complementarity_pairs_) {
+    z_lower[p.a] += delta * p.k * x[p.b];
+    z_lower[p.b] += delta * p.k * x[p.a];
+  }
+}
+
 void CleanupProblem::setRelaxation(double alpha) {
   for (const Pair& p : complementarity_pairs_)
     if (p.row >= 0) nlp_.setRowBounds(p.row, -kInf, alpha / p.k);

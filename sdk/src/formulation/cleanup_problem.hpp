@@ -39,6 +39,11 @@ class CleanupProblem {
   int frames() const { return frames_; }
 
   void setPenalty(double rho);        // exact penalty weight (solver units)
+  // Warm start of the next penalty step: the penalty's gradient with respect to each pair
+  // variable is rho k x_partner, so raising rho by `delta` would break dual feasibility at the
+  // previous optimum; adding delta k x_partner to each pair variable's lower-bound multiplier
+  // keeps it (all pair variables are bounded below by 0 and the penalty is their only cost).
+  void shiftPenaltyMultipliers(double delta, const std::vector<double>& x, std::vector<double>& z_lower) const;
   void setRelaxation(double alpha);   // bound on each product (solver units)
   // Largest complementarity product at x, solver units.
   double complementarityMax(const double* x) const;

@@ -75,8 +75,12 @@ CleanupResult cleanup(const Rig& rig, const LinkTrajectory& reference, const Cle
   solver::IpoptStart start;
   result.status = "solved";
   for (size_t step = 0; step < schedule.size(); ++step) {
-    if (penalty) problem.setPenalty(schedule[step]);
-    else problem.setRelaxation(schedule[step]);
+    if (penalty) {
+      problem.setPenalty(schedule[step]);
+      if (step > 0) problem.shiftPenaltyMultipliers(schedule[step] - schedule[step - 1], start.x, start.z_lower);
+    } else {
+      problem.setRelaxation(schedule[step]);
+    }
     solver::IpoptSettings s;
     s.max_iterations = options.max_iterations;
     s.tolerance = options.tolerance;
