@@ -4,4 +4,6 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bash "$root/tools/build.sh"
 cd "$root/build"
+# Two tests run at once on two cores: OpenBLAS's own threads would only spin against them.
+export OPENBLAS_NUM_THREADS="${OPENBLAS_NUM_THREADS:-1}"
 ctest --output-on-failure -j2 --timeout 600

@@ -18,8 +18,9 @@ if(NOT frames EQUAL 108 OR NOT links EQUAL 20 OR NOT bone_map STREQUAL "cmu_moti
   message(FATAL_ERROR "unexpected report: frames=${frames} links=${links} bone_map=${bone_map}")
 endif()
 
-# A short window of the default clip through the whole cleanup, with the fixed report keys.
-execute_process(COMMAND ${POISE} clean --range 0:0.15 --report ${OUT}/short.json --quiet
+# A short window of the default clip through the whole cleanup, with the fixed report keys
+# (a penalty schedule of our own: starting at 1e3 is the fast way on a standing window).
+execute_process(COMMAND ${POISE} clean --range 0:0.15 --schedule 1e3,1e5,1e7 --report ${OUT}/short.json --quiet
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "poise clean --range 0:0.15 failed (${rc}): ${out} ${err}")
@@ -33,6 +34,10 @@ string(JSON corners LENGTH "${json}" contacts)
 string(JSON mass GET "${json}" solver scaling mass_kg)
 string(JSON hog GET "${json}" input_residuals hand_of_god_max_bw)
 string(JSON dev GET "${json}" deviation link_position_rms_mm)
+string(JSON rho0 GET "${json}" solver steps 0 param)
+if(rho0 LESS 999 OR rho0 GREATER 1001)
+  message(FATAL_ERROR "--schedule did not reach the solver: first step rho ${rho0}")
+endif()
 if(NOT status STREQUAL "solved" OR NOT frames EQUAL 10 OR NOT steps EQUAL 3 OR NOT corners EQUAL 8)
   message(FATAL_ERROR "unexpected cleanup report: status=${status} frames=${frames} steps=${steps}")
 endif()
@@ -52,6 +57,12 @@ execute_process(COMMAND ${POISE} clean --bogus RESULT_VARIABLE rc ERROR_QUIET)
 if(NOT rc EQUAL 2)
   message(FATAL_ERROR "bad usage should exit 2, got ${rc}")
 endif()
+foreach(bad "1e3,x" "1e3,-1" "")
+  execute_process(COMMAND ${POISE} clean --schedule "${bad}" RESULT_VARIABLE rc ERROR_QUIET)
+  if(NOT rc EQUAL 2)
+    message(FATAL_ERROR "--schedule '${bad}' should exit 2, got ${rc}")
+  endif()
+endforeach()
 execute_process(COMMAND ${POISE} clean -o ${OUT}/x.glb RESULT_VARIABLE rc ERROR_QUIET)
 if(NOT rc EQUAL 2 OR EXISTS ${OUT}/x.glb)
   message(FATAL_ERROR "-o should be refused in this build, got ${rc}")

@@ -1,4 +1,5 @@
-// Picks OpenBLAS's AVX2 kernels where Debian's OpenBLAS would run its slowest ones.
+// Picks OpenBLAS's AVX2 kernels where Debian's OpenBLAS would run its slowest ones, and one
+// BLAS thread unless OPENBLAS_NUM_THREADS says otherwise.
 #pragma once
 
 namespace poise_tools {

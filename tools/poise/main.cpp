@@ -17,14 +17,16 @@ const char* kUsage =
     "commands:\n"
     "  clean [IN] [--report R.json] [--range START:END] [--cyclic] [--method penalty|relaxation]\n"
     "        [--no-scaling] [--friction MU] [--max-iterations N] [--max-seconds S] [--mass KG]\n"
-    "        [--cyclic-offset YAW_DEG,DX,DZ] [--keep-ground] [--quiet]\n"
+    "        [--cyclic-offset YAW_DEG,DX,DZ] [--schedule P1,P2,...] [--keep-ground] [--quiet]\n"
     "        import IN (default: the bundled CMU 01_01 jump), retarget it, optimize it into a\n"
     "        physically valid motion and write the JSON report (default: <name>.report.json).\n"
     "        START and END are seconds of the clip; with --cyclic the range's last frame is\n"
     "        the first frame of the next cycle, unless --cyclic-offset gives the rotation about\n"
     "        vertical (degrees) and translation (m) between cycles; then every frame of the\n"
     "        range is optimized. The range is moved so its lowest foot corner touches the\n"
-    "        ground, unless --keep-ground keeps the whole clip's ground.\n"
+    "        ground, unless --keep-ground keeps the whole clip's ground. --schedule gives rho\n"
+    "        (penalty, default 1e5,1e6,1e7) or alpha (relaxation, default 1e-4,...,1e-8) per\n"
+    "        continuation step.\n"
     "        (-o OUT.glb: glTF export is not in this build.)\n"
     "  retarget IN [--report R.json] [--mass KG]\n"
     "        import and retarget only; the report holds the rig and the reference\n"
@@ -41,6 +43,7 @@ struct Args {
   int method = POISE_METHOD_PENALTY;
   double friction = 0.0;  // 0: library default
   int max_iterations = 0;
+  std::vector<double> schedule;  // empty: the method's default
   double max_seconds = 0.0;
   bool given_offset = false;
   double yaw_deg = 0.0, dx = 0.0, dz = 0.0;
@@ -97,6 +100,17 @@ bool parse(int argc, char** argv, Args& a) {
       a.max_iterations = static_cast<int>(n);
     } else if (s == "--max-seconds") {
       if (!next(v) || !number(v, a.max_seconds)) return false;
+    } else if (s == "--schedule") {  // rho or alpha per continuation step, comma-separated
+      if (!next(v)) return false;
+      a.schedule.clear();
+      size_t pos = 0;
+      while (pos <= v.size()) {
+        const size_t comma = std::min(v.find(',', pos), v.size());
+        double x;
+        if (!number(v.substr(pos, comma - pos), x) || !(x > 0.0) || a.schedule.size() >= POISE_MAX_SCHEDULE) return false;
+        a.schedule.push_back(x);
+        pos = comma + 1;
+      }
     } else if (!s.empty() && s[0] == '-') {
       std::fprintf(stderr, "poise: unknown option '%s'\n", s.c_str());
       return false;
@@ -232,6 +246,10 @@ int runClean(poise_context* ctx, Args a) {
   def.range_end = a.range_end;
   if (a.friction > 0.0) def.friction = a.friction;
   if (a.max_iterations > 0) def.max_iterations = a.max_iterations;
+  if (!a.schedule.empty()) {
+    def.schedule_count = static_cast<int32_t>(a.schedule.size());
+    for (size_t i = 0; i < a.schedule.size(); ++i) def.schedule[i] = a.schedule[i];
+  }
   def.max_seconds = a.max_seconds;
   def.progress = printProgress;
   def.progress_user_data = &a;
