@@ -1,8 +1,14 @@
-# poise_importers: assimp in (the only assimp include), bone maps, retargeting; later glTF out.
+# poise_importers: assimp in (only assimp_import.cpp includes assimp), bone maps, retargeting,
+# glTF out (our own writer).
 add_library(poise_importers STATIC
   src/assimp_import.cpp
+  src/gltf_channels.cpp
+  src/json_value.cpp
+  src/sample_clip.cpp
   src/bone_map.cpp
   src/bone_map_presets.cpp
+  src/bone_map_topology.cpp
+  src/bone_map_json.cpp
   src/units.cpp
   src/retarget.cpp
 )

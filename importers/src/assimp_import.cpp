@@ -1,26 +1,34 @@
-// The only place that includes assimp. Reads a scene, takes its node tree as the skeleton and
-// samples one animation at a fixed rate.
+// The only place that includes assimp. Reads a file into a SourceScene: the node tree (FBX
+// pivot helpers folded away), every animation's keys in seconds, and the meshes, materials
+// and embedded textures. Sampling happens elsewhere (sample_clip.cpp), on our own types.
 #include <assimp/Importer.hpp>
 #include <assimp/anim.h>
 #include <assimp/config.h>
+#include <assimp/material.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <unordered_map>
 
+#include "gltf_channels.hpp"
 #include "poise/error.hpp"
-#include "poise/importers/import.hpp"
+#include "poise/importers/source_scene.hpp"
 
 namespace poise {
 
 namespace {
 
+constexpr const char* kPivotTag = "_$AssimpFbx$_";
+
 Eigen::Vector3d toEigen(const aiVector3D& v) { return Eigen::Vector3d(v.x, v.y, v.z); }
 Eigen::Quaterniond toEigen(const aiQuaternion& q) {
-  return Eigen::Quaterniond(q.w, q.x, q.y, q.z).normalized();
+  Eigen::Quaterniond e(q.w, q.x, q.y, q.z);
+  // A zero quaternion (broken file) stays zero so the finiteness check downstream refuses it.
+  return e.norm() > 0.0 ? e.normalized() : e;
 }
 
 BoneTransform decompose(const aiMatrix4x4& m) {
@@ -34,145 +42,327 @@ BoneTransform decompose(const aiMatrix4x4& m) {
   return b;
 }
 
-// Parents before children, depth first.
-void collectNodes(const aiNode* node, int parent, SourceSkeleton& skeleton) {
-  SourceBone bone;
-  bone.name = node->mName.C_Str();
-  bone.parent = parent;
-  bone.rest = decompose(node->mTransformation);
-  skeleton.bones.push_back(bone);
-  const int index = static_cast<int>(skeleton.bones.size()) - 1;
-  for (unsigned i = 0; i < node->mNumChildren; ++i) collectNodes(node->mChildren[i], index, skeleton);
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
 }
 
-// Index of the last key with time <= t (0 when t is before the first).
-template <class Key>
-unsigned keyBefore(const Key* keys, unsigned n, double t) {
-  const Key* it = std::upper_bound(keys, keys + n, t, [](double v, const Key& k) { return v < k.mTime; });
-  return it == keys ? 0u : static_cast<unsigned>(it - keys - 1);
+std::string formatOf(const std::string& ext) {
+  const std::string e = lower(ext);
+  if (e == "glb" || e == "gltf") return "gltf";
+  if (e == "dae" || e == "collada") return "collada";
+  return e;
 }
 
-template <class Key>
-double weight(const Key* keys, unsigned n, unsigned i, double t) {
-  if (i + 1 >= n) return 0.0;
-  const double span = keys[i + 1].mTime - keys[i].mTime;
-  return span > 0.0 ? std::clamp((t - keys[i].mTime) / span, 0.0, 1.0) : 0.0;
-}
+struct Builder {
+  SourceScene scene;
+  std::vector<const aiNode*> raw;  // parallel to scene.raw_nodes
+  std::vector<int> bone_of_raw;    // skeleton bone a raw node folds into (-1: helper)
+  std::unordered_map<std::string, std::vector<int>> raw_by_name;
 
-Eigen::Vector3d sampleVector(const aiVectorKey* keys, unsigned n, double t, const Eigen::Vector3d& fallback) {
-  if (n == 0) return fallback;
-  const unsigned i = keyBefore(keys, n, t);
-  const double w = weight(keys, n, i, t);
-  const Eigen::Vector3d a = toEigen(keys[i].mValue);
-  return w > 0.0 ? Eigen::Vector3d((1.0 - w) * a + w * toEigen(keys[i + 1].mValue)) : a;
-}
+  void collect(const aiNode* node, int parent, int bone_parent, std::vector<int> pending) {
+    SourceBone rb;
+    rb.name = node->mName.C_Str();
+    rb.parent = parent;
+    rb.rest = decompose(node->mTransformation);
+    scene.raw_nodes.push_back(rb);
+    raw.push_back(node);
+    const int index = static_cast<int>(scene.raw_nodes.size()) - 1;
+    raw_by_name[rb.name].push_back(index);
+    pending.push_back(index);
+    int my_bone = bone_parent;
+    if (rb.name.find(kPivotTag) != std::string::npos) {
+      bone_of_raw.push_back(-1);  // a helper: its transform goes to the next real node below
+    } else {
+      SourceBone bone;
+      bone.name = rb.name;
+      bone.parent = bone_parent;
+      Eigen::Affine3d m = Eigen::Affine3d::Identity();
+      for (int r : pending) m = m * scene.raw_nodes[r].rest.matrix();
+      bone.rest = fromMatrix(m);
+      scene.skeleton.bones.push_back(bone);
+      scene.raw_chain.push_back(pending);
+      my_bone = static_cast<int>(scene.skeleton.bones.size()) - 1;
+      bone_of_raw.push_back(my_bone);
+      pending.clear();
+    }
+    for (unsigned i = 0; i < node->mNumChildren; ++i) collect(node->mChildren[i], index, my_bone, pending);
+  }
 
-Eigen::Quaterniond sampleRotation(const aiQuatKey* keys, unsigned n, double t, const Eigen::Quaterniond& fallback) {
-  if (n == 0) return fallback;
-  const unsigned i = keyBefore(keys, n, t);
-  const double w = weight(keys, n, i, t);
-  const Eigen::Quaterniond a = toEigen(keys[i].mValue);
-  return w > 0.0 ? a.slerp(w, toEigen(keys[i + 1].mValue)).normalized() : a;
-}
+  static BoneTransform fromMatrix(const Eigen::Affine3d& m) {
+    BoneTransform b;
+    b.translation = m.translation();
+    Eigen::Matrix3d rot, scale;
+    m.computeRotationScaling(&rot, &scale);
+    b.rotation = Eigen::Quaterniond(rot).normalized();
+    b.scale = scale.diagonal();
+    return b;
+  }
 
-// assimp stores a BVH "Frame Time: .0083333" as 120.0005 ticks per second; snapping such
-// rounding to the intended integer rate keeps sampled frames on the file's own frames.
+  // assimp names channels and bones by node name, and glTF files repeat names (a mesh node
+  // called like the bone it hangs from): prefer the node that carries no mesh.
+  int rawNamed(const std::string& name) const {
+    auto it = raw_by_name.find(name);
+    if (it == raw_by_name.end()) return -1;
+    for (int r : it->second)
+      if (raw[r]->mNumMeshes == 0) return r;
+    return it->second.front();
+  }
+  int boneNamed(const std::string& name) const {
+    const int r = rawNamed(name);
+    return r < 0 ? -1 : bone_of_raw[r];  // -1 for a helper: never a skin joint
+  }
+  // The skeleton bone whose transform includes raw node r (a helper folds into a bone below).
+  std::vector<int> ownerOfRaw() const {
+    std::vector<int> owner(raw.size(), -1);
+    for (size_t b = 0; b < scene.raw_chain.size(); ++b)
+      for (int r : scene.raw_chain[b]) owner[r] = static_cast<int>(b);
+    return owner;
+  }
+};
+
 double snappedTicksPerSecond(double tps) {
   if (tps <= 0.0) return 25.0;  // assimp's documented default when a file gives none
+  // assimp stores a BVH "Frame Time: .0083333" as 120.0005 ticks per second; snapping such
+  // rounding to the intended integer rate keeps sampled frames on the file's own frames.
   const double r = std::round(tps);
   return (r > 0.0 && std::abs(tps - r) < 1e-4 * r) ? r : tps;
 }
 
-const aiAnimation* chooseAnimation(const aiScene* scene, const ImportOptions& o) {
-  if (!scene->HasAnimations()) throw Error(ErrorCode::NoAnimation, "the file holds no animation");
-  if (!o.animation_name.empty()) {
-    for (unsigned i = 0; i < scene->mNumAnimations; ++i)
-      if (o.animation_name == scene->mAnimations[i]->mName.C_Str()) return scene->mAnimations[i];
-    throw Error(ErrorCode::NoAnimation, "no animation named '" + o.animation_name + "'");
+SourceAnimation readAnimation(const aiAnimation* anim, const Builder& b) {
+  SourceAnimation out;
+  out.name = anim->mName.C_Str();
+  const double tps = snappedTicksPerSecond(anim->mTicksPerSecond);
+  out.duration = anim->mDuration / tps;
+  for (unsigned c = 0; c < anim->mNumChannels; ++c) {
+    const aiNodeAnim* ch = anim->mChannels[c];
+    NodeChannel nc;
+    nc.node = b.rawNamed(ch->mNodeName.C_Str());
+    if (nc.node < 0) continue;  // a channel for a node the tree does not have
+    for (unsigned k = 0; k < ch->mNumPositionKeys; ++k) {
+      nc.position_times.push_back(ch->mPositionKeys[k].mTime / tps);
+      nc.positions.push_back(toEigen(ch->mPositionKeys[k].mValue));
+    }
+    for (unsigned k = 0; k < ch->mNumRotationKeys; ++k) {
+      nc.rotation_times.push_back(ch->mRotationKeys[k].mTime / tps);
+      nc.rotations.push_back(toEigen(ch->mRotationKeys[k].mValue));
+    }
+    for (unsigned k = 0; k < ch->mNumScalingKeys; ++k) {
+      nc.scale_times.push_back(ch->mScalingKeys[k].mTime / tps);
+      nc.scales.push_back(toEigen(ch->mScalingKeys[k].mValue));
+    }
+    out.channels.push_back(std::move(nc));
   }
-  if (o.animation_index < 0 || o.animation_index >= static_cast<int>(scene->mNumAnimations))
-    throw Error(ErrorCode::NoAnimation, "animation index " + std::to_string(o.animation_index) +
-                                            " out of range (the file has " +
-                                            std::to_string(scene->mNumAnimations) + ")");
-  return scene->mAnimations[o.animation_index];
+  return out;
 }
 
-SourceClip clipFromScene(const aiScene* scene, const ImportOptions& o) {
-  if (!(o.sample_rate > 0.0) || !std::isfinite(o.sample_rate) || o.sample_rate > 1000.0)
-    throw Error(ErrorCode::InvalidArgument, "sample rate must be in (0, 1000] frames per second");
-  if (!scene->mRootNode) throw Error(ErrorCode::ImportFailed, "the file has no node hierarchy");
-  const aiAnimation* anim = chooseAnimation(scene, o);
-
-  SourceClip clip;
-  clip.animation_name = anim->mName.C_Str();
-  collectNodes(scene->mRootNode, -1, clip.skeleton);
-  clip.rate = o.sample_rate;
-
-  const double tps = snappedTicksPerSecond(anim->mTicksPerSecond);
-  const double duration = anim->mDuration / tps;
-  if (!std::isfinite(duration) || duration < 0.0 || duration > 3600.0)
-    throw Error(ErrorCode::ImportFailed, "the animation's duration is not usable");
-  clip.frames = 1 + static_cast<int>(std::floor(duration * o.sample_rate + 1e-6));
-
-  std::unordered_map<std::string, const aiNodeAnim*> channels;
-  for (unsigned c = 0; c < anim->mNumChannels; ++c)
-    channels[anim->mChannels[c]->mNodeName.C_Str()] = anim->mChannels[c];
-
-  const size_t nb = clip.skeleton.bones.size();
-  clip.local.resize(static_cast<size_t>(clip.frames) * nb);
-  for (size_t b = 0; b < nb; ++b) {
-    const SourceBone& bone = clip.skeleton.bones[b];
-    auto it = channels.find(bone.name);
-    const aiNodeAnim* ch = it == channels.end() ? nullptr : it->second;
-    for (int f = 0; f < clip.frames; ++f) {
-      BoneTransform& out = clip.local[f * nb + b];
-      if (!ch) {
-        out = bone.rest;
-        continue;
+void readMeshes(const aiScene* s, Builder& b) {
+  SourceScene& scene = b.scene;
+  scene.bone_meshes.assign(scene.skeleton.bones.size(), {});
+  std::vector<int> mesh_index(s->mNumMeshes, -1);
+  for (unsigned m = 0; m < s->mNumMeshes; ++m) {
+    const aiMesh* am = s->mMeshes[m];
+    if (!(am->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) || am->mNumVertices == 0) continue;
+    SourceMesh mesh;
+    mesh.name = am->mName.C_Str();
+    mesh.material = static_cast<int>(am->mMaterialIndex);
+    for (unsigned v = 0; v < am->mNumVertices; ++v) {
+      const aiVector3D& p = am->mVertices[v];
+      mesh.positions.emplace_back(p.x, p.y, p.z);
+      if (am->HasNormals()) {
+        Eigen::Vector3f n(am->mNormals[v].x, am->mNormals[v].y, am->mNormals[v].z);
+        mesh.normals.push_back(n.norm() > 0.0f ? Eigen::Vector3f(n.normalized()) : Eigen::Vector3f::UnitY());
       }
-      const double ticks = (f / o.sample_rate) * tps;
-      out.translation = sampleVector(ch->mPositionKeys, ch->mNumPositionKeys, ticks, bone.rest.translation);
-      out.rotation = sampleRotation(ch->mRotationKeys, ch->mNumRotationKeys, ticks, bone.rest.rotation);
-      out.scale = sampleVector(ch->mScalingKeys, ch->mNumScalingKeys, ticks, bone.rest.scale);
-      if (!out.translation.allFinite() || !out.rotation.coeffs().allFinite() || !out.scale.allFinite())
-        throw Error(ErrorCode::ImportFailed, "bone '" + bone.name + "' has non-finite keys");
+      if (am->HasTextureCoords(0)) mesh.uvs.emplace_back(am->mTextureCoords[0][v].x, am->mTextureCoords[0][v].y);
+    }
+    for (unsigned f = 0; f < am->mNumFaces; ++f) {
+      const aiFace& face = am->mFaces[f];
+      if (face.mNumIndices != 3) continue;
+      for (int k = 0; k < 3; ++k) mesh.indices.push_back(face.mIndices[k]);
+    }
+    if (mesh.indices.empty()) continue;
+    if (am->HasBones()) {
+      std::vector<std::vector<std::pair<float, uint16_t>>> influences(am->mNumVertices);
+      for (unsigned j = 0; j < am->mNumBones; ++j) {
+        const aiBone* bone = am->mBones[j];
+        const int skel = b.boneNamed(bone->mName.C_Str());
+        if (skel < 0) continue;
+        const uint16_t local = static_cast<uint16_t>(mesh.joints.size());
+        mesh.joints.push_back(skel);
+        Eigen::Matrix4d ibm;
+        for (int r = 0; r < 4; ++r)
+          for (int c = 0; c < 4; ++c) ibm(r, c) = bone->mOffsetMatrix[r][c];
+        mesh.inverse_bind.push_back(ibm);
+        scene.is_joint[skel] = 1;
+        for (unsigned w = 0; w < bone->mNumWeights; ++w) {
+          const aiVertexWeight& vw = bone->mWeights[w];
+          if (vw.mVertexId < am->mNumVertices && vw.mWeight > 0.0f && std::isfinite(vw.mWeight))
+            influences[vw.mVertexId].push_back({vw.mWeight, local});
+        }
+      }
+      if (!mesh.joints.empty()) {
+        for (auto& inf : influences) {
+          std::sort(inf.begin(), inf.end(), [](auto& x, auto& y) { return x.first > y.first; });
+          std::array<uint16_t, 4> jv{0, 0, 0, 0};
+          std::array<float, 4> wv{0, 0, 0, 0};
+          for (size_t k = 0; k < inf.size() && k < 4; ++k) {
+            jv[k] = inf[k].second;
+            wv[k] = inf[k].first;
+          }
+          mesh.vertex_joints.push_back(jv);
+          mesh.vertex_weights.push_back(wv);
+        }
+      }
+    }
+    mesh_index[m] = static_cast<int>(scene.meshes.size());
+    scene.meshes.push_back(std::move(mesh));
+  }
+  for (size_t r = 0; r < b.raw.size(); ++r) {
+    const int bone = b.bone_of_raw[r];
+    if (bone < 0) continue;
+    for (unsigned k = 0; k < b.raw[r]->mNumMeshes; ++k) {
+      const unsigned m = b.raw[r]->mMeshes[k];
+      if (m < s->mNumMeshes && mesh_index[m] >= 0) scene.bone_meshes[bone].push_back(mesh_index[m]);
     }
   }
-  return clip;
+}
+
+void readMaterials(const aiScene* s, SourceScene& scene) {
+  for (unsigned t = 0; t < s->mNumTextures; ++t) {
+    const aiTexture* tex = s->mTextures[t];
+    SourceTexture st;
+    const std::string hint = lower(tex->achFormatHint);
+    if (tex->mHeight == 0 && (hint == "png" || hint == "jpg" || hint == "jpeg")) {
+      st.mime_type = hint == "png" ? "image/png" : "image/jpeg";
+      const auto* bytes = reinterpret_cast<const uint8_t*>(tex->pcData);
+      st.bytes.assign(bytes, bytes + tex->mWidth);
+    }
+    scene.textures.push_back(std::move(st));  // empty bytes: a format we do not write
+  }
+  for (unsigned m = 0; m < s->mNumMaterials; ++m) {
+    const aiMaterial* am = s->mMaterials[m];
+    SourceMaterial mat;
+    aiString name;
+    if (am->Get(AI_MATKEY_NAME, name) == AI_SUCCESS) mat.name = name.C_Str();
+    aiColor4D c;
+    if (am->Get(AI_MATKEY_BASE_COLOR, c) == AI_SUCCESS || am->Get(AI_MATKEY_COLOR_DIFFUSE, c) == AI_SUCCESS)
+      mat.base_color = Eigen::Vector4d(c.r, c.g, c.b, c.a).cwiseMax(0.0).cwiseMin(1.0);
+    float f;
+    if (am->Get(AI_MATKEY_METALLIC_FACTOR, f) == AI_SUCCESS && std::isfinite(f)) mat.metallic = std::clamp<double>(f, 0, 1);
+    if (am->Get(AI_MATKEY_ROUGHNESS_FACTOR, f) == AI_SUCCESS && std::isfinite(f)) mat.roughness = std::clamp<double>(f, 0, 1);
+    int two_sided = 0;
+    if (am->Get(AI_MATKEY_TWOSIDED, two_sided) == AI_SUCCESS) mat.double_sided = two_sided != 0;
+    aiString path;
+    for (aiTextureType type : {aiTextureType_BASE_COLOR, aiTextureType_DIFFUSE}) {
+      if (am->GetTexture(type, 0, &path) != AI_SUCCESS) continue;
+      const aiTexture* tex = s->GetEmbeddedTexture(path.C_Str());
+      for (unsigned t = 0; tex && t < s->mNumTextures; ++t)
+        if (s->mTextures[t] == tex && !scene.textures[t].bytes.empty()) mat.texture = static_cast<int>(t);
+      break;
+    }
+    scene.materials.push_back(mat);
+  }
+}
+
+double metadataNumber(const aiScene* s, const char* key, double fallback) {
+  if (!s->mMetaData) return fallback;
+  float f;
+  double d;
+  if (s->mMetaData->Get(key, f)) return f;
+  if (s->mMetaData->Get(key, d)) return d;
+  return fallback;
+}
+
+SourceScene fromScene(const aiScene* s, const std::string& format, const std::string& gltf_bytes) {
+  if (!s->mRootNode) throw Error(ErrorCode::ImportFailed, "the file has no node hierarchy");
+  Builder b;
+  b.scene.format = format;
+  b.collect(s->mRootNode, -1, -1, {});
+  SourceScene& scene = b.scene;
+  scene.is_joint.assign(scene.skeleton.bones.size(), 0);
+  const std::vector<int> owner = b.ownerOfRaw();
+  for (unsigned a = 0; a < s->mNumAnimations; ++a) {
+    scene.animations.push_back(readAnimation(s->mAnimations[a], b));
+    for (const NodeChannel& ch : scene.animations.back().channels)
+      if (owner[ch.node] >= 0) scene.is_joint[owner[ch.node]] = 1;
+  }
+  // BVH meshes are assimp's own stick figure of the skeleton, not the user's character.
+  if (format != "bvh") {
+    readMeshes(s, b);
+    readMaterials(s, scene);
+  } else {
+    scene.bone_meshes.assign(scene.skeleton.bones.size(), {});
+  }
+  if (format == "gltf") {
+    scene.declared_unit = 1.0;  // glTF 2.0 is in metres by definition
+    scene.declared_unit_name = "m (glTF)";
+    if (!gltf_bytes.empty())
+      applyGltfInterpolation(gltf_bytes, scene, [&b](const std::string& n) { return b.rawNamed(n); });
+  } else if (format == "fbx") {
+    const double cm_per_unit = metadataNumber(s, "UnitScaleFactor", 0.0);
+    if (cm_per_unit > 0.0 && std::isfinite(cm_per_unit)) {
+      scene.declared_unit = cm_per_unit * 0.01;
+      scene.declared_unit_name = "fbx UnitScaleFactor " + std::to_string(cm_per_unit).substr(0, 6);
+    }
+  }
+  return std::move(b.scene);
 }
 
 void configure(Assimp::Importer& importer) {
-  // Removes most of assimp's $AssimpFbx$ pivot helper nodes (ENVIRONMENT.md).
+  // Removes most of assimp's $AssimpFbx$ pivot helper nodes (ENVIRONMENT.md); the rest are
+  // folded into their real node by Builder::collect.
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
+  // assimp keeps the 4 largest weights per vertex for us (glTF's JOINTS_0/WEIGHTS_0).
+  importer.SetPropertyInteger(AI_CONFIG_PP_LBW_MAX_WEIGHTS, 4);
+}
+
+constexpr unsigned kFlags = aiProcess_Triangulate | aiProcess_LimitBoneWeights | aiProcess_SortByPType;
+
+std::string extensionOf(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  return ext.empty() ? ext : ext.substr(1);
+}
+
+std::string readBytes(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) return {};
+  std::string out;
+  char buf[65536];
+  size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) out.append(buf, n);
+  std::fclose(f);
+  return out;
 }
 
 }  // namespace
 
-SourceClip importClip(const std::string& path, const ImportOptions& options) {
+SourceScene readScene(const std::string& path) {
   std::error_code ec;
   if (path.empty() || !std::filesystem::is_regular_file(path, ec))
     throw Error(ErrorCode::FileNotFound, "cannot open '" + path + "': no such file");
   Assimp::Importer importer;
   configure(importer);
-  const aiScene* scene = importer.ReadFile(path, 0);
+  const aiScene* scene = importer.ReadFile(path, kFlags);
   if (!scene)
     throw Error(ErrorCode::ImportFailed, "cannot read '" + path + "': " + importer.GetErrorString());
-  SourceClip clip = clipFromScene(scene, options);
-  clip.source_path = path;
-  return clip;
+  const std::string format = formatOf(extensionOf(path));
+  SourceScene out = fromScene(scene, format, format == "gltf" ? readBytes(path) : std::string());
+  out.source_path = path;
+  return out;
 }
 
-SourceClip importClipFromMemory(const void* data, size_t size, const std::string& hint,
-                                const ImportOptions& options) {
+SourceScene readSceneFromMemory(const void* data, size_t size, const std::string& hint) {
   if (!data || size == 0) throw Error(ErrorCode::InvalidArgument, "empty buffer");
   Assimp::Importer importer;
   configure(importer);
-  const aiScene* scene = importer.ReadFileFromMemory(data, size, 0, hint.c_str());
+  const aiScene* scene = importer.ReadFileFromMemory(data, size, kFlags, hint.c_str());
   if (!scene)
     throw Error(ErrorCode::ImportFailed, std::string("cannot read the buffer: ") + importer.GetErrorString());
-  SourceClip clip = clipFromScene(scene, options);
-  clip.source_path = "<memory>";
-  return clip;
+  const std::string format = formatOf(hint);
+  SourceScene out = fromScene(scene, format,
+                              format == "gltf" ? std::string(static_cast<const char*>(data), size) : std::string());
+  out.source_path = "<memory>";
+  return out;
 }
 
 }  // namespace poise

@@ -18,6 +18,11 @@ bool boneNamesMatch(const std::string& a, const std::string& b) { return canonic
 
 int findBone(const SourceSkeleton& skeleton, const std::string& name) {
   if (name.empty()) return -1;
+  const size_t bar = name.find('|');
+  if (bar != std::string::npos) {
+    const int first = findBone(skeleton, name.substr(0, bar));
+    return first >= 0 ? first : findBone(skeleton, name.substr(bar + 1));
+  }
   const int exact = skeleton.find(name);
   if (exact >= 0) return exact;
   for (size_t i = 0; i < skeleton.bones.size(); ++i)
@@ -41,7 +46,7 @@ ResolvedBoneMap resolveBoneMap(const SourceSkeleton& skeleton, const BoneMap& ma
   return r;
 }
 
-BoneMap detectBoneMap(const SourceSkeleton& skeleton) {
+BoneMap detectBoneMap(const SourceSkeleton& skeleton, const std::vector<char>& is_joint) {
   const BoneMap* best = nullptr;
   ResolvedBoneMap best_resolved;
   for (const BoneMap& preset : boneMapPresets()) {
@@ -52,14 +57,22 @@ BoneMap detectBoneMap(const SourceSkeleton& skeleton) {
       best_resolved = std::move(r);
     }
   }
+  std::string shape_problem;
+  try {
+    return topologyBoneMap(skeleton, is_joint);
+  } catch (const Error& e) {
+    if (e.code() != ErrorCode::NotHumanoid) throw;
+    shape_problem = e.what();
+  }
   std::string msg = "the skeleton is not a humanoid Poise recognises";
   if (best && best_resolved.missing.size() < kLinkCount) {
     msg += ": closest bone map '" + best->name + "' lacks";
     for (size_t i = 0; i < best_resolved.missing.size() && i < 6; ++i) msg += " " + best_resolved.missing[i];
     if (best_resolved.missing.size() > 6) msg += " ...";
   } else {
-    msg += " (no bone names match any preset; pass an explicit bone map)";
+    msg += " (no bone names match any preset)";
   }
+  msg += "; by shape: " + shape_problem + "; pass an explicit bone map (--map FILE)";
   throw Error(ErrorCode::NotHumanoid, msg);
 }
 

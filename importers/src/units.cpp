@@ -14,7 +14,12 @@ struct Candidate {
 // CMU's BVH conversions use a unit of (1/0.45) inch = 5.644 cm.
 constexpr Candidate kUnits[] = {{"m", 1.0},      {"dm", 0.1},      {"cm", 0.01},
                                 {"mm", 0.001},   {"inch", 0.0254}, {"foot", 0.3048},
-                                {"cmu", 0.0254 / 0.45}};
+                                {"cmu", 0.0254 / 0.45},
+                                // The CMU FBX conversions (Isaac Gym's) put CMU units under an
+                                // armature scaled by 100 while declaring centimetres.
+                                {"cmu_x100", 0.0254 / 45.0}};
+// A declared unit is believed when it gives a stature in this range (metres).
+constexpr double kPlausibleStature[2] = {0.2, 10.0};
 constexpr double kTypicalStature = 1.70;
 }  // namespace
 
@@ -45,6 +50,12 @@ UnitChoice detectUnits(const SourceClip& clip, const ResolvedBoneMap& map, doubl
   if (forced_scale > 0.0) {
     u.scale = forced_scale;
     u.name = "given";
+    return u;
+  }
+  const double declared = clip.declared_unit * stature;
+  if (clip.declared_unit > 0.0 && declared >= kPlausibleStature[0] && declared <= kPlausibleStature[1]) {
+    u.scale = clip.declared_unit;
+    u.name = clip.declared_unit_name.empty() ? "declared" : clip.declared_unit_name;
     return u;
   }
   double best = 1e300;

@@ -13,8 +13,9 @@ struct UnitChoice {
   Eigen::Quaterniond up_rotation = Eigen::Quaterniond::Identity();  // file up -> +Y
 };
 
-// The up axis is the file axis closest to the ankle-to-head direction; the unit is the
-// candidate that gives the stature closest to 1.7 m. `forced_scale` > 0 skips the guess.
+// The up axis is the file axis closest to the ankle-to-head direction. The unit is
+// `forced_scale` when > 0; else the file's declared unit (clip.declared_unit) when it gives a
+// plausible stature; else the candidate that gives the stature closest to 1.7 m.
 UnitChoice detectUnits(const SourceClip& clip, const ResolvedBoneMap& map, double forced_scale);
 
 }  // namespace poise

@@ -90,16 +90,22 @@ TEST(BoneMap, RefusesANonHumanoidWithTheMissingBones) {
     EXPECT_EQ(e.code(), ErrorCode::NotHumanoid);
     EXPECT_NE(std::string(e.what()).find("not a humanoid"), std::string::npos) << e.what();
   }
-  // A skeleton that has most CMU bones but lacks one names what it lacks.
+  // A CMU skeleton with one bone renamed no longer fits a preset; its shape still maps it,
+  // with the renamed bone on the right link.
   SourceClip clip = importClip(defaultClip());
   for (auto& b : clip.skeleton.bones)
     if (b.name == "LeftForeArm") b.name = "Elbow";
-  try {
-    detectBoneMap(clip.skeleton);
-    FAIL();
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("LeftForeArm"), std::string::npos) << e.what();
-  }
+  const BoneMap map = detectBoneMap(clip.skeleton);
+  EXPECT_EQ(map.name, "topology");
+  EXPECT_EQ(map.links[kForearmL].joint, "Elbow");
+  EXPECT_EQ(map.links[kThighL].joint, "LeftUpLeg");
+  EXPECT_EQ(map.links[kThighR].joint, "RightUpLeg");
+  EXPECT_EQ(map.links[kHandR].joint, "RightHand");
+  EXPECT_EQ(map.links[kClavicleL].joint, "LeftShoulder");
+  EXPECT_EQ(map.links[kNeck].joint, "Neck1");
+  EXPECT_EQ(map.links[kHead].joint, "Head");
+  EXPECT_EQ(map.links[kChest].joint, "Spine1");
+  EXPECT_EQ(map.links[kSpineLower].joint, "LowerBack");
 }
 
 TEST(Retarget, DefaultClipIsACmuJumpInMetres) {

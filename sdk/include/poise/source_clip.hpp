@@ -43,6 +43,10 @@ struct SourceClip {
   Eigen::Affine3d to_rig_space = Eigen::Affine3d::Identity();
   double unit_scale = 1.0;            // metres per file unit (part of to_rig_space)
   std::string unit_name;              // how the unit was chosen ("cm", "cmu", "m", ...)
+  // Metres per unit as the file declares it (glTF: 1, FBX: UnitScaleFactor); 0 when the
+  // format has none (BVH) and the height decides.
+  double declared_unit = 0.0;
+  std::string declared_unit_name;
 
   const BoneTransform& at(int frame, int bone) const {
     return local[static_cast<size_t>(frame) * skeleton.bones.size() + bone];

@@ -31,6 +31,7 @@ const std::vector<BoneMap>& boneMapPresets();
 
 // Bone names compare case-insensitively, ignoring a namespace prefix such as "mixamorig:".
 bool boneNamesMatch(const std::string& a, const std::string& b);
+// A name in a map may list alternatives, "Hand.L|Palm2.L": the first one present wins.
 int findBone(const SourceSkeleton& skeleton, const std::string& name);
 
 // Source bone indices a map resolves to on a skeleton; -1 where absent.
@@ -44,8 +45,21 @@ struct ResolvedBoneMap {
 };
 ResolvedBoneMap resolveBoneMap(const SourceSkeleton& skeleton, const BoneMap& map);
 
-// The preset that maps every link of this skeleton. Throws Error(NotHumanoid) naming the
-// closest preset and the bones it lacks when none does.
-BoneMap detectBoneMap(const SourceSkeleton& skeleton);
+// The preset that maps every link of this skeleton; failing that, a map found from the
+// skeleton's shape (bone_map_topology.cpp) over the bones flagged in `is_joint` (all bones when
+// empty). Throws Error(NotHumanoid) naming the closest preset and what it lacks, and why the
+// shape is not a humanoid's, when neither works.
+BoneMap detectBoneMap(const SourceSkeleton& skeleton, const std::vector<char>& is_joint = {});
+
+// The humanoid found from the tree and the rest pose alone (no names): two leg chains going
+// down and a spine going up from one bone, two arms and a neck branching off the spine's top;
+// left and right from the rest pose relative to the facing (toes). Throws NotHumanoid.
+BoneMap topologyBoneMap(const SourceSkeleton& skeleton, const std::vector<char>& is_joint = {});
+
+// Explicit maps as JSON (format in docs/ARCHITECTURE.md, "Bone map files"). Throws
+// InvalidArgument naming the problem; FileNotFound for a missing file.
+BoneMap boneMapFromJson(const std::string& text);
+BoneMap loadBoneMapFile(const std::string& path);
+std::string boneMapToJson(const BoneMap& map);
 
 }  // namespace poise
