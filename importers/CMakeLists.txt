@@ -11,6 +11,8 @@ add_library(poise_importers STATIC
   src/bone_map_json.cpp
   src/units.cpp
   src/retarget.cpp
+  src/rig_to_source.cpp
+  src/gltf_writer.cpp
 )
 target_include_directories(poise_importers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(poise_importers PUBLIC poise_sdk PRIVATE assimp::assimp)

@@ -16,13 +16,16 @@ add_executable(poise_tests
   importers/import_test.cpp
   importers/retarget_test.cpp
   importers/formats_test.cpp
+  importers/export_test.cpp
 )
 target_include_directories(poise_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/sdk/src)
 target_link_libraries(poise_tests PRIVATE poise_importers poise_sdk GTest::gtest_main)
 target_compile_definitions(poise_tests PRIVATE
   POISE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   POISE_SHARED_DATA="${POISE_SHARED_DATA}"
-  POISE_TESTMODELS="/usr/share/assimp/models")
+  POISE_TESTMODELS="/usr/share/assimp/models"
+  POISE_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/test_out"
+  POISE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(poise_tests DISCOVERY_TIMEOUT 60)
 
 # The C conformance test: compiled as C99, pedantic, warnings as errors, against the public

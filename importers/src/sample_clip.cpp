@@ -140,7 +140,8 @@ SourceClip sampleClip(const SourceScene& scene, const ImportOptions& o) {
   const double duration = anim.duration - start;
   if (!std::isfinite(duration) || duration < 0.0 || duration > 3600.0)
     throw Error(ErrorCode::ImportFailed, "the animation's duration is not usable");
-  clip.frames = 1 + static_cast<int>(std::floor(duration * o.sample_rate + 1e-6));
+  // Times often come as float (glTF): a last key a hair before its frame still counts.
+  clip.frames = 1 + static_cast<int>(std::floor(duration * o.sample_rate + 1e-3));
 
   std::vector<const NodeChannel*> channel_of(scene.raw_nodes.size(), nullptr);
   for (const NodeChannel& ch : anim.channels)

@@ -24,6 +24,8 @@ class JsonWriter {
   JsonWriter& value(const Eigen::Vector3d& v);
   JsonWriter& value(const Eigen::Quaterniond& q);  // [w, x, y, z]
   JsonWriter& value(const Eigen::Matrix3d& m);     // row-major 3x3 nested arrays
+  // A value already serialized elsewhere (another writer's str()), inserted as it is.
+  JsonWriter& raw(std::string_view json);
 
   template <class T>
   JsonWriter& field(std::string_view k, const T& v) { return key(k).value(v); }

@@ -47,6 +47,11 @@ JsonWriter& JsonWriter::key(std::string_view k) {
   after_key_ = true;
   return *this;
 }
+JsonWriter& JsonWriter::raw(std::string_view json) {
+  separate();
+  out_ += json;
+  return *this;
+}
 JsonWriter& JsonWriter::value(double v) {
   separate();
   if (!std::isfinite(v)) {

@@ -1,0 +1,76 @@
+// The inverse of the retarget: rig link poses back to local transforms of the source bones.
+// A driver bone's world rotation is its link's orientation times the rest-pose offset the
+// retarget calibrated (link = driver * rest_world(driver)^-1); the pelvis driver also takes
+// the translation that puts the root bone on the rig's root point. Other bones keep the
+// clip's local transforms, so fingers, toes and twist bones move with their parents.
+#include <algorithm>
+
+#include "poise/error.hpp"
+#include "poise/importers/gltf_export.hpp"
+
+namespace poise {
+
+namespace {
+Eigen::Quaterniond polar(const Eigen::Affine3d& m) {
+  Eigen::Matrix3d r, s;
+  m.computeRotationScaling(&r, &s);
+  return Eigen::Quaterniond(r).normalized();
+}
+}  // namespace
+
+std::vector<BoneTransform> sourcePoseFromRig(const SourceClip& clip, const RetargetResult& rt,
+                                             const LinkTrajectory& motion, int first_clip_frame) {
+  const ResolvedBoneMap m = resolveBoneMap(clip.skeleton, rt.map);
+  if (!m.missing.empty()) throw Error(ErrorCode::NotHumanoid, "the bone map does not fit the clip's skeleton");
+  if (motion.frames() < 1) throw Error(ErrorCode::InvalidArgument, "the motion has no frames");
+  const size_t nb = clip.skeleton.bones.size();
+  const auto rest = clip.restWorld();
+
+  // The first link (in link order) a bone drives; bones shared by two links follow the first.
+  std::vector<int> link_of(nb, -1);
+  for (int l = kLinkCount - 1; l >= 0; --l) link_of[m.driver[l]] = l;
+  const int root_driver = m.driver[kPelvis], root_joint = m.joint[kPelvis];
+
+  const Eigen::Quaterniond up(clip.to_rig_space.rotation());  // rig = scale * up * file
+  const Eigen::Affine3d to_file = clip.to_rig_space.inverse();
+  const Eigen::Vector3d root_to_com = rt.rig.links[kPelvis].rest_com - rt.rig.root_point;
+
+  std::vector<BoneTransform> out(static_cast<size_t>(motion.frames()) * nb);
+  std::vector<Eigen::Affine3d> world(nb);  // file space
+  for (int t = 0; t < motion.frames(); ++t) {
+    const int src = std::clamp(first_clip_frame + t, 0, clip.frames - 1);
+    const LinkPose& pelvis = motion.pose(t, kPelvis);
+    Eigen::Vector3d root_rig = pelvis.p - pelvis.q * root_to_com;
+    root_rig.y() -= rt.ground_offset;
+    const Eigen::Vector3d root_file = to_file * root_rig;
+    for (size_t b = 0; b < nb; ++b) {
+      BoneTransform local = clip.at(src, static_cast<int>(b));
+      const int p = clip.skeleton.bones[b].parent;
+      const Eigen::Affine3d parent = p < 0 ? Eigen::Affine3d::Identity() : world[p];
+      if (link_of[b] >= 0) {
+        const Eigen::Quaterniond w_rig = motion.pose(t, link_of[b]).q * Eigen::Quaterniond(rest[b].rotation());
+        const Eigen::Quaterniond w_file = up.conjugate() * w_rig;
+        local.rotation = (polar(parent).conjugate() * w_file).normalized();
+      }
+      if (static_cast<int>(b) == root_driver) {
+        // Where the root joint bone lands with this translation, then the shift that puts it
+        // on the rig's root point (the joint bone may sit below the driver, e.g. Body > Hips).
+        Eigen::Affine3d w = parent * local.matrix();
+        Eigen::Vector3d joint_at = w.translation();
+        if (root_joint != root_driver) {
+          std::vector<int> chain;
+          for (int k = root_joint; k >= 0 && k != root_driver; k = clip.skeleton.bones[k].parent) chain.push_back(k);
+          Eigen::Affine3d rel = Eigen::Affine3d::Identity();
+          for (auto it = chain.rbegin(); it != chain.rend(); ++it) rel = rel * clip.at(src, *it).matrix();
+          joint_at = (w * rel).translation();
+        }
+        local.translation += parent.linear().inverse() * (root_file - joint_at);
+      }
+      out[static_cast<size_t>(t) * nb + b] = local;
+      world[b] = parent * local.matrix();
+    }
+  }
+  return out;
+}
+
+}  // namespace poise

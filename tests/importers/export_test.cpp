@@ -1,0 +1,118 @@
+// glTF export on the source skeleton: every humanoid file we have is retargeted, written as
+// .glb, validated with the Khronos glTF-Validator (when Node.js and the validator are set
+// up), and re-imported through Poise to the same motion (0.1 mm, 0.01 degrees).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+
+#include "poise/error.hpp"
+#include "poise/importers/bone_map.hpp"
+#include "poise/importers/gltf_export.hpp"
+#include "poise/importers/import.hpp"
+#include "poise/importers/retarget.hpp"
+#include "test_paths.hpp"
+
+using namespace poise;
+
+namespace {
+
+struct Case {
+  const char* where;
+  const char* file;
+  const char* animation = "";
+  bool meshes = false;  // the source has a skinned mesh that must come back
+};
+
+std::string pathOf(const Case& c) {
+  const std::string w = c.where;
+  return (w == "shared" ? std::string(POISE_SHARED_DATA) : w == "tests" ? std::string(POISE_TEST_DATA) : std::string(POISE_TESTMODELS)) +
+         "/" + c.file;
+}
+
+std::string outDir() {
+  const std::string d = std::string(POISE_TEST_OUT) + "/export";
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+// "errors=N" from tools/gltf-validator/validate.js, or -1 (with the reason) when it cannot run.
+int validatorErrors(const std::string& file, std::string& line) {
+  const std::string script = std::string(POISE_SOURCE_DIR) + "/tools/gltf-validator/validate.js";
+  const std::string module = std::string(POISE_SOURCE_DIR) + "/tools/gltf-validator/node_modules/gltf-validator";
+  if (std::system("node --version > /dev/null 2>&1") != 0) return line = "node is not installed", -1;
+  if (!std::filesystem::exists(module)) return line = "gltf-validator is not installed (bash tools/setup.sh)", -1;
+  const std::string out = file + ".validator.txt";
+  std::system(("node '" + script + "' '" + file + "' > '" + out + "' 2>&1").c_str());
+  line = readFile(out);
+  const size_t at = line.find("errors=");
+  return at == std::string::npos ? 1000000 : std::atoi(line.c_str() + at + 7);
+}
+
+class Export : public ::testing::TestWithParam<Case> {};
+
+TEST_P(Export, WritesValidGlbThatReimportsToTheSameMotion) {
+  const Case& c = GetParam();
+  const std::string path = pathOf(c);
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "needs " << path << "; not present here";
+  const SourceScene scene = readScene(path);
+  const BoneMap map = detectBoneMap(scene.skeleton, scene.is_joint);
+  ImportOptions o;
+  o.animation_name = c.animation;
+  SourceClip clip = sampleClip(scene, o);
+  const RetargetResult r = retarget(clip, map);
+
+  std::string name = std::filesystem::path(c.file).stem().string() + (c.animation[0] ? std::string("_") + c.animation : "");
+  const std::string out = outDir() + "/" + name + ".glb";
+  exportGltf(out, &scene, clip, r, r.reference);
+
+  // Re-import: same skeleton names, same bone map, same motion.
+  const SourceScene back = readScene(out);
+  EXPECT_EQ(back.skeleton.bones.size(), scene.skeleton.bones.size() + 1) << "plus the units root";
+  ASSERT_EQ(back.animations.size(), 1u);
+  if (c.meshes) {
+    EXPECT_EQ(back.meshes.size(), scene.meshes.size());
+    size_t skinned = 0;
+    for (const SourceMesh& m : back.meshes) skinned += !m.joints.empty();
+    EXPECT_GT(skinned, 0u);
+    for (const SourceMesh& m : back.meshes)
+      for (const auto& w : m.vertex_weights) ASSERT_NEAR(w[0] + w[1] + w[2] + w[3], 1.0, 1e-5) << "weights renormalized";
+  }
+  const BoneMap back_map = detectBoneMap(back.skeleton, back.is_joint);
+  EXPECT_EQ(back_map.name, map.name);
+  SourceClip back_clip = sampleClip(back);
+  const RetargetResult rb = retarget(back_clip, back_map);
+  ASSERT_EQ(rb.reference.frames(), r.reference.frames());
+  double pos_mm = 0.0, rot_deg = 0.0;
+  for (int t = 0; t < r.reference.frames(); ++t)
+    for (int l = 0; l < kLinkCount; ++l) {
+      pos_mm = std::max(pos_mm, 1000.0 * (rb.reference.pose(t, l).p - r.reference.pose(t, l).p).norm());
+      rot_deg = std::max(rot_deg, rb.reference.pose(t, l).q.angularDistance(r.reference.pose(t, l).q) * 180.0 / M_PI);
+    }
+  std::string line;
+  const int errors = validatorErrors(out, line);
+  std::printf("[export] %s | %d frames | round trip %.4f mm %.5f deg | validator %s\n", name.c_str(),
+              r.reference.frames(), pos_mm, rot_deg, errors < 0 ? ("skipped: " + line).c_str() : line.c_str());
+  EXPECT_LT(pos_mm, 0.1);
+  EXPECT_LT(rot_deg, 0.01);
+  if (errors < 0) GTEST_SKIP() << "glTF-Validator not run: " << line;
+  EXPECT_EQ(errors, 0) << line;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    AllHumanoids, Export,
+    ::testing::Values(Case{"tests", "cmu_01_01_jump.bvh"}, Case{"shared", "cmu_02_01_walk_mb.bvh"},
+                      Case{"shared", "cmu_02_03_runjog_daz.bvh"}, Case{"shared", "cmu_131_01_start_walk_stop_max.bvh"},
+                      Case{"shared", "cmu_07_01_walk_isaacgym.fbx"}, Case{"shared", "CesiumMan.glb", "", true},
+                      Case{"shared", "RobotExpressive.glb", "Idle", true},
+                      Case{"shared", "RobotExpressive.glb", "Walking", true},
+                      Case{"shared", "RobotExpressive.glb", "Running", true},
+                      Case{"models", "BVH/Boxing_Toes.bvh"}),
+    [](const ::testing::TestParamInfo<Case>& info) {
+      std::string n = std::string(info.param.file) + "_" + info.param.animation;
+      for (char& ch : n)
+        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+      return n;
+    });
+
+}  // namespace
