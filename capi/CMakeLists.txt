@@ -4,6 +4,8 @@ add_library(poise_shared SHARED
   src/version_api.cpp
   src/context_api.cpp
   src/clip_api.cpp
+  src/scene_api.cpp
+  src/export_api.cpp
   src/cleanup_api.cpp
   src/capi_objects.cpp
   src/handle_registry.cpp

@@ -35,8 +35,11 @@ set_target_properties(poise_capi_conformance PROPERTIES C_STANDARD 99 C_EXTENSIO
   BUILD_RPATH "${CMAKE_BINARY_DIR}/lib")
 target_compile_options(poise_capi_conformance PRIVATE -pedantic -Werror)
 target_link_libraries(poise_capi_conformance PRIVATE poise_shared)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/test_out)
 target_compile_definitions(poise_capi_conformance PRIVATE
-  POISE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  POISE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  POISE_SHARED_DATA="${POISE_SHARED_DATA}"
+  POISE_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/test_out")
 add_test(NAME capi.conformance COMMAND poise_capi_conformance)
 
 # The header must also compile as C++.

@@ -137,15 +137,24 @@ typedef struct poise_import_def {
   const char* animation_name;/* NULL or "" = use animation_index; copied during the call */
   double sample_rate;        /* frames per second of the sampled clip; default 60 */
   double total_mass;         /* kg of the character; default 70 */
-  double unit_scale;         /* metres per file unit; 0 (default) = detect from height */
+  double unit_scale;         /* metres per file unit; 0 (default) = the file's declared unit
+                                (glTF metres, FBX UnitScaleFactor) or, failing that, the
+                                unit that gives a 1.7 m stature */
+  /* Since 0.1 (struct_size >= 56): an explicit bone map overrides detection. The JSON format
+   * is in docs/ARCHITECTURE.md ("Bone map files"). At most one of the two; both read during
+   * the call only. */
+  const char* bone_map_file; /* NULL or "": none */
+  const char* bone_map_json; /* NULL or "": none; the JSON text itself */
 } poise_import_def;
 
 POISE_API void poise_import_def_default(poise_import_def* def);
 
-/* Imports the animation file at `path` (BVH for now; FBX and glTF follow), samples it,
- * recognises its skeleton's naming, and retargets it onto a rig sized from the skeleton.
+/* Imports the animation file at `path` (FBX, glTF/GLB, BVH, COLLADA: whatever assimp reads),
+ * maps its skeleton onto the rig (explicit map, else a naming preset, else the skeleton's
+ * shape), samples the chosen animation and retargets it onto a rig sized from the skeleton.
  * def may be NULL. The clip belongs to ctx; errors: FILE_NOT_FOUND, IMPORT_FAILED,
- * NO_ANIMATION, NOT_HUMANOID, INVALID_ARGUMENT. */
+ * NO_ANIMATION, NOT_HUMANOID, INVALID_ARGUMENT. A file whose skeleton is not a humanoid gets
+ * NOT_HUMANOID even when it also has no animation. */
 POISE_API poise_status poise_clip_load(poise_context* ctx, const char* path,
                                        const poise_import_def* def, poise_clip** out);
 
@@ -172,6 +181,11 @@ typedef struct poise_clip_info {
   char bone_map[64];         /* name of the bone map used, NUL-terminated */
   char unit_name[16];        /* "cm", "cmu", "m", ... or "given" */
   char animation_name[128];  /* as in the file (truncated), NUL-terminated */
+  /* Since 0.1 (struct_size >= 288): */
+  int32_t animation_index;   /* which of the file's animations this clip is */
+  int32_t animation_count;   /* animations in the file */
+  int32_t mesh_count;        /* meshes the file carries (written back by the glTF export) */
+  int32_t reserved;          /* 0 */
 } poise_clip_info;
 
 POISE_API poise_status poise_clip_get_info(const poise_clip* clip, poise_clip_info* info);
@@ -230,14 +244,109 @@ POISE_API poise_status poise_clip_get_reference(const poise_clip* clip, double* 
 POISE_API poise_status poise_clip_get_unmapped_bone(const poise_clip* clip, int32_t index,
                                                     const char** name);
 
+/* Which source bones a rig link follows (the mapping report). Names are NUL-terminated and
+ * truncated to the array; bone indices are -1 when absent. */
+typedef struct poise_link_bones {
+  uint32_t struct_size;      /* sizeof(poise_link_bones), set by the caller */
+  int32_t link;              /* 0..19 */
+  int32_t joint_bone;        /* source bone at the link's proximal joint */
+  int32_t driver_bone;       /* source bone whose rotation the link follows */
+  int32_t end_bone;          /* leaf links: bone marking the far end (head top, toe, ...) */
+  int32_t toward_bone;       /* the joint sits toward this bone by toward_fraction, or -1 */
+  double toward_fraction;
+  char link_name[32];
+  char joint[128];
+  char driver[128];
+  char end[128];
+  char toward[128];
+} poise_link_bones;
+
+POISE_API poise_status poise_clip_get_link_bones(const poise_clip* clip, int32_t link, poise_link_bones* info);
+
+/* The bone map the clip used, as JSON in the bone-map file format (handle-owned, valid until
+ * the clip is destroyed): save it, edit it, give it back through bone_map_file. */
+POISE_API poise_status poise_clip_get_bone_map_json(const poise_clip* clip, const char** json);
+
 /* Writes the JSON report of the clip's current state (rig, reference, retarget quality) to
  * path, atomically: on failure the file that was there is left untouched. */
 POISE_API poise_status poise_clip_write_report(const poise_clip* clip, const char* path);
 
 
-/* ---- Cleanup: the physically valid motion ----------------------------------------- */
+/* ---- Scenes: a file as read, before retargeting ----------------------------------- */
+
+/* A scene lists what a file holds (bones, animations, meshes) and whether and how its
+ * skeleton maps onto the rig, without sampling or retargeting anything. */
+typedef struct poise_scene poise_scene;
+
+/* Reads a file. Errors: FILE_NOT_FOUND, IMPORT_FAILED, INVALID_ARGUMENT. The scene belongs
+ * to ctx. */
+POISE_API poise_status poise_scene_load(poise_context* ctx, const char* path, poise_scene** out);
+POISE_API poise_status poise_scene_load_memory(poise_context* ctx, const void* data, size_t size,
+                                               const char* format_hint, poise_scene** out);
+POISE_API poise_status poise_scene_destroy(poise_scene* scene);
+
+typedef struct poise_scene_info {
+  uint32_t struct_size;      /* sizeof(poise_scene_info), set by the caller */
+  int32_t bone_count;        /* nodes of the skeleton (assimp's FBX pivot helpers folded away) */
+  int32_t animation_count;
+  int32_t mesh_count;
+  int32_t skinned_mesh_count;
+  int32_t humanoid;          /* 1 when a bone map (preset or shape) fits */
+  double declared_unit;      /* metres per unit the file declares; 0 when it declares none */
+  char format[16];           /* "bvh", "fbx", "gltf", "collada", ... */
+  char bone_map[64];         /* the detected map ("cmu_motionbuilder", ..., "topology"), or "" */
+  char not_humanoid[256];    /* when humanoid == 0: why, NUL-terminated */
+} poise_scene_info;
+
+POISE_API poise_status poise_scene_get_info(const poise_scene* scene, poise_scene_info* info);
+
+typedef struct poise_animation_info {
+  uint32_t struct_size;      /* sizeof(poise_animation_info), set by the caller */
+  int32_t index;
+  double duration;           /* seconds */
+  int32_t channel_count;     /* animated nodes */
+  int32_t reserved;
+  char name[128];            /* as in the file (truncated), NUL-terminated */
+} poise_animation_info;
+
+/* The index-th animation: pass its name or index to poise_scene_load_clip / poise_clip_load. */
+POISE_API poise_status poise_scene_get_animation(const poise_scene* scene, int32_t index, poise_animation_info* info);
+
+typedef struct poise_bone_info {
+  uint32_t struct_size;      /* sizeof(poise_bone_info), set by the caller */
+  int32_t index;
+  int32_t parent;            /* -1 at the root */
+  int32_t is_joint;          /* 1: a skin joint or animated node */
+  char name[128];
+} poise_bone_info;
+
+POISE_API poise_status poise_scene_get_bone(const poise_scene* scene, int32_t index, poise_bone_info* info);
+
+/* The same as poise_clip_load on the scene's file, without reading it again. The clip
+ * belongs to the scene's context and outlives the scene. */
+POISE_API poise_status poise_scene_load_clip(const poise_scene* scene, const poise_import_def* def, poise_clip** out);
+
+/* ---- Export: glTF 2.0 binary on the source skeleton -------------------------------- */
 
 typedef struct poise_result poise_result;
+
+typedef struct poise_export_def {
+  uint32_t struct_size;      /* sizeof(poise_export_def) */
+  int32_t include_meshes;    /* 1 (default): write the file's meshes, skins, materials back */
+  const poise_result* result;/* NULL (default): the clip's retargeted reference; else a
+                                cleanup result of this clip (its optimized frames) */
+  const char* animation_name;/* NULL: the clip's animation name (or "poise") */
+} poise_export_def;
+
+POISE_API void poise_export_def_default(poise_export_def* def);
+
+/* Writes the motion onto the clip's SOURCE skeleton as a .glb at path: mapped bones follow
+ * the rig links, the root follows the pelvis, other bones keep their source animation; in
+ * metres, Y up. Written to a temporary file and renamed when complete; never over the
+ * input file (POISE_ERROR_IO). Errors: INVALID_ARGUMENT, INVALID_HANDLE, IO. */
+POISE_API poise_status poise_clip_export_gltf(const poise_clip* clip, const char* path, const poise_export_def* def);
+
+/* ---- Cleanup: the physically valid motion ----------------------------------------- */
 
 #define POISE_METHOD_PENALTY    0  /* exact penalty, rho 1e5 -> 1e6 -> 1e7 (default) */
 #define POISE_METHOD_RELAXATION 1  /* relaxation, alpha 1e-4 -> 1e-8 */

@@ -11,6 +11,7 @@
 #include "poise/error.hpp"
 #include "poise/cleanup.hpp"
 #include "poise/importers/retarget.hpp"
+#include "poise/importers/source_scene.hpp"
 #include "poise/validation.hpp"
 #include "poise/source_clip.hpp"
 
@@ -29,13 +30,28 @@ struct Context {
 struct Clip {
   uintptr_t id = 0;
   uintptr_t context = 0;
+  std::shared_ptr<const SourceScene> scene;  // the file as read: meshes for the export
+  int animation_index = 0;
   SourceClip source;
   RetargetResult retarget;
+  std::string bone_map_json;  // built once, for poise_clip_get_bone_map_json
+};
+
+// A file as read (poise_scene): what it holds and the bone map detected for it.
+struct Scene {
+  uintptr_t id = 0;
+  uintptr_t context = 0;
+  std::shared_ptr<const SourceScene> scene;
+  bool humanoid = false;
+  BoneMap map;                // the detected map when humanoid
+  std::string not_humanoid;   // why not, otherwise
 };
 
 struct Result {
   uintptr_t id = 0;
   uintptr_t context = 0;
+  uintptr_t clip = 0;          // the clip it was cleaned from
+  int first_frame = 0;         // the clip frame its first optimized frame stands for
   std::string report_json;     // built once, when the result is made
   CleanupResult cleanup;
   ResidualReport residuals;
@@ -66,6 +82,10 @@ poise_status guarded(Context* ctx, F&& f) noexcept {
     return fail(ctx, POISE_ERROR_INTERNAL, "internal error: unknown exception");
   }
 }
+
+// Scene + import def -> a registered clip (shared by poise_clip_load* and poise_scene_load_clip).
+poise_status makeClip(const std::shared_ptr<Context>& ctx, std::shared_ptr<const SourceScene> scene,
+                      const poise_import_def* def, poise_clip** out, const char* fn);
 
 // Copies a caller's def struct over `out` (which holds the defaults). Returns false when
 // struct_size is below `min_size` (the first published layout) or above what we know.

@@ -188,6 +188,9 @@ POISE_API poise_status poise_clip_clean(poise_clip* handle, const poise_cleanup_
     result->report_json = cleanupReportJson(report);
 
     result->context = clip->context;
+    result->clip = clip->id;
+    if (d.range_end > d.range_start)
+      result->first_frame = static_cast<int>(std::lround(d.range_start / clip->retarget.reference.dt()));
     result->id = HandleRegistry::instance().add(HandleKind::Result, result, clip->context);
     *out = reinterpret_cast<poise_result*>(result->id);
     if (res.solved()) return POISE_OK;

@@ -1,5 +1,6 @@
 // Clips: import + retarget, and read-only views of the rig and reference they hold.
 #include <cmath>
+#include <cstddef>
 #include <functional>
 
 #include "capi_objects.hpp"
@@ -12,8 +13,9 @@ using namespace poise::capi;
 
 namespace {
 
-constexpr size_t kImportDefV1 = sizeof(poise_import_def);
-constexpr size_t kClipInfoV1 = sizeof(poise_clip_info);
+constexpr size_t kImportDefV1 = offsetof(poise_import_def, bone_map_file);  // 0.1.0's first layout
+constexpr size_t kClipInfoV1 = offsetof(poise_clip_info, animation_index);
+constexpr size_t kLinkBonesV1 = sizeof(poise_link_bones);
 constexpr size_t kRigInfoV1 = sizeof(poise_rig_info);
 constexpr size_t kLinkInfoV1 = sizeof(poise_link_info);
 constexpr size_t kContactInfoV1 = sizeof(poise_contact_info);
@@ -33,40 +35,24 @@ poise_status openClip(const poise_clip* handle, const char* fn, ClipCall& call) 
   return POISE_OK;
 }
 
-poise_status loadWith(poise_context* handle, const poise_import_def* def, poise_clip** out, const char* fn,
-                      const std::function<SourceClip(const ImportOptions&)>& import) {
-  if (out) *out = nullptr;
-  auto ctx = handle ? findHandle<Context>(handle, HandleKind::Context) : nullptr;
+// The caller's context handle, checked; failures recorded on this thread.
+poise_status openContext(poise_context* handle, const char* fn, std::shared_ptr<Context>& ctx) {
   if (!handle) return fail(nullptr, POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": ctx is NULL");
+  ctx = findHandle<Context>(handle, HandleKind::Context);
   if (!ctx) return fail(nullptr, POISE_ERROR_INVALID_HANDLE, std::string(fn) + ": not a live context handle");
+  return POISE_OK;
+}
+
+poise_status loadWith(poise_context* handle, const poise_import_def* def, poise_clip** out, const char* fn,
+                      const std::function<SourceScene()>& read) {
+  if (out) *out = nullptr;
+  std::shared_ptr<Context> ctx;
+  if (poise_status s = openContext(handle, fn, ctx)) return s;
   return guarded(ctx.get(), [&]() -> poise_status {
     if (!out) return fail(ctx.get(), POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": out is NULL");
-    poise_import_def d;
-    poise_import_def_default(&d);
-    if (def && !readDef(def, d, kImportDefV1))
-      return structSizeError(ctx.get(), std::string(fn) + ": def", def->struct_size, sizeof d);
-    if (!(d.total_mass > 0.0) || !std::isfinite(d.total_mass) || d.total_mass > 1000.0)
-      return fail(ctx.get(), POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": total_mass must be in (0, 1000] kg");
-    if (!(d.unit_scale >= 0.0) || !std::isfinite(d.unit_scale))
-      return fail(ctx.get(), POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": unit_scale must be >= 0");
-    ImportOptions io;
-    io.animation_index = d.animation_index;
-    if (d.animation_name) io.animation_name = d.animation_name;
-    io.sample_rate = d.sample_rate;
-
-    auto clip = std::make_shared<Clip>();
-    clip->source = import(io);
-    RetargetOptions ro;
-    ro.total_mass = d.total_mass;
-    ro.unit_scale = d.unit_scale;
-    clip->retarget = retarget(clip->source, detectBoneMap(clip->source.skeleton), ro);
-    clip->context = ctx->id;
-    clip->id = HandleRegistry::instance().add(HandleKind::Clip, clip, ctx->id);
-    *out = reinterpret_cast<poise_clip*>(clip->id);
-    ctx->log(POISE_LOG_INFO, "loaded '" + clip->source.source_path + "': " + std::to_string(clip->source.frames) +
-                                 " frames at " + std::to_string(clip->source.rate) + " Hz, bone map " +
-                                 clip->retarget.map.name + ", unit " + clip->source.unit_name);
-    return POISE_OK;
+    if (def && (def->struct_size < kImportDefV1 || def->struct_size > sizeof(poise_import_def)))
+      return structSizeError(ctx.get(), std::string(fn) + ": def", def->struct_size, sizeof(poise_import_def));
+    return makeClip(ctx, std::make_shared<const SourceScene>(read()), def, out, fn);
   });
 }
 
@@ -100,23 +86,25 @@ POISE_API void poise_import_def_default(poise_import_def* def) {
   def->sample_rate = 60.0;
   def->total_mass = 70.0;
   def->unit_scale = 0.0;
+  def->bone_map_file = nullptr;
+  def->bone_map_json = nullptr;
 }
 
 POISE_API poise_status poise_clip_load(poise_context* ctx, const char* path, const poise_import_def* def,
                                        poise_clip** out) {
-  return loadWith(ctx, def, out, "poise_clip_load", [&](const ImportOptions& io) {
+  return loadWith(ctx, def, out, "poise_clip_load", [&] {
     if (!path) throw Error(ErrorCode::InvalidArgument, "poise_clip_load: path is NULL");
-    return importClip(path, io);
+    return readScene(path);
   });
 }
 
 POISE_API poise_status poise_clip_load_memory(poise_context* ctx, const void* data, size_t size,
                                               const char* format_hint, const poise_import_def* def,
                                               poise_clip** out) {
-  return loadWith(ctx, def, out, "poise_clip_load_memory", [&](const ImportOptions& io) {
+  return loadWith(ctx, def, out, "poise_clip_load_memory", [&] {
     if (!data || size == 0) throw Error(ErrorCode::InvalidArgument, "poise_clip_load_memory: data is NULL or empty");
     if (!format_hint) throw Error(ErrorCode::InvalidArgument, "poise_clip_load_memory: format_hint is NULL");
-    return importClipFromMemory(data, size, format_hint, io);
+    return readSceneFromMemory(data, size, format_hint);
   });
 }
 
@@ -149,6 +137,9 @@ POISE_API poise_status poise_clip_get_info(const poise_clip* handle, poise_clip_
     copyString(f.bone_map, sizeof f.bone_map, c.retarget.map.name);
     copyString(f.unit_name, sizeof f.unit_name, c.source.unit_name);
     copyString(f.animation_name, sizeof f.animation_name, c.source.animation_name);
+    f.animation_index = c.animation_index;
+    f.animation_count = c.scene ? static_cast<int32_t>(c.scene->animations.size()) : 1;
+    f.mesh_count = c.scene ? static_cast<int32_t>(c.scene->meshes.size()) : 0;
     if (!writeInfo(f, info, kClipInfoV1))
       return structSizeError(call.ctx.get(), "poise_clip_get_info: info", info->struct_size, sizeof f);
     return POISE_OK;
@@ -267,6 +258,46 @@ POISE_API poise_status poise_clip_get_unmapped_bone(const poise_clip* handle, in
     if (index < 0 || index >= static_cast<int32_t>(bones.size()))
       return fail(call.ctx.get(), POISE_ERROR_OUT_OF_RANGE, "poise_clip_get_unmapped_bone: index out of range");
     *name = bones[index].c_str();
+    return POISE_OK;
+  });
+}
+
+POISE_API poise_status poise_clip_get_link_bones(const poise_clip* handle, int32_t link, poise_link_bones* info) {
+  ClipCall call;
+  if (poise_status s = openClip(handle, "poise_clip_get_link_bones", call)) return s;
+  return guarded(call.ctx.get(), [&]() -> poise_status {
+    if (!info) return fail(call.ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_clip_get_link_bones: info is NULL");
+    if (link < 0 || link >= kLinkCount)
+      return fail(call.ctx.get(), POISE_ERROR_OUT_OF_RANGE,
+                  "poise_clip_get_link_bones: link " + std::to_string(link) + " is not in [0, 20)");
+    const Clip& c = *call.clip;
+    const ResolvedBoneMap r = resolveBoneMap(c.source.skeleton, c.retarget.map);
+    auto nameOf = [&](int b) { return b < 0 ? std::string() : c.source.skeleton.bones[b].name; };
+    poise_link_bones f{};
+    f.struct_size = sizeof f;
+    f.link = link;
+    f.joint_bone = r.joint[link];
+    f.driver_bone = r.driver[link];
+    f.end_bone = r.end[link];
+    f.toward_bone = r.toward[link];
+    f.toward_fraction = r.fraction[link];
+    copyString(f.link_name, sizeof f.link_name, linkName(link));
+    copyString(f.joint, sizeof f.joint, nameOf(r.joint[link]));
+    copyString(f.driver, sizeof f.driver, nameOf(r.driver[link]));
+    copyString(f.end, sizeof f.end, nameOf(r.end[link]));
+    copyString(f.toward, sizeof f.toward, nameOf(r.toward[link]));
+    if (!writeInfo(f, info, kLinkBonesV1))
+      return structSizeError(call.ctx.get(), "poise_clip_get_link_bones: info", info->struct_size, sizeof f);
+    return POISE_OK;
+  });
+}
+
+POISE_API poise_status poise_clip_get_bone_map_json(const poise_clip* handle, const char** json) {
+  ClipCall call;
+  if (poise_status s = openClip(handle, "poise_clip_get_bone_map_json", call)) return s;
+  return guarded(call.ctx.get(), [&]() -> poise_status {
+    if (!json) return fail(call.ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_clip_get_bone_map_json: json is NULL");
+    *json = call.clip->bone_map_json.c_str();
     return POISE_OK;
   });
 }

@@ -10,7 +10,7 @@
 
 namespace poise::capi {
 
-enum class HandleKind : uint8_t { Context, Clip, Result };
+enum class HandleKind : uint8_t { Context, Clip, Result, Scene };
 
 class HandleRegistry {
  public:

@@ -45,7 +45,8 @@ BoneMap boneMapFromJson(const std::string& text) {
   }
   m.name = doc.has("name") && doc["name"].isString() ? doc["name"].string() : (doc.has("preset") ? m.name + "+file" : "file");
   const JsonValue& links = doc["links"];
-  if (!links.isObject()) bad("\"links\" must be an object from link name to bone");
+  const bool no_links = links.type() == JsonValue::Type::Null && doc.has("preset");
+  if (!links.isObject() && !no_links) bad("\"links\" must be an object from link name to bone");
   for (const auto& [key, v] : links.members()) {
     const int l = findLink(key);
     if (l < 0) bad("unknown link '" + key + "' (links are pelvis, spine_lower, ..., foot_r)");

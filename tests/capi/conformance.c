@@ -32,6 +32,26 @@ static int g_passed = 0, g_failed = 0;
 
 static const char* default_clip(void) { return POISE_TEST_DATA "/cmu_01_01_jump.bvh"; }
 
+static int file_starts_with(const char* path, const char* magic) {
+  char head[8] = {0};
+  size_t n;
+  FILE* f = fopen(path, "rb");
+  if (!f) return 0;
+  n = fread(head, 1, strlen(magic), f);
+  fclose(f);
+  return n == strlen(magic) && memcmp(head, magic, n) == 0;
+}
+
+static long file_size(const char* path) {
+  long n;
+  FILE* f = fopen(path, "rb");
+  if (!f) return -1;
+  fseek(f, 0, SEEK_END);
+  n = ftell(f);
+  fclose(f);
+  return n;
+}
+
 static int g_log_calls = 0;
 static void count_log(void* user, int32_t level, const char* message) {
   int* calls = (int*)user;
@@ -55,12 +75,26 @@ static void test_abi_layout(void) {
   /* Sizes and offsets of the published structs: a change here is an ABI break. */
   CHECK(sizeof(poise_context_def) == 24);
   CHECK(offsetof(poise_context_def, log_callback) == 8);
-  CHECK(sizeof(poise_import_def) == 40);
+  CHECK(sizeof(poise_import_def) == 56);
   CHECK(offsetof(poise_import_def, animation_name) == 8);
   CHECK(offsetof(poise_import_def, unit_scale) == 32);
-  CHECK(sizeof(poise_clip_info) == 272);
+  CHECK(offsetof(poise_import_def, bone_map_file) == 40); /* 40 = the first layout's size */
+  CHECK(offsetof(poise_import_def, bone_map_json) == 48);
+  CHECK(sizeof(poise_clip_info) == 288);
   CHECK(offsetof(poise_clip_info, retarget_rms_mm) == 56);
   CHECK(offsetof(poise_clip_info, animation_name) == 144);
+  CHECK(offsetof(poise_clip_info, animation_index) == 272); /* 272 = the first layout's size */
+  CHECK(sizeof(poise_link_bones) == 576);
+  CHECK(offsetof(poise_link_bones, toward_fraction) == 24);
+  CHECK(offsetof(poise_link_bones, joint) == 64);
+  CHECK(sizeof(poise_scene_info) == 368);
+  CHECK(offsetof(poise_scene_info, declared_unit) == 24);
+  CHECK(offsetof(poise_scene_info, not_humanoid) == 112);
+  CHECK(sizeof(poise_animation_info) == 152);
+  CHECK(offsetof(poise_animation_info, name) == 24);
+  CHECK(sizeof(poise_bone_info) == 144);
+  CHECK(sizeof(poise_export_def) == 24);
+  CHECK(offsetof(poise_export_def, result) == 8);
   CHECK(sizeof(poise_rig_info) == 64);
   CHECK(offsetof(poise_rig_info, rest_com) == 40);
   CHECK(sizeof(poise_link_info) == 256);
@@ -341,12 +375,168 @@ static void test_cleanup(poise_context* ctx) {
     CHECK_STATUS(poise_result_get_contacts(result, NULL, 0, &need), POISE_OK);
     CHECK(need == (size_t)13 * 8 * 4);
     CHECK_STATUS(poise_result_write_report(result, "/no/such/dir/r.json"), POISE_ERROR_IO);
+    {
+      /* The cleaned motion goes out through the same export as the reference. */
+      poise_export_def ex;
+      poise_export_def_default(&ex);
+      ex.result = result;
+      CHECK_STATUS(poise_clip_export_gltf(clip, POISE_TEST_OUT "/conformance_clean.glb", &ex), POISE_OK);
+      CHECK(file_starts_with(POISE_TEST_OUT "/conformance_clean.glb", "glTF"));
+    }
     CHECK_STATUS(poise_result_destroy(result), POISE_OK);
     CHECK_STATUS(poise_result_destroy(result), POISE_ERROR_INVALID_HANDLE);
     CHECK_STATUS(poise_result_get_info(result, &info), POISE_ERROR_INVALID_HANDLE);
   }
   CHECK_STATUS(poise_result_get_info(NULL, &info), POISE_ERROR_INVALID_ARGUMENT);
   CHECK_STATUS(poise_result_destroy(NULL), POISE_OK);
+  CHECK_STATUS(poise_clip_destroy(clip), POISE_OK);
+}
+
+static void test_scene(poise_context* ctx) {
+  poise_scene* scene = NULL;
+  poise_scene_info info;
+  poise_animation_info anim;
+  poise_bone_info bone;
+  poise_clip* clip = NULL;
+  static const char garbage[] = "\x01\x02 not a model at all";
+
+  CHECK_STATUS(poise_scene_load(ctx, NULL, &scene), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_STATUS(poise_scene_load(ctx, "/no/such/file.fbx", &scene), POISE_ERROR_FILE_NOT_FOUND);
+  CHECK(scene == NULL);
+  CHECK_STATUS(poise_scene_load_memory(ctx, garbage, sizeof garbage - 1, "fbx", &scene), POISE_ERROR_IMPORT_FAILED);
+  CHECK_STATUS(poise_scene_load(ctx, default_clip(), &scene), POISE_OK);
+  if (!scene) return;
+  info.struct_size = sizeof info;
+  CHECK_STATUS(poise_scene_get_info(scene, &info), POISE_OK);
+  CHECK(strcmp(info.format, "bvh") == 0);
+  CHECK(info.animation_count == 1 && info.bone_count > 20 && info.humanoid == 1);
+  CHECK(strcmp(info.bone_map, "cmu_motionbuilder") == 0);
+  anim.struct_size = sizeof anim;
+  CHECK_STATUS(poise_scene_get_animation(scene, 0, &anim), POISE_OK);
+  CHECK(anim.duration > 1.7 && anim.duration < 1.8 && anim.channel_count > 20);
+  CHECK_STATUS(poise_scene_get_animation(scene, 1, &anim), POISE_ERROR_OUT_OF_RANGE);
+  bone.struct_size = sizeof bone;
+  CHECK_STATUS(poise_scene_get_bone(scene, 0, &bone), POISE_OK);
+  CHECK(bone.parent == -1 && strcmp(bone.name, "Hips") == 0);
+  CHECK_STATUS(poise_scene_get_bone(scene, info.bone_count, &bone), POISE_ERROR_OUT_OF_RANGE);
+  CHECK_STATUS(poise_scene_load_clip(scene, NULL, &clip), POISE_OK);
+  CHECK_STATUS(poise_scene_destroy(scene), POISE_OK);
+  CHECK_STATUS(poise_scene_destroy(scene), POISE_ERROR_INVALID_HANDLE);
+  CHECK_STATUS(poise_scene_destroy(NULL), POISE_OK);
+  if (clip) {
+    poise_clip_info ci;
+    ci.struct_size = sizeof ci;
+    CHECK_STATUS(poise_clip_get_info(clip, &ci), POISE_OK); /* outlives its scene */
+    CHECK(ci.frame_count == 108 && ci.animation_count == 1 && ci.animation_index == 0);
+    CHECK_STATUS(poise_clip_destroy(clip), POISE_OK);
+  }
+  {
+    /* A file with several animations: listed, then chosen by name or by index. */
+    const char* robot = POISE_SHARED_DATA "/RobotExpressive.glb";
+    if (file_size(robot) <= 0) {
+      printf("conformance: skipping the multi-animation checks: needs %s (../shared/data)\n", robot);
+    } else {
+      poise_import_def def;
+      poise_clip_info ci;
+      CHECK_STATUS(poise_scene_load(ctx, robot, &scene), POISE_OK);
+      info.struct_size = sizeof info;
+      CHECK_STATUS(poise_scene_get_info(scene, &info), POISE_OK);
+      CHECK(info.animation_count == 14 && info.skinned_mesh_count > 0 && info.declared_unit == 1.0);
+      anim.struct_size = sizeof anim;
+      CHECK_STATUS(poise_scene_get_animation(scene, 10, &anim), POISE_OK);
+      CHECK(strcmp(anim.name, "Walking") == 0);
+      poise_import_def_default(&def);
+      def.animation_name = "Walking";
+      CHECK_STATUS(poise_scene_load_clip(scene, &def, &clip), POISE_OK);
+      ci.struct_size = sizeof ci;
+      CHECK_STATUS(poise_clip_get_info(clip, &ci), POISE_OK);
+      CHECK(ci.animation_index == 10 && strcmp(ci.animation_name, "Walking") == 0 && ci.animation_count == 14);
+      CHECK(strcmp(ci.bone_map, "blender_lr") == 0);
+      CHECK_STATUS(poise_clip_destroy(clip), POISE_OK);
+      poise_import_def_default(&def);
+      def.animation_index = 6;
+      CHECK_STATUS(poise_scene_load_clip(scene, &def, &clip), POISE_OK);
+      CHECK_STATUS(poise_clip_get_info(clip, &ci), POISE_OK);
+      CHECK(strcmp(ci.animation_name, "Running") == 0);
+      CHECK_STATUS(poise_clip_destroy(clip), POISE_OK);
+      def.animation_index = 14;
+      CHECK_STATUS(poise_scene_load_clip(scene, &def, &clip), POISE_ERROR_NO_ANIMATION);
+      CHECK(strstr(poise_last_error(ctx), "Walking") != NULL); /* the message lists what there is */
+      CHECK_STATUS(poise_scene_destroy(scene), POISE_OK);
+    }
+  }
+}
+
+static void test_bone_maps_and_export(poise_context* ctx) {
+  poise_clip* clip = NULL;
+  poise_clip* again = NULL;
+  poise_import_def def;
+  poise_link_bones lb;
+  poise_clip_info ci;
+  poise_export_def ex;
+  const char* json = NULL;
+  const char* out = POISE_TEST_OUT "/conformance_reference.glb";
+  long input_size = file_size(default_clip());
+
+  CHECK_STATUS(poise_clip_load(ctx, default_clip(), NULL, &clip), POISE_OK);
+  if (!clip) return;
+  lb.struct_size = sizeof lb;
+  CHECK_STATUS(poise_clip_get_link_bones(clip, 7, &lb), POISE_OK);
+  CHECK(strcmp(lb.link_name, "upper_arm_l") == 0 && strcmp(lb.joint, "LeftArm") == 0 && lb.joint_bone > 0);
+  CHECK_STATUS(poise_clip_get_link_bones(clip, 5, &lb), POISE_OK);
+  CHECK(strcmp(lb.end, "EndSite_Head") == 0 && lb.toward_bone == -1);
+  CHECK_STATUS(poise_clip_get_link_bones(clip, 20, &lb), POISE_ERROR_OUT_OF_RANGE);
+  CHECK_STATUS(poise_clip_get_bone_map_json(clip, &json), POISE_OK);
+  CHECK(json != NULL && strstr(json, "\"LeftArm\"") != NULL);
+
+  /* The map given back as JSON gives the same clip; broken maps get specific errors. */
+  poise_import_def_default(&def);
+  def.bone_map_json = json;
+  CHECK_STATUS(poise_clip_load(ctx, default_clip(), &def, &again), POISE_OK);
+  ci.struct_size = sizeof ci;
+  CHECK_STATUS(poise_clip_get_info(again, &ci), POISE_OK);
+  CHECK(strcmp(ci.bone_map, "cmu_motionbuilder") == 0 && ci.frame_count == 108);
+  CHECK_STATUS(poise_clip_destroy(again), POISE_OK);
+  def.bone_map_json = "{\"links\": {";
+  CHECK_STATUS(poise_clip_load(ctx, default_clip(), &def, &again), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK(strstr(poise_last_error(ctx), "JSON") != NULL);
+  def.bone_map_json = "{\"preset\": \"mixamo\"}";
+  CHECK_STATUS(poise_clip_load(ctx, default_clip(), &def, &again), POISE_ERROR_NOT_HUMANOID);
+  CHECK(strstr(poise_last_error(ctx), "Spine2") != NULL);
+  def.bone_map_json = "{\"preset\": \"cmu_motionbuilder\", \"links\": {\"hand_l\": \"NoSuchBone\"}}";
+  CHECK_STATUS(poise_clip_load(ctx, default_clip(), &def, &again), POISE_ERROR_NOT_HUMANOID);
+  CHECK(strstr(poise_last_error(ctx), "NoSuchBone") != NULL);
+  def.bone_map_json = NULL;
+  def.bone_map_file = "/no/such/map.json";
+  CHECK_STATUS(poise_clip_load(ctx, default_clip(), &def, &again), POISE_ERROR_FILE_NOT_FOUND);
+  def.bone_map_json = "{}";
+  CHECK_STATUS(poise_clip_load(ctx, default_clip(), &def, &again), POISE_ERROR_INVALID_ARGUMENT);
+  /* A caller built against the first layout (no bone map fields) still works. */
+  poise_import_def_default(&def);
+  def.struct_size = 40;
+  def.bone_map_file = "garbage that must not be read";
+  CHECK_STATUS(poise_clip_load(ctx, default_clip(), &def, &again), POISE_OK);
+  CHECK_STATUS(poise_clip_destroy(again), POISE_OK);
+
+  /* Export: written, re-importable; never over the input; bad paths are IO errors. */
+  CHECK_STATUS(poise_clip_export_gltf(clip, NULL, NULL), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_STATUS(poise_clip_export_gltf(NULL, out, NULL), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_STATUS(poise_clip_export_gltf(clip, out, NULL), POISE_OK);
+  CHECK(file_starts_with(out, "glTF"));
+  CHECK_STATUS(poise_clip_export_gltf(clip, default_clip(), NULL), POISE_ERROR_IO);
+  CHECK(strstr(poise_last_error(ctx), "input") != NULL);
+  CHECK(file_size(default_clip()) == input_size);
+  CHECK_STATUS(poise_clip_export_gltf(clip, "/no/such/dir/out.glb", NULL), POISE_ERROR_IO);
+  poise_export_def_default(&ex);
+  ex.struct_size = 4;
+  CHECK_STATUS(poise_clip_export_gltf(clip, out, &ex), POISE_ERROR_STRUCT_SIZE);
+  poise_export_def_default(&ex);
+  ex.result = (const poise_result*)(size_t)0x5550u;
+  CHECK_STATUS(poise_clip_export_gltf(clip, out, &ex), POISE_ERROR_INVALID_HANDLE);
+  CHECK_STATUS(poise_clip_load(ctx, out, NULL, &again), POISE_OK);
+  CHECK_STATUS(poise_clip_get_info(again, &ci), POISE_OK);
+  CHECK(ci.frame_count == 108 && strcmp(ci.bone_map, "cmu_motionbuilder") == 0 && strcmp(ci.unit_name, "m (glTF)") == 0);
+  CHECK_STATUS(poise_clip_destroy(again), POISE_OK);
   CHECK_STATUS(poise_clip_destroy(clip), POISE_OK);
 }
 
@@ -376,6 +566,8 @@ int main(void) {
   CHECK_STATUS(poise_context_create(NULL, &ctx), POISE_OK);
   test_clip_errors(ctx);
   test_clip(ctx);
+  test_scene(ctx);
+  test_bone_maps_and_export(ctx);
   test_cleanup(ctx);
   CHECK_STATUS(poise_context_destroy(ctx), POISE_OK);
   test_context_owns_clips();
