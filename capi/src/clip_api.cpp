@@ -1,6 +1,7 @@
 // Clips: import + retarget, and read-only views of the rig and reference they hold.
 #include <cmath>
 #include <cstddef>
+#include <filesystem>
 #include <functional>
 
 #include "capi_objects.hpp"
@@ -308,6 +309,10 @@ POISE_API poise_status poise_clip_write_report(const poise_clip* handle, const c
   return guarded(call.ctx.get(), [&]() -> poise_status {
     if (!path || !*path) return fail(call.ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_clip_write_report: path is NULL or empty");
     const Clip& c = *call.clip;
+    std::error_code ec;
+    if (std::filesystem::exists(path, ec) && std::filesystem::equivalent(path, c.source.source_path, ec))
+      return fail(call.ctx.get(), POISE_ERROR_IO, std::string("poise_clip_write_report: refusing to write '") + path +
+                                                      "': it is the input file");
     writeFileAtomically(path, reportJson(headerOf(c), c.retarget.rig, c.retarget.reference, c.retarget.quality));
     return POISE_OK;
   });

@@ -198,16 +198,16 @@ BoneMap blenderLR() {
   m.links[kHead] = bones("Head", "Head_end|Head.end");
   for (int s = 0; s < 2; ++s) {
     const std::string d = s == 0 ? ".L" : ".R", u = s == 0 ? "_L" : "_R";
-    auto n = [&](const std::string& base) { return base + d + "|" + base + u; };
+    auto n = [&](const std::string& base, const std::string& tail = "") { return base + d + tail + "|" + base + u + tail; };
     const int o = s == 0 ? 0 : kClavicleR - kClavicleL;
     const int f = s == 0 ? 0 : kThighR - kThighL;
     m.links[kClavicleL + o] = bones(n("Shoulder").c_str());
     m.links[kUpperArmL + o] = bones(n("UpperArm").c_str());
     m.links[kForearmL + o] = bones(n("LowerArm").c_str());
-    m.links[kHandL + o] = bones((n("Palm2") + "|" + n("Hand")).c_str(), (n("Middle2") + "_end|" + n("Hand") + "_end").c_str());
+    m.links[kHandL + o] = bones((n("Palm2") + "|" + n("Hand")).c_str(), (n("Middle2", "_end") + "|" + n("Hand", "_end")).c_str());
     m.links[kThighL + f] = bones(n("UpperLeg").c_str());
     m.links[kShinL + f] = bones(n("LowerLeg").c_str());
-    m.links[kFootL + f] = bones(n("Foot").c_str(), (n("Foot") + "_end|" + n("Toe")).c_str());
+    m.links[kFootL + f] = bones(n("Foot").c_str(), (n("Foot", "_end") + "|" + n("Toe")).c_str());
   }
   return m;
 }

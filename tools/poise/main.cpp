@@ -14,24 +14,35 @@ const char* kUsage =
     "usage: poise <command> [options]\n"
     "\n"
     "commands:\n"
-    "  clean [IN] [--report R.json] [--range START:END] [--cyclic] [--method penalty|relaxation]\n"
-    "        [--no-scaling] [--friction MU] [--max-iterations N] [--max-seconds S] [--mass KG]\n"
+    "  clean [IN] [--anim NAME|INDEX] [--map MAP.json] [-o OUT.glb] [--report R.json]\n"
+    "        [--range START:END] [--cyclic] [--method penalty|relaxation] [--no-scaling]\n"
+    "        [--friction MU] [--max-iterations N] [--max-seconds S] [--mass KG]\n"
     "        [--cyclic-offset YAW_DEG,DX,DZ] [--quiet]\n"
     "        import IN (default: the bundled CMU 01_01 jump), retarget it, optimize it into a\n"
-    "        physically valid motion and write the JSON report (default: <name>.report.json).\n"
+    "        physically valid motion and write the JSON report (default: <name>.report.json);\n"
+    "        -o also writes the cleaned motion on the source skeleton as glTF binary.\n"
     "        START and END are seconds of the clip; with --cyclic the range's last frame is\n"
     "        the first frame of the next cycle, unless --cyclic-offset gives the rotation about\n"
     "        vertical (degrees) and translation (m) between cycles; then every frame of the\n"
-    "        range is optimized. (-o OUT.glb: glTF export is not in this build.)\n"
-    "  retarget IN [--report R.json] [--mass KG]\n"
-    "        import and retarget only; the report holds the rig and the reference\n"
-    "  info IN [--mass KG]\n"
-    "        print the clip, the bone map and the rig it was retargeted to\n"
+    "        range is optimized.\n"
+    "  retarget IN [--anim NAME|INDEX] [--map MAP.json] [-o OUT.glb] [--report R.json] [--mass KG]\n"
+    "        import and retarget only: -o writes the retargeted reference on the source\n"
+    "        skeleton as glTF binary (a preview of the mapping); the report holds the rig and\n"
+    "        the reference (written by default when there is no -o)\n"
+    "  info IN [--json] [--anim NAME|INDEX] [--map MAP.json] [--mass KG]\n"
+    "        print the file's skeleton, animations, detected bone map, the mapping per rig\n"
+    "        link, the bones left over and the rig (--json: the same as one JSON object)\n"
     "  version\n"
-    "        print the library version\n";
+    "        print the library version\n"
+    "\n"
+    "--anim takes an animation's name or, when no animation has that name, its index.\n"
+    "--map takes a bone map JSON file (docs/ARCHITECTURE.md, \"Bone map files\"), which\n"
+    "overrides detection. Exit codes: 0 done, 1 the file could not be processed (message on\n"
+    "stderr), 2 bad usage.\n";
 
 struct Args {
-  std::string command, input, report, output;
+  std::string command, input, report, output, anim, map;
+  bool json = false;
   double mass = 70.0;
   double range_start = 0.0, range_end = 0.0;
   bool cyclic = false, scaling = true, quiet = false;
@@ -62,6 +73,12 @@ bool parse(int argc, char** argv, Args& a) {
     std::string v;
     if (s == "--report") {
       if (!next(a.report)) return false;
+    } else if (s == "--anim") {
+      if (!next(a.anim)) return false;
+    } else if (s == "--map") {
+      if (!next(a.map)) return false;
+    } else if (s == "--json") {
+      a.json = true;
     } else if (s == "--mass") {
       if (!next(v) || !number(v, a.mass)) return false;
     } else if (s == "-o" || s == "--output") {
@@ -122,13 +139,68 @@ int failWith(poise_context* ctx, poise_status s) {
   return 1;
 }
 
-poise_clip* load(poise_context* ctx, const Args& a, int& rc) {
+// --anim: a name when the file has an animation by that name, else an index.
+void chooseAnimation(const poise_scene* scene, const std::string& anim, poise_import_def& def) {
+  if (anim.empty()) return;
+  poise_scene_info info;
+  info.struct_size = sizeof info;
+  if (poise_scene_get_info(scene, &info) == POISE_OK) {
+    for (int32_t i = 0; i < info.animation_count; ++i) {
+      poise_animation_info ai;
+      ai.struct_size = sizeof ai;
+      if (poise_scene_get_animation(scene, i, &ai) == POISE_OK && anim == ai.name) {
+        def.animation_index = i;
+        return;
+      }
+    }
+  }
+  double index;
+  if (number(anim, index) && index >= 0 && index == static_cast<int32_t>(index)) def.animation_index = static_cast<int32_t>(index);
+  else def.animation_name = anim.c_str();  // no such name: the library says what there is
+}
+
+poise_clip* loadFrom(poise_context* ctx, const poise_scene* scene, const Args& a, int& rc) {
   poise_import_def def;
   poise_import_def_default(&def);
   def.total_mass = a.mass;
+  if (!a.map.empty()) def.bone_map_file = a.map.c_str();
+  chooseAnimation(scene, a.anim, def);
   poise_clip* clip = nullptr;
-  if (poise_status s = poise_clip_load(ctx, a.input.c_str(), &def, &clip)) rc = failWith(ctx, s);
+  if (poise_status s = poise_scene_load_clip(scene, &def, &clip)) rc = failWith(ctx, s);
   return clip;
+}
+
+poise_clip* load(poise_context* ctx, const Args& a, int& rc) {
+  poise_scene* scene = nullptr;
+  if (poise_status s = poise_scene_load(ctx, a.input.c_str(), &scene)) {
+    rc = failWith(ctx, s);
+    return nullptr;
+  }
+  poise_clip* clip = loadFrom(ctx, scene, a, rc);
+  poise_scene_destroy(scene);
+  return clip;
+}
+
+int exportTo(poise_context* ctx, const poise_clip* clip, const std::string& out, const poise_result* result) {
+  poise_export_def def;
+  poise_export_def_default(&def);
+  def.result = result;
+  if (poise_status s = poise_clip_export_gltf(clip, out.c_str(), &def)) return failWith(ctx, s);
+  std::printf("glTF: %s\n", out.c_str());
+  return 0;
+}
+
+std::string jsonString(const char* s) {
+  std::string out = "\"";
+  for (const unsigned char* p = reinterpret_cast<const unsigned char*>(s); *p; ++p) {
+    if (*p == '"' || *p == '\\') out += '\\', out += static_cast<char>(*p);
+    else if (*p < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", *p);
+      out += buf;
+    } else out += static_cast<char>(*p);
+  }
+  return out + "\"";
 }
 
 void printSummary(const poise_clip* clip) {
@@ -145,11 +217,20 @@ void printSummary(const poise_clip* clip) {
               rig.link_count, rig.dof, rig.height, rig.total_mass, info.retarget_max_mm, info.retarget_rms_mm);
 }
 
-int runInfo(poise_context* ctx, const Args& a) {
-  int rc = 0;
-  poise_clip* clip = load(ctx, a, rc);
-  if (!clip) return rc;
-  printSummary(clip);
+void printMapping(const poise_clip* clip) {
+  std::printf("\n%-12s %-24s %-24s %s\n", "link", "joint bone", "driver bone", "end bone / joint placement");
+  for (int32_t l = 0; l < 20; ++l) {
+    poise_link_bones lb;
+    lb.struct_size = sizeof lb;
+    if (poise_clip_get_link_bones(clip, l, &lb)) continue;
+    std::printf("%-12s %-24s %-24s", lb.link_name, lb.joint, lb.driver);
+    if (lb.end[0]) std::printf(" end %s", lb.end);
+    if (lb.toward[0]) std::printf(" %.2f of the way to %s", lb.toward_fraction, lb.toward);
+    std::printf("\n");
+  }
+}
+
+void printRig(const poise_clip* clip) {
   poise_rig_info rig;
   rig.struct_size = sizeof rig;
   poise_clip_get_rig(clip, &rig);
@@ -165,29 +246,137 @@ int runInfo(poise_context* ctx, const Args& a) {
                 li.shape == POISE_SHAPE_BOX ? "box" : "capsule", li.shape_size[0], li.shape_size[1],
                 li.shape_size[2]);
   }
-  poise_clip_info info;
-  info.struct_size = sizeof info;
-  poise_clip_get_info(clip, &info);
-  if (info.unmapped_bone_count > 0) {
-    std::printf("\nunused source bones:");
-    for (int32_t i = 0; i < info.unmapped_bone_count; ++i) {
-      const char* name = nullptr;
-      if (!poise_clip_get_unmapped_bone(clip, i, &name)) std::printf(" %s", name);
+}
+
+int runInfo(poise_context* ctx, const Args& a) {
+  poise_scene* scene = nullptr;
+  if (poise_status s = poise_scene_load(ctx, a.input.c_str(), &scene)) return failWith(ctx, s);
+  poise_scene_info si;
+  si.struct_size = sizeof si;
+  poise_scene_get_info(scene, &si);
+  int rc = 0;
+  poise_clip* clip = nullptr;
+  std::string clip_error;
+  if (si.humanoid || !a.map.empty()) {
+    poise_import_def def;
+    poise_import_def_default(&def);
+    def.total_mass = a.mass;
+    if (!a.map.empty()) def.bone_map_file = a.map.c_str();
+    chooseAnimation(scene, a.anim, def);
+    if (poise_status s = poise_scene_load_clip(scene, &def, &clip)) {
+      clip_error = std::string(poise_last_error(ctx)) + " (" + poise_status_name(s) + ")";
+      rc = 1;
     }
-    std::printf("\n");
+  } else {
+    clip_error = std::string(si.not_humanoid) + " (POISE_ERROR_NOT_HUMANOID)";
+    rc = 1;
+  }
+  poise_clip_info ci;
+  ci.struct_size = sizeof ci;
+  if (clip) poise_clip_get_info(clip, &ci);
+
+  if (a.json) {
+    std::string j = "{\"file\":" + jsonString(a.input.c_str()) + ",\"format\":" + jsonString(si.format);
+    char num[64];
+    std::snprintf(num, sizeof num, "%.9g", si.declared_unit);
+    j += ",\"declared_unit\":" + std::string(num) + ",\"meshes\":" + std::to_string(si.mesh_count) +
+         ",\"skinned_meshes\":" + std::to_string(si.skinned_mesh_count) + ",\"bones\":[";
+    for (int32_t i = 0; i < si.bone_count; ++i) {
+      poise_bone_info bi;
+      bi.struct_size = sizeof bi;
+      if (poise_scene_get_bone(scene, i, &bi)) continue;
+      j += std::string(i ? "," : "") + "{\"name\":" + jsonString(bi.name) + ",\"parent\":" + std::to_string(bi.parent) +
+           ",\"joint\":" + (bi.is_joint ? "true" : "false") + "}";
+    }
+    j += "],\"animations\":[";
+    for (int32_t i = 0; i < si.animation_count; ++i) {
+      poise_animation_info ai;
+      ai.struct_size = sizeof ai;
+      if (poise_scene_get_animation(scene, i, &ai)) continue;
+      std::snprintf(num, sizeof num, "%.6g", ai.duration);
+      j += std::string(i ? "," : "") + "{\"index\":" + std::to_string(i) + ",\"name\":" + jsonString(ai.name) +
+           ",\"duration\":" + num + ",\"channels\":" + std::to_string(ai.channel_count) + "}";
+    }
+    j += "],\"humanoid\":" + std::string(si.humanoid ? "true" : "false") + ",\"detected_bone_map\":" +
+         jsonString(si.bone_map);
+    if (!si.humanoid) j += ",\"not_humanoid\":" + jsonString(si.not_humanoid);
+    if (clip) {
+      poise_rig_info rig;
+      rig.struct_size = sizeof rig;
+      poise_clip_get_rig(clip, &rig);
+      char buf[512];
+      std::snprintf(buf, sizeof buf,
+                    ",\"clip\":{\"animation\":%s,\"animation_index\":%d,\"frames\":%d,\"rate\":%g,"
+                    "\"bone_map\":%s,\"unit\":%s,\"unit_scale\":%.9g,\"rig_height_m\":%.6g,"
+                    "\"retarget_rms_mm\":%.6g,\"retarget_max_mm\":%.6g,\"mapping\":{",
+                    jsonString(ci.animation_name).c_str(), ci.animation_index, ci.frame_count, ci.frame_rate,
+                    jsonString(ci.bone_map).c_str(), jsonString(ci.unit_name).c_str(), ci.unit_scale, rig.height,
+                    ci.retarget_rms_mm, ci.retarget_max_mm);
+      j += buf;
+      for (int32_t l = 0; l < 20; ++l) {
+        poise_link_bones lb;
+        lb.struct_size = sizeof lb;
+        if (poise_clip_get_link_bones(clip, l, &lb)) continue;
+        j += std::string(l ? "," : "") + jsonString(lb.link_name) + ":{\"joint\":" + jsonString(lb.joint) +
+             ",\"driver\":" + jsonString(lb.driver) + ",\"end\":" + jsonString(lb.end) +
+             ",\"toward\":" + jsonString(lb.toward) + "}";
+      }
+      j += "},\"unused_bones\":[";
+      for (int32_t i = 0; i < ci.unmapped_bone_count; ++i) {
+        const char* name = nullptr;
+        if (!poise_clip_get_unmapped_bone(clip, i, &name)) j += std::string(i ? "," : "") + jsonString(name);
+      }
+      j += "]}";
+    }
+    if (!clip_error.empty()) j += ",\"error\":" + jsonString(clip_error.c_str());
+    j += "}";
+    std::printf("%s\n", j.c_str());
+  } else {
+    std::printf("file: %s (%s), %d bones, %d meshes (%d skinned)", a.input.c_str(), si.format, si.bone_count,
+                si.mesh_count, si.skinned_mesh_count);
+    if (si.declared_unit > 0) std::printf(", declares %.6g m per unit", si.declared_unit);
+    std::printf("\nanimations: %d\n", si.animation_count);
+    for (int32_t i = 0; i < si.animation_count; ++i) {
+      poise_animation_info ai;
+      ai.struct_size = sizeof ai;
+      if (!poise_scene_get_animation(scene, i, &ai))
+        std::printf("  %2d  %-32s %8.3f s  %d channels\n", i, ai.name[0] ? ai.name : "(unnamed)", ai.duration,
+                    ai.channel_count);
+    }
+    if (si.humanoid) std::printf("detected bone map: %s\n", si.bone_map);
+    else std::printf("not a humanoid: %s\n", si.not_humanoid);
+    if (clip) {
+      std::printf("\n");
+      printSummary(clip);
+      printMapping(clip);
+      if (ci.unmapped_bone_count > 0) {
+        std::printf("\nbones merged into a link or left over:");
+        for (int32_t i = 0; i < ci.unmapped_bone_count; ++i) {
+          const char* name = nullptr;
+          if (!poise_clip_get_unmapped_bone(clip, i, &name)) std::printf(" %s", name);
+        }
+        std::printf("\n");
+      }
+      printRig(clip);
+    }
+    if (!clip_error.empty()) std::fprintf(stderr, "poise: %s\n", clip_error.c_str());
   }
   poise_clip_destroy(clip);
-  return 0;
+  poise_scene_destroy(scene);
+  return rc;
 }
 
 int runRetarget(poise_context* ctx, Args a) {
-  if (a.report.empty()) a.report = stem(a.input) + ".report.json";
+  if (a.report.empty() && a.output.empty()) a.report = stem(a.input) + ".report.json";
   int rc = 0;
   poise_clip* clip = load(ctx, a, rc);
   if (!clip) return rc;
   printSummary(clip);
-  if (poise_status s = poise_clip_write_report(clip, a.report.c_str())) rc = failWith(ctx, s);
-  else std::printf("report: %s\n", a.report.c_str());
+  if (!a.output.empty()) rc = exportTo(ctx, clip, a.output, nullptr);
+  if (!a.report.empty()) {
+    if (poise_status s = poise_clip_write_report(clip, a.report.c_str())) rc = failWith(ctx, s);
+    else std::printf("report: %s\n", a.report.c_str());
+  }
   poise_clip_destroy(clip);
   return rc;
 }
@@ -201,10 +390,6 @@ int32_t printProgress(void* user, const poise_progress* p) {
 }
 
 int runClean(poise_context* ctx, Args a) {
-  if (!a.output.empty()) {
-    std::fprintf(stderr, "poise: -o: glTF export is not part of this build yet; nothing would be written\n");
-    return 2;
-  }
   if (a.input.empty()) a.input = POISE_DEFAULT_CLIP;
   if (a.report.empty()) a.report = stem(a.input) + ".report.json";
   int rc = 0;
@@ -255,6 +440,7 @@ int runClean(poise_context* ctx, Args a) {
                 info.link_position_rms_mm, info.com_rms_mm, info.orientation_rms_deg);
     if (poise_status w = poise_result_write_report(result, a.report.c_str())) rc = failWith(ctx, w);
     else std::printf("report: %s\n", a.report.c_str());
+    if (!a.output.empty() && exportTo(ctx, clip, a.output, result)) rc = 1;
     if (s != POISE_OK) rc = failWith(ctx, s);
     poise_result_destroy(result);
   }
