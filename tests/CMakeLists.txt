@@ -61,3 +61,10 @@ add_test(NAME cli.clean_default_clip
   COMMAND ${CMAKE_COMMAND} -DPOISE=$<TARGET_FILE:poise_cli> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_out
           -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/clean_default.cmake)
+
+# The command-line tool on import, bone maps, export and bad input.
+add_test(NAME cli.importers_and_export
+  COMMAND ${CMAKE_COMMAND} -DPOISE=$<TARGET_FILE:poise_cli> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_importers
+          -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh
+          -DSPIDER=/usr/share/assimp/models/FBX/spider.fbx
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/importers.cmake)
