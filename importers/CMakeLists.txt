@@ -3,6 +3,7 @@
 add_library(poise_importers STATIC
   src/assimp_import.cpp
   src/gltf_channels.cpp
+  src/gltf_guard.cpp
   src/json_value.cpp
   src/sample_clip.cpp
   src/bone_map.cpp
@@ -13,6 +14,7 @@ add_library(poise_importers STATIC
   src/retarget.cpp
   src/rig_to_source.cpp
   src/gltf_writer.cpp
+  src/rig_gltf.cpp
 )
 target_include_directories(poise_importers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(poise_importers PUBLIC poise_sdk PRIVATE assimp::assimp)

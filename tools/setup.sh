@@ -14,15 +14,28 @@ PACKAGES=(
   assimp-testmodels                     # real CMU motion capture (default clip source, tests)
 )
 
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
-[ ${#missing[@]} -eq 0 ] && exit 0
+# Node.js runs the Khronos glTF-Validator in the export tests; Debian's when there is none.
+command -v node >/dev/null && command -v npm >/dev/null || missing+=(nodejs npm)
 
 SUDO=""
 [ "$(id -u)" -eq 0 ] || SUDO="sudo"
-echo "poise setup: installing ${missing[*]}"
-$SUDO apt-get update -qq
-DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
-echo "poise setup: done"
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "poise setup: installing ${missing[*]}"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+  echo "poise setup: done"
+fi
+
+# The validator itself, pinned in tools/gltf-validator/package.json (npm registry). Without it
+# the export tests still run and say that validation was skipped.
+validator="$root/tools/gltf-validator"
+if [ ! -d "$validator/node_modules/gltf-validator" ] && command -v npm >/dev/null; then
+  echo "poise setup: npm install gltf-validator"
+  (cd "$validator" && npm install --no-audit --no-fund --silent) ||
+    echo "poise setup: warning: npm install failed; glTF validation will be skipped"
+fi

@@ -336,6 +336,9 @@ typedef struct poise_export_def {
   const poise_result* result;/* NULL (default): the clip's retargeted reference; else a
                                 cleanup result of this clip (its optimized frames) */
   const char* animation_name;/* NULL: the clip's animation name (or "poise") */
+  int32_t rig_skeleton;      /* 1: write the rig itself (a node and a box per link) instead
+                                of the source skeleton, for debugging a mapping; default 0 */
+  int32_t reserved;          /* 0 */
 } poise_export_def;
 
 POISE_API void poise_export_def_default(poise_export_def* def);

@@ -14,6 +14,8 @@ POISE_API void poise_export_def_default(poise_export_def* def) {
   def->include_meshes = 1;
   def->result = nullptr;
   def->animation_name = nullptr;
+  def->rig_skeleton = 0;
+  def->reserved = 0;
 }
 
 POISE_API poise_status poise_clip_export_gltf(const poise_clip* handle, const char* path, const poise_export_def* def) {
@@ -42,7 +44,8 @@ POISE_API poise_status poise_clip_export_gltf(const poise_clip* handle, const ch
     o.include_meshes = d.include_meshes != 0;
     o.animation_name = d.animation_name && *d.animation_name ? d.animation_name
                        : clip->source.animation_name.empty() ? "poise" : clip->source.animation_name;
-    exportGltf(path, clip->scene.get(), clip->source, clip->retarget, *motion, first, o);
+    if (d.rig_skeleton) exportRigGltf(path, clip->source.source_path, clip->retarget.rig, *motion);
+    else exportGltf(path, clip->scene.get(), clip->source, clip->retarget, *motion, first, o);
     if (ctx) ctx->log(POISE_LOG_INFO, "wrote '" + std::string(path) + "'");
     return POISE_OK;
   });

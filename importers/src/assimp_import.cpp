@@ -15,6 +15,7 @@
 #include <unordered_map>
 
 #include "gltf_channels.hpp"
+#include "gltf_guard.hpp"
 #include "poise/error.hpp"
 #include "poise/importers/source_scene.hpp"
 
@@ -340,25 +341,34 @@ SourceScene readScene(const std::string& path) {
   std::error_code ec;
   if (path.empty() || !std::filesystem::is_regular_file(path, ec))
     throw Error(ErrorCode::FileNotFound, "cannot open '" + path + "': no such file");
+  const std::string format = formatOf(extensionOf(path));
+  const std::string gltf = format == "gltf" ? readBytes(path) : std::string();
+  if (format == "gltf") {
+    try {
+      guardGltf(gltf);
+    } catch (const Error& e) {
+      throw Error(e.code(), "cannot read '" + path + "': " + e.what());
+    }
+  }
   Assimp::Importer importer;
   configure(importer);
   const aiScene* scene = importer.ReadFile(path, kFlags);
   if (!scene)
     throw Error(ErrorCode::ImportFailed, "cannot read '" + path + "': " + importer.GetErrorString());
-  const std::string format = formatOf(extensionOf(path));
-  SourceScene out = fromScene(scene, format, format == "gltf" ? readBytes(path) : std::string());
+  SourceScene out = fromScene(scene, format, gltf);
   out.source_path = path;
   return out;
 }
 
 SourceScene readSceneFromMemory(const void* data, size_t size, const std::string& hint) {
   if (!data || size == 0) throw Error(ErrorCode::InvalidArgument, "empty buffer");
+  const std::string format = formatOf(hint);
+  if (format == "gltf") guardGltf(std::string(static_cast<const char*>(data), size));
   Assimp::Importer importer;
   configure(importer);
   const aiScene* scene = importer.ReadFileFromMemory(data, size, kFlags, hint.c_str());
   if (!scene)
     throw Error(ErrorCode::ImportFailed, std::string("cannot read the buffer: ") + importer.GetErrorString());
-  const std::string format = formatOf(hint);
   SourceScene out = fromScene(scene, format,
                               format == "gltf" ? std::string(static_cast<const char*>(data), size) : std::string());
   out.source_path = "<memory>";

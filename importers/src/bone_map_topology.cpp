@@ -34,11 +34,22 @@ struct Tree {
     kids.assign(n, {});
     pos.resize(n);
     std::vector<char> in(n, 1);
+    tip_only.assign(n, 0);
     for (size_t i = 0; i < n; ++i) {
       const int p = s.bones[i].parent;
       world[i] = p < 0 ? s.bones[i].rest.matrix() : world[p] * s.bones[i].rest.matrix();
       pos[i] = world[i].translation();
       if (any) in[i] = i < is_joint.size() && is_joint[i];
+    }
+    // End sites (leaves below a joint, unanimated) mark head tops, finger and toe tips.
+    if (any) {
+      std::vector<int> child_count(n, 0);
+      for (size_t i = 0; i < n; ++i)
+        if (s.bones[i].parent >= 0) ++child_count[s.bones[i].parent];
+      for (size_t i = 0; i < n; ++i) {
+        const int p = s.bones[i].parent;
+        if (!in[i] && p >= 0 && in[p] && child_count[i] == 0) in[i] = 1, tip_only[i] = 1;
+      }
     }
     Eigen::AlignedBox3d box;
     for (size_t i = 0; i < n; ++i) {
@@ -60,6 +71,7 @@ struct Tree {
     members = in;
   }
   std::vector<char> members;
+  std::vector<char> tip_only;  // an end site: marks where a chain ends, moves with its parent
 
   double len(int a, int b) const { return (pos[a] - pos[b]).norm(); }
   bool coincident(int a, int b) const { return len(a, b) < kCoincident * size; }
@@ -128,6 +140,7 @@ bool armFrom(const Tree& t, int start, int chest, Arm& arm) {
   for (h = 2; h < c.size(); ++h)
     if (t.kids[c[h]].size() != 1) break;
   if (h >= c.size()) return false;
+  if (h > 2 && t.tip_only[c[h]]) --h;  // the chain ends in an end site: the hand is above it
   while (h > 2 && t.coincident(c[h], c[h - 1])) --h;
   arm.hand = c[h], arm.fore = c[h - 1], arm.upper = c[h - 2];
   arm.clavicle = h >= 3 ? c[h - 3] : chest;  // no clavicle bone: the chest's joint stands for it
@@ -214,7 +227,8 @@ BoneMap topologyBoneMap(const SourceSkeleton& skeleton, const std::vector<char>&
       std::vector<Leg> legs;
       for (int c : t.kids[hip]) {
         Leg l;
-        if (c != s && legFrom(t, c, l) && (t.pos[l.foot] - t.pos[hip]).dot(up) < 0.0) legs.push_back(l);
+        // Legs hang down along the spine's axis: a quadruped's hind legs do not.
+        if (c != s && legFrom(t, c, l) && (t.pos[l.foot] - t.pos[hip]).dot(up) < -0.5 * l.length) legs.push_back(l);
       }
       if (arms.size() < 2 || legs.size() < 2) continue;
       auto longest = [](auto& v) {

@@ -143,6 +143,11 @@ SourceClip sampleClip(const SourceScene& scene, const ImportOptions& o) {
   // Times often come as float (glTF): a last key a hair before its frame still counts.
   clip.frames = 1 + static_cast<int>(std::floor(duration * o.sample_rate + 1e-3));
 
+  // 20 million bone transforms (1.6 GB) is past any real clip (half an hour of a 100-bone
+  // skeleton at 60 Hz is 10.8 million): a larger request is a broken or hostile file.
+  if (static_cast<double>(clip.frames) * static_cast<double>(clip.skeleton.bones.size()) > 2e7)
+    throw Error(ErrorCode::ImportFailed, "the animation is too long to sample (" + std::to_string(clip.frames) +
+                                             " frames x " + std::to_string(clip.skeleton.bones.size()) + " bones)");
   std::vector<const NodeChannel*> channel_of(scene.raw_nodes.size(), nullptr);
   for (const NodeChannel& ch : anim.channels)
     if (ch.node >= 0 && ch.node < static_cast<int>(channel_of.size())) channel_of[ch.node] = &ch;

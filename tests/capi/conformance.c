@@ -93,7 +93,8 @@ static void test_abi_layout(void) {
   CHECK(sizeof(poise_animation_info) == 152);
   CHECK(offsetof(poise_animation_info, name) == 24);
   CHECK(sizeof(poise_bone_info) == 144);
-  CHECK(sizeof(poise_export_def) == 24);
+  CHECK(sizeof(poise_export_def) == 32);
+  CHECK(offsetof(poise_export_def, rig_skeleton) == 24);
   CHECK(offsetof(poise_export_def, result) == 8);
   CHECK(sizeof(poise_rig_info) == 64);
   CHECK(offsetof(poise_rig_info, rest_com) == 40);
@@ -533,6 +534,11 @@ static void test_bone_maps_and_export(poise_context* ctx) {
   poise_export_def_default(&ex);
   ex.result = (const poise_result*)(size_t)0x5550u;
   CHECK_STATUS(poise_clip_export_gltf(clip, out, &ex), POISE_ERROR_INVALID_HANDLE);
+  poise_export_def_default(&ex);
+  ex.rig_skeleton = 1;
+  CHECK_STATUS(poise_clip_export_gltf(clip, POISE_TEST_OUT "/conformance_rig.glb", &ex), POISE_OK);
+  CHECK(file_starts_with(POISE_TEST_OUT "/conformance_rig.glb", "glTF"));
+  CHECK_STATUS(poise_clip_export_gltf(clip, default_clip(), &ex), POISE_ERROR_IO);
   CHECK_STATUS(poise_clip_load(ctx, out, NULL, &again), POISE_OK);
   CHECK_STATUS(poise_clip_get_info(again, &ci), POISE_OK);
   CHECK(ci.frame_count == 108 && strcmp(ci.bone_map, "cmu_motionbuilder") == 0 && strcmp(ci.unit_name, "m (glTF)") == 0);

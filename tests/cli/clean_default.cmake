@@ -19,7 +19,7 @@ if(NOT frames EQUAL 108 OR NOT links EQUAL 20 OR NOT bone_map STREQUAL "cmu_moti
 endif()
 
 # A short window of the default clip through the whole cleanup, with the fixed report keys.
-execute_process(COMMAND ${POISE} clean --range 0:0.15 --report ${OUT}/short.json --quiet
+execute_process(COMMAND ${POISE} clean --range 0:0.15 --report ${OUT}/short.json -o ${OUT}/short.glb --quiet
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "poise clean --range 0:0.15 failed (${rc}): ${out} ${err}")
@@ -47,12 +47,17 @@ execute_process(COMMAND ${POISE} clean ${OUT}/missing.bvh --report ${OUT}/missin
 if(NOT rc EQUAL 1 OR NOT err MATCHES "no such file" OR EXISTS ${OUT}/missing.json)
   message(FATAL_ERROR "missing input not reported properly (${rc}): ${err}")
 endif()
-# Bad usage exits 2; so does asking for the glTF export this build lacks.
+# The cleaned frames on the source skeleton, as glTF binary.
+file(READ ${OUT}/short.glb magic LIMIT 4 HEX)
+if(NOT magic STREQUAL "676c5446")
+  message(FATAL_ERROR "poise clean -o did not write a .glb")
+endif()
+# Bad usage exits 2.
 execute_process(COMMAND ${POISE} clean --bogus RESULT_VARIABLE rc ERROR_QUIET)
 if(NOT rc EQUAL 2)
   message(FATAL_ERROR "bad usage should exit 2, got ${rc}")
 endif()
-execute_process(COMMAND ${POISE} clean -o ${OUT}/x.glb RESULT_VARIABLE rc ERROR_QUIET)
-if(NOT rc EQUAL 2 OR EXISTS ${OUT}/x.glb)
-  message(FATAL_ERROR "-o should be refused in this build, got ${rc}")
+execute_process(COMMAND ${POISE} clean --anim RESULT_VARIABLE rc ERROR_QUIET)
+if(NOT rc EQUAL 2)
+  message(FATAL_ERROR "--anim without a value should exit 2, got ${rc}")
 endif()

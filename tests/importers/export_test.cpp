@@ -116,3 +116,22 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 }  // namespace
+
+TEST(Export, RigSkeletonForDebuggingIsValidAndFollowsTheLinks) {
+  SourceClip clip = importClip(defaultClip());
+  const RetargetResult r = retarget(clip, detectBoneMap(clip.skeleton));
+  const std::string out = outDir() + "/rig_cmu_01_01_jump.glb";
+  exportRigGltf(out, clip.source_path, r.rig, r.reference);
+  const SourceScene back = readScene(out);
+  EXPECT_EQ(back.meshes.size(), static_cast<size_t>(kLinkCount)) << "a box per link";
+  SourceClip rig_clip = sampleClip(back);
+  ASSERT_EQ(rig_clip.frames, r.reference.frames());
+  const int hand = rig_clip.skeleton.find("hand_l");
+  ASSERT_GE(hand, 0);
+  for (int t : {0, 40, 107})
+    EXPECT_LT((rig_clip.worldAt(t)[hand].translation() - r.reference.pose(t, kHandL).p).norm(), 1e-4);
+  std::string line;
+  const int errors = validatorErrors(out, line);
+  if (errors < 0) GTEST_SKIP() << "glTF-Validator not run: " << line;
+  EXPECT_EQ(errors, 0) << line;
+}

@@ -20,12 +20,14 @@ const char* kUsage =
     "        [--cyclic-offset YAW_DEG,DX,DZ] [--quiet]\n"
     "        import IN (default: the bundled CMU 01_01 jump), retarget it, optimize it into a\n"
     "        physically valid motion and write the JSON report (default: <name>.report.json);\n"
-    "        -o also writes the cleaned motion on the source skeleton as glTF binary.\n"
+    "        -o also writes the cleaned motion on the source skeleton as glTF binary\n"
+    "        (--rig-skeleton: the rig itself, a box per link, for debugging).\n"
     "        START and END are seconds of the clip; with --cyclic the range's last frame is\n"
     "        the first frame of the next cycle, unless --cyclic-offset gives the rotation about\n"
     "        vertical (degrees) and translation (m) between cycles; then every frame of the\n"
     "        range is optimized.\n"
-    "  retarget IN [--anim NAME|INDEX] [--map MAP.json] [-o OUT.glb] [--report R.json] [--mass KG]\n"
+    "  retarget IN [--anim NAME|INDEX] [--map MAP.json] [-o OUT.glb [--rig-skeleton]]\n"
+    "        [--report R.json] [--mass KG]\n"
     "        import and retarget only: -o writes the retargeted reference on the source\n"
     "        skeleton as glTF binary (a preview of the mapping); the report holds the rig and\n"
     "        the reference (written by default when there is no -o)\n"
@@ -42,7 +44,7 @@ const char* kUsage =
 
 struct Args {
   std::string command, input, report, output, anim, map;
-  bool json = false;
+  bool json = false, rig_skeleton = false;
   double mass = 70.0;
   double range_start = 0.0, range_end = 0.0;
   bool cyclic = false, scaling = true, quiet = false;
@@ -79,6 +81,8 @@ bool parse(int argc, char** argv, Args& a) {
       if (!next(a.map)) return false;
     } else if (s == "--json") {
       a.json = true;
+    } else if (s == "--rig-skeleton") {
+      a.rig_skeleton = true;
     } else if (s == "--mass") {
       if (!next(v) || !number(v, a.mass)) return false;
     } else if (s == "-o" || s == "--output") {
@@ -181,10 +185,12 @@ poise_clip* load(poise_context* ctx, const Args& a, int& rc) {
   return clip;
 }
 
-int exportTo(poise_context* ctx, const poise_clip* clip, const std::string& out, const poise_result* result) {
+int exportTo(poise_context* ctx, const poise_clip* clip, const std::string& out, const poise_result* result,
+             bool rig_skeleton) {
   poise_export_def def;
   poise_export_def_default(&def);
   def.result = result;
+  def.rig_skeleton = rig_skeleton ? 1 : 0;
   if (poise_status s = poise_clip_export_gltf(clip, out.c_str(), &def)) return failWith(ctx, s);
   std::printf("glTF: %s\n", out.c_str());
   return 0;
@@ -372,7 +378,7 @@ int runRetarget(poise_context* ctx, Args a) {
   poise_clip* clip = load(ctx, a, rc);
   if (!clip) return rc;
   printSummary(clip);
-  if (!a.output.empty()) rc = exportTo(ctx, clip, a.output, nullptr);
+  if (!a.output.empty()) rc = exportTo(ctx, clip, a.output, nullptr, a.rig_skeleton);
   if (!a.report.empty()) {
     if (poise_status s = poise_clip_write_report(clip, a.report.c_str())) rc = failWith(ctx, s);
     else std::printf("report: %s\n", a.report.c_str());
@@ -440,7 +446,7 @@ int runClean(poise_context* ctx, Args a) {
                 info.link_position_rms_mm, info.com_rms_mm, info.orientation_rms_deg);
     if (poise_status w = poise_result_write_report(result, a.report.c_str())) rc = failWith(ctx, w);
     else std::printf("report: %s\n", a.report.c_str());
-    if (!a.output.empty() && exportTo(ctx, clip, a.output, result)) rc = 1;
+    if (!a.output.empty() && exportTo(ctx, clip, a.output, result, a.rig_skeleton)) rc = 1;
     if (s != POISE_OK) rc = failWith(ctx, s);
     poise_result_destroy(result);
   }

@@ -31,6 +31,12 @@ struct GltfExportOptions {
 std::string gltfBinary(const SourceScene* scene, const SourceClip& clip, const std::vector<BoneTransform>& locals,
                        int frames, double dt, const GltfExportOptions& options = {});
 
+// The rig itself (a node and a box per link, at the link COMs) moving along `motion`, for
+// debugging a mapping.
+std::string rigGltfBinary(const Rig& rig, const LinkTrajectory& motion, const std::string& animation_name = "rig");
+// The same written atomically to `path`, which must not be `input_path`.
+void exportRigGltf(const std::string& path, const std::string& input_path, const Rig& rig, const LinkTrajectory& motion);
+
 // gltfBinary of sourcePoseFromRig, written atomically to `path`. Throws Error(IoFailed)
 // when `path` is the clip's own source file or cannot be written, InvalidArgument on an
 // empty motion.
