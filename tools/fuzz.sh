@@ -27,7 +27,8 @@ seed 0 /usr/share/assimp/models/BVH/Boxing_Toes.bvh
 seed 4 /usr/share/assimp/models/Collada/duck.dae
 start=$(date +%s)
 set +e
-"$build/bin/poise_import_fuzzer" "$build/corpus" -max_total_time="$seconds" -max_len=200000 -timeout=20 \
+# Leaks off at exit too, or LSan's exit report of assimp's leaks is taken for a crash.
+ASAN_OPTIONS="detect_leaks=0${ASAN_OPTIONS:+:$ASAN_OPTIONS}" "$build/bin/poise_import_fuzzer" "$build/corpus" -max_total_time="$seconds" -max_len=200000 -timeout=20 \
   -rss_limit_mb=4096 -detect_leaks=0 -artifact_prefix="$build/findings/" -print_final_stats=1 2>&1 | tail -25
 rc=${PIPESTATUS[0]}
 set -e
