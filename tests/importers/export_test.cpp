@@ -107,6 +107,7 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"shared", "RobotExpressive.glb", "Idle", true},
                       Case{"shared", "RobotExpressive.glb", "Walking", true},
                       Case{"shared", "RobotExpressive.glb", "Running", true},
+                      Case{"models", "BVH/01_01.bvh"}, Case{"models", "BVH/01_03.bvh"},
                       Case{"models", "BVH/Boxing_Toes.bvh"}),
     [](const ::testing::TestParamInfo<Case>& info) {
       std::string n = std::string(info.param.file) + "_" + info.param.animation;
