@@ -136,3 +136,58 @@ TEST(Export, RigSkeletonForDebuggingIsValidAndFollowsTheLinks) {
   if (errors < 0) GTEST_SKIP() << "glTF-Validator not run: " << line;
   EXPECT_EQ(errors, 0) << line;
 }
+
+// The exported character skins to the same vertices as the source, frame by frame: joints
+// remapped, inverse bind matrices kept, weights renormalized (compared with the source's
+// weights renormalized the same way; the sample files' own weights do not sum to 1).
+TEST(Export, SkinnedMeshPlaysAsTheSameCharacter) {
+  for (const char* file : {"CesiumMan.glb", "RobotExpressive.glb"}) {
+    const std::string path = std::string(POISE_SHARED_DATA) + "/" + file;
+    if (!std::filesystem::exists(path)) GTEST_SKIP() << "needs " << path << "; not present here";
+    const SourceScene scene = readScene(path);
+    ImportOptions o;
+    o.animation_name = std::string(file) == "RobotExpressive.glb" ? "Walking" : "";
+    SourceClip clip = sampleClip(scene, o);
+    const RetargetResult r = retarget(clip, detectBoneMap(scene.skeleton, scene.is_joint));
+    const std::string out = outDir() + "/skin_" + file;
+    exportGltf(out, &scene, clip, r, r.reference);
+    const SourceScene back = readScene(out);
+    SourceClip back_clip = sampleClip(back);
+    ASSERT_EQ(back.meshes.size(), scene.meshes.size());
+    // Skinned vertex in rig space (metres, Y up): sum_k w_k * world(joint_k) * ibm_k * v.
+    auto skin = [](const SourceMesh& m, const std::vector<Eigen::Affine3d>& world, size_t v) {
+      const auto& w = m.vertex_weights[v];
+      const double sum = w[0] + w[1] + w[2] + w[3];
+      Eigen::Vector3d p = Eigen::Vector3d::Zero();
+      for (int k = 0; k < 4; ++k) {
+        if (w[k] <= 0.0f) continue;
+        const int j = m.vertex_joints[v][k];
+        const Eigen::Affine3d& joint = world[m.joints[j]];
+        p += (w[k] / sum) * (joint * (Eigen::Affine3d(m.inverse_bind[j]) * m.positions[v].cast<double>()));
+      }
+      return p;
+    };
+    double worst = 0.0;
+    size_t checked = 0;
+    for (int t : {0, clip.frames / 2, clip.frames - 1}) {
+      // Both in rig space: the source through its clip's to_rig_space, the export through
+      // its units root node. Each mesh's joints index its own skeleton.
+      const auto src = clip.worldAt(t);
+      const auto dst = back_clip.worldAt(t);
+      for (size_t mi = 0; mi < scene.meshes.size(); ++mi) {
+        const SourceMesh& a = scene.meshes[mi];
+        const SourceMesh& b = back.meshes[mi];
+        if (a.joints.empty()) continue;
+        ASSERT_EQ(a.positions.size(), b.positions.size());
+        for (size_t v = 0; v < a.positions.size(); v += 7, ++checked) {
+          const Eigen::Vector3d pa = skin(a, src, v);
+          const Eigen::Vector3d pb = skin(b, dst, v);
+          worst = std::max(worst, (pa - pb).norm());
+        }
+      }
+    }
+    std::printf("[skin] %s: %zu skinned vertex samples, worst distance %.3g mm\n", file, checked, 1000.0 * worst);
+    EXPECT_GT(checked, 100u);
+    EXPECT_LT(worst, 1e-4) << file;
+  }
+}
