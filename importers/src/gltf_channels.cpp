@@ -32,12 +32,52 @@ bool splitGlb(const std::string& bytes, std::string& json, std::string& bin) {
   return true;
 }
 
-// Float components of accessor `index`, when it lives in the .glb's own binary chunk.
-bool readFloats(const JsonValue& doc, const std::string& bin, int index, int components, std::vector<float>& out) {
+std::string base64(const std::string& in) {
+  auto value = [](char c) -> int {
+    if (c >= 'A' && c <= 'Z') return c - 'A';
+    if (c >= 'a' && c <= 'z') return c - 'a' + 26;
+    if (c >= '0' && c <= '9') return c - '0' + 52;
+    return c == '+' ? 62 : c == '/' ? 63 : -1;
+  };
+  std::string out;
+  int acc = 0, bits = 0;
+  for (char c : in) {
+    const int v = value(c);
+    if (v < 0) continue;  // padding, line breaks
+    acc = (acc << 6) | v;
+    bits += 6;
+    if (bits >= 8) {
+      bits -= 8;
+      out += static_cast<char>((acc >> bits) & 0xFF);
+    }
+  }
+  return out;
+}
+
+// The bytes of every buffer we can reach without the file system: the .glb's binary chunk
+// and base64 data URIs. External files stay empty (their channels keep assimp's keys).
+std::vector<std::string> buffersOf(const JsonValue& doc, const std::string& bin) {
+  std::vector<std::string> out;
+  for (const JsonValue& b : doc["buffers"].items()) {
+    const std::string& uri = b["uri"].string();
+    const size_t comma = uri.find(',');
+    if (!b.has("uri")) out.push_back(out.empty() ? bin : std::string());
+    else if (uri.rfind("data:", 0) == 0 && comma != std::string::npos && uri.find(";base64") < comma)
+      out.push_back(base64(uri.substr(comma + 1)));
+    else out.emplace_back();
+  }
+  return out;
+}
+
+// Float components of accessor `index`, from a buffer we hold.
+bool readFloats(const JsonValue& doc, const std::vector<std::string>& buffers, int index, int components,
+                std::vector<float>& out) {
   const JsonValue& acc = doc["accessors"][static_cast<size_t>(index)];
   if (!acc.isObject() || acc["componentType"].number() != 5126 || !acc["bufferView"].isNumber()) return false;
   const JsonValue& view = doc["bufferViews"][static_cast<size_t>(acc["bufferView"].number())];
-  if (!view.isObject() || view["buffer"].number() != 0 || doc["buffers"][size_t{0}].has("uri")) return false;
+  const double buffer = view["buffer"].number(-1);
+  if (!view.isObject() || !(buffer >= 0) || buffer >= buffers.size()) return false;
+  const std::string& bin = buffers[static_cast<size_t>(buffer)];
   const double count = acc["count"].number(-1);
   if (!(count >= 0 && count < 1e8)) return false;
   const size_t stride = view.has("byteStride") ? static_cast<size_t>(view["byteStride"].number()) : 4u * components;
@@ -55,8 +95,8 @@ KeyInterpolation modeOf(const std::string& s) {
   return KeyInterpolation::Linear;
 }
 
-void applyCubic(const JsonValue& doc, const std::string& bin, const JsonValue& sampler, const std::string& path,
-                NodeChannel& ch) {
+void applyCubic(const JsonValue& doc, const std::vector<std::string>& bin, const JsonValue& sampler,
+                const std::string& path, NodeChannel& ch) {
   const int comps = path == "rotation" ? 4 : 3;
   std::vector<float> t, v;
   if (!readFloats(doc, bin, static_cast<int>(sampler["input"].number(-1)), 1, t) ||
@@ -107,6 +147,7 @@ void applyGltfInterpolation(const std::string& bytes, SourceScene& scene,
   }
   const auto& anims = doc["animations"].items();
   if (anims.size() != scene.animations.size()) return;
+  const std::vector<std::string> buffers = buffersOf(doc, bin);
   for (size_t a = 0; a < anims.size(); ++a) {
     for (const JsonValue& c : anims[a]["channels"].items()) {
       const JsonValue& target = c["target"];
@@ -122,7 +163,7 @@ void applyGltfInterpolation(const std::string& bytes, SourceScene& scene,
       for (NodeChannel& ch : scene.animations[a].channels) {
         if (ch.node != raw) continue;
         if (mode == KeyInterpolation::CubicSpline) {
-          applyCubic(doc, bin, sampler, path, ch);
+          applyCubic(doc, buffers, sampler, path, ch);
         } else if (path == "translation") {
           ch.position_interpolation = mode;
         } else if (path == "rotation") {

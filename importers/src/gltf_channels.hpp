@@ -1,6 +1,7 @@
 // glTF sampler interpolation, which assimp 5.2 drops: it hands every channel over as linear
 // keys. Reads the file's own JSON (and, for .glb, its binary chunk) to mark STEP channels and
-// to give CUBICSPLINE channels their keys and tangents.
+// to give CUBICSPLINE channels their keys and tangents (from the .glb's binary chunk or base64
+// data URIs; a .gltf's external buffers are not read, and those channels stay linear).
 #pragma once
 #include <functional>
 #include <string>

@@ -191,3 +191,35 @@ TEST(Export, SkinnedMeshPlaysAsTheSameCharacter) {
     EXPECT_LT(worst, 1e-4) << file;
   }
 }
+
+// The export takes any link trajectory of the rig (later: the cleaned result), not only the
+// reference it came from: an edited motion (forearm bent 17 degrees more, pelvis 5 cm to the
+// side) re-imports as exactly that motion.
+TEST(Export, AnEditedLinkTrajectoryComesBackAsEdited) {
+  const SourceScene scene = readScene(defaultClip());
+  SourceClip clip = sampleClip(scene);
+  const BoneMap map = detectBoneMap(scene.skeleton, scene.is_joint);
+  const RetargetResult r = retarget(clip, map);
+  LinkTrajectory edited(r.reference.frames(), r.reference.dt());
+  for (int t = 0; t < edited.frames(); ++t) {
+    JointPose jp = jointPoseFromLinks(r.rig, r.reference.frame(t));
+    jp.rotation[kForearmL - 1] = jp.rotation[kForearmL - 1] * Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()));
+    jp.root_position.x() += 0.05;
+    edited.setFrame(t, forwardKinematics(r.rig, jp));
+  }
+  const std::string out = outDir() + "/edited_cmu_01_01_jump.glb";
+  exportGltf(out, &scene, clip, r, edited);
+  SourceClip back = importClip(out);
+  const RetargetResult rb = retarget(back, detectBoneMap(back.skeleton));
+  ASSERT_EQ(rb.reference.frames(), edited.frames());
+  double pos_mm = 0.0, rot_deg = 0.0, moved_mm = 0.0;
+  for (int t = 0; t < edited.frames(); ++t)
+    for (int l = 0; l < kLinkCount; ++l) {
+      pos_mm = std::max(pos_mm, 1000.0 * (rb.reference.pose(t, l).p - edited.pose(t, l).p).norm());
+      rot_deg = std::max(rot_deg, rb.reference.pose(t, l).q.angularDistance(edited.pose(t, l).q) * 180.0 / M_PI);
+      moved_mm = std::max(moved_mm, 1000.0 * (edited.pose(t, l).p - r.reference.pose(t, l).p).norm());
+    }
+  EXPECT_GT(moved_mm, 50.0) << "the edit is real";
+  EXPECT_LT(pos_mm, 0.1);
+  EXPECT_LT(rot_deg, 0.01);
+}

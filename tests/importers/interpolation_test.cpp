@@ -12,7 +12,23 @@ namespace {
 
 // A one-node .glb whose translation has two keys (t = 0 and 1 s) with `interpolation`.
 // For CUBICSPLINE the output holds in-tangent, value, out-tangent per key.
-std::string oneNodeGlb(const std::string& interpolation) {
+std::string toBase64(const std::string& in) {
+  static const char* t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (size_t i = 0; i < in.size(); i += 3) {
+    uint32_t v = static_cast<uint8_t>(in[i]) << 16;
+    if (i + 1 < in.size()) v |= static_cast<uint8_t>(in[i + 1]) << 8;
+    if (i + 2 < in.size()) v |= static_cast<uint8_t>(in[i + 2]);
+    out += t[(v >> 18) & 63];
+    out += t[(v >> 12) & 63];
+    out += i + 1 < in.size() ? t[(v >> 6) & 63] : '=';
+    out += i + 2 < in.size() ? t[v & 63] : '=';
+  }
+  return out;
+}
+
+// As a .gltf (text) with its buffer in a base64 data URI when `text`, else as a .glb.
+std::string oneNodeGltf(const std::string& interpolation, bool text) {
   const bool cubic = interpolation == "CUBICSPLINE";
   std::vector<float> times = {0.0f, 1.0f};
   std::vector<float> values = cubic ? std::vector<float>{0, 0, 0, 0, 0, 0, 2, 0, 0,    // key 0: in, value, out
@@ -23,13 +39,15 @@ std::string oneNodeGlb(const std::string& interpolation) {
   bin.append(reinterpret_cast<const char*>(values.data()), values.size() * 4);
   const std::string json =
       "{\"asset\":{\"version\":\"2.0\"},\"scene\":0,\"scenes\":[{\"nodes\":[0]}],\"nodes\":[{\"name\":\"N\"}],"
-      "\"buffers\":[{\"byteLength\":" + std::to_string(bin.size()) + "}],"
+      "\"buffers\":[{\"byteLength\":" + std::to_string(bin.size()) +
+      (text ? ",\"uri\":\"data:application/octet-stream;base64," + toBase64(bin) + "\"" : std::string()) + "}],"
       "\"bufferViews\":[{\"buffer\":0,\"byteOffset\":0,\"byteLength\":8},{\"buffer\":0,\"byteOffset\":" +
       std::to_string(values_at) + ",\"byteLength\":" + std::to_string(values.size() * 4) + "}],"
       "\"accessors\":[{\"bufferView\":0,\"componentType\":5126,\"count\":2,\"type\":\"SCALAR\",\"min\":[0],\"max\":[1]},"
       "{\"bufferView\":1,\"componentType\":5126,\"count\":" + std::to_string(values.size() / 3) + ",\"type\":\"VEC3\"}],"
       "\"animations\":[{\"name\":\"A\",\"samplers\":[{\"input\":0,\"output\":1,\"interpolation\":\"" + interpolation +
       "\"}],\"channels\":[{\"sampler\":0,\"target\":{\"node\":0,\"path\":\"translation\"}}]}]}";
+  if (text) return json;
   std::string j = json;
   while (j.size() % 4) j += ' ';
   std::string out = "glTF";
@@ -50,11 +68,11 @@ double xAt(const SourceClip& clip, double t) {
   return clip.at(static_cast<int>(std::lround(t * clip.rate)), node).translation.x();
 }
 
-SourceClip sampled(const std::string& interpolation) {
-  const std::string glb = oneNodeGlb(interpolation);
+SourceClip sampled(const std::string& interpolation, bool text = false) {
+  const std::string file = oneNodeGltf(interpolation, text);
   ImportOptions o;
   o.sample_rate = 4.0;  // frames at 0, 0.25, 0.5, 0.75, 1
-  return importClipFromMemory(glb.data(), glb.size(), "glb", o);
+  return importClipFromMemory(file.data(), file.size(), text ? "gltf" : "glb", o);
 }
 
 }  // namespace
@@ -67,7 +85,8 @@ TEST(Interpolation, LinearStepAndCubicSplineAsTheFileSays) {
   EXPECT_NEAR(xAt(step, 0.25), 0.0, 1e-9);
   EXPECT_NEAR(xAt(step, 0.75), 0.0, 1e-9) << "STEP holds the key until the next one";
   EXPECT_NEAR(xAt(step, 1.0), 1.0, 1e-9);
-  const SourceClip cubic = sampled("CUBICSPLINE");
+  for (bool text : {false, true}) {
+  const SourceClip cubic = sampled("CUBICSPLINE", text);
   // p(s) = (2s^3-3s^2+1) p0 + (s^3-2s^2+s) dt m0 + (-2s^3+3s^2) p1 + (s^3-s^2) dt m1,
   // with p0 = 0, out-tangent m0 = 2, p1 = 1, in-tangent m1 = 0, dt = 1.
   for (double s : {0.25, 0.5, 0.75}) {
@@ -75,6 +94,9 @@ TEST(Interpolation, LinearStepAndCubicSplineAsTheFileSays) {
     EXPECT_NEAR(xAt(cubic, s), expected, 1e-6) << "s = " << s;
   }
   EXPECT_NEAR(xAt(cubic, 1.0), 1.0, 1e-6);
+  }
+  const SourceClip step_text = sampled("STEP", true);
+  EXPECT_NEAR(xAt(step_text, 0.75), 0.0, 1e-9) << ".gltf with a data URI";
 }
 
 // assimp's FBX pivot helpers ("<bone>_$AssimpFbx$_<kind>") are folded into the bone below
