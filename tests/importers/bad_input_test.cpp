@@ -153,6 +153,10 @@ TEST(BadInput, ExportNeverOverwritesTheInputAndReportsBadPaths) {
   EXPECT_EQ(errorOf([&] { exportGltf(alias, &scene, clip, r, r.reference); }).first, ErrorCode::IoFailed);
   EXPECT_EQ(errorOf([&] { exportGltf("/no/such/dir/out.glb", &scene, clip, r, r.reference); }).first, ErrorCode::IoFailed);
   EXPECT_EQ(errorOf([&] { exportGltf("", &scene, clip, r, r.reference); }).first, ErrorCode::InvalidArgument);
+  // A folder, and a path below a regular file, cannot be written either (root ignores
+  // permission bits, so these stand for an unwritable place).
+  EXPECT_EQ(errorOf([&] { exportGltf(out(""), &scene, clip, r, r.reference); }).first, ErrorCode::IoFailed);
+  EXPECT_EQ(errorOf([&] { exportGltf(copy + "/x.glb", &scene, clip, r, r.reference); }).first, ErrorCode::IoFailed);
   // A failed write leaves an existing output as it was.
   const std::string existing = out("existing.glb");
   std::filesystem::create_directories(existing + ".poise-tmp");  // the temporary name cannot be made
