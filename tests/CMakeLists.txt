@@ -69,3 +69,9 @@ add_test(NAME cli.importers_and_export
           -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh
           -DSPIDER=/usr/share/assimp/models/FBX/spider.fbx
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/importers.cmake)
+
+# The C sample that lists animations and exports glTF, end to end.
+add_test(NAME samples.retarget_to_gltf
+  COMMAND sample_retarget_to_gltf ${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh
+          ${CMAKE_CURRENT_BINARY_DIR}/test_out/sample_jump.glb 0)
+set_tests_properties(samples.retarget_to_gltf PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*sample_jump.glb")
