@@ -39,6 +39,8 @@ POISE_API poise_status poise_clip_export_gltf(const poise_clip* handle, const ch
         return fail(ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_clip_export_gltf: def->result was not cleaned from this clip");
       motion = &result->cleanup.solution.trajectory;
       first = result->first_frame;
+      // Results share the reference's ground here; a cleanup that re-grounds its range must
+      // pass its shift as GltfExportOptions::ground_shift, or the export floats or sinks.
     }
     GltfExportOptions o;
     o.include_meshes = d.include_meshes != 0;

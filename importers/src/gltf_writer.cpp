@@ -416,7 +416,7 @@ void exportGltf(const std::string& path, const SourceScene* scene, const SourceC
   const std::string& input = clip.source_path;
   if (!input.empty() && std::filesystem::exists(path, ec) && std::filesystem::equivalent(path, input, ec))
     throw Error(ErrorCode::IoFailed, "refusing to write '" + path + "': it is the input file");
-  const std::vector<BoneTransform> locals = sourcePoseFromRig(clip, rt, motion, first_clip_frame);
+  const std::vector<BoneTransform> locals = sourcePoseFromRig(clip, rt, motion, first_clip_frame, options.ground_shift);
   writeFileAtomically(path, gltfBinary(scene, clip, locals, motion.frames(), motion.dt(), options));
 }
 

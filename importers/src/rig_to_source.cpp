@@ -19,7 +19,8 @@ Eigen::Quaterniond polar(const Eigen::Affine3d& m) {
 }  // namespace
 
 std::vector<BoneTransform> sourcePoseFromRig(const SourceClip& clip, const RetargetResult& rt,
-                                             const LinkTrajectory& motion, int first_clip_frame) {
+                                             const LinkTrajectory& motion, int first_clip_frame,
+                                             double ground_shift) {
   const ResolvedBoneMap m = resolveBoneMap(clip.skeleton, rt.map);
   if (!m.missing.empty()) throw Error(ErrorCode::NotHumanoid, "the bone map does not fit the clip's skeleton");
   if (motion.frames() < 1) throw Error(ErrorCode::InvalidArgument, "the motion has no frames");
@@ -41,7 +42,7 @@ std::vector<BoneTransform> sourcePoseFromRig(const SourceClip& clip, const Retar
     const int src = std::clamp(first_clip_frame + t, 0, clip.frames - 1);
     const LinkPose& pelvis = motion.pose(t, kPelvis);
     Eigen::Vector3d root_rig = pelvis.p - pelvis.q * root_to_com;
-    root_rig.y() -= rt.ground_offset;
+    root_rig.y() -= rt.ground_offset + ground_shift;
     const Eigen::Vector3d root_file = to_file * root_rig;
     for (size_t b = 0; b < nb; ++b) {
       BoneTransform local = clip.at(src, static_cast<int>(b));

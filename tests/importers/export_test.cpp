@@ -223,3 +223,22 @@ TEST(Export, AnEditedLinkTrajectoryComesBackAsEdited) {
   EXPECT_LT(pos_mm, 0.1);
   EXPECT_LT(rot_deg, 0.01);
 }
+
+// A motion re-grounded by +10 cm (as a cleanup of a range may do) goes back to the source's
+// coordinates when the shift is passed along.
+TEST(Export, GroundShiftOfTheMotionIsTakenOut) {
+  const SourceScene scene = readScene(defaultClip());
+  SourceClip clip = sampleClip(scene);
+  const RetargetResult r = retarget(clip, detectBoneMap(scene.skeleton, scene.is_joint));
+  LinkTrajectory raised = r.reference;
+  for (int t = 0; t < raised.frames(); ++t)
+    for (int l = 0; l < kLinkCount; ++l) raised.pose(t, l).p.y() += 0.1;
+  GltfExportOptions o;
+  o.ground_shift = 0.1;
+  const std::string out = outDir() + "/raised_cmu_01_01_jump.glb";
+  exportGltf(out, &scene, clip, r, raised, 0, o);
+  SourceClip back = importClip(out);
+  const auto a = back.worldAt(30), b = clip.worldAt(30);
+  const int hips = clip.skeleton.find("Hips");
+  EXPECT_LT((a[hips + 1].translation() - b[hips].translation()).norm(), 1e-6) << "the root where the source had it";
+}

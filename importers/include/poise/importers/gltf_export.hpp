@@ -17,13 +17,18 @@ namespace poise {
 
 // Local transforms (frames x bones, row-major by frame) that put the source skeleton in the
 // poses of `motion`. Motion frame t pairs with clip frame first_clip_frame + t for the
-// bones no link drives (clamped to the clip).
+// bones no link drives (clamped to the clip). `ground_shift` is how far the motion's heights
+// sit above the reference's (a cleanup that puts its range's own lowest corner on the
+// ground): it is taken out with the retarget's ground offset, so the file keeps the
+// source's coordinates.
 std::vector<BoneTransform> sourcePoseFromRig(const SourceClip& clip, const RetargetResult& retarget,
-                                             const LinkTrajectory& motion, int first_clip_frame = 0);
+                                             const LinkTrajectory& motion, int first_clip_frame = 0,
+                                             double ground_shift = 0.0);
 
 struct GltfExportOptions {
   std::string animation_name = "poise";
   bool include_meshes = true;  // when the scene has them
+  double ground_shift = 0.0;   // as for sourcePoseFromRig
 };
 
 // The .glb bytes. `scene` may be null (no meshes then). The file is in metres, Y up: a root
