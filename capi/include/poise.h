@@ -149,7 +149,7 @@ typedef struct poise_import_def {
 
 POISE_API void poise_import_def_default(poise_import_def* def);
 
-/* Imports the animation file at `path` (FBX, glTF/GLB, BVH, COLLADA: whatever assimp reads),
+/* Imports the animation file at `path` (FBX, glTF/GLB, BVH or COLLADA, through assimp),
  * maps its skeleton onto the rig (explicit map, else a naming preset, else the skeleton's
  * shape), samples the chosen animation and retargets it onto a rig sized from the skeleton.
  * def may be NULL. The clip belongs to ctx; errors: FILE_NOT_FOUND, IMPORT_FAILED,

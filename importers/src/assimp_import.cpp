@@ -1,8 +1,10 @@
 // The only place that includes assimp. Reads a file into a SourceScene: the node tree (FBX
 // pivot helpers folded away), every animation's keys in seconds, and the meshes, materials
 // and embedded textures. Sampling happens elsewhere (sample_clip.cpp), on our own types.
+#include <assimp/BaseImporter.h>
 #include <assimp/Importer.hpp>
 #include <assimp/anim.h>
+#include <assimp/importerdesc.h>
 #include <assimp/config.h>
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
@@ -12,6 +14,7 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 #include <unordered_map>
 
 #include "gltf_channels.hpp"
@@ -163,7 +166,7 @@ void readMeshes(const aiScene* s, Builder& b) {
   std::vector<int> mesh_index(s->mNumMeshes, -1);
   for (unsigned m = 0; m < s->mNumMeshes; ++m) {
     const aiMesh* am = s->mMeshes[m];
-    if (!(am->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) || am->mNumVertices == 0) continue;
+    if (am->mNumVertices == 0 || !am->mVertices) continue;
     SourceMesh mesh;
     mesh.name = am->mName.C_Str();
     mesh.material = static_cast<int>(am->mMaterialIndex);
@@ -176,10 +179,16 @@ void readMeshes(const aiScene* s, Builder& b) {
       }
       if (am->HasTextureCoords(0)) mesh.uvs.emplace_back(am->mTextureCoords[0][v].x, am->mTextureCoords[0][v].y);
     }
+    // Polygons as fans (no aiProcess_Triangulate: it asserts on some broken meshes and takes
+    // the process down); points and lines are dropped; bad indices drop their face.
     for (unsigned f = 0; f < am->mNumFaces; ++f) {
       const aiFace& face = am->mFaces[f];
-      if (face.mNumIndices != 3) continue;
-      for (int k = 0; k < 3; ++k) mesh.indices.push_back(face.mIndices[k]);
+      if (face.mNumIndices < 3 || !face.mIndices) continue;
+      bool in_range = true;
+      for (unsigned k = 0; k < face.mNumIndices; ++k) in_range = in_range && face.mIndices[k] < am->mNumVertices;
+      if (!in_range) continue;
+      for (unsigned k = 1; k + 1 < face.mNumIndices; ++k)
+        mesh.indices.insert(mesh.indices.end(), {face.mIndices[0], face.mIndices[k], face.mIndices[k + 1]});
     }
     if (mesh.indices.empty()) continue;
     if (am->HasBones()) {
@@ -309,15 +318,40 @@ SourceScene fromScene(const aiScene* s, const std::string& format, const std::st
   return std::move(b.scene);
 }
 
+// assimp carries some 40 readers; Poise takes animation formats only (FBX, glTF, BVH,
+// COLLADA), and every other reader is attack surface: assimp 5.2's OFF reader aborts the
+// process on its own test file invalid/OutOfMemory.off. The others are unregistered.
+void keepAnimationReaders(Assimp::Importer& importer) {
+  static const char* kKeep[] = {"fbx", "gltf", "glb", "bvh", "dae", "zae"};
+  std::vector<Assimp::BaseImporter*> drop;
+  for (size_t i = 0; i < importer.GetImporterCount(); ++i) {
+    const aiImporterDesc* desc = importer.GetImporterInfo(i);
+    std::istringstream exts(desc && desc->mFileExtensions ? desc->mFileExtensions : "");
+    bool keep = false;
+    for (std::string e; exts >> e;)
+      for (const char* k : kKeep) keep = keep || lower(e) == k;
+    if (!keep) drop.push_back(importer.GetImporter(i));
+  }
+  for (Assimp::BaseImporter* reader : drop)
+    if (reader && importer.UnregisterLoader(reader) == AI_SUCCESS) delete reader;  // no longer the Importer's
+}
+
 void configure(Assimp::Importer& importer) {
+  keepAnimationReaders(importer);
   // Removes most of assimp's $AssimpFbx$ pivot helper nodes (ENVIRONMENT.md); the rest are
   // folded into their real node by Builder::collect.
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
-  // assimp keeps the 4 largest weights per vertex for us (glTF's JOINTS_0/WEIGHTS_0).
-  importer.SetPropertyInteger(AI_CONFIG_PP_LBW_MAX_WEIGHTS, 4);
 }
 
-constexpr unsigned kFlags = aiProcess_Triangulate | aiProcess_LimitBoneWeights | aiProcess_SortByPType;
+// No post-processing: readMeshes triangulates and keeps the 4 largest weights itself, so
+// fewer of assimp's code paths see hostile input.
+constexpr unsigned kFlags = 0;
+
+std::string readError(const Assimp::Importer& importer) {
+  std::string e = importer.GetErrorString();
+  if (e.find("No suitable reader") != std::string::npos) e += " (Poise reads FBX, glTF/GLB, BVH and COLLADA)";
+  return e;
+}
 
 std::string extensionOf(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
@@ -354,7 +388,7 @@ SourceScene readScene(const std::string& path) {
   configure(importer);
   const aiScene* scene = importer.ReadFile(path, kFlags);
   if (!scene)
-    throw Error(ErrorCode::ImportFailed, "cannot read '" + path + "': " + importer.GetErrorString());
+    throw Error(ErrorCode::ImportFailed, "cannot read '" + path + "': " + readError(importer));
   SourceScene out = fromScene(scene, format, gltf);
   out.source_path = path;
   return out;
@@ -368,7 +402,7 @@ SourceScene readSceneFromMemory(const void* data, size_t size, const std::string
   configure(importer);
   const aiScene* scene = importer.ReadFileFromMemory(data, size, kFlags, hint.c_str());
   if (!scene)
-    throw Error(ErrorCode::ImportFailed, std::string("cannot read the buffer: ") + importer.GetErrorString());
+    throw Error(ErrorCode::ImportFailed, std::string("cannot read the buffer: ") + readError(importer));
   SourceScene out = fromScene(scene, format,
                               format == "gltf" ? std::string(static_cast<const char*>(data), size) : std::string());
   out.source_path = "<memory>";

@@ -11,7 +11,7 @@ namespace poise {
 namespace {
 
 [[noreturn]] void refuse(const std::string& what) {
-  throw Error(ErrorCode::ImportFailed, "malformed glTF: " + what + " (refused before assimp, which would crash on it)");
+  throw Error(ErrorCode::ImportFailed, "malformed glTF: " + what + " (checked before assimp, whose reader does not)");
 }
 
 size_t count(const JsonValue& doc, const char* array) { return doc[array].items().size(); }

@@ -182,3 +182,30 @@ TEST(BadInput, BrokenBoneMapsNameTheProblem) {
   for (int l = 0; l < kLinkCount; ++l) EXPECT_EQ(back.links[l].joint, preset.links[l].joint);
   EXPECT_EQ(back.name, preset.name);
 }
+
+// assimp's own broken test files: every one refused with a status, none taking the process
+// down (OutOfMemory.off aborted it inside assimp before its reader was switched off).
+TEST(BadInput, AssimpsInvalidTestModelsAreRefused) {
+  const std::vector<std::string> files = {
+      "invalid/OutOfMemory.off", "invalid/empty.obj", "invalid/malformed.obj", "invalid/readme.txt",
+      "glTF2/RecursiveNodes/RecursiveNodes.gltf", "glTF2/IndexOutOfRange/IndexOutOfRange.gltf",
+      "glTF2/IndexOutOfRange/AllIndicesOutOfRange.gltf", "glTF2/MissingBin/BoxTextured.gltf",
+      "glTF2/SchemaFailures/sceneWrongType.gltf", "glTF2/wrongTypes/badArray.gltf", "glTF2/wrongTypes/badUint.gltf",
+      "glTF2/IncorrectVertexArrays/Cube.gltf", "glTF2/TestNoRootNode/NoScene.gltf",
+      "glTF2/BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb"};
+  int seen = 0;
+  for (const std::string& f : files) {
+    const std::string path = std::string(POISE_TESTMODELS) + "/" + f;
+    if (!std::filesystem::exists(path)) continue;
+    ++seen;
+    const auto [code, message] = errorOf([&] {
+      const SourceScene s = readScene(path);
+      SourceClip c = sampleClip(s);
+      retarget(c, detectBoneMap(s.skeleton, s.is_joint));
+    });
+    EXPECT_TRUE(code == ErrorCode::ImportFailed || code == ErrorCode::NotHumanoid || code == ErrorCode::NoAnimation)
+        << f << ": " << message;
+    EXPECT_FALSE(message.empty()) << f;
+  }
+  if (seen == 0) GTEST_SKIP() << "needs " << POISE_TESTMODELS << " (Debian package assimp-testmodels)";
+}

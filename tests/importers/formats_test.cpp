@@ -79,7 +79,8 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"models", "FBX/animation_with_skeleton.fbx", nullptr},
                       Case{"models", "FBX/huesitos.fbx", nullptr},
                       Case{"models", "glTF2/simple_skin/simple_skin.gltf", nullptr},
-                      Case{"models", "Collada/duck.dae", nullptr}),
+                      Case{"models", "Collada/duck.dae", nullptr},
+                      Case{"models", "FBX/embedded_ascii/box.FBX", nullptr}),  // ASCII FBX
     [](const ::testing::TestParamInfo<Case>& info) {
       std::string n = std::string(info.param.file) + "_" + info.param.animation;
       for (char& ch : n)
