@@ -77,6 +77,20 @@ TEST_P(Export, WritesValidGlbThatReimportsToTheSameMotion) {
     EXPECT_GT(skinned, 0u);
     for (const SourceMesh& m : back.meshes)
       for (const auto& w : m.vertex_weights) ASSERT_NEAR(w[0] + w[1] + w[2] + w[3], 1.0, 1e-5) << "weights renormalized";
+    // Materials and embedded textures come along (CesiumMan has one JPEG/PNG texture).
+    ASSERT_GE(back.materials.size(), scene.materials.size()) << "(assimp may add its default material)";
+    for (size_t i = 0; i < scene.materials.size(); ++i)
+      EXPECT_LT((back.materials[i].base_color - scene.materials[i].base_color).norm(), 1e-6) << "material " << i;
+    size_t textures = 0, back_textures = 0;
+    for (const SourceTexture& t : scene.textures) textures += !t.bytes.empty();
+    for (const SourceTexture& t : back.textures) back_textures += !t.bytes.empty();
+    EXPECT_EQ(back_textures, textures);
+    for (size_t i = 0; i < scene.meshes.size(); ++i) {
+      ASSERT_EQ(back.meshes[i].uvs.size(), scene.meshes[i].uvs.size()) << "texture coordinates of mesh " << i;
+      if (!scene.meshes[i].uvs.empty()) {
+        EXPECT_LT((back.meshes[i].uvs[0] - scene.meshes[i].uvs[0]).norm(), 1e-6);
+      }
+    }
   }
   const BoneMap back_map = detectBoneMap(back.skeleton, back.is_joint);
   EXPECT_EQ(back_map.name, map.name);
