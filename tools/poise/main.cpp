@@ -349,6 +349,15 @@ int runInfo(poise_context* ctx, const Args& a) {
         std::printf("  %2d  %-32s %8.3f s  %d channels\n", i, ai.name[0] ? ai.name : "(unnamed)", ai.duration,
                     ai.channel_count);
     }
+    std::printf("skeleton (* = skin joint or animated):\n");
+    std::vector<int> depth(static_cast<size_t>(si.bone_count), 0);
+    for (int32_t i = 0; i < si.bone_count; ++i) {
+      poise_bone_info bi;
+      bi.struct_size = sizeof bi;
+      if (poise_scene_get_bone(scene, i, &bi)) continue;
+      depth[i] = bi.parent >= 0 && bi.parent < i ? depth[bi.parent] + 1 : 0;
+      std::printf("  %*s%s%s\n", 2 * depth[i], "", bi.name, bi.is_joint ? " *" : "");
+    }
     if (si.humanoid) std::printf("detected bone map: %s\n", si.bone_map);
     else std::printf("not a humanoid: %s\n", si.not_humanoid);
     if (clip) {
