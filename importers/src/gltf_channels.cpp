@@ -111,7 +111,9 @@ void applyCubic(const JsonValue& doc, const std::vector<std::string>& bin, const
     ch.rotations.clear(); ch.rotation_in.clear(); ch.rotation_out.clear();
     for (size_t k = 0; k < n; ++k) {
       const float* q = at(k, 1);
-      ch.rotations.push_back(Eigen::Quaterniond(q[3], q[0], q[1], q[2]));
+      Eigen::Quaterniond value(q[3], q[0], q[1], q[2]);
+      if (value.norm() > 0.0) value.normalize();  // unit by the spec, up to float rounding
+      ch.rotations.push_back(value);
       ch.rotation_in.emplace_back(at(k, 0)[0], at(k, 0)[1], at(k, 0)[2], at(k, 0)[3]);
       ch.rotation_out.emplace_back(at(k, 2)[0], at(k, 2)[1], at(k, 2)[2], at(k, 2)[3]);
     }

@@ -135,6 +135,25 @@ SourceClip sampleClip(const SourceScene& scene, const ImportOptions& o) {
   for (const SourceBone& b : clip.skeleton.bones)
     if (!usable(b.rest)) throw Error(ErrorCode::ImportFailed, "node '" + b.name + "' has a non-finite or huge rest transform");
 
+  // Every key of the animation, sampled or not: a NaN between two samples is still a broken
+  // file, and says so rather than vanishing in the resampling.
+  for (const NodeChannel& ch : anim.channels) {
+    const std::string& name = scene.raw_nodes[ch.node].name;
+    auto bad = [&](const char* what, double t) {
+      throw Error(ErrorCode::ImportFailed, "bone '" + name + "' has a non-finite or huge " + what + " key at " +
+                                               std::to_string(t) + " s");
+    };
+    for (size_t k = 0; k < ch.positions.size(); ++k)
+      if (!ch.positions[k].allFinite() || ch.positions[k].cwiseAbs().maxCoeff() >= kMaxKeyMagnitude) bad("position", ch.position_times[k]);
+    for (size_t k = 0; k < ch.rotations.size(); ++k)
+      if (!ch.rotations[k].coeffs().allFinite() || std::abs(ch.rotations[k].norm() - 1.0) > 1e-3) bad("rotation", ch.rotation_times[k]);
+    for (size_t k = 0; k < ch.scales.size(); ++k)
+      if (!ch.scales[k].allFinite() || ch.scales[k].cwiseAbs().maxCoeff() >= kMaxKeyMagnitude) bad("scale", ch.scale_times[k]);
+    for (const auto* times : {&ch.position_times, &ch.rotation_times, &ch.scale_times})
+      for (double t : *times)
+        if (!std::isfinite(t)) bad("time", t);
+  }
+
   // Blender's glTF exports may start at the first frame's time rather than 0 (ENVIRONMENT.md).
   const double start = std::max(0.0, firstKey(anim));
   const double duration = anim.duration - start;

@@ -468,6 +468,40 @@ static void test_scene(poise_context* ctx) {
   }
 }
 
+static void test_bad_files(poise_context* ctx) {
+  poise_clip* clip = NULL;
+  poise_clip_info ci;
+  char* bytes;
+  long n = file_size(default_clip());
+  FILE* f;
+  /* One frame: a clip of one frame that retargets and exports. */
+  CHECK_STATUS(poise_clip_load(ctx, POISE_TEST_DATA "/cmu_01_01_one_frame.bvh", NULL, &clip), POISE_OK);
+  ci.struct_size = sizeof ci;
+  CHECK_STATUS(poise_clip_get_info(clip, &ci), POISE_OK);
+  CHECK(ci.frame_count == 1);
+  CHECK_STATUS(poise_clip_export_gltf(clip, POISE_TEST_OUT "/conformance_one_frame.glb", NULL), POISE_OK);
+  CHECK_STATUS(poise_clip_destroy(clip), POISE_OK);
+  /* A NaN key, a skeleton without animation: each its own status, naming the problem. */
+  CHECK_STATUS(poise_clip_load(ctx, POISE_TEST_DATA "/cmu_01_01_nan_key.bvh", NULL, &clip), POISE_ERROR_IMPORT_FAILED);
+  CHECK(strstr(poise_last_error(ctx), "Hips") != NULL && strstr(poise_last_error(ctx), "non-finite") != NULL);
+  CHECK(clip == NULL);
+  CHECK_STATUS(poise_clip_load(ctx, POISE_TEST_DATA "/cmu_skeleton_no_animation.glb", NULL, &clip),
+               POISE_ERROR_NO_ANIMATION);
+  CHECK(strstr(poise_last_error(ctx), "no animation") != NULL);
+  /* Truncated bytes from memory. */
+  bytes = (char*)malloc((size_t)n);
+  f = fopen(default_clip(), "rb");
+  if (bytes && f && fread(bytes, 1, (size_t)n, f) == (size_t)n) {
+    CHECK_STATUS(poise_clip_load_memory(ctx, bytes, (size_t)n / 3, "bvh", NULL, &clip), POISE_ERROR_IMPORT_FAILED);
+    CHECK_STATUS(poise_clip_load_memory(ctx, bytes, (size_t)n, "bvh", NULL, &clip), POISE_OK);
+    CHECK_STATUS(poise_clip_destroy(clip), POISE_OK);
+  } else {
+    CHECK(0);
+  }
+  if (f) fclose(f);
+  free(bytes);
+}
+
 static void test_bone_maps_and_export(poise_context* ctx) {
   poise_clip* clip = NULL;
   poise_clip* again = NULL;
@@ -574,6 +608,7 @@ int main(void) {
   test_clip(ctx);
   test_scene(ctx);
   test_bone_maps_and_export(ctx);
+  test_bad_files(ctx);
   test_cleanup(ctx);
   CHECK_STATUS(poise_context_destroy(ctx), POISE_OK);
   test_context_owns_clips();
