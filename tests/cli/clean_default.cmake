@@ -20,7 +20,7 @@ endif()
 
 # A short window of the default clip through the whole cleanup, with the fixed report keys
 # (a penalty schedule of our own: starting at 1e3 is the fast way on a standing window).
-execute_process(COMMAND ${POISE} clean --range 0:0.15 --schedule 1e3,1e5,1e7 --report ${OUT}/short.json --quiet
+execute_process(COMMAND ${POISE} clean --range 0:0.15 --schedule 1e3,1e5,1e7 --report ${OUT}/short.json -o ${OUT}/short.glb --quiet
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "poise clean --range 0:0.15 failed (${rc}): ${out} ${err}")
@@ -52,7 +52,12 @@ execute_process(COMMAND ${POISE} clean ${OUT}/missing.bvh --report ${OUT}/missin
 if(NOT rc EQUAL 1 OR NOT err MATCHES "no such file" OR EXISTS ${OUT}/missing.json)
   message(FATAL_ERROR "missing input not reported properly (${rc}): ${err}")
 endif()
-# Bad usage exits 2; so does asking for the glTF export this build lacks.
+# The cleaned frames on the source skeleton, as glTF binary.
+file(READ ${OUT}/short.glb magic LIMIT 4 HEX)
+if(NOT magic STREQUAL "676c5446")
+  message(FATAL_ERROR "poise clean -o did not write a .glb")
+endif()
+# Bad usage exits 2.
 execute_process(COMMAND ${POISE} clean --bogus RESULT_VARIABLE rc ERROR_QUIET)
 if(NOT rc EQUAL 2)
   message(FATAL_ERROR "bad usage should exit 2, got ${rc}")
@@ -63,7 +68,7 @@ foreach(bad "1e3,x" "1e3,-1" "")
     message(FATAL_ERROR "--schedule '${bad}' should exit 2, got ${rc}")
   endif()
 endforeach()
-execute_process(COMMAND ${POISE} clean -o ${OUT}/x.glb RESULT_VARIABLE rc ERROR_QUIET)
-if(NOT rc EQUAL 2 OR EXISTS ${OUT}/x.glb)
-  message(FATAL_ERROR "-o should be refused in this build, got ${rc}")
+execute_process(COMMAND ${POISE} clean --anim RESULT_VARIABLE rc ERROR_QUIET)
+if(NOT rc EQUAL 2)
+  message(FATAL_ERROR "--anim without a value should exit 2, got ${rc}")
 endif()

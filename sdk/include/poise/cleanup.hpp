@@ -26,7 +26,10 @@ struct ObjectiveWeights {
 
 struct CleanupOptions {
   ComplementarityMethod method = ComplementarityMethod::ExactPenalty;
-  std::vector<double> penalty_schedule = {1e5, 1e6, 1e7};                  // rho per step
+  // rho per step: the chapter's 1e5, 1e6, 1e7 after a first step at 1e3, which finds the
+  // contact schedule from a gentler start (cyclic walk: solved in 143 iterations, objective
+  // 72.8, against 302 iterations and 169 still in the first step with the chapter's; docs/solver.md).
+  std::vector<double> penalty_schedule = {1e3, 1e5, 1e6, 1e7};
   std::vector<double> relaxation_schedule = {1e-4, 1e-5, 1e-6, 1e-7, 1e-8}; // alpha per step
   ObjectiveWeights weights;
   PhysicsSettings physics;             // gravity, friction, cyclic and its offset
