@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED CONFIG)
+find_package(Threads REQUIRED)
 include(GoogleTest)
 
 # Where the real motion-capture files live (../shared/data beside the checkout). Tests that
@@ -32,8 +33,32 @@ set_target_properties(poise_capi_conformance PROPERTIES C_STANDARD 99 C_EXTENSIO
 target_compile_options(poise_capi_conformance PRIVATE -pedantic -Werror)
 target_link_libraries(poise_capi_conformance PRIVATE poise_shared)
 target_compile_definitions(poise_capi_conformance PRIVATE
-  POISE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  POISE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data" POISE_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}")
 add_test(NAME capi.conformance COMMAND poise_capi_conformance)
+
+# The same binary under valgrind's memcheck: no invalid access, no use of uninitialised
+# values, no leak. capi/valgrind.supp lists third-party noise only, each entry with its
+# reason. Not in the sanitizer build (valgrind cannot run ASan binaries).
+find_program(POISE_VALGRIND valgrind)
+if(POISE_VALGRIND AND NOT POISE_SANITIZE)
+  add_test(NAME capi.conformance_valgrind
+    COMMAND ${POISE_VALGRIND} --error-exitcode=1 --leak-check=full
+            --errors-for-leak-kinds=definite,indirect,possible --show-leak-kinds=definite,indirect,possible
+            --suppressions=${CMAKE_CURRENT_SOURCE_DIR}/capi/valgrind.supp --num-callers=40
+            $<TARGET_FILE:poise_capi_conformance>)
+  # One BLAS thread: valgrind serializes threads anyway, and the run stays reproducible.
+  set_tests_properties(capi.conformance_valgrind PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1"
+                       TIMEOUT 1500 LABELS valgrind)
+elseif(NOT POISE_SANITIZE)
+  message(WARNING "valgrind not found (tools/setup.sh installs it): capi.conformance_valgrind not registered")
+endif()
+
+# The threading rules of poise.h, through the public C API only (GoogleTest, std::thread).
+add_executable(poise_capi_threading_tests capi/threading_test.cpp)
+target_link_libraries(poise_capi_threading_tests PRIVATE poise_shared GTest::gtest_main Threads::Threads)
+set_target_properties(poise_capi_threading_tests PROPERTIES BUILD_RPATH "${CMAKE_BINARY_DIR}/lib")
+target_compile_definitions(poise_capi_threading_tests PRIVATE POISE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(poise_capi_threading_tests DISCOVERY_TIMEOUT 60)
 
 # The header must also compile as C++.
 add_executable(poise_capi_header_cxx capi/header_cxx.cpp)
@@ -53,3 +78,17 @@ add_test(NAME cli.clean_default_clip
   COMMAND ${CMAKE_COMMAND} -DPOISE=$<TARGET_FILE:poise_cli> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_out
           -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/clean_default.cmake)
+
+# `poise batch` over a temporary folder: two tiny clips, one corrupt file, a resumed rerun.
+add_test(NAME cli.batch
+  COMMAND ${CMAKE_COMMAND} -DPOISE=$<TARGET_FILE:poise_cli> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/batch_out
+          -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/batch.cmake)
+
+# Packaging: install into a temporary prefix, build a separate C project against it with
+# find_package(Poise) and with pkg-config, and run both.
+add_test(NAME install.find_package_and_pkg_config
+  COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/install_test
+          -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer -DCC=${CMAKE_C_COMPILER}
+          -DVERSION=${PROJECT_VERSION} -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_and_consume.cmake)

@@ -12,6 +12,7 @@ PACKAGES=(
   libassimp-dev                         # FBX / glTF / BVH import
   libgtest-dev                          # tests
   assimp-testmodels                     # real CMU motion capture (default clip source, tests)
+  valgrind                              # memcheck run of the C conformance test
 )
 
 missing=()

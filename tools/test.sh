@@ -1,7 +1,12 @@
 #!/usr/bin/env bash
-# The test suite in one command: set up, build (warnings are errors), run every test.
+# The test suite in one command: set up, build (warnings are errors), run every test; then
+# the same suite again in an AddressSanitizer + UndefinedBehaviorSanitizer build (build-asan).
+# POISE_SKIP_SANITIZERS=1 skips the second part (a quick local run).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bash "$root/tools/build.sh"
 cd "$root/build"
 ctest --output-on-failure -j2 --timeout 600
+
+[ "${POISE_SKIP_SANITIZERS:-0}" = 1 ] && exit 0
+bash "$root/tools/sanitize.sh"

@@ -19,10 +19,18 @@
  *  Units. Metres, kilograms, seconds, radians; world Y up; the rig faces +Z.
  *  Memory. Strings and arrays returned as pointers stay owned by the handle they came from
  *    and valid until it is destroyed; caller-owned buffers are used where a function says so.
- *  Threading. A context and everything created from it may be used from one thread at a
- *    time; different contexts may be used from different threads at once. Log callbacks run
- *    on the thread that made the call. Solves (later versions) are serialized internally
- *    across contexts because Debian's MUMPS is not thread-safe.
+ *  Threading. A context and everything created from it (clips, results) may be used from
+ *    one thread at a time: the calls on one context are not synchronized with each other
+ *    (its last-error message is shared). Different contexts may be used from different
+ *    threads at once, and give the same results as when used one after the other (tested:
+ *    tests/capi/threading_test.cpp). Solves are serialized process-wide, because Debian's
+ *    MUMPS is not thread-safe: a second thread's poise_clip_clean waits for the first to
+ *    finish; import, retargeting and validation run in parallel. Callbacks (log, progress)
+ *    run on the thread that made the call, before it returns. Functions marked "any thread"
+ *    below take no context and may be called from any thread at any time. For parallel
+ *    solves use one process per clip (what `poise batch` does).
+ *  Per call below: "Owns:" says who owns what the call returns, "Threads:" any rule beyond
+ *    the one above.
  *  Versions. POISE_HEADER_VERSION is what you compiled against; poise_version() is the
  *    library you run with. poise_check_version(POISE_HEADER_VERSION) says whether they fit
  *    (same major, library minor >= header minor).
@@ -60,7 +68,8 @@ extern "C" {
 #define POISE_VERSION_GET_MINOR(v) ((((uint32_t)(v)) >> 12) & 0x3FFu)
 #define POISE_VERSION_GET_PATCH(v) (((uint32_t)(v)) & 0xFFFu)
 
-/* The library's version, in POISE_MAKE_VERSION form, and as "0.1.0". */
+/* The library's version, in POISE_MAKE_VERSION form, and as "0.1.0".
+ * Threads: any thread. Owns: the string is static. */
 POISE_API uint32_t poise_version(void);
 POISE_API const char* poise_version_string(void);
 
@@ -85,10 +94,11 @@ typedef int32_t poise_status;
 #define POISE_ERROR_INTERNAL         -100  /* a bug in Poise: please report it */
 
 /* Returns POISE_OK when a program compiled against header_version may use this library,
- * POISE_ERROR_VERSION_MISMATCH otherwise. */
+ * POISE_ERROR_VERSION_MISMATCH otherwise. Threads: any thread. */
 POISE_API poise_status poise_check_version(uint32_t header_version);
 
-/* A static English name of a status code, e.g. "POISE_ERROR_FILE_NOT_FOUND". Never NULL. */
+/* A static English name of a status code, e.g. "POISE_ERROR_FILE_NOT_FOUND". Never NULL.
+ * Threads: any thread. Owns: the string is static. */
 POISE_API const char* poise_status_name(poise_status status);
 
 /* ---- Context ----------------------------------------------------------------------- */
@@ -100,8 +110,9 @@ typedef struct poise_context poise_context;
 #define POISE_LOG_INFO    2
 #define POISE_LOG_DEBUG   3
 
-/* Called with each message at or below the context's log level. `message` is valid only
- * during the call. */
+/* Called with each message at or below the context's log level, on the thread whose call
+ * logs it. `message` is valid only during the call. Errors are also logged (level ERROR)
+ * with the text poise_last_error() then returns. */
 typedef void (*poise_log_fn)(void* user_data, int32_t level, const char* message);
 
 typedef struct poise_context_def {
@@ -111,20 +122,26 @@ typedef struct poise_context_def {
   void* log_user_data;
 } poise_context_def;
 
-/* Fills *def with defaults (struct_size included). NULL is ignored. */
+/* Fills *def with defaults (struct_size included). NULL is ignored. Threads: any thread. */
 POISE_API void poise_context_def_default(poise_context_def* def);
 
-/* Creates a context. def may be NULL (defaults). On failure *out is set to NULL and the
- * message is poise_last_error(NULL) on this thread. */
+/* Creates a context. def may be NULL (defaults); it is read during the call only. On failure
+ * *out is set to NULL and the message is poise_last_error(NULL) on this thread.
+ * Owns: the caller owns the context until poise_context_destroy. Threads: any thread; the
+ * new context may then be used from any one thread at a time. */
 POISE_API poise_status poise_context_create(const poise_context_def* def, poise_context** out);
 
-/* Destroys a context and every handle created from it. NULL is a no-op. Must not be
- * called while another thread uses the context. */
+/* Destroys a context and every handle created from it (clips, results: their handles then
+ * get POISE_ERROR_INVALID_HANDLE, and pointers they returned become invalid). NULL is a
+ * no-op; a second destroy returns POISE_ERROR_INVALID_HANDLE. Threads: must not be called
+ * while another thread uses the context or its clips and results; safe while other threads
+ * use other contexts (including while they solve). */
 POISE_API poise_status poise_context_destroy(poise_context* ctx);
 
 /* The message of the last failed call on ctx (or, for ctx == NULL or an invalid ctx, on
- * this thread). Empty string when there was none. Never NULL; valid until the next call
- * on the same context (or thread). */
+ * this thread). Empty string when there was none. Messages start with the name of the
+ * function that failed. Never NULL. Owns: the context (or the thread) owns the string;
+ * valid until the next call on the same context (or thread), or until ctx is destroyed. */
 POISE_API const char* poise_last_error(const poise_context* ctx);
 
 /* ---- Clips: import and retarget ------------------------------------------------------ */
@@ -140,22 +157,26 @@ typedef struct poise_import_def {
   double unit_scale;         /* metres per file unit; 0 (default) = detect from height */
 } poise_import_def;
 
+/* Fills *def with defaults. NULL is ignored. Threads: any thread. */
 POISE_API void poise_import_def_default(poise_import_def* def);
 
 /* Imports the animation file at `path` (BVH for now; FBX and glTF follow), samples it,
  * recognises its skeleton's naming, and retargets it onto a rig sized from the skeleton.
  * def may be NULL. The clip belongs to ctx; errors: FILE_NOT_FOUND, IMPORT_FAILED,
- * NO_ANIMATION, NOT_HUMANOID, INVALID_ARGUMENT. */
+ * NO_ANIMATION, NOT_HUMANOID, INVALID_ARGUMENT. The file is only read.
+ * Owns: path and def are read during the call only; the clip belongs to ctx (freed by
+ * poise_clip_destroy or with the context). Threads: ctx's. */
 POISE_API poise_status poise_clip_load(poise_context* ctx, const char* path,
                                        const poise_import_def* def, poise_clip** out);
 
 /* The same from a buffer the caller owns (read during the call only). format_hint is the
- * file extension without the dot, e.g. "bvh". */
+ * file extension without the dot, e.g. "bvh". Owns, Threads: as poise_clip_load. */
 POISE_API poise_status poise_clip_load_memory(poise_context* ctx, const void* data, size_t size,
                                               const char* format_hint, const poise_import_def* def,
                                               poise_clip** out);
 
-/* Destroys a clip. NULL is a no-op. */
+/* Destroys a clip (results made from it stay valid: they hold copies). NULL is a no-op; a
+ * destroyed or forged handle gets POISE_ERROR_INVALID_HANDLE. Threads: its context's. */
 POISE_API poise_status poise_clip_destroy(poise_clip* clip);
 
 typedef struct poise_clip_info {
@@ -174,6 +195,8 @@ typedef struct poise_clip_info {
   char animation_name[128];  /* as in the file (truncated), NUL-terminated */
 } poise_clip_info;
 
+/* Fills the caller's *info (struct_size set by the caller). Owns: the caller's struct; the
+ * strings are copied into it. Threads: the clip's context's. */
 POISE_API poise_status poise_clip_get_info(const poise_clip* clip, poise_clip_info* info);
 
 /* ---- The rig a clip was retargeted to --------------------------------------------- */
@@ -214,6 +237,10 @@ typedef struct poise_contact_info {
   char name[48];             /* "foot_l.front_outer", ... */
 } poise_contact_info;
 
+/* The rig, one link (0 <= link < link_count) and one contact corner (0 <= contact <
+ * contact_count), into the caller's struct (struct_size set by the caller); an index out of
+ * range gets POISE_ERROR_OUT_OF_RANGE. Owns: the caller's struct. Threads: the clip's
+ * context's. */
 POISE_API poise_status poise_clip_get_rig(const poise_clip* clip, poise_rig_info* info);
 POISE_API poise_status poise_clip_get_link(const poise_clip* clip, int32_t link, poise_link_info* info);
 POISE_API poise_status poise_clip_get_contact(const poise_clip* clip, int32_t contact,
@@ -221,17 +248,20 @@ POISE_API poise_status poise_clip_get_contact(const poise_clip* clip, int32_t co
 
 /* The reference trajectory, into a caller-owned buffer of 7 doubles per link per frame:
  * [frame][link] = px py pz qw qx qy qz. capacity is in doubles. With buffer == NULL,
- * *required is set to the needed capacity and POISE_OK returned. required may be NULL. */
+ * *required is set to the needed capacity and POISE_OK returned. required may be NULL.
+ * Owns: the caller's buffer. Threads: the clip's context's. */
 POISE_API poise_status poise_clip_get_reference(const poise_clip* clip, double* buffer,
                                                 size_t capacity, size_t* required);
 
-/* Name of the i-th source bone no link uses; handle-owned, valid until the clip is
- * destroyed. */
+/* Name of the i-th source bone no link uses (0 <= index < unmapped_bone_count).
+ * Owns: the clip owns the string; valid until the clip (or its context) is destroyed.
+ * Threads: the clip's context's. */
 POISE_API poise_status poise_clip_get_unmapped_bone(const poise_clip* clip, int32_t index,
                                                     const char** name);
 
 /* Writes the JSON report of the clip's current state (rig, reference, retarget quality) to
- * path, atomically: on failure the file that was there is left untouched. */
+ * path, atomically: on failure the file that was there is left untouched.
+ * Threads: the clip's context's. */
 POISE_API poise_status poise_clip_write_report(const poise_clip* clip, const char* path);
 
 
@@ -264,9 +294,13 @@ typedef struct poise_progress {
   double fraction;        /* rough overall fraction done, 0..1 */
 } poise_progress;
 
-/* Called after every solver iteration on the calling thread. Return nonzero to cancel: the
- * solve stops within one iteration and poise_clip_clean returns POISE_ERROR_CANCELLED with
- * the best point so far in its result. */
+/* Called after every solver iteration on the thread that called poise_clip_clean. Return
+ * nonzero to cancel: the solve stops at once (no further iteration, no further call; later
+ * continuation steps do not run) and poise_clip_clean returns POISE_ERROR_CANCELLED with the
+ * best point so far in its result. `progress` is valid during the call only. The callback
+ * may use other contexts but must not start a solve (the process-wide solve lock is held:
+ * it would wait forever) nor destroy the clip or its context. To cancel from another
+ * thread or a signal handler, set a flag the callback reads. */
 typedef int32_t (*poise_progress_fn)(void* user_data, const poise_progress* progress);
 
 typedef struct poise_cleanup_def {
@@ -301,6 +335,8 @@ typedef struct poise_cleanup_def {
   void* progress_user_data;
 } poise_cleanup_def;
 
+/* Fills *def with defaults (the chapter's method, schedules and weights). NULL is ignored.
+ * Threads: any thread. */
 POISE_API void poise_cleanup_def_default(poise_cleanup_def* def);
 
 /* Optimizes the clip's reference into a physically valid motion and validates it.
@@ -309,9 +345,13 @@ POISE_API void poise_cleanup_def_default(poise_cleanup_def* def);
  * solver's optimal status; POISE_ERROR_SOLVER_FAILED when a step did not (iteration or time
  * limit, solver failure) and POISE_ERROR_CANCELLED when the progress callback stopped it: in
  * both cases *out still receives a result holding the best point found and its residuals.
- * The result belongs to the clip's context. */
+ * Owns: def is read during the call only; the result belongs to the clip's context (freed
+ * by poise_result_destroy or with the context) and does not depend on the clip staying
+ * alive. Threads: the clip's context's; blocks; other threads' solves wait for this one. */
 POISE_API poise_status poise_clip_clean(poise_clip* clip, const poise_cleanup_def* def, poise_result** out);
 
+/* Destroys a result. NULL is a no-op; a destroyed or forged handle gets
+ * POISE_ERROR_INVALID_HANDLE. Threads: its context's. */
 POISE_API poise_status poise_result_destroy(poise_result* result);
 
 typedef struct poise_result_info {
@@ -340,6 +380,10 @@ typedef struct poise_result_info {
   double cyclic_translation[3];
   char status[32];               /* "solved", "max_iterations", "time_limit", "cancelled", ... */
   char message[224];
+  /* Appended after the first layout (which ended here, 456 bytes): */
+  double input_hand_of_god_torque_max_bwm;  /* raw input's external moment need, bw x 1 m */
+  double output_hand_of_god_mean_bw;
+  double ground_shift_m;         /* vertical shift applied to the range (keep_ground = 0) */
 } poise_result_info;
 
 typedef struct poise_solver_step {
@@ -354,11 +398,16 @@ typedef struct poise_solver_step {
   char solver_status[48];
 } poise_solver_step;
 
+/* Summary and one continuation step (0 <= step < step_count) into the caller's struct
+ * (struct_size set by the caller). Owns: the caller's struct. Threads: the result's
+ * context's. */
 POISE_API poise_status poise_result_get_info(const poise_result* result, poise_result_info* info);
 POISE_API poise_status poise_result_get_step(const poise_result* result, int32_t step, poise_solver_step* info);
 
 /* Optimized link poses, 7 doubles per link per frame (px py pz qw qx qy qz), caller-owned
- * buffer of `capacity` doubles; buffer == NULL: *required set, POISE_OK. */
+ * buffer of `capacity` doubles; buffer == NULL: *required set, POISE_OK; a buffer smaller
+ * than required gets POISE_ERROR_BUFFER_TOO_SMALL and is not written. Owns: the caller's
+ * buffer. Threads: the result's context's (so for the two functions below). */
 POISE_API poise_status poise_result_get_trajectory(const poise_result* result, double* buffer, size_t capacity,
                                                    size_t* required);
 /* Joint wrenches on the child link, world frame, 6 doubles per joint per frame
@@ -370,7 +419,8 @@ POISE_API poise_status poise_result_get_joint_wrenches(const poise_result* resul
 POISE_API poise_status poise_result_get_contacts(const poise_result* result, double* buffer, size_t capacity,
                                                  size_t* required);
 
-/* The JSON report of the cleanup (keys documented in docs/report.md), written atomically. */
+/* The JSON report of the cleanup (keys documented in docs/report.md), written atomically:
+ * on failure the file that was there is left untouched. Threads: the result's context's. */
 POISE_API poise_status poise_result_write_report(const poise_result* result, const char* path);
 
 #ifdef __cplusplus

@@ -37,6 +37,11 @@ poise_status fail(Context* ctx, poise_status status, const std::string& message)
   return status;
 }
 
+std::string withFunction(const char* fn, const std::string& message) {
+  const std::string prefix = std::string(fn) + ": ";
+  return message.compare(0, prefix.size(), prefix) == 0 ? message : prefix + message;
+}
+
 const char* threadLastError() { return t_last_error.c_str(); }
 
 poise_status structSizeError(Context* ctx, const std::string& where, uint32_t got, size_t expected) {

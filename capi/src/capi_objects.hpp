@@ -51,19 +51,23 @@ poise_status toStatus(ErrorCode code);
 poise_status fail(Context* ctx, poise_status status, const std::string& message);
 const char* threadLastError();
 
-// Runs f, turning every exception into a status and a message; nothing escapes.
+// `message` prefixed with the name of the function that failed, unless it already is: the
+// core's messages name the file or value, the prefix says which call.
+std::string withFunction(const char* fn, const std::string& message);
+
+// Runs f, turning every exception into a status and a message naming fn; nothing escapes.
 template <class F>
-poise_status guarded(Context* ctx, F&& f) noexcept {
+poise_status guarded(Context* ctx, const char* fn, F&& f) noexcept {
   try {
     return f();
   } catch (const Error& e) {
-    return fail(ctx, toStatus(e.code()), e.what());
+    return fail(ctx, toStatus(e.code()), withFunction(fn, e.what()));
   } catch (const std::bad_alloc&) {
-    return fail(ctx, POISE_ERROR_OUT_OF_MEMORY, "out of memory");
+    return fail(ctx, POISE_ERROR_OUT_OF_MEMORY, withFunction(fn, "out of memory"));
   } catch (const std::exception& e) {
-    return fail(ctx, POISE_ERROR_INTERNAL, std::string("internal error: ") + e.what());
+    return fail(ctx, POISE_ERROR_INTERNAL, withFunction(fn, std::string("internal error: ") + e.what()));
   } catch (...) {
-    return fail(ctx, POISE_ERROR_INTERNAL, "internal error: unknown exception");
+    return fail(ctx, POISE_ERROR_INTERNAL, withFunction(fn, "internal error: unknown exception"));
   }
 }
 

@@ -1,6 +1,7 @@
 // Cleanup: the optimizer and the independent validation behind one call, and read access to
 // the result.
 #include <cmath>
+#include <cstddef>
 
 #include "capi_objects.hpp"
 #include "poise/json_writer.hpp"
@@ -12,7 +13,8 @@ using namespace poise::capi;
 namespace {
 
 constexpr size_t kCleanupDefV1 = sizeof(poise_cleanup_def);
-constexpr size_t kResultInfoV1 = sizeof(poise_result_info);
+// The first published layout ended at `message`; later fields are appended after it.
+constexpr size_t kResultInfoV1 = offsetof(poise_result_info, input_hand_of_god_torque_max_bwm);
 constexpr size_t kSolverStepV1 = sizeof(poise_solver_step);
 
 struct ResultCall {
@@ -94,7 +96,7 @@ poise_status copyOut(const poise_result* handle, const char* fn, double* buffer,
                      size_t per_frame, Fill fill) {
   ResultCall call;
   if (poise_status s = openResult(handle, fn, call)) return s;
-  return guarded(call.ctx.get(), [&]() -> poise_status {
+  return guarded(call.ctx.get(), fn, [&]() -> poise_status {
     const Result& r = *call.result;
     const int frames = r.cleanup.solution.trajectory.frames();
     const size_t need = static_cast<size_t>(frames) * per_frame;
@@ -138,7 +140,7 @@ POISE_API poise_status poise_clip_clean(poise_clip* handle, const poise_cleanup_
   auto clip = findHandle<Clip>(handle, HandleKind::Clip);
   if (!clip) return fail(nullptr, POISE_ERROR_INVALID_HANDLE, "poise_clip_clean: not a live clip handle");
   auto ctx = findHandle<Context>(reinterpret_cast<const void*>(clip->context), HandleKind::Context);
-  return guarded(ctx.get(), [&]() -> poise_status {
+  return guarded(ctx.get(), "poise_clip_clean", [&]() -> poise_status {
     if (!out) return fail(ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_clip_clean: out is NULL");
     poise_cleanup_def d;
     poise_cleanup_def_default(&d);
@@ -199,7 +201,7 @@ POISE_API poise_status poise_clip_clean(poise_clip* handle, const poise_cleanup_
 
 POISE_API poise_status poise_result_destroy(poise_result* handle) {
   if (!handle) return POISE_OK;
-  return guarded(nullptr, [&]() -> poise_status {
+  return guarded(nullptr, "poise_result_destroy", [&]() -> poise_status {
     if (!HandleRegistry::instance().remove(reinterpret_cast<uintptr_t>(handle), HandleKind::Result))
       return fail(nullptr, POISE_ERROR_INVALID_HANDLE, "poise_result_destroy: not a live result handle");
     return POISE_OK;
@@ -209,7 +211,7 @@ POISE_API poise_status poise_result_destroy(poise_result* handle) {
 POISE_API poise_status poise_result_get_info(const poise_result* handle, poise_result_info* info) {
   ResultCall call;
   if (poise_status s = openResult(handle, "poise_result_get_info", call)) return s;
-  return guarded(call.ctx.get(), [&]() -> poise_status {
+  return guarded(call.ctx.get(), "poise_result_get_info", [&]() -> poise_status {
     if (!info) return fail(call.ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_result_get_info: info is NULL");
     const Result& r = *call.result;
     const CleanupResult& c = r.cleanup;
@@ -244,6 +246,9 @@ POISE_API poise_status poise_result_get_info(const poise_result* handle, poise_r
     put(f.cyclic_translation, c.physics.offset.translation);
     copyString(f.status, sizeof f.status, c.status);
     copyString(f.message, sizeof f.message, c.message);
+    f.input_hand_of_god_torque_max_bwm = r.input_hand_of_god.torque_max_bwm;
+    f.output_hand_of_god_mean_bw = r.output_hand_of_god.force_mean_bw;
+    f.ground_shift_m = c.ground_shift_m;
     if (!writeInfo(f, info, kResultInfoV1))
       return structSizeError(call.ctx.get(), "poise_result_get_info: info", info->struct_size, sizeof f);
     return POISE_OK;
@@ -253,7 +258,7 @@ POISE_API poise_status poise_result_get_info(const poise_result* handle, poise_r
 POISE_API poise_status poise_result_get_step(const poise_result* handle, int32_t step, poise_solver_step* info) {
   ResultCall call;
   if (poise_status s = openResult(handle, "poise_result_get_step", call)) return s;
-  return guarded(call.ctx.get(), [&]() -> poise_status {
+  return guarded(call.ctx.get(), "poise_result_get_step", [&]() -> poise_status {
     if (!info) return fail(call.ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_result_get_step: info is NULL");
     const auto& steps = call.result->cleanup.steps;
     if (step < 0 || step >= static_cast<int32_t>(steps.size()))
@@ -319,7 +324,7 @@ POISE_API poise_status poise_result_get_contacts(const poise_result* handle, dou
 POISE_API poise_status poise_result_write_report(const poise_result* handle, const char* path) {
   ResultCall call;
   if (poise_status s = openResult(handle, "poise_result_write_report", call)) return s;
-  return guarded(call.ctx.get(), [&]() -> poise_status {
+  return guarded(call.ctx.get(), "poise_result_write_report", [&]() -> poise_status {
     if (!path || !*path)
       return fail(call.ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_result_write_report: path is NULL or empty");
     writeFileAtomically(path, call.result->report_json);

@@ -39,7 +39,7 @@ poise_status loadWith(poise_context* handle, const poise_import_def* def, poise_
   auto ctx = handle ? findHandle<Context>(handle, HandleKind::Context) : nullptr;
   if (!handle) return fail(nullptr, POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": ctx is NULL");
   if (!ctx) return fail(nullptr, POISE_ERROR_INVALID_HANDLE, std::string(fn) + ": not a live context handle");
-  return guarded(ctx.get(), [&]() -> poise_status {
+  return guarded(ctx.get(), fn, [&]() -> poise_status {
     if (!out) return fail(ctx.get(), POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": out is NULL");
     poise_import_def d;
     poise_import_def_default(&d);
@@ -122,7 +122,7 @@ POISE_API poise_status poise_clip_load_memory(poise_context* ctx, const void* da
 
 POISE_API poise_status poise_clip_destroy(poise_clip* handle) {
   if (!handle) return POISE_OK;
-  return guarded(nullptr, [&]() -> poise_status {
+  return guarded(nullptr, "poise_clip_destroy", [&]() -> poise_status {
     if (!HandleRegistry::instance().remove(reinterpret_cast<uintptr_t>(handle), HandleKind::Clip))
       return fail(nullptr, POISE_ERROR_INVALID_HANDLE, "poise_clip_destroy: not a live clip handle");
     return POISE_OK;
@@ -132,7 +132,7 @@ POISE_API poise_status poise_clip_destroy(poise_clip* handle) {
 POISE_API poise_status poise_clip_get_info(const poise_clip* handle, poise_clip_info* info) {
   ClipCall call;
   if (poise_status s = openClip(handle, "poise_clip_get_info", call)) return s;
-  return guarded(call.ctx.get(), [&]() -> poise_status {
+  return guarded(call.ctx.get(), "poise_clip_get_info", [&]() -> poise_status {
     if (!info) return fail(call.ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_clip_get_info: info is NULL");
     const Clip& c = *call.clip;
     poise_clip_info f{};
@@ -158,7 +158,7 @@ POISE_API poise_status poise_clip_get_info(const poise_clip* handle, poise_clip_
 POISE_API poise_status poise_clip_get_rig(const poise_clip* handle, poise_rig_info* info) {
   ClipCall call;
   if (poise_status s = openClip(handle, "poise_clip_get_rig", call)) return s;
-  return guarded(call.ctx.get(), [&]() -> poise_status {
+  return guarded(call.ctx.get(), "poise_clip_get_rig", [&]() -> poise_status {
     if (!info) return fail(call.ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_clip_get_rig: info is NULL");
     const Rig& rig = call.clip->retarget.rig;
     poise_rig_info f{};
@@ -179,7 +179,7 @@ POISE_API poise_status poise_clip_get_rig(const poise_clip* handle, poise_rig_in
 POISE_API poise_status poise_clip_get_link(const poise_clip* handle, int32_t link, poise_link_info* info) {
   ClipCall call;
   if (poise_status s = openClip(handle, "poise_clip_get_link", call)) return s;
-  return guarded(call.ctx.get(), [&]() -> poise_status {
+  return guarded(call.ctx.get(), "poise_clip_get_link", [&]() -> poise_status {
     if (!info) return fail(call.ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_clip_get_link: info is NULL");
     const Rig& rig = call.clip->retarget.rig;
     if (link < 0 || link >= static_cast<int32_t>(rig.links.size()))
@@ -215,7 +215,7 @@ POISE_API poise_status poise_clip_get_link(const poise_clip* handle, int32_t lin
 POISE_API poise_status poise_clip_get_contact(const poise_clip* handle, int32_t contact, poise_contact_info* info) {
   ClipCall call;
   if (poise_status s = openClip(handle, "poise_clip_get_contact", call)) return s;
-  return guarded(call.ctx.get(), [&]() -> poise_status {
+  return guarded(call.ctx.get(), "poise_clip_get_contact", [&]() -> poise_status {
     if (!info) return fail(call.ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_clip_get_contact: info is NULL");
     const Rig& rig = call.clip->retarget.rig;
     if (contact < 0 || contact >= static_cast<int32_t>(rig.contacts.size()))
@@ -238,7 +238,7 @@ POISE_API poise_status poise_clip_get_reference(const poise_clip* handle, double
                                                 size_t* required) {
   ClipCall call;
   if (poise_status s = openClip(handle, "poise_clip_get_reference", call)) return s;
-  return guarded(call.ctx.get(), [&]() -> poise_status {
+  return guarded(call.ctx.get(), "poise_clip_get_reference", [&]() -> poise_status {
     const LinkTrajectory& ref = call.clip->retarget.reference;
     const size_t need = static_cast<size_t>(ref.frames()) * kLinkCount * 7;
     if (required) *required = need;
@@ -260,7 +260,7 @@ POISE_API poise_status poise_clip_get_reference(const poise_clip* handle, double
 POISE_API poise_status poise_clip_get_unmapped_bone(const poise_clip* handle, int32_t index, const char** name) {
   ClipCall call;
   if (poise_status s = openClip(handle, "poise_clip_get_unmapped_bone", call)) return s;
-  return guarded(call.ctx.get(), [&]() -> poise_status {
+  return guarded(call.ctx.get(), "poise_clip_get_unmapped_bone", [&]() -> poise_status {
     if (!name) return fail(call.ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_clip_get_unmapped_bone: name is NULL");
     *name = nullptr;
     const auto& bones = call.clip->retarget.unmapped_bones;
@@ -274,7 +274,7 @@ POISE_API poise_status poise_clip_get_unmapped_bone(const poise_clip* handle, in
 POISE_API poise_status poise_clip_write_report(const poise_clip* handle, const char* path) {
   ClipCall call;
   if (poise_status s = openClip(handle, "poise_clip_write_report", call)) return s;
-  return guarded(call.ctx.get(), [&]() -> poise_status {
+  return guarded(call.ctx.get(), "poise_clip_write_report", [&]() -> poise_status {
     if (!path || !*path) return fail(call.ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_clip_write_report: path is NULL or empty");
     const Clip& c = *call.clip;
     writeFileAtomically(path, reportJson(headerOf(c), c.retarget.rig, c.retarget.reference, c.retarget.quality));

@@ -19,7 +19,7 @@ POISE_API void poise_context_def_default(poise_context_def* def) {
 
 POISE_API poise_status poise_context_create(const poise_context_def* def, poise_context** out) {
   if (out) *out = nullptr;
-  return guarded(nullptr, [&]() -> poise_status {
+  return guarded(nullptr, "poise_context_create", [&]() -> poise_status {
     if (!out) return fail(nullptr, POISE_ERROR_INVALID_ARGUMENT, "poise_context_create: out is NULL");
     poise_context_def d;
     poise_context_def_default(&d);
@@ -42,7 +42,7 @@ POISE_API poise_status poise_context_create(const poise_context_def* def, poise_
 
 POISE_API poise_status poise_context_destroy(poise_context* handle) {
   if (!handle) return POISE_OK;
-  return guarded(nullptr, [&]() -> poise_status {
+  return guarded(nullptr, "poise_context_destroy", [&]() -> poise_status {
     const uintptr_t id = reinterpret_cast<uintptr_t>(handle);
     if (!HandleRegistry::instance().remove(id, HandleKind::Context))
       return fail(nullptr, POISE_ERROR_INVALID_HANDLE, "poise_context_destroy: not a live context handle");

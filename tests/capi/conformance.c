@@ -30,6 +30,9 @@ static int g_passed = 0, g_failed = 0;
     }                                                                                  \
   } while (0)
 
+/* The last error names the function that failed (and, where given, says what). */
+#define CHECK_MESSAGE(ctx, text) CHECK(strstr(poise_last_error(ctx), (text)) != NULL)
+
 static const char* default_clip(void) { return POISE_TEST_DATA "/cmu_01_01_jump.bvh"; }
 
 static int g_log_calls = 0;
@@ -71,7 +74,11 @@ static void test_abi_layout(void) {
   CHECK(sizeof(poise_cleanup_def) == 368);
   CHECK(offsetof(poise_cleanup_def, schedule) == 24);
   CHECK(offsetof(poise_cleanup_def, progress) == 352);
-  CHECK(sizeof(poise_result_info) == 456);
+  CHECK(sizeof(poise_result_info) == 480);
+  CHECK(offsetof(poise_result_info, status) == 200);
+  CHECK(offsetof(poise_result_info, input_hand_of_god_torque_max_bwm) == 456); /* added in 0.1.x */
+  CHECK(offsetof(poise_result_info, output_hand_of_god_mean_bw) == 464);
+  CHECK(offsetof(poise_result_info, ground_shift_m) == 472);
   CHECK(sizeof(poise_solver_step) == 104);
 }
 
@@ -368,6 +375,466 @@ static void test_context_owns_clips(void) {
   CHECK_STATUS(poise_clip_destroy(clip), POISE_ERROR_INVALID_HANDLE);
 }
 
+
+/* Messages go to the log callback too, at level ERROR, with the same text. */
+static char g_logged_error[512];
+static int g_logged_above_error = 0;
+static void record_log(void* user, int32_t level, const char* message) {
+  (void)user;
+  if (level == POISE_LOG_ERROR) {
+    strncpy(g_logged_error, message, sizeof g_logged_error - 1);
+    g_logged_error[sizeof g_logged_error - 1] = '\0';
+  } else {
+    ++g_logged_above_error;
+  }
+}
+
+static void test_context_more(void) {
+  poise_context* ctx = NULL;
+  poise_context_def def;
+  poise_clip* clip = NULL;
+
+  CHECK_STATUS(poise_check_version(POISE_MAKE_VERSION(POISE_VERSION_MAJOR, 0, 0)), POISE_OK);
+  CHECK(poise_version_string() != NULL);
+  CHECK(strcmp(poise_status_name(POISE_OK), "POISE_OK") == 0);
+  CHECK(strcmp(poise_status_name(-99999), "POISE_ERROR_UNKNOWN") == 0);
+
+  /* One byte short of the first published layout, and a negative level. */
+  poise_context_def_default(&def);
+  def.struct_size = sizeof def - 1;
+  CHECK_STATUS(poise_context_create(&def, &ctx), POISE_ERROR_STRUCT_SIZE);
+  CHECK_MESSAGE(NULL, "poise_context_create");
+  poise_context_def_default(&def);
+  def.log_level = -1;
+  CHECK_STATUS(poise_context_create(&def, &ctx), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_MESSAGE(NULL, "log_level");
+  CHECK(ctx == NULL);
+
+  /* log_level ERROR: only errors reach the callback, with the text poise_last_error gives. */
+  poise_context_def_default(&def);
+  def.log_level = POISE_LOG_ERROR;
+  def.log_callback = record_log;
+  CHECK_STATUS(poise_context_create(&def, &ctx), POISE_OK);
+  if (!ctx) return;
+  g_logged_error[0] = '\0';
+  CHECK_STATUS(poise_clip_load(ctx, "/no/such/file.bvh", NULL, &clip), POISE_ERROR_FILE_NOT_FOUND);
+  CHECK(strcmp(g_logged_error, poise_last_error(ctx)) == 0);
+  CHECK_MESSAGE(ctx, "poise_clip_load");
+  CHECK_STATUS(poise_clip_load(ctx, default_clip(), NULL, &clip), POISE_OK);
+  CHECK(g_logged_above_error == 0);
+  /* A failure on one context leaves another context's message alone. */
+  {
+    poise_context* other = NULL;
+    CHECK_STATUS(poise_context_create(NULL, &other), POISE_OK);
+    CHECK_STATUS(poise_clip_get_link(clip, 99, NULL), POISE_ERROR_INVALID_ARGUMENT);
+    CHECK(poise_last_error(other)[0] == '\0');
+    CHECK_STATUS(poise_context_destroy(other), POISE_OK);
+    /* A destroyed context's message falls back to this thread's: never NULL. */
+    CHECK(poise_last_error(other) != NULL);
+  }
+  CHECK_STATUS(poise_context_destroy(ctx), POISE_OK);
+  /* Every handle of a destroyed context is stale, including for destroy. */
+  CHECK_STATUS(poise_clip_destroy(clip), POISE_ERROR_INVALID_HANDLE);
+  CHECK_MESSAGE(NULL, "poise_clip_destroy");
+}
+
+static unsigned char* read_file(const char* path, size_t* size) {
+  FILE* f = fopen(path, "rb");
+  unsigned char* data;
+  long n;
+  if (!f) return NULL;
+  fseek(f, 0, SEEK_END);
+  n = ftell(f);
+  fseek(f, 0, SEEK_SET);
+  data = (unsigned char*)malloc((size_t)n);
+  if (data && fread(data, 1, (size_t)n, f) != (size_t)n) {
+    free(data);
+    data = NULL;
+  }
+  fclose(f);
+  *size = (size_t)n;
+  return data;
+}
+
+static void test_clip_load_more(poise_context* ctx) {
+  poise_clip* clip = (poise_clip*)1;
+  poise_clip* from_memory = NULL;
+  poise_import_def def;
+  poise_clip_info a, b;
+  size_t size = 0;
+  unsigned char* data = read_file(default_clip(), &size);
+  CHECK(data != NULL);
+  if (!data) return;
+
+  /* From memory: argument errors, each named. */
+  CHECK_STATUS(poise_clip_load_memory(NULL, data, size, "bvh", NULL, &clip), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK(clip == NULL);
+  CHECK_MESSAGE(NULL, "poise_clip_load_memory: ctx is NULL");
+  CHECK_STATUS(poise_clip_load_memory((poise_context*)(size_t)0x4560u, data, size, "bvh", NULL, &clip),
+               POISE_ERROR_INVALID_HANDLE);
+  CHECK_STATUS(poise_clip_load_memory(ctx, data, size, "bvh", NULL, NULL), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_MESSAGE(ctx, "poise_clip_load_memory: out is NULL");
+  CHECK_STATUS(poise_clip_load_memory(ctx, data, 0, "bvh", NULL, &clip), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_MESSAGE(ctx, "poise_clip_load_memory");
+  {
+    static const unsigned char noise[64] = {0x00, 0xff, 0x13, 0x37};
+    CHECK_STATUS(poise_clip_load_memory(ctx, noise, sizeof noise, "bvh", NULL, &clip), POISE_ERROR_IMPORT_FAILED);
+    CHECK_MESSAGE(ctx, "poise_clip_load_memory");
+    CHECK(clip == NULL);
+  }
+  poise_import_def_default(&def);
+  def.struct_size = sizeof def + 4;
+  CHECK_STATUS(poise_clip_load_memory(ctx, data, size, "bvh", &def, &clip), POISE_ERROR_STRUCT_SIZE);
+  CHECK_MESSAGE(ctx, "poise_clip_load_memory: def->struct_size");
+
+  /* Import options out of range are refused before any work, each by name. */
+  poise_import_def_default(&def);
+  def.sample_rate = 0.0;
+  CHECK_STATUS(poise_clip_load(ctx, default_clip(), &def, &clip), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_MESSAGE(ctx, "poise_clip_load");
+  poise_import_def_default(&def);
+  def.total_mass = strtod("nan", NULL);
+  CHECK_STATUS(poise_clip_load(ctx, default_clip(), &def, &clip), POISE_ERROR_INVALID_ARGUMENT);
+  poise_import_def_default(&def);
+  def.unit_scale = -1.0;
+  CHECK_STATUS(poise_clip_load(ctx, default_clip(), &def, &clip), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_MESSAGE(ctx, "unit_scale");
+  poise_import_def_default(&def);
+  def.animation_index = 1; /* a BVH holds one animation */
+  CHECK_STATUS(poise_clip_load(ctx, default_clip(), &def, &clip), POISE_ERROR_NO_ANIMATION);
+  CHECK_MESSAGE(ctx, "poise_clip_load");
+  def.animation_index = -1;
+  CHECK_STATUS(poise_clip_load(ctx, default_clip(), &def, &clip), POISE_ERROR_NO_ANIMATION);
+  CHECK(clip == NULL);
+
+  /* The same bytes from memory and from the file give the same clip. */
+  CHECK_STATUS(poise_clip_load_memory(ctx, data, size, "bvh", NULL, &from_memory), POISE_OK);
+  CHECK_STATUS(poise_clip_load(ctx, default_clip(), NULL, &clip), POISE_OK);
+  free(data); /* the buffer is read during the call only */
+  a.struct_size = sizeof a;
+  b.struct_size = sizeof b;
+  CHECK_STATUS(poise_clip_get_info(clip, &a), POISE_OK);
+  CHECK_STATUS(poise_clip_get_info(from_memory, &b), POISE_OK);
+  CHECK(a.frame_count == b.frame_count && a.retarget_rms_mm == b.retarget_rms_mm && a.unit_scale == b.unit_scale);
+  CHECK(strcmp(a.bone_map, b.bone_map) == 0);
+  CHECK_STATUS(poise_clip_destroy(from_memory), POISE_OK);
+  CHECK_STATUS(poise_clip_destroy(clip), POISE_OK);
+}
+
+/* Every clip query: NULL handle, forged handle, wrong-type handle, stale handle, NULL
+ * output, bad struct_size; each error names the function. */
+static void test_clip_queries_refuse_bad_arguments(poise_context* ctx) {
+  poise_clip* clip = NULL;
+  poise_clip* forged = (poise_clip*)(size_t)0xabc0u;
+  const poise_clip* not_a_clip = (const poise_clip*)(const void*)ctx;
+  poise_clip_info info;
+  poise_rig_info rig;
+  poise_link_info link;
+  poise_contact_info contact;
+  const char* name = "untouched";
+  double value = 0.0;
+  size_t need = 0;
+  const poise_clip* bad[3];
+  poise_status expected[3] = {POISE_ERROR_INVALID_ARGUMENT, POISE_ERROR_INVALID_HANDLE, POISE_ERROR_INVALID_HANDLE};
+  int i;
+
+  bad[0] = NULL;
+  bad[1] = forged;
+  bad[2] = not_a_clip;
+  info.struct_size = sizeof info;
+  rig.struct_size = sizeof rig;
+  link.struct_size = sizeof link;
+  contact.struct_size = sizeof contact;
+  for (i = 0; i < 3; ++i) {
+    CHECK_STATUS(poise_clip_get_info(bad[i], &info), expected[i]);
+    CHECK_MESSAGE(NULL, "poise_clip_get_info");
+    CHECK_STATUS(poise_clip_get_rig(bad[i], &rig), expected[i]);
+    CHECK_MESSAGE(NULL, "poise_clip_get_rig");
+    CHECK_STATUS(poise_clip_get_link(bad[i], 0, &link), expected[i]);
+    CHECK_MESSAGE(NULL, "poise_clip_get_link");
+    CHECK_STATUS(poise_clip_get_contact(bad[i], 0, &contact), expected[i]);
+    CHECK_MESSAGE(NULL, "poise_clip_get_contact");
+    CHECK_STATUS(poise_clip_get_reference(bad[i], NULL, 0, &need), expected[i]);
+    CHECK_MESSAGE(NULL, "poise_clip_get_reference");
+    CHECK_STATUS(poise_clip_get_unmapped_bone(bad[i], 0, &name), expected[i]);
+    CHECK_MESSAGE(NULL, "poise_clip_get_unmapped_bone");
+    CHECK_STATUS(poise_clip_write_report(bad[i], POISE_TEST_OUT "/never.json"), expected[i]);
+    CHECK_MESSAGE(NULL, "poise_clip_write_report");
+    CHECK_STATUS(poise_clip_clean((poise_clip*)bad[i], NULL, NULL), expected[i]);
+    CHECK_MESSAGE(NULL, "poise_clip_clean");
+  }
+  CHECK(strcmp(name, "untouched") == 0);
+  CHECK_STATUS(poise_clip_destroy(forged), POISE_ERROR_INVALID_HANDLE);
+  CHECK_STATUS(poise_clip_destroy((poise_clip*)(void*)ctx), POISE_ERROR_INVALID_HANDLE); /* wrong type */
+  CHECK_STATUS(poise_context_destroy((poise_context*)(void*)forged), POISE_ERROR_INVALID_HANDLE);
+
+  CHECK_STATUS(poise_clip_load(ctx, default_clip(), NULL, &clip), POISE_OK);
+  if (!clip) return;
+  CHECK_STATUS(poise_clip_get_rig(clip, NULL), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_MESSAGE(ctx, "poise_clip_get_rig: info is NULL");
+  CHECK_STATUS(poise_clip_get_link(clip, 0, NULL), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_MESSAGE(ctx, "poise_clip_get_link: info is NULL");
+  CHECK_STATUS(poise_clip_get_contact(clip, 0, NULL), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_MESSAGE(ctx, "poise_clip_get_contact: info is NULL");
+  CHECK_STATUS(poise_clip_get_contact(clip, -1, &contact), POISE_ERROR_OUT_OF_RANGE);
+  CHECK_MESSAGE(ctx, "poise_clip_get_contact: contact -1");
+  CHECK_STATUS(poise_clip_get_unmapped_bone(clip, -1, &name), POISE_ERROR_OUT_OF_RANGE);
+  CHECK(name == NULL);
+  CHECK_MESSAGE(ctx, "poise_clip_get_unmapped_bone");
+  CHECK_STATUS(poise_clip_write_report(clip, ""), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_MESSAGE(ctx, "poise_clip_write_report: path");
+  /* struct_size: zero, one short, one too many; the caller's struct is not written. */
+  rig.struct_size = 0;
+  CHECK_STATUS(poise_clip_get_rig(clip, &rig), POISE_ERROR_STRUCT_SIZE);
+  rig.struct_size = sizeof rig - 1;
+  rig.link_count = -7;
+  CHECK_STATUS(poise_clip_get_rig(clip, &rig), POISE_ERROR_STRUCT_SIZE);
+  CHECK(rig.link_count == -7);
+  CHECK_MESSAGE(ctx, "poise_clip_get_rig: info->struct_size");
+  contact.struct_size = sizeof contact + 1;
+  CHECK_STATUS(poise_clip_get_contact(clip, 0, &contact), POISE_ERROR_STRUCT_SIZE);
+  CHECK_MESSAGE(ctx, "poise_clip_get_contact");
+  info.struct_size = sizeof info + 8;
+  CHECK_STATUS(poise_clip_get_info(clip, &info), POISE_ERROR_STRUCT_SIZE);
+  /* A buffer too small is refused and not written; NULL required is allowed. */
+  CHECK_STATUS(poise_clip_get_reference(clip, NULL, 0, NULL), POISE_OK);
+  value = 42.0;
+  CHECK_STATUS(poise_clip_get_reference(clip, &value, 1, &need), POISE_ERROR_BUFFER_TOO_SMALL);
+  CHECK(value == 42.0 && need == (size_t)108 * 20 * 7);
+  CHECK_MESSAGE(ctx, "poise_clip_get_reference: capacity 1");
+  /* A report that cannot be written leaves what was at the path alone. */
+  {
+    FILE* f = fopen(POISE_TEST_OUT "/conformance_keep.json", "wb");
+    char text[16] = {0};
+    CHECK(f != NULL);
+    if (f) {
+      fputs("keep me", f);
+      fclose(f);
+    }
+    CHECK_STATUS(poise_clip_write_report(clip, POISE_TEST_OUT "/conformance_keep.json/x.json"), POISE_ERROR_IO);
+    CHECK_STATUS(poise_clip_write_report(clip, POISE_TEST_OUT), POISE_ERROR_IO); /* a folder */
+    f = fopen(POISE_TEST_OUT "/conformance_keep.json", "rb");
+    if (f) {
+      CHECK(fread(text, 1, sizeof text - 1, f) == 7);
+      fclose(f);
+    }
+    CHECK(strcmp(text, "keep me") == 0);
+    CHECK_STATUS(poise_clip_write_report(clip, POISE_TEST_OUT "/conformance_keep.json"), POISE_OK);
+    f = fopen(POISE_TEST_OUT "/conformance_keep.json", "rb");
+    if (f) {
+      CHECK(fread(text, 1, 1, f) == 1 && text[0] == '{');
+      fclose(f);
+    }
+  }
+
+  /* Stale: after destroy, every query says so, and says which call. */
+  CHECK_STATUS(poise_clip_destroy(clip), POISE_OK);
+  rig.struct_size = sizeof rig;
+  CHECK_STATUS(poise_clip_get_rig(clip, &rig), POISE_ERROR_INVALID_HANDLE);
+  CHECK_MESSAGE(NULL, "poise_clip_get_rig: not a live clip handle");
+  CHECK_STATUS(poise_clip_get_link(clip, 0, &link), POISE_ERROR_INVALID_HANDLE);
+  CHECK_STATUS(poise_clip_get_contact(clip, 0, &contact), POISE_ERROR_INVALID_HANDLE);
+  CHECK_STATUS(poise_clip_get_reference(clip, NULL, 0, &need), POISE_ERROR_INVALID_HANDLE);
+  CHECK_STATUS(poise_clip_get_unmapped_bone(clip, 0, &name), POISE_ERROR_INVALID_HANDLE);
+  CHECK_STATUS(poise_clip_write_report(clip, POISE_TEST_OUT "/never.json"), POISE_ERROR_INVALID_HANDLE);
+  CHECK_STATUS(poise_clip_clean(clip, NULL, NULL), POISE_ERROR_INVALID_HANDLE);
+}
+
+/* Cleanup options that make no sense are refused before any solving, each by name. */
+static void test_cleanup_options_refused(poise_context* ctx) {
+  poise_clip* clip = NULL;
+  poise_result* result = (poise_result*)1;
+  poise_cleanup_def def;
+  const double nan = strtod("nan", NULL);
+  CHECK_STATUS(poise_clip_load(ctx, default_clip(), NULL, &clip), POISE_OK);
+  if (!clip) return;
+
+#define REFUSE(field_assignment, text)                                           \
+  do {                                                                           \
+    poise_cleanup_def_default(&def);                                             \
+    def.range_end = 0.1;                                                         \
+    field_assignment;                                                            \
+    CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_INVALID_ARGUMENT); \
+    CHECK(result == NULL);                                                       \
+    CHECK_MESSAGE(ctx, "poise_clip_clean");                                      \
+    CHECK_MESSAGE(ctx, text);                                                    \
+  } while (0)
+
+  REFUSE(def.method = -1, "method");
+  REFUSE(def.schedule_count = -1, "schedule_count");
+  REFUSE((def.schedule_count = 2, def.schedule[0] = 1e5, def.schedule[1] = -1.0), "schedule");
+  REFUSE(def.weights[POISE_WEIGHT_TORQUE] = -1.0, "weights");
+  REFUSE(def.weights[POISE_WEIGHT_COM_POSITION] = nan, "weights");
+  REFUSE(def.friction = nan, "friction");
+  REFUSE(def.friction = 0.0, "friction");
+  REFUSE(def.gravity[1] = nan, "gravity");
+  REFUSE((def.cyclic = 1, def.offset_from_reference = 0, def.cyclic_yaw = nan), "cyclic offset");
+  REFUSE(def.range_start = nan, "range");
+  REFUSE((def.range_start = -1.0, def.range_end = 0.5), "outside the clip");
+  REFUSE(def.orientation_limit_deg = 0.0, "search limits");
+  REFUSE(def.position_limit_m = -0.1, "search limits");
+  REFUSE(def.max_iterations = 0, "max_iterations");
+  REFUSE(def.max_seconds = -1.0, "max_seconds");
+  REFUSE(def.max_seconds = nan, "max_seconds");
+  REFUSE(def.tolerance = 0.0, "tolerance");
+  REFUSE(def.tolerance = 2.0, "tolerance");
+  REFUSE(def.keep_ground = 2, "keep_ground");
+  REFUSE(def.unit_mass = -8.0, "characteristic units");
+#undef REFUSE
+
+  poise_cleanup_def_default(&def);
+  def.struct_size = sizeof def + 8;
+  CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_STRUCT_SIZE);
+  CHECK_MESSAGE(ctx, "poise_clip_clean: def->struct_size");
+  def.struct_size = sizeof def - 8; /* no older layout exists yet: the first is the minimum */
+  CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_STRUCT_SIZE);
+  CHECK_STATUS(poise_clip_destroy(clip), POISE_OK);
+}
+
+/* A tiny solve, read through every result call; then the result's handle rules. */
+static void test_result_calls(poise_context* ctx) {
+  poise_clip* clip = NULL;
+  poise_result* result = NULL;
+  poise_cleanup_def def;
+  poise_result_info info;
+  poise_solver_step step;
+  poise_clip_info clip_info;
+  size_t need = 0;
+  double value = 7.0;
+  double* buffer;
+  const poise_result* bad[3];
+  poise_status expected[3] = {POISE_ERROR_INVALID_ARGUMENT, POISE_ERROR_INVALID_HANDLE, POISE_ERROR_INVALID_HANDLE};
+  int i;
+
+  CHECK_STATUS(poise_clip_load(ctx, default_clip(), NULL, &clip), POISE_OK);
+  if (!clip) return;
+  poise_cleanup_def_default(&def);
+  def.range_end = 0.034; /* three frames: the smallest window with dynamics */
+  def.max_iterations = 3;
+  CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_SOLVER_FAILED);
+  CHECK_MESSAGE(ctx, "poise_clip_clean: max_iterations");
+  CHECK(result != NULL);
+  if (!result) return;
+
+  bad[0] = NULL;
+  bad[1] = (const poise_result*)(size_t)0xfed0u;
+  bad[2] = (const poise_result*)(const void*)clip;
+  info.struct_size = sizeof info;
+  step.struct_size = sizeof step;
+  for (i = 0; i < 3; ++i) {
+    CHECK_STATUS(poise_result_get_info(bad[i], &info), expected[i]);
+    CHECK_MESSAGE(NULL, "poise_result_get_info");
+    CHECK_STATUS(poise_result_get_step(bad[i], 0, &step), expected[i]);
+    CHECK_MESSAGE(NULL, "poise_result_get_step");
+    CHECK_STATUS(poise_result_get_trajectory(bad[i], NULL, 0, &need), expected[i]);
+    CHECK_MESSAGE(NULL, "poise_result_get_trajectory");
+    CHECK_STATUS(poise_result_get_joint_wrenches(bad[i], NULL, 0, &need), expected[i]);
+    CHECK_MESSAGE(NULL, "poise_result_get_joint_wrenches");
+    CHECK_STATUS(poise_result_get_contacts(bad[i], NULL, 0, &need), expected[i]);
+    CHECK_MESSAGE(NULL, "poise_result_get_contacts");
+    CHECK_STATUS(poise_result_write_report(bad[i], POISE_TEST_OUT "/never.json"), expected[i]);
+    CHECK_MESSAGE(NULL, "poise_result_write_report");
+  }
+  CHECK_STATUS(poise_result_destroy((poise_result*)(size_t)0xfed0u), POISE_ERROR_INVALID_HANDLE);
+  CHECK_MESSAGE(NULL, "poise_result_destroy");
+  CHECK_STATUS(poise_result_destroy((poise_result*)(void*)clip), POISE_ERROR_INVALID_HANDLE); /* wrong type */
+  CHECK_STATUS(poise_clip_destroy((poise_clip*)(void*)result), POISE_ERROR_INVALID_HANDLE);
+
+  /* NULL outputs, indices out of range, bad struct sizes, small buffers. */
+  CHECK_STATUS(poise_result_get_info(result, NULL), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_MESSAGE(ctx, "poise_result_get_info: info is NULL");
+  CHECK_STATUS(poise_result_get_step(result, 0, NULL), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_MESSAGE(ctx, "poise_result_get_step: info is NULL");
+  CHECK_STATUS(poise_result_get_step(result, -1, &step), POISE_ERROR_OUT_OF_RANGE);
+  CHECK_MESSAGE(ctx, "poise_result_get_step: step -1");
+  step.struct_size = sizeof step + 4;
+  CHECK_STATUS(poise_result_get_step(result, 0, &step), POISE_ERROR_STRUCT_SIZE);
+  CHECK_MESSAGE(ctx, "poise_result_get_step: info->struct_size");
+  info.struct_size = 4;
+  CHECK_STATUS(poise_result_get_info(result, &info), POISE_ERROR_STRUCT_SIZE);
+  CHECK_MESSAGE(ctx, "poise_result_get_info: info->struct_size");
+  CHECK_STATUS(poise_result_get_trajectory(result, &value, 1, NULL), POISE_ERROR_BUFFER_TOO_SMALL);
+  CHECK_MESSAGE(ctx, "poise_result_get_trajectory: capacity 1");
+  CHECK_STATUS(poise_result_get_joint_wrenches(result, &value, 1, NULL), POISE_ERROR_BUFFER_TOO_SMALL);
+  CHECK_STATUS(poise_result_get_contacts(result, &value, 1, NULL), POISE_ERROR_BUFFER_TOO_SMALL);
+  CHECK(value == 7.0);
+  CHECK_STATUS(poise_result_write_report(result, ""), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_MESSAGE(ctx, "poise_result_write_report: path");
+
+  /* A caller built against the first layout of poise_result_info (456 bytes, ending at
+   * message) still works, and no byte past its struct is written. */
+  {
+    unsigned char bytes[sizeof(poise_result_info) + 8];
+    poise_result_info* old = (poise_result_info*)(void*)bytes;
+    size_t k;
+    int untouched = 1;
+    memset(bytes, 0xCD, sizeof bytes);
+    old->struct_size = 456;
+    CHECK_STATUS(poise_result_get_info(result, old), POISE_OK);
+    CHECK(old->struct_size == 456);
+    CHECK(old->frame_count == 3 && strcmp(old->status, "max_iterations") == 0);
+    for (k = 456; k < sizeof bytes; ++k) untouched &= bytes[k] == 0xCD;
+    CHECK(untouched);
+    old->struct_size = 455;
+    CHECK_STATUS(poise_result_get_info(result, old), POISE_ERROR_STRUCT_SIZE);
+  }
+
+  info.struct_size = sizeof info;
+  CHECK_STATUS(poise_result_get_info(result, &info), POISE_OK);
+  CHECK(info.frame_count == 3 && info.solved == 0 && info.total_iterations > 0);
+  CHECK(info.input_hand_of_god_max_bw >= info.input_hand_of_god_mean_bw);
+  CHECK(info.input_hand_of_god_torque_max_bwm >= 0.0);
+  CHECK(info.output_hand_of_god_mean_bw >= 0.0 && info.output_hand_of_god_mean_bw <= info.output_hand_of_god_max_bw);
+  CHECK(info.ground_shift_m > -0.5 && info.ground_shift_m < 0.5);
+
+  /* The result holds copies: it outlives its clip, and each array fills its size query. */
+  CHECK_STATUS(poise_clip_destroy(clip), POISE_OK);
+  clip_info.struct_size = sizeof clip_info;
+  CHECK_STATUS(poise_clip_get_info(clip, &clip_info), POISE_ERROR_INVALID_HANDLE);
+  CHECK_STATUS(poise_result_get_step(result, info.step_count - 1, &step), POISE_ERROR_STRUCT_SIZE);
+  step.struct_size = sizeof step;
+  CHECK_STATUS(poise_result_get_step(result, info.step_count - 1, &step), POISE_OK);
+  CHECK(step.iterations >= 0 && step.param > 0.0);
+  CHECK_STATUS(poise_result_get_contacts(result, NULL, 0, &need), POISE_OK);
+  CHECK(need == (size_t)3 * 8 * 4);
+  buffer = (double*)malloc(need * sizeof(double));
+  CHECK_STATUS(poise_result_get_contacts(result, buffer, need, NULL), POISE_OK);
+  free(buffer);
+  CHECK_STATUS(poise_result_get_joint_wrenches(result, NULL, 0, &need), POISE_OK);
+  buffer = (double*)malloc(need * sizeof(double));
+  CHECK_STATUS(poise_result_get_joint_wrenches(result, buffer, need, NULL), POISE_OK);
+  free(buffer);
+  CHECK_STATUS(poise_result_write_report(result, POISE_TEST_OUT "/conformance_result.json"), POISE_OK);
+
+  /* Stale after destroy, double destroy refused. */
+  CHECK_STATUS(poise_result_destroy(result), POISE_OK);
+  CHECK_STATUS(poise_result_get_step(result, 0, &step), POISE_ERROR_INVALID_HANDLE);
+  CHECK_MESSAGE(NULL, "poise_result_get_step: not a live result handle");
+  CHECK_STATUS(poise_result_get_trajectory(result, NULL, 0, &need), POISE_ERROR_INVALID_HANDLE);
+  CHECK_STATUS(poise_result_write_report(result, POISE_TEST_OUT "/never.json"), POISE_ERROR_INVALID_HANDLE);
+  CHECK_STATUS(poise_result_destroy(result), POISE_ERROR_INVALID_HANDLE);
+}
+
+/* Results die with their context. */
+static void test_context_owns_results(void) {
+  poise_context* ctx = NULL;
+  poise_clip* clip = NULL;
+  poise_result* result = NULL;
+  poise_cleanup_def def;
+  poise_result_info info;
+  CHECK_STATUS(poise_context_create(NULL, &ctx), POISE_OK);
+  CHECK_STATUS(poise_clip_load(ctx, default_clip(), NULL, &clip), POISE_OK);
+  poise_cleanup_def_default(&def);
+  def.range_end = 0.034;
+  def.max_iterations = 1;
+  CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_SOLVER_FAILED);
+  CHECK(result != NULL);
+  CHECK_STATUS(poise_context_destroy(ctx), POISE_OK);
+  info.struct_size = sizeof info;
+  CHECK_STATUS(poise_result_get_info(result, &info), POISE_ERROR_INVALID_HANDLE);
+  CHECK_STATUS(poise_result_destroy(result), POISE_ERROR_INVALID_HANDLE);
+}
+
 int main(void) {
   poise_context* ctx = NULL;
   test_versions();
@@ -377,8 +844,14 @@ int main(void) {
   test_clip_errors(ctx);
   test_clip(ctx);
   test_cleanup(ctx);
+  test_clip_load_more(ctx);
+  test_clip_queries_refuse_bad_arguments(ctx);
+  test_cleanup_options_refused(ctx);
+  test_result_calls(ctx);
   CHECK_STATUS(poise_context_destroy(ctx), POISE_OK);
   test_context_owns_clips();
+  test_context_more();
+  test_context_owns_results();
   printf("conformance: %d passed, %d failed\n", g_passed, g_failed);
   return g_failed == 0 ? 0 : 1;
 }

@@ -8,6 +8,7 @@
 
 #include "poise.h"
 #include "../common/openblas_kernel.hpp"
+#include "batch.hpp"
 
 namespace {
 
@@ -30,8 +31,23 @@ const char* kUsage =
     "        import and retarget only; the report holds the rig and the reference\n"
     "  info IN [--mass KG]\n"
     "        print the clip, the bone map and the rig it was retargeted to\n"
+    ;
+const char* kUsageTail =
     "  version\n"
-    "        print the library version\n";
+    "        print the library version\n"
+    "\n"
+    "exit codes:\n"
+    "  0  done: every clip solved (clean, batch), or the command succeeded\n"
+    "  1  a file could not be processed or a solve did not reach an optimum (its report is\n"
+    "     still written, with its status); batch: at least one clip failed\n"
+    "  2  bad usage: unknown command or option, missing argument, unreadable IN_DIR\n"
+    "  130  batch: interrupted (SIGINT/SIGTERM); clips not run are listed as interrupted\n";
+
+void printUsage(std::FILE* to = stderr) {
+  std::fputs(kUsage, to);
+  std::fputs(poise_cli::kBatchUsage, to);
+  std::fputs(kUsageTail, to);
+}
 
 struct Args {
   std::string command, input, report, output;
@@ -268,6 +284,18 @@ int runClean(poise_context* ctx, Args a) {
   return rc;
 }
 
+// The clean options batch passes to every clip: valid for `poise clean`, and without what
+// batch sets per clip.
+bool validBatchCleanOptions(const std::vector<std::string>& options) {
+  std::vector<std::string> words = {"poise", "clean"};
+  words.insert(words.end(), options.begin(), options.end());
+  std::vector<char*> argv;
+  for (std::string& w : words) argv.push_back(&w[0]);
+  Args a;
+  return parse(static_cast<int>(argv.size()), argv.data(), a) && a.input.empty() && a.report.empty() &&
+         a.output.empty();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -276,10 +304,15 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "poise: library %s does not match this program's header\n", poise_version_string());
     return 1;
   }
+  if (argc == 2 && (!std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "help"))) {
+    printUsage(stdout);
+    return 0;
+  }
+  if (argc >= 2 && std::strcmp(argv[1], "batch") == 0) return poise_cli::runBatch(argc, argv, validBatchCleanOptions);
   Args a;
   if (!parse(argc, argv, a) || (a.command != "clean" && a.command != "info" && a.command != "retarget" &&
                                  a.command != "version")) {
-    std::fputs(kUsage, stderr);
+    printUsage();
     return 2;
   }
   if (a.command == "version") {
@@ -287,7 +320,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   if ((a.command == "info" || a.command == "retarget") && a.input.empty()) {
-    std::fputs(kUsage, stderr);
+    printUsage();
     return 2;
   }
   poise_context_def def;

@@ -1,0 +1,512 @@
+#include "batch.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <dirent.h>
+#include <fstream>
+#include <sstream>
+
+#include "json_read.hpp"
+
+namespace poise_cli {
+
+const char* const kBatchUsage =
+    "  batch IN_DIR -o OUT_DIR [-j N] [--force] [--progress bar|json|none] [clean options]\n"
+    "        clean every .bvh/.fbx/.gltf/.glb file of IN_DIR (not recursive), one child\n"
+    "        `poise clean` process per clip, N at a time (default 1), so a crash in one clip\n"
+    "        never stops the others. Per clip OUT_DIR gets <file>.report.json and <file>.log;\n"
+    "        at the end a table on stdout and OUT_DIR/summary.json. A clip whose report is\n"
+    "        already in OUT_DIR is skipped (its row comes from that report) unless --force.\n"
+    "        Progress goes to stderr: a bar on a terminal, one line per clip otherwise, JSON\n"
+    "        lines with --progress json. Clean options (e.g. --range, --method) apply to\n"
+    "        every clip. Inputs are only read; every output is written atomically.\n";
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+enum class ProgressMode { Auto, Bar, Json, None };
+
+struct BatchArgs {
+  std::string in_dir, out_dir;
+  int jobs = 1;
+  bool force = false;
+  ProgressMode progress = ProgressMode::Auto;
+  std::vector<std::string> clean_options;
+};
+
+// One clip's line of the summary.
+struct Row {
+  std::string clip, input, report, log;
+  std::string status = "pending";  // report status, or "failed" / "crashed" / "interrupted"
+  std::string error;
+  bool ok = false, skipped = false, have_report = false;
+  int exit_code = -1, signal = 0;
+  double wall_seconds = NAN;
+  double solve_seconds = NAN, iterations = NAN;
+  double input_hog_max = NAN, input_hog_mean = NAN;
+  double force_max_bw = NAN, torque_max_bwm = NAN;
+  double link_position_rms_mm = NAN, com_rms_mm = NAN, orientation_rms_deg = NAN;
+  // while running
+  pid_t pid = -1;
+  Clock::time_point started;
+  struct timespec started_wall {};
+};
+
+volatile sig_atomic_t g_interrupted = 0;
+void onSignal(int) { g_interrupted = 1; }
+
+bool parseArgs(int argc, char** argv, BatchArgs& a) {
+  if (argc < 3 || argv[2][0] == '-') return false;
+  a.in_dir = argv[2];
+  for (int i = 3; i < argc; ++i) {
+    const std::string s = argv[i];
+    auto value = [&](std::string& v) {
+      if (i + 1 >= argc) return false;
+      v = argv[++i];
+      return true;
+    };
+    std::string v;
+    if (s == "-o" || s == "--output") {
+      if (!value(a.out_dir)) return false;
+    } else if (s == "-j" || s == "--jobs") {
+      char* end = nullptr;
+      if (!value(v)) return false;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (!end || *end || n < 1 || n > 64) return false;
+      a.jobs = static_cast<int>(n);
+    } else if (s == "--force") {
+      a.force = true;
+    } else if (s == "--progress") {
+      if (!value(v)) return false;
+      if (v == "json") a.progress = ProgressMode::Json;
+      else if (v == "bar") a.progress = ProgressMode::Bar;
+      else if (v == "none") a.progress = ProgressMode::None;
+      else return false;
+    } else {
+      a.clean_options.push_back(s);  // checked as a whole by the clean parser
+    }
+  }
+  return !a.out_dir.empty();
+}
+
+bool isMotionFile(const std::string& name) {
+  const size_t dot = name.rfind('.');
+  if (dot == std::string::npos || dot == 0) return false;
+  std::string ext = name.substr(dot + 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext == "bvh" || ext == "fbx" || ext == "gltf" || ext == "glb";
+}
+
+bool listClips(const std::string& dir, std::vector<std::string>& names) {
+  DIR* d = opendir(dir.c_str());
+  if (!d) return false;
+  while (dirent* e = readdir(d)) {
+    const std::string name = e->d_name;
+    struct stat st {};
+    if (isMotionFile(name) && stat((dir + "/" + name).c_str(), &st) == 0 && S_ISREG(st.st_mode))
+      names.push_back(name);
+  }
+  closedir(d);
+  std::sort(names.begin(), names.end());
+  return true;
+}
+
+bool makeDirs(const std::string& path) {
+  std::string partial;
+  std::stringstream ss(path);
+  std::string piece;
+  if (!path.empty() && path[0] == '/') partial = "/";
+  while (std::getline(ss, piece, '/')) {
+    if (piece.empty()) continue;
+    partial += piece + "/";
+    if (mkdir(partial.c_str(), 0777) != 0 && errno != EEXIST) return false;
+  }
+  struct stat st {};
+  return stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+bool exists(const std::string& path) {
+  struct stat st {};
+  return stat(path.c_str(), &st) == 0;
+}
+
+// Whether `path` was modified at or after `since` (the child's start): a report left by an
+// earlier run must not be taken for this run's.
+bool modifiedSince(const std::string& path, const struct timespec& since) {
+  struct stat st {};
+  if (stat(path.c_str(), &st) != 0) return false;
+  return st.st_mtim.tv_sec > since.tv_sec ||
+         (st.st_mtim.tv_sec == since.tv_sec && st.st_mtim.tv_nsec >= since.tv_nsec);
+}
+
+// Fills the row's numbers from its report; false when there is no readable report.
+bool readReport(Row& r) {
+  JsonValue j;
+  if (!readJsonFile(r.report, j)) return false;
+  r.have_report = true;
+  r.status = j.stringAt("status", "unknown");
+  r.ok = r.status == "solved";
+  r.solve_seconds = j.numberAt("solver.total_seconds", NAN);
+  r.iterations = j.numberAt("solver.total_iterations", NAN);
+  r.input_hog_max = j.numberAt("input_residuals.hand_of_god_max_bw", NAN);
+  r.input_hog_mean = j.numberAt("input_residuals.hand_of_god_mean_bw", NAN);
+  r.force_max_bw = j.numberAt("residuals.force_max_bw", NAN);
+  r.torque_max_bwm = j.numberAt("residuals.torque_max_bwm", NAN);
+  r.link_position_rms_mm = j.numberAt("deviation.link_position_rms_mm", NAN);
+  r.com_rms_mm = j.numberAt("deviation.com_rms_mm", NAN);
+  r.orientation_rms_deg = j.numberAt("deviation.orientation_rms_deg", NAN);
+  if (!r.ok) r.error = j.stringAt("message", "");
+  return true;
+}
+
+// The child's error: `poise clean` prints it as a "poise: ..." line (stderr, unbuffered, so
+// it may come before the buffered stdout in the log). Else the last non-empty line.
+std::string errorLine(const std::string& path) {
+  std::ifstream in(path);
+  std::string line, last, last_poise;
+  while (std::getline(in, line)) {
+    if (line.find_first_not_of(" \r\t") == std::string::npos) continue;
+    last = line;
+    if (line.rfind("poise:", 0) == 0) last_poise = line;
+  }
+  return last_poise.empty() ? last : last_poise;
+}
+
+std::string jsonString(const std::string& s) {
+  std::string o = "\"";
+  for (const unsigned char c : s) {
+    if (c == '"' || c == '\\') {
+      o += '\\';
+      o += static_cast<char>(c);
+    } else if (c < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      o += buf;
+    } else {
+      o += static_cast<char>(c);
+    }
+  }
+  return o + "\"";
+}
+
+std::string jsonNumber(double v) {
+  if (!std::isfinite(v)) return "null";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
+std::string rowJson(const Row& r) {
+  std::ostringstream o;
+  o << "{\"clip\": " << jsonString(r.clip) << ", \"status\": " << jsonString(r.status)
+    << ", \"ok\": " << (r.ok ? "true" : "false") << ", \"skipped\": " << (r.skipped ? "true" : "false")
+    << ", \"exit_code\": " << (r.exit_code >= 0 ? std::to_string(r.exit_code) : "null")
+    << ", \"signal\": " << (r.signal ? std::to_string(r.signal) : "null")
+    << ", \"wall_seconds\": " << jsonNumber(r.wall_seconds) << ", \"solve_seconds\": " << jsonNumber(r.solve_seconds)
+    << ", \"iterations\": " << jsonNumber(r.iterations)
+    << ", \"input_hand_of_god_max_bw\": " << jsonNumber(r.input_hog_max)
+    << ", \"input_hand_of_god_mean_bw\": " << jsonNumber(r.input_hog_mean)
+    << ", \"output_force_residual_max_bw\": " << jsonNumber(r.force_max_bw)
+    << ", \"output_torque_residual_max_bwm\": " << jsonNumber(r.torque_max_bwm)
+    << ", \"deviation_link_position_rms_mm\": " << jsonNumber(r.link_position_rms_mm)
+    << ", \"deviation_com_rms_mm\": " << jsonNumber(r.com_rms_mm)
+    << ", \"deviation_orientation_rms_deg\": " << jsonNumber(r.orientation_rms_deg)
+    << ", \"report\": " << (r.have_report ? jsonString(r.report) : "null") << ", \"log\": "
+    << (exists(r.log) ? jsonString(r.log) : "null") << ", \"error\": " << jsonString(r.error) << "}";
+  return o.str();
+}
+
+// Temporary file + rename, so a reader never sees half a summary and a failure keeps the old.
+bool writeAtomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp" + std::to_string(getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) return false;
+    out << text;
+    out.flush();
+    if (!out) {
+      std::remove(tmp.c_str());
+      return false;
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    return false;
+  }
+  return true;
+}
+
+std::string selfPath() {
+  char buf[4096];
+  const ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
+  if (n <= 0) return {};
+  buf[n] = '\0';
+  return buf;
+}
+
+class Progress {
+ public:
+  Progress(ProgressMode mode, size_t total) : mode_(mode), total_(total) {
+    if (mode_ == ProgressMode::Auto) mode_ = isatty(STDERR_FILENO) ? ProgressMode::Bar : ProgressMode::None;
+    plain_ = mode == ProgressMode::Auto && mode_ == ProgressMode::None;
+  }
+  void started(const Row& r) {
+    if (mode_ == ProgressMode::Json)
+      std::fprintf(stderr, "{\"event\": \"start\", \"clip\": %s}\n", jsonString(r.clip).c_str());
+  }
+  void finished(const Row& r, size_t done, size_t failed, size_t running) {
+    if (mode_ == ProgressMode::Json) {
+      std::fprintf(stderr,
+                   "{\"event\": \"%s\", \"clip\": %s, \"status\": %s, \"ok\": %s, \"done\": %zu, \"total\": %zu, "
+                   "\"failed\": %zu}\n",
+                   r.skipped ? "skip" : "done", jsonString(r.clip).c_str(), jsonString(r.status).c_str(),
+                   r.ok ? "true" : "false", done, total_, failed);
+    } else if (plain_) {
+      std::fprintf(stderr, "poise batch: [%zu/%zu] %s: %s%s\n", done, total_, r.clip.c_str(), r.status.c_str(),
+                   r.skipped ? " (skipped: report exists)" : "");
+    } else {
+      bar(done, failed, running);
+    }
+    std::fflush(stderr);
+  }
+  void tick(size_t done, size_t failed, size_t running) {
+    if (mode_ == ProgressMode::Bar) bar(done, failed, running);
+  }
+  void end(size_t done, size_t failed) {
+    if (mode_ == ProgressMode::Bar) std::fprintf(stderr, "\n");
+    if (mode_ == ProgressMode::Json)
+      std::fprintf(stderr, "{\"event\": \"end\", \"done\": %zu, \"total\": %zu, \"failed\": %zu}\n", done, total_,
+                   failed);
+    std::fflush(stderr);
+  }
+
+ private:
+  void bar(size_t done, size_t failed, size_t running) {
+    const int width = 30;
+    const int filled = total_ ? static_cast<int>(width * done / total_) : width;
+    const double s = std::chrono::duration<double>(Clock::now() - t0_).count();
+    std::fprintf(stderr, "\r[%s%s] %zu/%zu done, %zu failed, %zu running, %.0f s ", std::string(filled, '#').c_str(),
+                 std::string(width - filled, '.').c_str(), done, total_, failed, running, s);
+    std::fflush(stderr);
+  }
+  ProgressMode mode_;
+  size_t total_;
+  bool plain_ = false;
+  Clock::time_point t0_ = Clock::now();
+};
+
+std::string fmt(const char* spec, double v) {
+  if (!std::isfinite(v)) return "-";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, spec, v);
+  return buf;
+}
+
+void printTable(const std::vector<Row>& rows) {
+  size_t w = 4;
+  for (const Row& r : rows) w = std::max(w, r.clip.size());
+  std::printf("%-*s  %-14s %8s %6s %17s %10s %20s\n", static_cast<int>(w), "clip", "status", "seconds", "iter",
+              "in hog max/mean", "resid bw", "dev mm / com / deg");
+  for (const Row& r : rows) {
+    const std::string secs = r.skipped ? "skipped" : fmt("%.1f", r.wall_seconds);
+    const std::string hog = fmt("%.3f", r.input_hog_max) + "/" + fmt("%.3f", r.input_hog_mean);
+    const std::string dev = fmt("%.1f", r.link_position_rms_mm) + " / " + fmt("%.1f", r.com_rms_mm) + " / " +
+                            fmt("%.2f", r.orientation_rms_deg);
+    std::printf("%-*s  %-14s %8s %6s %17s %10s %20s\n", static_cast<int>(w), r.clip.c_str(), r.status.c_str(),
+                secs.c_str(), fmt("%.0f", r.iterations).c_str(), hog.c_str(), fmt("%.2g", r.force_max_bw).c_str(),
+                dev.c_str());
+    if (!r.ok && !r.error.empty()) std::printf("%-*s    %s\n", static_cast<int>(w), "", r.error.c_str());
+  }
+}
+
+// Starts `poise clean` on one clip; its stdout and stderr go to the clip's log (renamed into
+// place when it ends).
+bool launch(const std::string& self, const BatchArgs& a, Row& r) {
+  std::vector<std::string> args = {self, "clean", r.input, "--report", r.report, "--quiet"};
+  args.insert(args.end(), a.clean_options.begin(), a.clean_options.end());
+  std::vector<char*> argv;
+  for (std::string& s : args) argv.push_back(&s[0]);
+  argv.push_back(nullptr);
+  const std::string part = r.log + ".part";
+  clock_gettime(CLOCK_REALTIME, &r.started_wall);
+  r.started = Clock::now();
+  const pid_t pid = fork();
+  if (pid < 0) return false;
+  if (pid == 0) {
+    // Only async-signal-safe calls between fork and exec: the parent has BLAS threads.
+    const int log = open(part.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int null = open("/dev/null", O_RDONLY);
+    if (log >= 0) {
+      dup2(log, STDOUT_FILENO);
+      dup2(log, STDERR_FILENO);
+    }
+    if (null >= 0) dup2(null, STDIN_FILENO);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  r.pid = pid;
+  return true;
+}
+
+void collect(Row& r, int wstatus) {
+  r.pid = -1;
+  r.wall_seconds = std::chrono::duration<double>(Clock::now() - r.started).count();
+  std::rename((r.log + ".part").c_str(), r.log.c_str());
+  const bool fresh_report = modifiedSince(r.report, r.started_wall) && readReport(r);
+  if (WIFSIGNALED(wstatus)) {
+    r.signal = WTERMSIG(wstatus);
+    r.ok = false;
+    r.status = g_interrupted ? "interrupted" : "crashed";
+    r.error = std::string("killed by signal ") + std::to_string(r.signal) + " (" + strsignal(r.signal) + ")";
+    return;
+  }
+  r.exit_code = WEXITSTATUS(wstatus);
+  if (r.exit_code == 0 && fresh_report) return;  // status and numbers from the report
+  r.ok = false;
+  if (!fresh_report) {
+    r.status = "failed";
+    r.have_report = false;
+    r.error = errorLine(r.log);
+  }
+  if (r.exit_code == 127 && r.error.empty()) r.error = "could not run " + selfPath();
+}
+
+}  // namespace
+
+int runBatch(int argc, char** argv, const CleanOptionsCheck& valid_clean_options) {
+  BatchArgs a;
+  if (!parseArgs(argc, argv, a)) {
+    std::fprintf(stderr, "usage: poise batch IN_DIR -o OUT_DIR [-j N] [--force] [--progress bar|json|none] "
+                         "[clean options]\n");
+    return 2;
+  }
+  if (!valid_clean_options(a.clean_options)) {
+    std::fprintf(stderr, "poise batch: these are not options `poise clean` takes for every clip (an input, "
+                         "--report and -o are set by batch):");
+    for (const std::string& s : a.clean_options) std::fprintf(stderr, " %s", s.c_str());
+    std::fprintf(stderr, "\n");
+    return 2;
+  }
+  std::vector<std::string> names;
+  if (!listClips(a.in_dir, names)) {
+    std::fprintf(stderr, "poise batch: cannot read the folder '%s': %s\n", a.in_dir.c_str(), std::strerror(errno));
+    return 2;
+  }
+  if (!makeDirs(a.out_dir)) {
+    std::fprintf(stderr, "poise batch: cannot create the folder '%s': %s\n", a.out_dir.c_str(),
+                 std::strerror(errno));
+    return 2;
+  }
+  const std::string self = selfPath();
+  if (self.empty()) {
+    std::fprintf(stderr, "poise batch: cannot find its own executable (/proc/self/exe)\n");
+    return 2;
+  }
+  // Several clips at once on few cores: one BLAS thread per child unless the user chose.
+  if (a.jobs > 1) setenv("OPENBLAS_NUM_THREADS", "1", 0);
+
+  std::vector<Row> rows(names.size());
+  for (size_t i = 0; i < names.size(); ++i) {
+    Row& r = rows[i];
+    r.clip = names[i];
+    r.input = a.in_dir + "/" + names[i];
+    r.report = a.out_dir + "/" + names[i] + ".report.json";
+    r.log = a.out_dir + "/" + names[i] + ".log";
+  }
+
+  struct sigaction sa {};
+  sa.sa_handler = onSignal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+
+  Progress progress(a.progress, rows.size());
+  size_t done = 0, failed = 0, running = 0, next = 0;
+  bool killed = false;
+  while (done < rows.size()) {
+    // Launch up to -j children; skipped clips cost nothing.
+    while (!g_interrupted && next < rows.size() && running < static_cast<size_t>(a.jobs)) {
+      Row& r = rows[next++];
+      if (!a.force && exists(r.report) && readReport(r)) {
+        r.skipped = true;
+        ++done;
+        failed += r.ok ? 0 : 1;
+        progress.finished(r, done, failed, running);
+        continue;
+      }
+      if (!launch(self, a, r)) {
+        r.status = "failed";
+        r.error = std::string("fork failed: ") + std::strerror(errno);
+        ++done;
+        ++failed;
+        progress.finished(r, done, failed, running);
+        continue;
+      }
+      ++running;
+      progress.started(r);
+    }
+    if (g_interrupted && !killed) {
+      for (Row& r : rows)
+        if (r.pid > 0) kill(r.pid, SIGTERM);
+      killed = true;
+    }
+    if (running == 0) {
+      if (g_interrupted) break;  // nothing left to wait for; the rest stays pending
+      continue;
+    }
+    int wstatus = 0;
+    const pid_t pid = waitpid(-1, &wstatus, WNOHANG);
+    if (pid == 0 || (pid < 0 && errno == EINTR)) {
+      usleep(200 * 1000);
+      progress.tick(done, failed, running);
+      continue;
+    }
+    if (pid < 0) break;  // no children left: cannot happen while running > 0
+    for (Row& r : rows) {
+      if (r.pid != pid) continue;
+      collect(r, wstatus);
+      --running;
+      ++done;
+      failed += r.ok ? 0 : 1;
+      progress.finished(r, done, failed, running);
+    }
+  }
+  progress.end(done, failed);
+
+  for (Row& r : rows)
+    if (r.status == "pending") {
+      r.status = "interrupted";
+      r.error = "not run: the batch was interrupted";
+      ++failed;
+    }
+  std::ostringstream summary;
+  summary << "{\n  \"in_dir\": " << jsonString(a.in_dir) << ",\n  \"out_dir\": " << jsonString(a.out_dir)
+          << ",\n  \"total\": " << rows.size() << ",\n  \"ok\": " << rows.size() - failed
+          << ",\n  \"failed\": " << failed << ",\n  \"clips\": [";
+  for (size_t i = 0; i < rows.size(); ++i) summary << (i ? ",\n    " : "\n    ") << rowJson(rows[i]);
+  summary << "\n  ]\n}\n";
+  const std::string summary_path = a.out_dir + "/summary.json";
+  const bool wrote = writeAtomically(summary_path, summary.str());
+
+  printTable(rows);
+  std::printf("%zu clips: %zu ok, %zu failed; summary: %s\n", rows.size(), rows.size() - failed, failed,
+              wrote ? summary_path.c_str() : "(could not be written)");
+  if (!wrote) std::fprintf(stderr, "poise batch: cannot write %s\n", summary_path.c_str());
+  if (g_interrupted) return 130;
+  return failed == 0 && wrote ? 0 : 1;
+}
+
+}  // namespace poise_cli

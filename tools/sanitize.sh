@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# The test suite under AddressSanitizer + UndefinedBehaviorSanitizer, in build-asan/.
+# Any report fails the run: UBSan halts on the first finding, ASan (leaks included) exits
+# non-zero. Third-party suppressions, each with its reason: tools/sanitizers/.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+bash "$root/tools/setup.sh"
+cmake -S "$root" -B "$root/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPOISE_WERROR=ON -DPOISE_SANITIZE=ON \
+  >/dev/null
+cmake --build "$root/build-asan" -j2 | grep -E "error|warning|Error" || true
+test -x "$root/build-asan/bin/poise" || { echo "sanitizer build failed" >&2; exit 1; }
+sup="$root/tools/sanitizers"
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1"
+export LSAN_OPTIONS="suppressions=$sup/lsan.supp:print_suppressions=0"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$sup/ubsan.supp"
+cd "$root/build-asan"
+ctest --output-on-failure -j2 --timeout 900
