@@ -92,3 +92,9 @@ add_test(NAME install.find_package_and_pkg_config
           -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer -DCC=${CMAKE_C_COMPILER}
           -DVERSION=${PROJECT_VERSION} -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh
           -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_and_consume.cmake)
+
+# The samples, run on tiny ranges (and the C one cancelled by SIGINT).
+add_test(NAME samples.clean_clip
+  COMMAND ${CMAKE_COMMAND} -DSAMPLE_C=$<TARGET_FILE:sample_clean_clip> -DSAMPLE_CPP=$<TARGET_FILE:sample_clean_clip_cpp>
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/samples_out -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/samples/clean_clip.cmake)
