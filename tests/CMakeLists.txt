@@ -98,3 +98,15 @@ add_test(NAME samples.clean_clip
   COMMAND ${CMAKE_COMMAND} -DSAMPLE_C=$<TARGET_FILE:sample_clean_clip> -DSAMPLE_CPP=$<TARGET_FILE:sample_clean_clip_cpp>
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/samples_out -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh
           -P ${CMAKE_CURRENT_SOURCE_DIR}/samples/clean_clip.cmake)
+
+# The C# bindings under Mono (not in the sanitizer build: Mono cannot load an ASan library).
+find_program(POISE_MONO mono)
+if(POISE_MONO AND POISE_MCS AND NOT POISE_SANITIZE)
+  add_test(NAME samples.csharp
+    COMMAND ${CMAKE_COMMAND} -DLAYOUT=$<TARGET_FILE:sample_struct_layout> -DMONO=${POISE_MONO}
+            -DEXE=${CMAKE_BINARY_DIR}/bin/CleanClip.exe -DLIBDIR=${CMAKE_BINARY_DIR}/lib
+            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/csharp -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/samples/csharp.cmake)
+elseif(NOT POISE_SANITIZE)
+  message(WARNING "mono or mcs not found (tools/setup.sh installs them): samples.csharp not registered")
+endif()

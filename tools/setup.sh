@@ -13,6 +13,7 @@ PACKAGES=(
   libgtest-dev                          # tests
   assimp-testmodels                     # real CMU motion capture (default clip source, tests)
   valgrind                              # memcheck run of the C conformance test
+  mono-mcs mono-runtime                 # C# bindings sample (Unity's scripts run on Mono)
 )
 
 missing=()

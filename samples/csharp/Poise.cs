@@ -1,0 +1,201 @@
+// P/Invoke bindings for poise.h: the file a Unity plugin drops into its Assets (Unity scripts
+// run on Mono; the native library goes to Assets/Plugins as libpoise.so / poise.dll).
+// Structs mirror the C header field by field (Sequential layout, the C alignment rules give
+// the same offsets); samples/csharp/CleanClip.cs checks every size and several offsets
+// against the C compiler's. Strings from the library are copied (PtrToStringAnsi) at once:
+// the pointers are only valid as the header says.
+using System;
+using System.Runtime.InteropServices;
+
+namespace Poise {
+
+public static class Status {
+  public const int Ok = 0, InvalidArgument = -1, InvalidHandle = -2, StructSize = -3, VersionMismatch = -4,
+                   FileNotFound = -5, ImportFailed = -6, NoAnimation = -7, NotHumanoid = -8, Io = -9,
+                   OutOfRange = -10, BufferTooSmall = -11, SolverFailed = -12, Cancelled = -13, OutOfMemory = -14,
+                   Internal = -100;
+}
+
+public static class Version {
+  public const uint Major = 0, Minor = 1, Patch = 0;
+  public const uint Header = (Major << 22) | (Minor << 12) | Patch;  // POISE_HEADER_VERSION
+}
+
+[UnmanagedFunctionPointer(CallingConvention.Cdecl)]
+public delegate void LogFn(IntPtr userData, int level, IntPtr message);
+
+[UnmanagedFunctionPointer(CallingConvention.Cdecl)]
+public delegate int ProgressFn(IntPtr userData, ref Progress progress);
+
+[StructLayout(LayoutKind.Sequential)]
+public struct ContextDef {
+  public uint struct_size;
+  public int log_level;
+  public IntPtr log_callback;   // Marshal.GetFunctionPointerForDelegate(a LogFn kept alive)
+  public IntPtr log_user_data;
+}
+
+[StructLayout(LayoutKind.Sequential)]
+public struct ImportDef {
+  public uint struct_size;
+  public int animation_index;
+  public IntPtr animation_name;  // NULL or a NUL-terminated string the caller keeps alive
+  public double sample_rate;
+  public double total_mass;
+  public double unit_scale;
+}
+
+[StructLayout(LayoutKind.Sequential, CharSet = CharSet.Ansi)]
+public struct ClipInfo {
+  public uint struct_size;
+  public int frame_count;
+  public double frame_rate, duration;
+  public int source_bone_count, unmapped_bone_count;
+  public double unit_scale, ground_offset, retarget_max_mm, retarget_rms_mm;
+  [MarshalAs(UnmanagedType.ByValTStr, SizeConst = 64)] public string bone_map;
+  [MarshalAs(UnmanagedType.ByValTStr, SizeConst = 16)] public string unit_name;
+  [MarshalAs(UnmanagedType.ByValTStr, SizeConst = 128)] public string animation_name;
+}
+
+[StructLayout(LayoutKind.Sequential)]
+public struct RigInfo {
+  public uint struct_size;
+  public int link_count, joint_count, contact_count, dof;
+  public double total_mass, height;
+  [MarshalAs(UnmanagedType.ByValArray, SizeConst = 3)] public double[] rest_com;
+}
+
+[StructLayout(LayoutKind.Sequential, CharSet = CharSet.Ansi)]
+public struct LinkInfo {
+  public uint struct_size;
+  public int index, parent, shape;
+  public double mass;
+  [MarshalAs(UnmanagedType.ByValArray, SizeConst = 9)] public double[] inertia;
+  [MarshalAs(UnmanagedType.ByValArray, SizeConst = 3)] public double[] shape_size;
+  [MarshalAs(UnmanagedType.ByValArray, SizeConst = 4)] public double[] shape_orientation;
+  [MarshalAs(UnmanagedType.ByValArray, SizeConst = 3)] public double[] rest_com;
+  [MarshalAs(UnmanagedType.ByValArray, SizeConst = 3)] public double[] joint_anchor_child;
+  [MarshalAs(UnmanagedType.ByValArray, SizeConst = 3)] public double[] joint_anchor_parent;
+  [MarshalAs(UnmanagedType.ByValTStr, SizeConst = 32)] public string name;
+}
+
+[StructLayout(LayoutKind.Sequential, CharSet = CharSet.Ansi)]
+public struct ContactInfo {
+  public uint struct_size;
+  public int link;
+  [MarshalAs(UnmanagedType.ByValArray, SizeConst = 3)] public double[] body_point;
+  [MarshalAs(UnmanagedType.ByValTStr, SizeConst = 48)] public string name;
+}
+
+[StructLayout(LayoutKind.Sequential)]
+public struct Progress {
+  public uint struct_size;
+  public int step, step_count, iteration;
+  public double objective, infeasibility, fraction;
+}
+
+public static class Method { public const int Penalty = 0, Relaxation = 1; }
+
+[StructLayout(LayoutKind.Sequential)]
+public struct CleanupDef {
+  public uint struct_size;
+  public int method, cyclic, offset_from_reference, scaling, schedule_count;
+  [MarshalAs(UnmanagedType.ByValArray, SizeConst = 16)] public double[] schedule;
+  [MarshalAs(UnmanagedType.ByValArray, SizeConst = 7)] public double[] weights;
+  public double friction;
+  [MarshalAs(UnmanagedType.ByValArray, SizeConst = 3)] public double[] gravity;
+  public double cyclic_yaw;
+  [MarshalAs(UnmanagedType.ByValArray, SizeConst = 3)] public double[] cyclic_translation;
+  public double range_start, range_end, orientation_limit_deg, position_limit_m;
+  public int max_iterations, keep_ground;
+  public double max_seconds, tolerance, unit_mass, unit_length, unit_time;
+  public IntPtr progress;            // Marshal.GetFunctionPointerForDelegate(a ProgressFn kept alive)
+  public IntPtr progress_user_data;
+}
+
+[StructLayout(LayoutKind.Sequential, CharSet = CharSet.Ansi)]
+public struct ResultInfo {
+  public uint struct_size;
+  public int solved, frame_count, cyclic, step_count, total_iterations;
+  public int variables, constraints, jacobian_nonzeros, hessian_nonzeros;
+  public double total_seconds, scaling_mass, scaling_length, scaling_time;
+  public double force_max_bw, torque_max_bwm, joint_gap_max_mm, penetration_max_mm, complementarity_max;
+  public double friction_cone_max_n, input_hand_of_god_max_bw, input_hand_of_god_mean_bw, output_hand_of_god_max_bw;
+  public double link_position_rms_mm, com_rms_mm, orientation_rms_deg, cyclic_yaw;
+  [MarshalAs(UnmanagedType.ByValArray, SizeConst = 3)] public double[] cyclic_translation;
+  [MarshalAs(UnmanagedType.ByValTStr, SizeConst = 32)] public string status;
+  [MarshalAs(UnmanagedType.ByValTStr, SizeConst = 224)] public string message;
+  public double input_hand_of_god_torque_max_bwm, output_hand_of_god_mean_bw, ground_shift_m;
+}
+
+[StructLayout(LayoutKind.Sequential, CharSet = CharSet.Ansi)]
+public struct SolverStep {
+  public uint struct_size;
+  public int iterations;
+  public double param, seconds, objective, complementarity_max, eval_seconds, linear_solver_seconds;
+  [MarshalAs(UnmanagedType.ByValTStr, SizeConst = 48)] public string solver_status;
+}
+
+public static class Native {
+  const string Lib = "poise";  // libpoise.so on Linux, poise.dll on Windows
+  const CallingConvention C = CallingConvention.Cdecl;
+
+  [DllImport(Lib, CallingConvention = C)] public static extern uint poise_version();
+  [DllImport(Lib, CallingConvention = C)] public static extern IntPtr poise_version_string();
+  [DllImport(Lib, CallingConvention = C)] public static extern int poise_check_version(uint header_version);
+  [DllImport(Lib, CallingConvention = C)] public static extern IntPtr poise_status_name(int status);
+
+  [DllImport(Lib, CallingConvention = C)] public static extern void poise_context_def_default(ref ContextDef def);
+  [DllImport(Lib, CallingConvention = C)] public static extern int poise_context_create(ref ContextDef def, out IntPtr ctx);
+  [DllImport(Lib, CallingConvention = C)] public static extern int poise_context_destroy(IntPtr ctx);
+  [DllImport(Lib, CallingConvention = C)] public static extern IntPtr poise_last_error(IntPtr ctx);
+
+  [DllImport(Lib, CallingConvention = C)] public static extern void poise_import_def_default(ref ImportDef def);
+  [DllImport(Lib, CallingConvention = C)]
+  public static extern int poise_clip_load(IntPtr ctx, [MarshalAs(UnmanagedType.LPStr)] string path, ref ImportDef def,
+                                           out IntPtr clip);
+  [DllImport(Lib, CallingConvention = C)]
+  public static extern int poise_clip_load_memory(IntPtr ctx, byte[] data, UIntPtr size,
+                                                  [MarshalAs(UnmanagedType.LPStr)] string format_hint, ref ImportDef def,
+                                                  out IntPtr clip);
+  [DllImport(Lib, CallingConvention = C)] public static extern int poise_clip_destroy(IntPtr clip);
+  [DllImport(Lib, CallingConvention = C)] public static extern int poise_clip_get_info(IntPtr clip, ref ClipInfo info);
+  [DllImport(Lib, CallingConvention = C)] public static extern int poise_clip_get_rig(IntPtr clip, ref RigInfo info);
+  [DllImport(Lib, CallingConvention = C)]
+  public static extern int poise_clip_get_link(IntPtr clip, int link, ref LinkInfo info);
+  [DllImport(Lib, CallingConvention = C)]
+  public static extern int poise_clip_get_contact(IntPtr clip, int contact, ref ContactInfo info);
+  [DllImport(Lib, CallingConvention = C)]
+  public static extern int poise_clip_get_reference(IntPtr clip, double[] buffer, UIntPtr capacity, out UIntPtr required);
+  [DllImport(Lib, CallingConvention = C)]
+  public static extern int poise_clip_get_unmapped_bone(IntPtr clip, int index, out IntPtr name);
+  [DllImport(Lib, CallingConvention = C)]
+  public static extern int poise_clip_write_report(IntPtr clip, [MarshalAs(UnmanagedType.LPStr)] string path);
+
+  [DllImport(Lib, CallingConvention = C)] public static extern void poise_cleanup_def_default(ref CleanupDef def);
+  [DllImport(Lib, CallingConvention = C)]
+  public static extern int poise_clip_clean(IntPtr clip, ref CleanupDef def, out IntPtr result);
+  [DllImport(Lib, CallingConvention = C)] public static extern int poise_result_destroy(IntPtr result);
+  [DllImport(Lib, CallingConvention = C)]
+  public static extern int poise_result_get_info(IntPtr result, ref ResultInfo info);
+  [DllImport(Lib, CallingConvention = C)]
+  public static extern int poise_result_get_step(IntPtr result, int step, ref SolverStep info);
+  [DllImport(Lib, CallingConvention = C)]
+  public static extern int poise_result_get_trajectory(IntPtr result, double[] buffer, UIntPtr capacity,
+                                                       out UIntPtr required);
+  [DllImport(Lib, CallingConvention = C)]
+  public static extern int poise_result_get_joint_wrenches(IntPtr result, double[] buffer, UIntPtr capacity,
+                                                           out UIntPtr required);
+  [DllImport(Lib, CallingConvention = C)]
+  public static extern int poise_result_get_contacts(IntPtr result, double[] buffer, UIntPtr capacity,
+                                                     out UIntPtr required);
+  [DllImport(Lib, CallingConvention = C)]
+  public static extern int poise_result_write_report(IntPtr result, [MarshalAs(UnmanagedType.LPStr)] string path);
+
+  // Copies a library string at once (its pointer is valid only as long as the header says).
+  public static string Str(IntPtr p) { return p == IntPtr.Zero ? null : Marshal.PtrToStringAnsi(p); }
+  public static string LastError(IntPtr ctx) { return Str(poise_last_error(ctx)); }
+  public static string StatusName(int s) { return Str(poise_status_name(s)); }
+}
+
+}  // namespace Poise

@@ -1,0 +1,42 @@
+/* Prints the sizes and some field offsets of poise.h's structs as the C compiler lays them
+ * out: the reference the C# bindings are checked against (CleanClip.cs). */
+#include <stddef.h>
+#include <stdio.h>
+
+#include "poise.h"
+
+#define SIZE(s) printf("%s %lu\n", #s, (unsigned long)sizeof(s))
+#define OFFSET(s, f) printf("%s.%s %lu\n", #s, #f, (unsigned long)offsetof(s, f))
+
+int main(void) {
+  SIZE(poise_context_def);
+  OFFSET(poise_context_def, log_user_data);
+  SIZE(poise_import_def);
+  OFFSET(poise_import_def, unit_scale);
+  SIZE(poise_clip_info);
+  OFFSET(poise_clip_info, bone_map);
+  OFFSET(poise_clip_info, animation_name);
+  SIZE(poise_rig_info);
+  OFFSET(poise_rig_info, rest_com);
+  SIZE(poise_link_info);
+  OFFSET(poise_link_info, joint_anchor_parent);
+  OFFSET(poise_link_info, name);
+  SIZE(poise_contact_info);
+  OFFSET(poise_contact_info, name);
+  SIZE(poise_progress);
+  OFFSET(poise_progress, fraction);
+  SIZE(poise_cleanup_def);
+  OFFSET(poise_cleanup_def, weights);
+  OFFSET(poise_cleanup_def, gravity);
+  OFFSET(poise_cleanup_def, max_iterations);
+  OFFSET(poise_cleanup_def, progress);
+  OFFSET(poise_cleanup_def, progress_user_data);
+  SIZE(poise_result_info);
+  OFFSET(poise_result_info, total_seconds);
+  OFFSET(poise_result_info, status);
+  OFFSET(poise_result_info, message);
+  OFFSET(poise_result_info, ground_shift_m);
+  SIZE(poise_solver_step);
+  OFFSET(poise_solver_step, solver_status);
+  return 0;
+}

@@ -1,0 +1,14 @@
+# The C# sample under Mono against libpoise: struct layouts equal the C compiler's, and a
+# tiny range is cleaned with a progress callback and its results read back.
+cmake_minimum_required(VERSION 3.20)
+execute_process(COMMAND ${LAYOUT} OUTPUT_FILE ${OUT}.layout.txt RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "struct_layout failed (${rc})")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} -E env LD_LIBRARY_PATH=${LIBDIR}
+                ${MONO} ${EXE} ${CLIP} ${OUT}.layout.txt 0 0.034
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "0 differ" OR NOT out MATCHES "solved: 3 frames")
+  message(FATAL_ERROR "mono CleanClip.exe (${rc}):\n${out}\n${err}")
+endif()
+message(STATUS "${out}")
