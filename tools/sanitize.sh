@@ -13,5 +13,13 @@ sup="$root/tools/sanitizers"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1"
 export LSAN_OPTIONS="suppressions=$sup/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$sup/ubsan.supp"
+# Left out, measured on the 2-core machine under load (ASan makes the solver about 4.5x slower):
+# the three long solves (Cleanup.ShortStandingWindowSolvesAndValidates 709 s,
+# Cleanup.RelaxationMethodSolvesAShortWindow and cli.clean_default_clip of the same order);
+# the same code paths (formulation, Ipopt, validation, report) run here in the tiny solves of
+# the threading tests, the conformance test, cli.batch and the samples. Also left out: the
+# packaging test (its consumer programs are not ASan builds, so they cannot load an ASan
+# libpoise); packaging is not a memory-safety question.
+slow='^(Cleanup\.ShortStandingWindowSolvesAndValidates|Cleanup\.RelaxationMethodSolvesAShortWindow|cli\.clean_default_clip|install\..*)$'
 cd "$root/build-asan"
-ctest --output-on-failure -j2 --timeout 900
+ctest --output-on-failure -j2 --timeout 900 -E "$slow"
