@@ -4,5 +4,10 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bash "$root/tools/setup.sh"
 cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release -DPOISE_WERROR=ON "$@" >/dev/null
-cmake --build "$root/build" -j2 | grep -E "error|warning|Error" || true
-test -x "$root/build/bin/poise" || { echo "build failed" >&2; exit 1; }
+# A failed build stops here: testing the binaries of an earlier build would prove nothing.
+log="$root/build/build.log"
+if ! cmake --build "$root/build" -j2 >"$log" 2>&1; then
+  grep -E "error|Error" "$log" | head -40 >&2
+  echo "build failed (whole log: $log)" >&2
+  exit 1
+fi

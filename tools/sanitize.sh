@@ -7,8 +7,12 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bash "$root/tools/setup.sh"
 cmake -S "$root" -B "$root/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPOISE_WERROR=ON -DPOISE_SANITIZE=ON \
   >/dev/null
-cmake --build "$root/build-asan" -j2 | grep -E "error|warning|Error" || true
-test -x "$root/build-asan/bin/poise" || { echo "sanitizer build failed" >&2; exit 1; }
+log="$root/build-asan/build.log"
+if ! cmake --build "$root/build-asan" -j2 >"$log" 2>&1; then
+  grep -E "error|Error" "$log" | head -40 >&2
+  echo "sanitizer build failed (whole log: $log)" >&2
+  exit 1
+fi
 sup="$root/tools/sanitizers"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1"
 export LSAN_OPTIONS="suppressions=$sup/lsan.supp:print_suppressions=0"
