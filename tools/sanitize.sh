@@ -5,8 +5,10 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bash "$root/tools/setup.sh"
+# -O1 -g1 (ASan's advice, line tables for the reports): the heaviest file, cleanup_problem.cpp,
+# compiles in 24 s of CPU against 113 s with RelWithDebInfo's -O2 -g.
 cmake -S "$root" -B "$root/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPOISE_WERROR=ON -DPOISE_SANITIZE=ON \
-  >/dev/null
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" >/dev/null
 log="$root/build-asan/build.log"
 if ! cmake --build "$root/build-asan" -j2 >"$log" 2>&1; then
   grep -E "error|Error" "$log" | head -40 >&2
@@ -20,8 +22,9 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$sup/ubsan
 # Left out, measured on the 2-core machine under load (ASan makes the solver about 4.5x slower):
 # the three long solves (Cleanup.ShortStandingWindowSolvesAndValidates 709 s,
 # Cleanup.RelaxationMethodSolvesAShortWindow and cli.clean_default_clip of the same order);
-# the same code paths (formulation, Ipopt, validation, report) run here in the tiny solves of
-# the threading tests, the conformance test, cli.batch and the samples. Also left out: the
+# the tiny solves of the threading tests, the conformance test, cli.batch and the samples run
+# the same pipeline (formulation, Ipopt, validation, report) with the penalty method on open
+# clips; relaxation and cyclic terms are evaluated by the derivative tests, not solved. Also left out: the
 # packaging test (its consumer programs are not ASan builds, so they cannot load an ASan
 # libpoise); packaging is not a memory-safety question.
 slow='^(Cleanup\.ShortStandingWindowSolvesAndValidates|Cleanup\.RelaxationMethodSolvesAShortWindow|cli\.clean_default_clip|install\..*)$'

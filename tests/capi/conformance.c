@@ -488,7 +488,9 @@ static void test_clip_load_more(poise_context* ctx) {
   CHECK_MESSAGE(ctx, "poise_clip_load_memory: def->struct_size");
 
   /* Import options out of range are refused before any work, each by name. */
+  poise_import_def_default(NULL); /* ignored, no crash */
   poise_import_def_default(&def);
+  CHECK(def.struct_size == sizeof def && def.sample_rate == 60.0 && def.total_mass == 70.0);
   def.sample_rate = 0.0;
   CHECK_STATUS(poise_clip_load(ctx, default_clip(), &def, &clip), POISE_ERROR_INVALID_ARGUMENT);
   CHECK_MESSAGE(ctx, "poise_clip_load");
