@@ -3,7 +3,7 @@
 # MUMPS timer preloaded, then regenerates docs/benchmarks.md from the reports
 # (tools/bench/tables.py). Reports, logs and timings land in build/bench/.
 #   bash tools/benchmark.sh [RUN ...]
-# RUN: walk-penalty walk-penalty-noscaling walk-relaxation jog-penalty jog-relaxation
+# RUN: walk-penalty walk-penalty-chapter jump-penalty-chapter walk-penalty-noscaling walk-relaxation jog-penalty jog-relaxation
 #      jump-penalty scale-64 scale-128 scale-256 (default: all), or "tables" to only rebuild the
 #      document from the reports there are.
 # POISE_BENCH_SECONDS: time limit per run (default 1800); POISE_BENCH_JOBS: runs at once
@@ -14,7 +14,7 @@ data="$root/../shared/data"
 out="$root/build/bench"
 limit="${POISE_BENCH_SECONDS:-1800}"
 jobs="${POISE_BENCH_JOBS:-1}"
-all=(walk-penalty walk-penalty-noscaling walk-relaxation jog-penalty jog-relaxation jump-penalty
+all=(walk-penalty walk-penalty-chapter jump-penalty-chapter walk-penalty-noscaling walk-relaxation jog-penalty jog-relaxation jump-penalty
      scale-64 scale-128 scale-256)
 runs=("$@")
 [ ${#runs[@]} -eq 0 ] && runs=("${all[@]}")
@@ -41,6 +41,7 @@ run_one() {
   case "$name" in
     *-relaxation) extra="$extra --method relaxation" ;;
     *-noscaling) extra="$extra --no-scaling" ;;
+    *-chapter) extra="$extra --schedule 1e5,1e6,1e7" ;;  # the chapter's penalty schedule
   esac
   local file="${extra%% *}"
   if [ ! -f "$file" ]; then echo "$name: skipped, $file not found"; return 0; fi

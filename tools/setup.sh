@@ -12,6 +12,8 @@ PACKAGES=(
   libassimp-dev                         # FBX / glTF / BVH import
   libgtest-dev                          # tests
   assimp-testmodels                     # real CMU motion capture (default clip source, tests)
+  valgrind                              # memcheck run of the C conformance test
+  mono-mcs mono-runtime                 # C# bindings sample (Unity's scripts run on Mono)
 )
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"

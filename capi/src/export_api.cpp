@@ -23,7 +23,7 @@ POISE_API poise_status poise_clip_export_gltf(const poise_clip* handle, const ch
   auto clip = findHandle<Clip>(handle, HandleKind::Clip);
   if (!clip) return fail(nullptr, POISE_ERROR_INVALID_HANDLE, "poise_clip_export_gltf: not a live clip handle");
   auto ctx = findHandle<Context>(reinterpret_cast<const void*>(clip->context), HandleKind::Context);
-  return guarded(ctx.get(), [&]() -> poise_status {
+  return guarded(ctx.get(), "poise_clip_export_gltf", [&]() -> poise_status {
     if (!path || !*path)
       return fail(ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_clip_export_gltf: path is NULL or empty");
     poise_export_def d;

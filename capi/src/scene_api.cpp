@@ -79,7 +79,7 @@ poise_status sceneWith(poise_context* handle, poise_scene** out, const char* fn,
   if (!handle) return fail(nullptr, POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": ctx is NULL");
   auto ctx = findHandle<Context>(handle, HandleKind::Context);
   if (!ctx) return fail(nullptr, POISE_ERROR_INVALID_HANDLE, std::string(fn) + ": not a live context handle");
-  return guarded(ctx.get(), [&]() -> poise_status {
+  return guarded(ctx.get(), fn, [&]() -> poise_status {
     if (!out) return fail(ctx.get(), POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": out is NULL");
     auto s = std::make_shared<Scene>();
     s->scene = std::make_shared<const SourceScene>(read());
@@ -119,7 +119,7 @@ POISE_API poise_status poise_scene_load_memory(poise_context* ctx, const void* d
 
 POISE_API poise_status poise_scene_destroy(poise_scene* handle) {
   if (!handle) return POISE_OK;
-  return guarded(nullptr, [&]() -> poise_status {
+  return guarded(nullptr, __func__, [&]() -> poise_status {
     if (!HandleRegistry::instance().remove(reinterpret_cast<uintptr_t>(handle), HandleKind::Scene))
       return fail(nullptr, POISE_ERROR_INVALID_HANDLE, "poise_scene_destroy: not a live scene handle");
     return POISE_OK;
@@ -129,7 +129,7 @@ POISE_API poise_status poise_scene_destroy(poise_scene* handle) {
 POISE_API poise_status poise_scene_get_info(const poise_scene* handle, poise_scene_info* info) {
   SceneCall call;
   if (poise_status s = openScene(handle, "poise_scene_get_info", call)) return s;
-  return guarded(call.ctx.get(), [&]() -> poise_status {
+  return guarded(call.ctx.get(), __func__, [&]() -> poise_status {
     if (!info) return fail(call.ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_scene_get_info: info is NULL");
     const Scene& sc = *call.scene;
     const SourceScene& s = *sc.scene;
@@ -153,7 +153,7 @@ POISE_API poise_status poise_scene_get_info(const poise_scene* handle, poise_sce
 POISE_API poise_status poise_scene_get_animation(const poise_scene* handle, int32_t index, poise_animation_info* info) {
   SceneCall call;
   if (poise_status s = openScene(handle, "poise_scene_get_animation", call)) return s;
-  return guarded(call.ctx.get(), [&]() -> poise_status {
+  return guarded(call.ctx.get(), __func__, [&]() -> poise_status {
     if (!info) return fail(call.ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_scene_get_animation: info is NULL");
     const auto& anims = call.scene->scene->animations;
     if (index < 0 || index >= static_cast<int32_t>(anims.size()))
@@ -175,7 +175,7 @@ POISE_API poise_status poise_scene_get_animation(const poise_scene* handle, int3
 POISE_API poise_status poise_scene_get_bone(const poise_scene* handle, int32_t index, poise_bone_info* info) {
   SceneCall call;
   if (poise_status s = openScene(handle, "poise_scene_get_bone", call)) return s;
-  return guarded(call.ctx.get(), [&]() -> poise_status {
+  return guarded(call.ctx.get(), __func__, [&]() -> poise_status {
     if (!info) return fail(call.ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_scene_get_bone: info is NULL");
     const SourceScene& s = *call.scene->scene;
     if (index < 0 || index >= static_cast<int32_t>(s.skeleton.bones.size()))
@@ -198,7 +198,7 @@ POISE_API poise_status poise_scene_load_clip(const poise_scene* handle, const po
   SceneCall call;
   if (poise_status s = openScene(handle, "poise_scene_load_clip", call)) return s;
   if (!call.ctx) return fail(nullptr, POISE_ERROR_INVALID_HANDLE, "poise_scene_load_clip: the scene's context is gone");
-  return guarded(call.ctx.get(), [&]() -> poise_status {
+  return guarded(call.ctx.get(), __func__, [&]() -> poise_status {
     if (!out) return fail(call.ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_scene_load_clip: out is NULL");
     return makeClip(call.ctx, call.scene->scene, def, out, "poise_scene_load_clip");
   });
