@@ -40,11 +40,14 @@ std::string base64(const std::string& in) {
     return c == '+' ? 62 : c == '/' ? 63 : -1;
   };
   std::string out;
-  int acc = 0, bits = 0;
+  // Only the low `bits` bits matter; masking keeps the accumulator small (a signed shift of
+  // it kept growing and overflowed: undefined behaviour, found by UBSan).
+  unsigned acc = 0;
+  int bits = 0;
   for (char c : in) {
     const int v = value(c);
     if (v < 0) continue;  // padding, line breaks
-    acc = (acc << 6) | v;
+    acc = ((acc << 6) | static_cast<unsigned>(v)) & 0xFFFFu;
     bits += 6;
     if (bits >= 8) {
       bits -= 8;
