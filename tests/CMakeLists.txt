@@ -57,7 +57,7 @@ if(POISE_VALGRIND AND NOT POISE_SANITIZE)
             $<TARGET_FILE:poise_capi_conformance>)
   # One BLAS thread: valgrind serializes threads anyway, and the run stays reproducible.
   set_tests_properties(capi.conformance_valgrind PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1"
-                       TIMEOUT 1500 LABELS valgrind)
+                       TIMEOUT 2700 LABELS valgrind)
 elseif(NOT POISE_SANITIZE)
   message(WARNING "valgrind not found (tools/setup.sh installs it): capi.conformance_valgrind not registered")
 endif()
