@@ -83,7 +83,7 @@ struct Builder {
       bone.parent = bone_parent;
       Eigen::Affine3d m = Eigen::Affine3d::Identity();
       for (int r : pending) m = m * scene.raw_nodes[r].rest.matrix();
-      bone.rest = fromMatrix(m);
+      bone.rest = BoneTransform::fromMatrix(m);
       scene.skeleton.bones.push_back(bone);
       scene.raw_chain.push_back(pending);
       my_bone = static_cast<int>(scene.skeleton.bones.size()) - 1;
@@ -93,15 +93,6 @@ struct Builder {
     for (unsigned i = 0; i < node->mNumChildren; ++i) collect(node->mChildren[i], index, my_bone, pending);
   }
 
-  static BoneTransform fromMatrix(const Eigen::Affine3d& m) {
-    BoneTransform b;
-    b.translation = m.translation();
-    Eigen::Matrix3d rot, scale;
-    m.computeRotationScaling(&rot, &scale);
-    b.rotation = Eigen::Quaterniond(rot).normalized();
-    b.scale = scale.diagonal();
-    return b;
-  }
 
   // assimp names channels and bones by node name, and glTF files repeat names (a mesh node
   // called like the bone it hangs from): prefer the node that carries no mesh.

@@ -74,15 +74,6 @@ BoneTransform sampleNode(const NodeChannel* ch, const BoneTransform& rest, doubl
   return out;
 }
 
-BoneTransform fromMatrix(const Eigen::Affine3d& m) {
-  BoneTransform b;
-  b.translation = m.translation();
-  Eigen::Matrix3d rot, scale;
-  m.computeRotationScaling(&rot, &scale);
-  b.rotation = Eigen::Quaterniond(rot).normalized();
-  b.scale = scale.diagonal();
-  return b;
-}
 
 bool usable(const BoneTransform& b) {
   return b.translation.allFinite() && b.rotation.coeffs().allFinite() && b.scale.allFinite() &&
@@ -189,7 +180,7 @@ SourceClip sampleClip(const SourceScene& scene, const ImportOptions& o) {
       } else {
         Eigen::Affine3d m = Eigen::Affine3d::Identity();
         for (int r : chain) m = m * sampleNode(channel_of[r], scene.raw_nodes[r].rest, t).matrix();
-        out = fromMatrix(m);
+        out = BoneTransform::fromMatrix(m);
       }
       if (!usable(out))
         throw Error(ErrorCode::ImportFailed, "bone '" + clip.skeleton.bones[b].name + "' has non-finite or huge keys (frame " +

@@ -17,6 +17,8 @@ struct BoneTransform {
   Eigen::Vector3d scale = Eigen::Vector3d::Ones();
 
   Eigen::Affine3d matrix() const;
+  // The inverse of matrix(): translation, rotation and scale of an affine transform.
+  static BoneTransform fromMatrix(const Eigen::Affine3d& m);
 };
 
 struct SourceBone {

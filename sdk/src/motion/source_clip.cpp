@@ -10,6 +10,16 @@ Eigen::Affine3d BoneTransform::matrix() const {
   return m;
 }
 
+BoneTransform BoneTransform::fromMatrix(const Eigen::Affine3d& m) {
+  BoneTransform b;
+  b.translation = m.translation();
+  Eigen::Matrix3d rot, scale;
+  m.computeRotationScaling(&rot, &scale);
+  b.rotation = Eigen::Quaterniond(rot).normalized();
+  b.scale = scale.diagonal();
+  return b;
+}
+
 int SourceSkeleton::find(std::string_view name) const {
   for (size_t i = 0; i < bones.size(); ++i)
     if (bones[i].name == name) return static_cast<int>(i);
