@@ -12,6 +12,8 @@ add_library(poise_sdk STATIC
   src/validation/residual_check.cpp
   src/validation/hand_of_god.cpp
   src/validation/deviation.cpp
+  src/validation/bullet_ragdoll.cpp
+  src/validation/ragdoll_playback.cpp
   src/report/json_writer.cpp
   src/report/report.cpp
   src/motion/cyclic_offset_fit.cpp
@@ -25,4 +27,4 @@ add_library(poise_sdk STATIC
 target_include_directories(poise_sdk
   PUBLIC  ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(poise_sdk PUBLIC Eigen3::Eigen PRIVATE PkgConfig::IPOPT ${CMAKE_DL_LIBS})
+target_link_libraries(poise_sdk PUBLIC Eigen3::Eigen PRIVATE PkgConfig::IPOPT PkgConfig::BULLET ${CMAKE_DL_LIBS})

@@ -14,6 +14,7 @@ add_executable(poise_tests
   sdk/cleanup_test.cpp
   sdk/validation_test.cpp
   sdk/nnls_test.cpp
+  sdk/ragdoll_test.cpp
   importers/import_test.cpp
   importers/retarget_test.cpp
   importers/formats_test.cpp

@@ -6,6 +6,57 @@
 
 namespace poise {
 
+namespace {
+
+// Everything needed to rebuild the rig (a report can be validated again without its source).
+void writeRig(JsonWriter& w, const Rig& rig, const Eigen::Vector3d& gravity) {
+  w.key("rig").beginObject();
+  w.field("gravity", gravity);
+  w.field("total_mass_kg", rig.total_mass).field("height_m", rig.height).field("dof", rig.dof());
+  w.field("root_point", rig.root_point);
+  w.key("links").beginArray();
+  for (const RigLink& l : rig.links) {
+    w.beginObject().field("name", l.name)
+        .field("parent", l.parent >= 0 ? std::string(rig.links[l.parent].name) : std::string())
+        .field("mass_kg", l.mass).field("inertia", l.inertia)
+        .field("shape", l.shape.kind == Shape::Kind::Box ? "box" : "capsule")
+        .field("shape_size", l.shape.size).field("shape_orientation", l.shape.orientation)
+        .field("rest_com", l.rest_com)
+        .endObject();
+  }
+  w.endArray().key("joints").beginArray();
+  for (const RigJoint& j : rig.joints) {
+    w.beginObject().field("child", rig.links[j.child].name).field("parent", rig.links[j.parent].name)
+        .field("anchor_child", j.anchor_child).field("anchor_parent", j.anchor_parent)
+        .field("rest_position", j.rest_position).endObject();
+  }
+  w.endArray().key("contacts").beginArray();
+  for (const ContactPoint& c : rig.contacts)
+    w.beginObject().field("link", rig.links[c.link].name).field("name", c.name)
+        .field("body_point", c.body_point).endObject();
+  w.endArray().endObject();
+}
+
+// Link poses per frame; `extra` adds per-frame fields after the links.
+template <class Extra>
+void writePoses(JsonWriter& w, const char* key, const LinkTrajectory& traj, Extra extra) {
+  w.key(key).beginObject().field("dt", traj.dt()).key("frames").beginArray();
+  for (int t = 0; t < traj.frames(); ++t) {
+    w.beginObject().key("links").beginArray();
+    for (int l = 0; l < kLinkCount; ++l)
+      w.beginObject().field("p", traj.pose(t, l).p).field("q", traj.pose(t, l).q).endObject();
+    w.endArray();
+    extra(t);
+    w.endObject();
+  }
+  w.endArray().endObject();
+}
+void writePoses(JsonWriter& w, const char* key, const LinkTrajectory& traj) {
+  writePoses(w, key, traj, [](int) {});
+}
+
+}  // namespace
+
 std::string reportJson(const ReportHeader& h, const Rig& rig, const LinkTrajectory& traj,
                        const RetargetQuality& quality) {
   JsonWriter w;
@@ -26,37 +77,9 @@ std::string reportJson(const ReportHeader& h, const Rig& rig, const LinkTrajecto
   for (double v : quality.frame_rms_mm) w.value(v);
   w.endArray().endObject();
 
-  w.key("rig").beginObject();
-  w.field("gravity", Eigen::Vector3d(-9.81 * rig.up));
-  w.field("total_mass_kg", rig.total_mass).field("height_m", rig.height).field("dof", rig.dof());
-  w.key("links").beginArray();
-  for (const RigLink& l : rig.links) {
-    w.beginObject().field("name", l.name)
-        .field("parent", l.parent >= 0 ? std::string(rig.links[l.parent].name) : std::string())
-        .field("mass_kg", l.mass).field("inertia", l.inertia)
-        .field("shape", l.shape.kind == Shape::Kind::Box ? "box" : "capsule")
-        .field("shape_size", l.shape.size).field("shape_orientation", l.shape.orientation)
-        .endObject();
-  }
-  w.endArray().key("joints").beginArray();
-  for (const RigJoint& j : rig.joints) {
-    w.beginObject().field("child", rig.links[j.child].name).field("parent", rig.links[j.parent].name)
-        .field("anchor_child", j.anchor_child).field("anchor_parent", j.anchor_parent).endObject();
-  }
-  w.endArray().key("contacts").beginArray();
-  for (const ContactPoint& c : rig.contacts)
-    w.beginObject().field("link", rig.links[c.link].name).field("name", c.name)
-        .field("body_point", c.body_point).endObject();
-  w.endArray().endObject();
+  writeRig(w, rig, Eigen::Vector3d(-9.81 * rig.up));
 
-  w.key("trajectory").beginObject().field("dt", traj.dt()).key("frames").beginArray();
-  for (int t = 0; t < traj.frames(); ++t) {
-    w.beginObject().key("links").beginArray();
-    for (int l = 0; l < kLinkCount; ++l)
-      w.beginObject().field("p", traj.pose(t, l).p).field("q", traj.pose(t, l).q).endObject();
-    w.endArray().endObject();
-  }
-  w.endArray().endObject();
+  writePoses(w, "trajectory", traj);
   w.endObject();
   return w.str();
 }
@@ -65,22 +88,6 @@ std::string reportJson(const ReportHeader& h, const Rig& rig, const LinkTrajecto
 
 namespace poise {
 
-namespace {
-void writeRig(JsonWriter& w, const Rig& rig, const Eigen::Vector3d& gravity) {
-  w.key("rig").beginObject();
-  w.field("gravity", gravity).field("total_mass_kg", rig.total_mass).field("height_m", rig.height);
-  w.key("links").beginArray();
-  for (const RigLink& l : rig.links)
-    w.beginObject().field("name", l.name)
-        .field("parent", l.parent >= 0 ? std::string(rig.links[l.parent].name) : std::string())
-        .field("mass_kg", l.mass).field("inertia", l.inertia).endObject();
-  w.endArray().key("joints").beginArray();
-  for (const RigJoint& j : rig.joints)
-    w.beginObject().field("child", rig.links[j.child].name).field("parent", rig.links[j.parent].name)
-        .field("anchor_child", j.anchor_child).field("anchor_parent", j.anchor_parent).endObject();
-  w.endArray().endObject();
-}
-}  // namespace
 
 std::string cleanupReportJson(const CleanupReport& r) {
   const CleanupResult& res = *r.result;
@@ -100,6 +107,7 @@ std::string cleanupReportJson(const CleanupReport& r) {
   w.field("ground_shift_m", res.ground_shift_m);  // the range's own ground, over the clip's
   if (res.physics.cyclic)
     w.key("cyclic_offset").beginObject().field("yaw_deg", res.physics.offset.yaw * 180.0 / M_PI)
+        .field("yaw_rad", res.physics.offset.yaw)
         .field("translation", res.physics.offset.translation).endObject();
 
   double eval = 0.0, linear = 0.0;
@@ -162,17 +170,15 @@ std::string cleanupReportJson(const CleanupReport& r) {
   }
   w.endArray();
   writeRig(w, rig, res.physics.gravity);
-  w.key("trajectory").beginObject().field("dt", traj.dt()).key("frames").beginArray();
-  for (int t = 0; t < traj.frames(); ++t) {
-    w.beginObject().key("links").beginArray();
-    for (int l = 0; l < kLinkCount; ++l)
-      w.beginObject().field("p", traj.pose(t, l).p).field("q", traj.pose(t, l).q).endObject();
-    w.endArray().key("joints").beginArray();
+  w.key("physics").beginObject().field("gravity", res.physics.gravity).field("friction", res.physics.friction)
+      .field("cyclic", res.physics.cyclic).endObject();
+  writePoses(w, "trajectory", traj, [&](int t) {
+    w.key("joints").beginArray();
     for (int j = 0; j < kJointCount; ++j)
       w.beginObject().field("force", sol.jointForce(t, j)).field("torque", sol.jointTorque(t, j)).endObject();
-    w.endArray().endObject();
-  }
-  w.endArray().endObject();
+    w.endArray();
+  });
+  writePoses(w, "reference", *r.reference);  // the frames optimized, as the solve saw them
   w.endObject();
   return w.str();
 }
