@@ -5,6 +5,7 @@ add_library(poise_importers STATIC
   src/gltf_channels.cpp
   src/gltf_guard.cpp
   src/json_value.cpp
+  src/report_reader.cpp
   src/sample_clip.cpp
   src/bone_map.cpp
   src/bone_map_presets.cpp

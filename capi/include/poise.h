@@ -535,6 +535,77 @@ POISE_API poise_status poise_result_get_contacts(const poise_result* result, dou
  * on failure the file that was there is left untouched. Threads: the result's context's. */
 POISE_API poise_status poise_result_write_report(const poise_result* result, const char* path);
 
+/* ---- Validation: the motion played on a Bullet ragdoll (docs/ragdoll.md) -------------------
+ * The rig as a btMultiBody (floating pelvis, 19 spherical joints, the optimizer's masses,
+ * inertias and shapes) on a ground plane with the same friction, driven per frame by joint PD
+ * toward the target's joint rotations, plus the optimizer's joint torques as feedforward for a
+ * cleaned motion; nothing ever pushes the root. Deterministic. */
+
+typedef struct poise_validate_def {
+  uint32_t struct_size;          /* sizeof(poise_validate_def) */
+  int32_t substeps;              /* Bullet steps per frame; default 8, 1..1000 */
+  int32_t cycles;                /* cyclic motions are played this many times; default 5 */
+  int32_t self_collision;        /* 1 (default): links that are not parent and child collide,
+                                    except pairs touching at rest or in the motion */
+  int32_t solver_iterations;     /* Bullet constraint solver iterations; default 50 */
+  int32_t reserved;              /* 0 */
+  double pd_frequency_hz;        /* joint PD natural frequency; default 6 (gains: docs/ragdoll.md) */
+  double pd_damping_ratio;       /* default 1 */
+} poise_validate_def;
+
+/* The runs of a validation, in poise_validation_info and for poise_result_get_tracking_curve. */
+#define POISE_RAGDOLL_CLEANED_FF 0  /* cleaned motion, PD + the optimizer's joint torques */
+#define POISE_RAGDOLL_CLEANED_PD 1  /* cleaned motion, PD only */
+#define POISE_RAGDOLL_INPUT_PD   2  /* raw retargeted input, PD only (it has no torques) */
+
+typedef struct poise_ragdoll_run {
+  int32_t played;                /* 0: this run was not made (cleaned runs of poise_clip_validate) */
+  int32_t feedforward;           /* 1: the optimizer's torques were applied */
+  int32_t frames;                /* frames played, all cycles */
+  int32_t fell;                  /* pelvis below half its target height or trunk tilted > 60 deg */
+  double fell_at_s;              /* first such time from the start of playback; -1 if it did not fall */
+  double tracking_rms_mm;        /* link COM distance from the target, RMS over frames and links */
+  double tracking_max_mm;        /* worst link, worst frame */
+  double root_drift_m;           /* pelvis distance from its target at the last frame */
+} poise_ragdoll_run;
+
+typedef struct poise_validation_info {
+  uint32_t struct_size;          /* sizeof(poise_validation_info), set by the caller */
+  int32_t reserved;
+  poise_ragdoll_run runs[3];     /* indexed by POISE_RAGDOLL_* */
+} poise_validation_info;
+
+/* Fills *def with defaults. NULL is ignored. Threads: any thread. */
+POISE_API void poise_validate_def_default(poise_validate_def* def);
+
+/* Plays the cleaned motion (with and without feedforward) and the raw input it was optimized
+ * against on the ragdoll; info (may be NULL) receives the three runs, and the result's report
+ * gains its "bullet" section (replacing an earlier validation's). def NULL: defaults. Takes
+ * seconds (about 1 s per 100 frames per run). Owns: def and info are the caller's.
+ * Threads: the result's context's. */
+POISE_API poise_status poise_result_validate(poise_result* result, const poise_validate_def* def,
+                                             poise_validation_info* info);
+
+/* Plays the clip's raw retargeted input (the whole clip, open) on the ragdoll, PD only: "will
+ * this file play without a hand of god?" before any cleanup. info gets runs[INPUT_PD]; the
+ * clip's report (poise_clip_write_report) gains a "bullet" section. Threads: the clip's
+ * context's. */
+POISE_API poise_status poise_clip_validate(poise_clip* clip, const poise_validate_def* def,
+                                           poise_validation_info* info);
+
+/* Per-frame tracking error (mm, RMS over links) of one run of the last poise_result_validate,
+ * one double per frame played; buffer rules as poise_result_get_trajectory.
+ * POISE_ERROR_INVALID_ARGUMENT when the result was not validated or run is unknown. */
+POISE_API poise_status poise_result_get_tracking_curve(const poise_result* result, int32_t run, double* buffer,
+                                                       size_t capacity, size_t* required);
+
+/* Reads a cleanup report written by poise_result_write_report (this version's: it carries the
+ * rig's shapes and the reference) back into a result: the same motion, forces and physics, its
+ * independent check recomputed, ready for poise_result_validate or the export-free calls above.
+ * POISE_ERROR_FILE_NOT_FOUND, or POISE_ERROR_IMPORT_FAILED naming what is missing. Owns: the
+ * result belongs to ctx. Threads: ctx's. */
+POISE_API poise_status poise_result_load_report(poise_context* ctx, const char* path, poise_result** out);
+
 #ifdef __cplusplus
 }
 #endif

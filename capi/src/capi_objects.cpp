@@ -44,6 +44,31 @@ std::string withFunction(const char* fn, const std::string& message) {
 
 const char* threadLastError() { return t_last_error.c_str(); }
 
+poise_status openResult(const poise_result* handle, const char* fn, ResultCall& call) {
+  if (!handle) return fail(nullptr, POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": result is NULL");
+  call.result = findHandle<Result>(handle, HandleKind::Result);
+  if (!call.result) return fail(nullptr, POISE_ERROR_INVALID_HANDLE, std::string(fn) + ": not a live result handle");
+  call.ctx = findHandle<Context>(reinterpret_cast<const void*>(call.result->context), HandleKind::Context);
+  return POISE_OK;
+}
+
+poise_status openClip(const poise_clip* handle, const char* fn, ClipCall& call) {
+  if (!handle) return fail(nullptr, POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": clip is NULL");
+  call.clip = findHandle<Clip>(handle, HandleKind::Clip);
+  if (!call.clip) return fail(nullptr, POISE_ERROR_INVALID_HANDLE, std::string(fn) + ": not a live clip handle");
+  call.ctx = findHandle<Context>(reinterpret_cast<const void*>(call.clip->context), HandleKind::Context);
+  return POISE_OK;
+}
+
+poise_status openContext(poise_context* handle, const char* fn, std::shared_ptr<Context>& ctx) {
+  if (!handle) return fail(nullptr, POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": ctx is NULL");
+  ctx = findHandle<Context>(handle, HandleKind::Context);
+  if (!ctx) return fail(nullptr, POISE_ERROR_INVALID_HANDLE, std::string(fn) + ": not a live context handle");
+  return POISE_OK;
+}
+
+
+
 poise_status structSizeError(Context* ctx, const std::string& where, uint32_t got, size_t expected) {
   return fail(ctx, POISE_ERROR_STRUCT_SIZE,
               where + "->struct_size is " + std::to_string(got) + ", expected " + std::to_string(expected) +

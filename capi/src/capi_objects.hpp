@@ -2,12 +2,15 @@
 #pragma once
 #include <exception>
 #include <memory>
+#include <optional>
 #include <new>
 #include <cstring>
 #include <string>
 
 #include "handle_registry.hpp"
 #include "poise.h"
+#include "poise/ragdoll.hpp"
+#include "poise/report.hpp"
 #include "poise/error.hpp"
 #include "poise/cleanup.hpp"
 #include "poise/importers/retarget.hpp"
@@ -35,6 +38,7 @@ struct Clip {
   SourceClip source;
   RetargetResult retarget;
   std::string bone_map_json;  // built once, for poise_clip_get_bone_map_json
+  std::optional<RagdollValidation> ragdoll;  // the input on the ragdoll, after poise_clip_validate
 };
 
 // A file as read (poise_scene): what it holds and the bone map detected for it.
@@ -59,7 +63,29 @@ struct Result {
   Deviation deviation;
   Rig rig;
   int contacts = 0;
+  ReportHeader header;         // for rebuilding the report
+  RetargetQuality quality;
+  std::optional<RagdollValidation> ragdoll;  // after poise_result_validate
 };
+
+// A handle looked up for one call: the object and its context, kept alive for the call.
+struct ResultCall {
+  std::shared_ptr<Result> result;
+  std::shared_ptr<Context> ctx;
+};
+
+struct ClipCall {
+  std::shared_ptr<Clip> clip;
+  std::shared_ptr<Context> ctx;
+};
+
+// Handle checks shared by the calls: NULL and dead handles get a status, recorded on this thread.
+poise_status openResult(const poise_result* handle, const char* fn, ResultCall& call);
+poise_status openClip(const poise_clip* handle, const char* fn, ClipCall& call);
+poise_status openContext(poise_context* handle, const char* fn, std::shared_ptr<Context>& ctx);
+
+// Rebuilds result.report_json from its parts (after a validation adds the "bullet" section).
+void rebuildReport(Result& result);
 
 poise_status toStatus(ErrorCode code);
 

@@ -17,19 +17,6 @@ constexpr size_t kCleanupDefV1 = sizeof(poise_cleanup_def);
 constexpr size_t kResultInfoV1 = offsetof(poise_result_info, input_hand_of_god_torque_max_bwm);
 constexpr size_t kSolverStepV1 = sizeof(poise_solver_step);
 
-struct ResultCall {
-  std::shared_ptr<Result> result;
-  std::shared_ptr<Context> ctx;
-};
-
-poise_status openResult(const poise_result* handle, const char* fn, ResultCall& call) {
-  if (!handle) return fail(nullptr, POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": result is NULL");
-  call.result = findHandle<Result>(handle, HandleKind::Result);
-  if (!call.result) return fail(nullptr, POISE_ERROR_INVALID_HANDLE, std::string(fn) + ": not a live result handle");
-  call.ctx = findHandle<Context>(reinterpret_cast<const void*>(call.result->context), HandleKind::Context);
-  return POISE_OK;
-}
-
 // Translates the C options into the core's, refusing what makes no sense.
 CleanupOptions optionsFrom(const poise_cleanup_def& d) {
   auto bad = [](const std::string& m) { throw Error(ErrorCode::InvalidArgument, "poise_clip_clean: " + m); };
@@ -67,6 +54,29 @@ CleanupOptions optionsFrom(const poise_cleanup_def& d) {
   if (d.keep_ground != 0 && d.keep_ground != 1) bad("keep_ground must be 0 or 1");
   return o;
 }
+
+}  // namespace
+
+namespace poise::capi {
+
+void rebuildReport(Result& result) {
+  CleanupReport report;
+  report.header = result.header;
+  report.rig = &result.rig;
+  report.reference = &result.cleanup.reference;
+  report.result = &result.cleanup;
+  report.residuals = result.residuals;
+  report.input_hand_of_god = result.input_hand_of_god;
+  report.output_hand_of_god = result.output_hand_of_god;
+  report.deviation = result.deviation;
+  report.quality = result.quality;
+  report.ragdoll = result.ragdoll ? &*result.ragdoll : nullptr;
+  result.report_json = cleanupReportJson(report);
+}
+
+}  // namespace poise::capi
+
+namespace {
 
 LinkTrajectory cut(const LinkTrajectory& ref, double start, double end) {
   if (!std::isfinite(start) || !std::isfinite(end))
@@ -172,23 +182,16 @@ POISE_API poise_status poise_clip_clean(poise_clip* handle, const poise_cleanup_
     result->contacts = static_cast<int>(rig.contacts.size());
     result->rig = rig;
 
-    CleanupReport report;
-    report.header.source_path = clip->source.source_path;
-    report.header.animation = clip->source.animation_name;
-    report.header.bone_map = clip->retarget.map.name;
-    report.header.unit_name = clip->source.unit_name;
-    report.header.unit_scale = clip->source.unit_scale;
-    report.header.ground_offset_m = clip->retarget.ground_offset + res.ground_shift_m;
-    report.header.method = options.method == ComplementarityMethod::ExactPenalty ? "penalty" : "relaxation";
-    report.rig = &rig;
-    report.reference = &optimized_ref;
-    report.result = &res;
-    report.residuals = result->residuals;
-    report.input_hand_of_god = result->input_hand_of_god;
-    report.output_hand_of_god = result->output_hand_of_god;
-    report.deviation = result->deviation;
-    report.quality = clip->retarget.quality;
-    result->report_json = cleanupReportJson(report);
+    ReportHeader& header = result->header;
+    header.source_path = clip->source.source_path;
+    header.animation = clip->source.animation_name;
+    header.bone_map = clip->retarget.map.name;
+    header.unit_name = clip->source.unit_name;
+    header.unit_scale = clip->source.unit_scale;
+    header.ground_offset_m = clip->retarget.ground_offset + res.ground_shift_m;
+    header.method = options.method == ComplementarityMethod::ExactPenalty ? "penalty" : "relaxation";
+    result->quality = clip->retarget.quality;
+    rebuildReport(*result);
 
     result->context = clip->context;
     result->clip = clip->id;

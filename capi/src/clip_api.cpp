@@ -23,27 +23,6 @@ constexpr size_t kContactInfoV1 = sizeof(poise_contact_info);
 
 // Resolves a clip handle and the context its errors go to. Returns a status != OK (already
 // recorded) when the handle is bad.
-struct ClipCall {
-  std::shared_ptr<Clip> clip;
-  std::shared_ptr<Context> ctx;
-};
-
-poise_status openClip(const poise_clip* handle, const char* fn, ClipCall& call) {
-  if (!handle) return fail(nullptr, POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": clip is NULL");
-  call.clip = findHandle<Clip>(handle, HandleKind::Clip);
-  if (!call.clip) return fail(nullptr, POISE_ERROR_INVALID_HANDLE, std::string(fn) + ": not a live clip handle");
-  call.ctx = findHandle<Context>(reinterpret_cast<const void*>(call.clip->context), HandleKind::Context);
-  return POISE_OK;
-}
-
-// The caller's context handle, checked; failures recorded on this thread.
-poise_status openContext(poise_context* handle, const char* fn, std::shared_ptr<Context>& ctx) {
-  if (!handle) return fail(nullptr, POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": ctx is NULL");
-  ctx = findHandle<Context>(handle, HandleKind::Context);
-  if (!ctx) return fail(nullptr, POISE_ERROR_INVALID_HANDLE, std::string(fn) + ": not a live context handle");
-  return POISE_OK;
-}
-
 poise_status loadWith(poise_context* handle, const poise_import_def* def, poise_clip** out, const char* fn,
                       const std::function<SourceScene()>& read) {
   if (out) *out = nullptr;
@@ -313,7 +292,8 @@ POISE_API poise_status poise_clip_write_report(const poise_clip* handle, const c
     if (std::filesystem::exists(path, ec) && std::filesystem::equivalent(path, c.source.source_path, ec))
       return fail(call.ctx.get(), POISE_ERROR_IO, std::string("poise_clip_write_report: refusing to write '") + path +
                                                       "': it is the input file");
-    writeFileAtomically(path, reportJson(headerOf(c), c.retarget.rig, c.retarget.reference, c.retarget.quality));
+    writeFileAtomically(path, reportJson(headerOf(c), c.retarget.rig, c.retarget.reference, c.retarget.quality,
+                                         c.ragdoll ? &*c.ragdoll : nullptr));
     return POISE_OK;
   });
 }

@@ -20,6 +20,7 @@ class JsonValue {
   bool isNumber() const { return type_ == Type::Number; }
 
   double number(double fallback = 0.0) const { return type_ == Type::Number ? number_ : fallback; }
+  bool boolean(bool fallback = false) const { return type_ == Type::Bool ? bool_ : fallback; }
   const std::string& string() const { return string_; }
   const std::vector<JsonValue>& items() const { return items_; }
   const std::vector<std::pair<std::string, JsonValue>>& members() const { return members_; }

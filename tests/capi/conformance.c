@@ -115,6 +115,10 @@ static void test_abi_layout(void) {
   CHECK(offsetof(poise_result_info, output_hand_of_god_mean_bw) == 464);
   CHECK(offsetof(poise_result_info, ground_shift_m) == 472);
   CHECK(sizeof(poise_solver_step) == 104);
+  CHECK(sizeof(poise_validate_def) == 40);
+  CHECK(offsetof(poise_validate_def, pd_frequency_hz) == 24);
+  CHECK(sizeof(poise_ragdoll_run) == 48);
+  CHECK(sizeof(poise_validation_info) == 8 + 3 * 48);
 }
 
 static void test_context(void) {
@@ -686,6 +690,134 @@ static unsigned char* read_file(const char* path, size_t* size) {
   return data;
 }
 
+static int file_contains(const char* path, const char* needle) {
+  size_t size = 0;
+  unsigned char* data = read_file(path, &size);
+  int found = 0;
+  if (data) {
+    unsigned char* grown = (unsigned char*)realloc(data, size + 1);
+    if (grown) {
+      grown[size] = 0;
+      found = strstr((const char*)grown, needle) != NULL;
+      data = grown;
+    }
+    free(data);
+  }
+  return found;
+}
+
+/* Bullet ragdoll validation: defaults, refusals, the three runs, the curve, and a result read
+ * back from its report giving the same numbers. */
+static void test_validation(poise_context* ctx) {
+  poise_clip* clip = NULL;
+  poise_result* result = NULL;
+  poise_result* loaded = NULL;
+  poise_cleanup_def def;
+  poise_validate_def vd;
+  poise_validation_info vi, again;
+  poise_result_info info;
+  size_t n = 0;
+  double curve[64];
+  int i;
+  const char* report = POISE_TEST_OUT "/conformance_validated.json";
+  const char* clip_report = POISE_TEST_OUT "/conformance_retarget.json";
+
+  CHECK_STATUS(poise_clip_load(ctx, default_clip(), NULL, &clip), POISE_OK);
+  if (!clip) return;
+  poise_validate_def_default(NULL);
+  poise_validate_def_default(&vd);
+  CHECK(vd.struct_size == sizeof vd && vd.substeps == 8 && vd.cycles == 5 && vd.self_collision == 1);
+  CHECK(vd.pd_frequency_hz > 0.0 && vd.pd_damping_ratio > 0.0 && vd.solver_iterations > 0);
+
+  poise_cleanup_def_default(&def);
+  def.range_end = 0.2; /* 13 frames, a few iterations: a motion with torques to play */
+  def.max_iterations = 5;
+  CHECK(poise_clip_clean(clip, &def, &result) == POISE_ERROR_SOLVER_FAILED);
+  if (!result) return;
+  vi.struct_size = sizeof vi;
+  CHECK_STATUS(poise_result_get_tracking_curve(result, POISE_RAGDOLL_INPUT_PD, NULL, 0, &n),
+               POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_MESSAGE(ctx, "not validated");
+  CHECK_STATUS(poise_result_validate(NULL, &vd, &vi), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_STATUS(poise_result_validate((poise_result*)(size_t)0x9990u, &vd, &vi), POISE_ERROR_INVALID_HANDLE);
+  CHECK_STATUS(poise_result_validate((poise_result*)(void*)clip, &vd, &vi), POISE_ERROR_INVALID_HANDLE);
+  vd.struct_size = 4;
+  CHECK_STATUS(poise_result_validate(result, &vd, &vi), POISE_ERROR_STRUCT_SIZE);
+  poise_validate_def_default(&vd);
+  vd.substeps = 0;
+  CHECK_STATUS(poise_result_validate(result, &vd, &vi), POISE_ERROR_INVALID_ARGUMENT);
+  poise_validate_def_default(&vd);
+  vd.pd_frequency_hz = -1.0;
+  CHECK_STATUS(poise_result_validate(result, &vd, &vi), POISE_ERROR_INVALID_ARGUMENT);
+  poise_validate_def_default(&vd);
+  vd.self_collision = 2;
+  CHECK_STATUS(poise_result_validate(result, &vd, &vi), POISE_ERROR_INVALID_ARGUMENT);
+  poise_validate_def_default(&vd);
+  vi.struct_size = 3;
+  CHECK_STATUS(poise_result_validate(result, &vd, &vi), POISE_ERROR_STRUCT_SIZE);
+  vi.struct_size = sizeof vi;
+
+  CHECK_STATUS(poise_result_validate(result, &vd, &vi), POISE_OK);
+  CHECK(vi.runs[POISE_RAGDOLL_CLEANED_FF].played == 1 && vi.runs[POISE_RAGDOLL_CLEANED_FF].feedforward == 1);
+  CHECK(vi.runs[POISE_RAGDOLL_CLEANED_PD].played == 1 && vi.runs[POISE_RAGDOLL_CLEANED_PD].feedforward == 0);
+  CHECK(vi.runs[POISE_RAGDOLL_INPUT_PD].played == 1 && vi.runs[POISE_RAGDOLL_INPUT_PD].feedforward == 0);
+  for (i = 0; i < 3; ++i) {
+    CHECK(vi.runs[i].frames == 12); /* frames 1..12: an open motion's ends have no dynamics */
+    CHECK(vi.runs[i].tracking_rms_mm >= 0.0 && vi.runs[i].tracking_rms_mm <= vi.runs[i].tracking_max_mm);
+    CHECK(vi.runs[i].fell ? vi.runs[i].fell_at_s >= 0.0 : vi.runs[i].fell_at_s == -1.0);
+  }
+  CHECK_STATUS(poise_result_validate(result, NULL, NULL), POISE_OK); /* defaults, no info wanted */
+  CHECK_STATUS(poise_result_get_tracking_curve(result, POISE_RAGDOLL_CLEANED_FF, NULL, 0, &n), POISE_OK);
+  CHECK(n == 12);
+  CHECK_STATUS(poise_result_get_tracking_curve(result, POISE_RAGDOLL_CLEANED_FF, curve, n - 1, NULL),
+               POISE_ERROR_BUFFER_TOO_SMALL);
+  CHECK_STATUS(poise_result_get_tracking_curve(result, POISE_RAGDOLL_CLEANED_FF, curve, 64, NULL), POISE_OK);
+  CHECK(curve[0] >= 0.0 && curve[0] <= vi.runs[POISE_RAGDOLL_CLEANED_FF].tracking_max_mm);
+  CHECK_STATUS(poise_result_get_tracking_curve(result, 3, curve, 64, NULL), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_STATUS(poise_result_get_tracking_curve(result, -1, curve, 64, NULL), POISE_ERROR_INVALID_ARGUMENT);
+
+  /* The report gains "bullet"; read back, it plays the same. */
+  CHECK_STATUS(poise_result_write_report(result, report), POISE_OK);
+  CHECK(file_contains(report, "\"bullet\"") && file_contains(report, "\"cleaned_ff\""));
+  CHECK_STATUS(poise_result_load_report(NULL, report, &loaded), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_STATUS(poise_result_load_report(ctx, NULL, &loaded), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_STATUS(poise_result_load_report(ctx, report, NULL), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_STATUS(poise_result_load_report(ctx, "/no/such/report.json", &loaded), POISE_ERROR_FILE_NOT_FOUND);
+  CHECK(loaded == NULL);
+  CHECK_STATUS(poise_clip_write_report(clip, clip_report), POISE_OK);
+  CHECK_STATUS(poise_result_load_report(ctx, clip_report, &loaded), POISE_ERROR_IMPORT_FAILED);
+  CHECK(loaded == NULL);
+  CHECK_STATUS(poise_result_load_report(ctx, default_clip(), &loaded), POISE_ERROR_IMPORT_FAILED); /* not JSON */
+  CHECK_STATUS(poise_result_load_report(ctx, report, &loaded), POISE_OK);
+  if (loaded) {
+    info.struct_size = sizeof info;
+    CHECK_STATUS(poise_result_get_info(loaded, &info), POISE_OK);
+    CHECK(info.frame_count == 13 && info.solved == 0);
+    again.struct_size = sizeof again;
+    CHECK_STATUS(poise_result_validate(loaded, &vd, &again), POISE_OK);
+    for (i = 0; i < 3; ++i) {
+      double d = again.runs[i].tracking_rms_mm - vi.runs[i].tracking_rms_mm;
+      CHECK(again.runs[i].frames == vi.runs[i].frames);
+      CHECK(d < 1.0 && d > -1.0); /* the report's 9 digits, amplified a little by Bullet's contact solver */
+    }
+    CHECK_STATUS(poise_result_destroy(loaded), POISE_OK);
+  }
+  CHECK_STATUS(poise_result_destroy(result), POISE_OK);
+  CHECK_STATUS(poise_result_validate(result, &vd, &vi), POISE_ERROR_INVALID_HANDLE);
+
+  /* The raw input alone: the cleaned runs are not played. */
+  CHECK_STATUS(poise_clip_validate(NULL, &vd, &vi), POISE_ERROR_INVALID_ARGUMENT);
+  vd.cycles = 0;
+  CHECK_STATUS(poise_clip_validate(clip, &vd, &vi), POISE_ERROR_INVALID_ARGUMENT);
+  poise_validate_def_default(&vd);
+  CHECK_STATUS(poise_clip_validate(clip, &vd, &vi), POISE_OK);
+  CHECK(vi.runs[POISE_RAGDOLL_INPUT_PD].played == 1 && vi.runs[POISE_RAGDOLL_CLEANED_FF].played == 0);
+  CHECK(vi.runs[POISE_RAGDOLL_INPUT_PD].frames > 100);
+  CHECK_STATUS(poise_clip_write_report(clip, clip_report), POISE_OK);
+  CHECK(file_contains(clip_report, "\"input_pd\""));
+  CHECK_STATUS(poise_clip_destroy(clip), POISE_OK);
+}
+
 static void test_clip_load_more(poise_context* ctx) {
   poise_clip* clip = (poise_clip*)1;
   poise_clip* from_memory = NULL;
@@ -1083,6 +1215,7 @@ int main(void) {
   test_clip_queries_refuse_bad_arguments(ctx);
   test_cleanup_options_refused(ctx);
   test_result_calls(ctx);
+  test_validation(ctx);
   CHECK_STATUS(poise_context_destroy(ctx), POISE_OK);
   test_context_owns_clips();
   test_context_more();

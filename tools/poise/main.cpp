@@ -9,6 +9,7 @@
 #include "poise.h"
 #include "../common/openblas_kernel.hpp"
 #include "batch.hpp"
+#include "validate_command.hpp"
 
 namespace {
 
@@ -20,6 +21,7 @@ const char* kUsage =
     "        [--range START:END] [--cyclic] [--method penalty|relaxation] [--no-scaling]\n"
     "        [--friction MU] [--max-iterations N] [--max-seconds S] [--mass KG]\n"
     "        [--cyclic-offset YAW_DEG,DX,DZ] [--schedule P1,P2,...] [--keep-ground] [--quiet]\n"
+    "        [--validate [--cycles N] [--substeps N] [--pd-hz F] [--no-self-collision]]\n"
     "        import IN (default: the bundled CMU 01_01 jump), retarget it, optimize it into a\n"
     "        physically valid motion and write the JSON report (default: <name>.report.json);\n"
     "        -o also writes the cleaned motion on the source skeleton as glTF binary\n"
@@ -30,7 +32,8 @@ const char* kUsage =
     "        range is optimized. The range is moved so its lowest foot corner touches the\n"
     "        ground, unless --keep-ground keeps the whole clip's ground. --schedule gives rho\n"
     "        (penalty, default 1e3,1e5,1e6,1e7) or alpha (relaxation, default 1e-4,...,1e-8) per\n"
-    "        continuation step.\n"
+    "        continuation step. --validate plays the result on the Bullet ragdoll (see validate)\n"
+    "        and adds its \"bullet\" section to the report.\n"
     "  retarget IN [--anim NAME|INDEX] [--map MAP.json] [-o OUT.glb [--rig-skeleton]]\n"
     "        [--report R.json] [--mass KG]\n"
     "        import and retarget only: -o writes the retargeted reference on the source\n"
@@ -57,6 +60,7 @@ const char* kUsageTail =
 
 void printUsage(std::FILE* to = stderr) {
   std::fputs(kUsage, to);
+  std::fputs(poise_cli::kValidateUsage, to);
   std::fputs(poise_cli::kBatchUsage, to);
   std::fputs(kUsageTail, to);
 }
@@ -66,7 +70,8 @@ struct Args {
   bool json = false, rig_skeleton = false;
   double mass = 70.0;
   double range_start = 0.0, range_end = 0.0;
-  bool cyclic = false, scaling = true, quiet = false, keep_ground = false;
+  bool cyclic = false, scaling = true, quiet = false, keep_ground = false, validate = false;
+  poise_cli::RagdollFlags ragdoll;
   int method = POISE_METHOD_PENALTY;
   double friction = 0.0;  // 0: library default
   int max_iterations = 0;
@@ -122,6 +127,16 @@ bool parse(int argc, char** argv, Args& a) {
       a.scaling = false;
     } else if (s == "--keep-ground") {
       a.keep_ground = true;
+    } else if (s == "--validate") {
+      a.validate = true;
+    } else if (s == "--cycles" || s == "--substeps") {
+      double n;
+      if (!next(v) || !number(v, n) || n < 1 || n > 1000 || n != static_cast<int>(n)) return false;
+      (s == "--cycles" ? a.ragdoll.cycles : a.ragdoll.substeps) = static_cast<int>(n);
+    } else if (s == "--pd-hz") {
+      if (!next(v) || !number(v, a.ragdoll.pd_hz) || a.ragdoll.pd_hz < 0) return false;
+    } else if (s == "--no-self-collision") {
+      a.ragdoll.no_self_collision = true;
     } else if (s == "--quiet") {
       a.quiet = true;
     } else if (s == "--method") {
@@ -491,11 +506,37 @@ int runClean(poise_context* ctx, Args a) {
                 info.input_hand_of_god_mean_bw, info.output_hand_of_god_max_bw);
     std::printf("deviation: link position %.1f mm, COM %.1f mm, orientation %.2f deg (RMS)\n",
                 info.link_position_rms_mm, info.com_rms_mm, info.orientation_rms_deg);
+    if (a.validate && poise_cli::validateResult(ctx, result, a.ragdoll)) rc = 1;
     if (poise_status w = poise_result_write_report(result, a.report.c_str())) rc = failWith(ctx, w);
     else std::printf("report: %s\n", a.report.c_str());
     if (!a.output.empty() && exportTo(ctx, clip, a.output, result, a.rig_skeleton)) rc = 1;
     if (s != POISE_OK) rc = failWith(ctx, s);
     poise_result_destroy(result);
+  }
+  poise_clip_destroy(clip);
+  return rc;
+}
+
+// `poise validate`: a cleanup report (JSON) is read back and played with its torques; any
+// other file is imported and its raw retargeted input played, PD only.
+int runValidate(poise_context* ctx, const Args& a) {
+  const std::string ext = a.input.size() >= 5 ? a.input.substr(a.input.size() - 5) : std::string();
+  if (ext == ".json" || ext == ".JSON") return poise_cli::validateReport(ctx, a.input, a.report, a.ragdoll);
+  int rc = 0;
+  poise_clip* clip = load(ctx, a, rc);
+  if (!clip) return rc;
+  printSummary(clip);
+  const poise_validate_def def = a.ragdoll.def();
+  poise_validation_info info;
+  info.struct_size = sizeof info;
+  if (poise_status s = poise_clip_validate(clip, &def, &info)) {
+    rc = failWith(ctx, s);
+  } else {
+    poise_cli::printValidation(info);
+    if (!a.report.empty()) {
+      if (poise_status w = poise_clip_write_report(clip, a.report.c_str())) rc = failWith(ctx, w);
+      else std::printf("report: %s\n", a.report.c_str());
+    }
   }
   poise_clip_destroy(clip);
   return rc;
@@ -528,7 +569,7 @@ int main(int argc, char** argv) {
   if (argc >= 2 && std::strcmp(argv[1], "batch") == 0) return poise_cli::runBatch(argc, argv, validBatchCleanOptions);
   Args a;
   if (!parse(argc, argv, a) || (a.command != "clean" && a.command != "info" && a.command != "retarget" &&
-                                 a.command != "version")) {
+                                 a.command != "validate" && a.command != "version")) {
     printUsage();
     return 2;
   }
@@ -536,7 +577,7 @@ int main(int argc, char** argv) {
     std::printf("poise %s\n", poise_version_string());
     return 0;
   }
-  if ((a.command == "info" || a.command == "retarget") && a.input.empty()) {
+  if ((a.command == "info" || a.command == "retarget" || a.command == "validate") && a.input.empty()) {
     printUsage();
     return 2;
   }
@@ -546,7 +587,10 @@ int main(int argc, char** argv) {
   def.log_level = POISE_LOG_WARNING;
   poise_context* ctx = nullptr;
   if (poise_status s = poise_context_create(&def, &ctx)) return failWith(nullptr, s);
-  const int rc = a.command == "info" ? runInfo(ctx, a) : a.command == "retarget" ? runRetarget(ctx, a) : runClean(ctx, a);
+  const int rc = a.command == "info"       ? runInfo(ctx, a)
+                 : a.command == "retarget" ? runRetarget(ctx, a)
+                 : a.command == "validate" ? runValidate(ctx, a)
+                                           : runClean(ctx, a);
   poise_context_destroy(ctx);
   return rc;
 }

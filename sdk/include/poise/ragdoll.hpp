@@ -45,6 +45,7 @@ struct RagdollValidation {
   RagdollRun cleaned_pd;  // cleaned motion, PD only
   RagdollRun input_pd;    // raw retargeted input, PD only (it has no torques)
   bool has_cleaned = false;  // false when only the input was played
+  double frame_rate_hz = 60.0;  // of the motion played
 };
 
 // Plays `target` on the ragdoll built from `rig`, in `physics` (gravity, friction, cyclic and

@@ -6,6 +6,7 @@
 
 #include "poise/cleanup.hpp"
 #include "poise/motion.hpp"
+#include "poise/ragdoll.hpp"
 #include "poise/validation.hpp"
 #include "poise/rig.hpp"
 
@@ -33,8 +34,9 @@ struct ReportHeader {
   std::string method;    // "penalty" or "relaxation" for cleanup reports
 };
 
+// `ragdoll`, when given, adds the "bullet" section (the input played on the ragdoll).
 std::string reportJson(const ReportHeader& header, const Rig& rig, const LinkTrajectory& trajectory,
-                       const RetargetQuality& quality);
+                       const RetargetQuality& quality, const RagdollValidation* ragdoll = nullptr);
 
 // Everything a cleanup run reports; the keys of the optimizer issue are fixed.
 struct CleanupReport {
@@ -47,6 +49,7 @@ struct CleanupReport {
   HandOfGod output_hand_of_god;  // the cleaned motion, same measure
   Deviation deviation;
   RetargetQuality quality;
+  const RagdollValidation* ragdoll = nullptr;  // the "bullet" section, once validated
 };
 
 std::string cleanupReportJson(const CleanupReport& report);

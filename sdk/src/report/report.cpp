@@ -55,10 +55,39 @@ void writePoses(JsonWriter& w, const char* key, const LinkTrajectory& traj) {
   writePoses(w, key, traj, [](int) {});
 }
 
+void writeRun(JsonWriter& w, const RagdollRun& run) {
+  w.key(run.name.c_str()).beginObject()
+      .field("tracking_rms_mm", run.tracking_rms_mm).field("tracking_max_mm", run.tracking_max_mm)
+      .field("root_drift_m", run.root_drift_m).field("fell", run.fell);
+  if (run.fell)
+    w.field("fell_at_s", run.fell_at_s);
+  else
+    w.key("fell_at_s").raw("null");
+  w.field("feedforward", run.feedforward).field("frames", run.frames);
+  w.key("error_mm").beginArray();
+  for (double e : run.error_mm) w.value(e);
+  w.endArray().endObject();
+}
+
+// The Bullet ragdoll playback (docs/ragdoll.md): the options, then one object per run.
+void writeRagdoll(JsonWriter& w, const RagdollValidation& v) {
+  w.key("bullet").beginObject();
+  w.key("options").beginObject().field("substeps", v.options.substeps).field("cycles", v.options.cycles)
+      .field("pd_frequency_hz", v.options.pd_frequency_hz).field("pd_damping_ratio", v.options.pd_damping_ratio)
+      .field("self_collision", v.options.self_collision).field("solver_iterations", v.options.solver_iterations)
+      .field("frame_rate_hz", v.frame_rate_hz).endObject();
+  if (v.has_cleaned) {
+    writeRun(w, v.cleaned_ff);
+    writeRun(w, v.cleaned_pd);
+  }
+  writeRun(w, v.input_pd);
+  w.endObject();
+}
+
 }  // namespace
 
 std::string reportJson(const ReportHeader& h, const Rig& rig, const LinkTrajectory& traj,
-                       const RetargetQuality& quality) {
+                       const RetargetQuality& quality, const RagdollValidation* ragdoll) {
   JsonWriter w;
   w.beginObject();
   w.field("status", h.status).field("message", h.message);
@@ -78,7 +107,7 @@ std::string reportJson(const ReportHeader& h, const Rig& rig, const LinkTrajecto
   w.endArray().endObject();
 
   writeRig(w, rig, Eigen::Vector3d(-9.81 * rig.up));
-
+  if (ragdoll) writeRagdoll(w, *ragdoll);
   writePoses(w, "trajectory", traj);
   w.endObject();
   return w.str();
@@ -179,6 +208,7 @@ std::string cleanupReportJson(const CleanupReport& r) {
     w.endArray();
   });
   writePoses(w, "reference", *r.reference);  // the frames optimized, as the solve saw them
+  if (r.ragdoll) writeRagdoll(w, *r.ragdoll);
   w.endObject();
   return w.str();
 }

@@ -149,7 +149,7 @@ RagdollRun playRagdoll(const Rig& rig, const LinkTrajectory& target_traj, const 
     double frame_sq = 0.0;
     for (int l = 0; l < kLinkCount; ++l) {
       const double e = 1000.0 * (sim[l].p - want[l].p).norm();
-      if (!std::isfinite(e) || e > 1e6) blew_up = true;  // a km off: the simulation diverged
+      if (!std::isfinite(e) || e > 5e3) blew_up = true;  // 5 m off: fallen and flailing, stop
       frame_sq += e * e;
       run.tracking_max_mm = std::max(run.tracking_max_mm, e);
     }
@@ -220,6 +220,7 @@ RagdollValidation validateOnRagdoll(const Rig& rig, const Solution& cleaned, con
   RagdollValidation v;
   v.options = options;
   v.has_cleaned = true;
+  v.frame_rate_hz = 1.0 / cleaned.trajectory.dt();
   v.cleaned_ff = playRagdoll(rig, cleaned.trajectory, &cleaned, physics, options, "cleaned_ff");
   v.cleaned_pd = playRagdoll(rig, cleaned.trajectory, nullptr, physics, options, "cleaned_pd");
   v.input_pd = playRagdoll(rig, input, nullptr, physics, options, "input_pd");
@@ -230,6 +231,7 @@ RagdollValidation validateInputOnRagdoll(const Rig& rig, const LinkTrajectory& i
                                          const RagdollOptions& options) {
   RagdollValidation v;
   v.options = options;
+  v.frame_rate_hz = 1.0 / input.dt();
   v.input_pd = playRagdoll(rig, input, nullptr, physics, options, "input_pd");
   return v;
 }

@@ -1,0 +1,195 @@
+#include "poise/importers/report_reader.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "json_value.hpp"
+#include "poise/error.hpp"
+
+namespace poise {
+
+namespace {
+
+[[noreturn]] void bad(const std::string& path, const std::string& what) {
+  throw Error(ErrorCode::ImportFailed, "report '" + path + "': " + what);
+}
+
+struct Reader {
+  const std::string& path;
+
+  const JsonValue& need(const JsonValue& v, const std::string& key) const {
+    if (!v.has(key)) bad(path, "no \"" + key + "\" (written by an older Poise, or not a cleanup report)");
+    return v[key];
+  }
+  double number(const JsonValue& v, const std::string& what) const {
+    if (!v.isNumber() || !std::isfinite(v.number())) bad(path, what + " is not a finite number");
+    return v.number();
+  }
+  Eigen::Vector3d vec(const JsonValue& v, const std::string& what) const {
+    if (!v.isArray() || v.items().size() != 3) bad(path, what + " is not [x, y, z]");
+    return Eigen::Vector3d(number(v[0], what), number(v[1], what), number(v[2], what));
+  }
+  Eigen::Quaterniond quat(const JsonValue& v, const std::string& what) const {
+    if (!v.isArray() || v.items().size() != 4) bad(path, what + " is not [w, x, y, z]");
+    Eigen::Quaterniond q(number(v[0], what), number(v[1], what), number(v[2], what), number(v[3], what));
+    if (std::abs(q.norm() - 1.0) > 1e-3) bad(path, what + " is not a unit quaternion");
+    return q.normalized();
+  }
+  Eigen::Matrix3d mat(const JsonValue& v, const std::string& what) const {
+    if (!v.isArray() || v.items().size() != 3) bad(path, what + " is not a 3x3 matrix");
+    Eigen::Matrix3d m;
+    for (int r = 0; r < 3; ++r) m.row(r) = vec(v[r], what).transpose();
+    return m;
+  }
+  const std::vector<JsonValue>& array(const JsonValue& v, size_t size, const std::string& what) const {
+    if (!v.isArray() || (size && v.items().size() != size))
+      bad(path, what + " should be an array" + (size ? " of " + std::to_string(size) : std::string()));
+    return v.items();
+  }
+
+  int linkIndex(const JsonValue& v, const std::string& what) const {
+    const int l = v.isString() ? findLink(v.string()) : -1;
+    if (l < 0) bad(path, what + " names no rig link");
+    return l;
+  }
+
+  Rig rig(const JsonValue& r) const {
+    Rig rig;
+    rig.total_mass = number(need(r, "total_mass_kg"), "rig.total_mass_kg");
+    rig.height = number(need(r, "height_m"), "rig.height_m");
+    if (r.has("root_point")) rig.root_point = vec(r["root_point"], "rig.root_point");
+    const auto& links = array(need(r, "links"), kLinkCount, "rig.links");
+    rig.links.resize(kLinkCount);
+    for (int l = 0; l < kLinkCount; ++l) {
+      const JsonValue& j = links[l];
+      RigLink& out = rig.links[l];
+      out.name = linkName(l);
+      if (!j["name"].isString() || j["name"].string() != out.name) bad(path, "rig.links[" + std::to_string(l) + "] is not " + out.name);
+      out.parent = linkParent(l);
+      out.mass = number(need(j, "mass_kg"), out.name + ".mass_kg");
+      out.inertia = mat(need(j, "inertia"), out.name + ".inertia");
+      const std::string& kind = need(j, "shape").string();
+      if (kind != "box" && kind != "capsule") bad(path, out.name + ".shape is neither box nor capsule");
+      out.shape.kind = kind == "box" ? Shape::Kind::Box : Shape::Kind::Capsule;
+      out.shape.size = vec(need(j, "shape_size"), out.name + ".shape_size");
+      out.shape.orientation = quat(need(j, "shape_orientation"), out.name + ".shape_orientation");
+      out.rest_com = vec(need(j, "rest_com"), out.name + ".rest_com");
+      if (!(out.mass > 0.0) || !(out.shape.size.minCoeff() >= 0.0)) bad(path, out.name + " has no mass or a negative size");
+    }
+    const auto& joints = array(need(r, "joints"), kJointCount, "rig.joints");
+    rig.joints.resize(kJointCount);
+    for (int j = 0; j < kJointCount; ++j) {
+      RigJoint& out = rig.joints[j];
+      out.child = j + 1;
+      out.parent = linkParent(j + 1);
+      if (linkIndex(joints[j]["child"], "rig.joints[].child") != out.child) bad(path, "rig.joints are out of order");
+      out.anchor_child = vec(need(joints[j], "anchor_child"), "anchor_child");
+      out.anchor_parent = vec(need(joints[j], "anchor_parent"), "anchor_parent");
+      out.rest_position = vec(need(joints[j], "rest_position"), "rest_position");
+    }
+    for (const JsonValue& c : array(need(r, "contacts"), 0, "rig.contacts")) {
+      ContactPoint p;
+      p.link = linkIndex(c["link"], "rig.contacts[].link");
+      p.name = c["name"].string();
+      p.body_point = vec(need(c, "body_point"), "body_point");
+      rig.contacts.push_back(p);
+    }
+    return rig;
+  }
+
+  LinkTrajectory poses(const JsonValue& block, const std::string& what) const {
+    const double dt = number(need(block, "dt"), what + ".dt");
+    const auto& frames = array(need(block, "frames"), 0, what + ".frames");
+    if (!(dt > 0.0) || frames.empty()) bad(path, what + " has no frames");
+    LinkTrajectory traj(static_cast<int>(frames.size()), dt);
+    for (int t = 0; t < traj.frames(); ++t) {
+      const auto& links = array(frames[t]["links"], kLinkCount, what + ".frames[].links");
+      for (int l = 0; l < kLinkCount; ++l) {
+        traj.pose(t, l).p = vec(links[l]["p"], what + " p");
+        traj.pose(t, l).q = quat(links[l]["q"], what + " q");
+      }
+    }
+    return traj;
+  }
+};
+
+}  // namespace
+
+LoadedCleanup readCleanupReport(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw Error(ErrorCode::FileNotFound, "cannot open report '" + path + "'");
+  std::stringstream text;
+  text << file.rdbuf();
+  JsonValue doc;
+  try {
+    doc = JsonValue::parse(text.str());
+  } catch (const Error& e) {
+    bad(path, e.what());
+  }
+  const Reader in{path};
+  if (!doc.isObject()) bad(path, "not a JSON object");
+  LoadedCleanup out;
+  const JsonValue& source = doc["source"];
+  out.header.source_path = source["path"].string();
+  out.header.animation = source["animation"].string();
+  out.header.bone_map = source["bone_map"].string();
+  out.header.unit_name = source["unit"].string();
+  out.header.unit_scale = source["unit_scale_m"].number(1.0);
+  out.header.ground_offset_m = source["ground_offset_m"].number(0.0);
+  out.retarget_rms_mm = source["retarget_joint_distance_rms_mm"].number(0.0);
+  out.header.method = in.need(in.need(doc, "solver"), "method").string();
+  out.rig = in.rig(in.need(doc, "rig"));
+
+  CleanupResult& res = out.result;
+  res.status = in.need(doc, "status").string();
+  res.message = doc["message"].string();
+  res.ground_shift_m = doc["ground_shift_m"].number(0.0);
+  const JsonValue& physics = in.need(doc, "physics");
+  res.physics.gravity = in.vec(in.need(physics, "gravity"), "physics.gravity");
+  res.physics.friction = in.number(in.need(physics, "friction"), "physics.friction");
+  res.physics.cyclic = doc["cyclic"].boolean();
+  if (res.physics.cyclic && !doc.has("cyclic_offset")) bad(path, "cyclic without \"cyclic_offset\"");
+  if (res.physics.cyclic) {
+    const JsonValue& off = doc["cyclic_offset"];
+    res.physics.offset.yaw = off.has("yaw_rad") ? in.number(off["yaw_rad"], "cyclic_offset.yaw_rad")
+                                                : in.number(in.need(off, "yaw_deg"), "cyclic_offset.yaw_deg") * M_PI / 180.0;
+    res.physics.offset.translation = in.vec(in.need(off, "translation"), "cyclic_offset.translation");
+  }
+  for (const JsonValue& s : in.array(in.need(in.need(doc, "solver"), "steps"), 0, "solver.steps")) {
+    SolverStep step;
+    step.param = s["param"].number();
+    step.iterations = static_cast<int>(s["iterations"].number());
+    step.seconds = s["seconds"].number();
+    step.objective = s["objective"].number();
+    step.complementarity_max = s["complementarity_max"].number();
+    step.ipopt_status = s["ipopt_status"].string();
+    res.steps.push_back(step);
+    res.total_iterations += step.iterations;
+    res.total_seconds += step.seconds;
+  }
+
+  const JsonValue& traj = in.need(doc, "trajectory");
+  Solution& sol = res.solution;
+  sol.trajectory = in.poses(traj, "trajectory");
+  const int T = sol.trajectory.frames();
+  for (int t = 0; t < T; ++t) {
+    const auto& joints = in.array(traj["frames"][t]["joints"], kJointCount, "trajectory.frames[].joints");
+    for (int j = 0; j < kJointCount; ++j) {
+      sol.joint_force.push_back(in.vec(joints[j]["force"], "joint force"));
+      sol.joint_torque.push_back(in.vec(joints[j]["torque"], "joint torque"));
+    }
+  }
+  const int contacts = static_cast<int>(out.rig.contacts.size());
+  const auto& corners = in.array(in.need(doc, "contacts"), contacts, "contacts");
+  sol.contact_force.assign(static_cast<size_t>(T) * contacts, Eigen::Vector3d::Zero());
+  for (int k = 0; k < contacts; ++k) {
+    const auto& frames = in.array(corners[k]["frames"], T, "contacts[].frames");
+    for (int t = 0; t < T; ++t) sol.contact_force[t * contacts + k] = in.vec(frames[t]["force"], "contact force");
+  }
+  res.reference = in.poses(in.need(doc, "reference"), "reference");
+  if (res.reference.frames() != T) bad(path, "reference and trajectory differ in frames");
+  return out;
+}
+
+}  // namespace poise
