@@ -549,7 +549,7 @@ typedef struct poise_validate_def {
                                     except pairs touching at rest or in the motion */
   int32_t solver_iterations;     /* Bullet constraint solver iterations; default 50 */
   int32_t reserved;              /* 0 */
-  double pd_frequency_hz;        /* joint PD natural frequency; default 6 (gains: docs/ragdoll.md) */
+  double pd_frequency_hz;        /* joint PD natural frequency; default 40 (gains: docs/ragdoll.md) */
   double pd_damping_ratio;       /* default 1 */
 } poise_validate_def;
 

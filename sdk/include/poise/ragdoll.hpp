@@ -18,7 +18,7 @@ struct RagdollOptions {
   // PD gains per joint: Kp = I w^2, Kd = 2 zeta w I, where I is the rest-pose inertia tensor
   // of everything beyond the joint about the joint point, in the child's frame, so every joint
   // and axis has about the same natural frequency w = 2 pi pd_frequency_hz and damping ratio.
-  double pd_frequency_hz = 6.0;
+  double pd_frequency_hz = 40.0;
   double pd_damping_ratio = 1.0;
   // Collisions between links that are not parent and child, except pairs already touching in
   // the rest pose or in some frame of the motion played; adjacent links never collide.
