@@ -14,6 +14,8 @@ add_library(poise_sdk STATIC
   src/validation/deviation.cpp
   src/report/json_writer.cpp
   src/report/report.cpp
+  src/report/html_report.cpp
+  src/report/base64.cpp
   src/motion/cyclic_offset_fit.cpp
   src/nlp/problem.cpp
   src/formulation/cleanup_problem.cpp
@@ -26,3 +28,4 @@ target_include_directories(poise_sdk
   PUBLIC  ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(poise_sdk PUBLIC Eigen3::Eigen PRIVATE PkgConfig::IPOPT ${CMAKE_DL_LIBS})
+include(${CMAKE_CURRENT_SOURCE_DIR}/report_viewer.cmake)

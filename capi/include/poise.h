@@ -91,6 +91,8 @@ typedef int32_t poise_status;
 #define POISE_ERROR_SOLVER_FAILED     -12
 #define POISE_ERROR_CANCELLED         -13
 #define POISE_ERROR_OUT_OF_MEMORY     -14
+#define POISE_ERROR_UNAVAILABLE       -15  /* this build lacks the feature (since 0.1: HTML
+                                              reports without three.js) */
 #define POISE_ERROR_INTERNAL         -100  /* a bug in Poise: please report it */
 
 /* Returns POISE_OK when a program compiled against header_version may use this library,
@@ -534,6 +536,34 @@ POISE_API poise_status poise_result_get_contacts(const poise_result* result, dou
 /* The JSON report of the cleanup (keys documented in docs/report.md), written atomically:
  * on failure the file that was there is left untouched. Threads: the result's context's. */
 POISE_API poise_status poise_result_write_report(const poise_result* result, const char* path);
+
+/* ---- HTML report: see the result in a browser ---------------------------------------- */
+
+typedef struct poise_html_def {
+  uint32_t struct_size;      /* sizeof(poise_html_def) */
+  int32_t include_mesh;      /* 1 (default): draw the source character when its file has meshes;
+                                0: always the rig's boxes */
+  const char* title;         /* NULL or "": the input file's name; copied during the call */
+} poise_html_def;
+
+/* Fills *def with defaults. NULL is ignored. Threads: any thread. */
+POISE_API void poise_html_def_default(poise_html_def* def);
+
+/* 1 when this library can write HTML reports (it embeds three.js, vendored at build time
+ * from the npm package that tools/setup.sh installs), 0 otherwise. Threads: any thread. */
+POISE_API int32_t poise_html_report_available(void);
+
+/* Writes one self-contained HTML file (three.js, scripts and data embedded: it opens without
+ * network access) that plays the raw retargeted input and the cleaned motion side by side or
+ * overlaid, on the source character when its file has a mesh (else the rig's boxes), with
+ * contact force arrows, the input's penetration and floating marked, plots of the contact gap
+ * and normal force per foot corner, the hand of god of input and output, joint torques and
+ * the solver's progress, and a table of the report's numbers (docs/report.md). Written
+ * atomically; never over the clip's input file (POISE_ERROR_IO). def may be NULL. Errors:
+ * INVALID_ARGUMENT, INVALID_HANDLE, STRUCT_SIZE, IO, UNAVAILABLE (built without three.js).
+ * Owns: path and def are read during the call only. Threads: the result's context's. */
+POISE_API poise_status poise_result_write_html(const poise_result* result, const char* path,
+                                               const poise_html_def* def);
 
 #ifdef __cplusplus
 }

@@ -22,6 +22,7 @@ poise_status toStatus(ErrorCode code) {
     case ErrorCode::IoFailed: return POISE_ERROR_IO;
     case ErrorCode::SolverFailed: return POISE_ERROR_SOLVER_FAILED;
     case ErrorCode::Cancelled: return POISE_ERROR_CANCELLED;
+    case ErrorCode::Unavailable: return POISE_ERROR_UNAVAILABLE;
     case ErrorCode::Internal: return POISE_ERROR_INTERNAL;
   }
   return POISE_ERROR_INTERNAL;

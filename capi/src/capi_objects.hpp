@@ -5,6 +5,7 @@
 #include <new>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include "handle_registry.hpp"
 #include "poise.h"
@@ -49,6 +50,10 @@ struct Scene {
 
 struct Result {
   uintptr_t id = 0;
+  // The clip it was cleaned from, kept alive with the result (the HTML report draws the
+  // source character and names the input file it must not overwrite).
+  std::shared_ptr<const Clip> source;
+  std::vector<CleanupProgress> progress;  // every solver iteration, for the HTML report
   uintptr_t context = 0;
   uintptr_t clip = 0;          // the clip it was cleaned from
   int first_frame = 0;         // the clip frame its first optimized frame stands for

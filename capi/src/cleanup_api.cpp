@@ -150,14 +150,15 @@ POISE_API poise_status poise_clip_clean(poise_clip* handle, const poise_cleanup_
     const Rig& rig = clip->retarget.rig;
     const LinkTrajectory reference = cut(clip->retarget.reference, d.range_start, d.range_end);
 
-    CleanupProgressFn progress;
-    if (d.progress) {
-      progress = [&](const CleanupProgress& p) {
-        poise_progress cp{sizeof(poise_progress), p.step, p.steps, p.iteration, p.objective, p.infeasibility,
-                          p.fraction};
-        return d.progress(d.progress_user_data, &cp) == 0;
-      };
-    }
+    // Every iteration is kept for the HTML report's solver plot, then handed to the caller.
+    std::vector<CleanupProgress> history;
+    CleanupProgressFn progress = [&](const CleanupProgress& p) {
+      history.push_back(p);
+      if (!d.progress) return true;
+      poise_progress cp{sizeof(poise_progress), p.step, p.steps, p.iteration, p.objective, p.infeasibility,
+                        p.fraction};
+      return d.progress(d.progress_user_data, &cp) == 0;
+    };
     if (ctx) ctx->log(POISE_LOG_INFO, "cleanup of " + std::to_string(reference.frames()) + " frames started");
     auto result = std::make_shared<Result>();
     result->cleanup = cleanup(rig, reference, options, progress);
@@ -192,6 +193,8 @@ POISE_API poise_status poise_clip_clean(poise_clip* handle, const poise_cleanup_
 
     result->context = clip->context;
     result->clip = clip->id;
+    result->source = clip;
+    result->progress = std::move(history);
     if (d.range_end > d.range_start)
       result->first_frame = static_cast<int>(std::lround(d.range_start / clip->retarget.reference.dt()));
     result->id = HandleRegistry::instance().add(HandleKind::Result, result, clip->context);

@@ -35,6 +35,7 @@ POISE_API const char* poise_status_name(poise_status s) {
     case POISE_ERROR_SOLVER_FAILED: return "POISE_ERROR_SOLVER_FAILED";
     case POISE_ERROR_CANCELLED: return "POISE_ERROR_CANCELLED";
     case POISE_ERROR_OUT_OF_MEMORY: return "POISE_ERROR_OUT_OF_MEMORY";
+    case POISE_ERROR_UNAVAILABLE: return "POISE_ERROR_UNAVAILABLE";
     case POISE_ERROR_INTERNAL: return "POISE_ERROR_INTERNAL";
     default: return "POISE_ERROR_UNKNOWN";
   }

@@ -20,10 +20,13 @@ const char* kUsage =
     "        [--range START:END] [--cyclic] [--method penalty|relaxation] [--no-scaling]\n"
     "        [--friction MU] [--max-iterations N] [--max-seconds S] [--mass KG]\n"
     "        [--cyclic-offset YAW_DEG,DX,DZ] [--schedule P1,P2,...] [--keep-ground] [--quiet]\n"
+    "        [--html OUT.html]\n"
     "        import IN (default: the bundled CMU 01_01 jump), retarget it, optimize it into a\n"
     "        physically valid motion and write the JSON report (default: <name>.report.json);\n"
     "        -o also writes the cleaned motion on the source skeleton as glTF binary\n"
-    "        (--rig-skeleton: the rig itself, a box per link, for debugging).\n"
+    "        (--rig-skeleton: the rig itself, a box per link, for debugging); --html writes\n"
+    "        a self-contained HTML report that plays the input beside the cleaned motion,\n"
+    "        with the contact, hand-of-god, torque and solver plots (opens offline).\n"
     "        START and END are seconds of the clip; with --cyclic the range's last frame is\n"
     "        the first frame of the next cycle, unless --cyclic-offset gives the rotation about\n"
     "        vertical (degrees) and translation (m) between cycles; then every frame of the\n"
@@ -62,7 +65,7 @@ void printUsage(std::FILE* to = stderr) {
 }
 
 struct Args {
-  std::string command, input, report, output, anim, map;
+  std::string command, input, report, output, anim, map, html;
   bool json = false, rig_skeleton = false;
   double mass = 70.0;
   double range_start = 0.0, range_end = 0.0;
@@ -95,6 +98,8 @@ bool parse(int argc, char** argv, Args& a) {
     std::string v;
     if (s == "--report") {
       if (!next(a.report)) return false;
+    } else if (s == "--html") {
+      if (!next(a.html)) return false;
     } else if (s == "--anim") {
       if (!next(a.anim)) return false;
     } else if (s == "--map") {
@@ -440,6 +445,10 @@ int32_t printProgress(void* user, const poise_progress* p) {
 int runClean(poise_context* ctx, Args a) {
   if (a.input.empty()) a.input = POISE_DEFAULT_CLIP;
   if (a.report.empty()) a.report = stem(a.input) + ".report.json";
+  if (!a.html.empty() && (a.html == a.report || a.html == a.output)) {
+    std::fprintf(stderr, "poise: --html must name a file of its own, not the report or the glTF output\n");
+    return 2;
+  }
   int rc = 0;
   poise_clip* clip = load(ctx, a, rc);
   if (!clip) return rc;
@@ -494,6 +503,10 @@ int runClean(poise_context* ctx, Args a) {
     if (poise_status w = poise_result_write_report(result, a.report.c_str())) rc = failWith(ctx, w);
     else std::printf("report: %s\n", a.report.c_str());
     if (!a.output.empty() && exportTo(ctx, clip, a.output, result, a.rig_skeleton)) rc = 1;
+    if (!a.html.empty()) {
+      if (poise_status h = poise_result_write_html(result, a.html.c_str(), nullptr)) rc = failWith(ctx, h);
+      else std::printf("html: %s\n", a.html.c_str());
+    }
     if (s != POISE_OK) rc = failWith(ctx, s);
     poise_result_destroy(result);
   }
@@ -510,7 +523,7 @@ bool validBatchCleanOptions(const std::vector<std::string>& options) {
   for (std::string& w : words) argv.push_back(&w[0]);
   Args a;
   return parse(static_cast<int>(argv.size()), argv.data(), a) && a.input.empty() && a.report.empty() &&
-         a.output.empty();
+         a.output.empty() && a.html.empty();
 }
 
 }  // namespace

@@ -15,6 +15,7 @@ enum class ErrorCode {
   IoFailed,         // writing an output failed
   SolverFailed,     // the optimizer did not reach a usable point
   Cancelled,        // the caller's progress callback asked to stop
+  Unavailable,      // this build lacks the feature (e.g. three.js for HTML reports)
   Internal,         // a bug: an invariant of ours did not hold
 };
 

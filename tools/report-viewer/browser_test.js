@@ -1,0 +1,116 @@
+// Opens an HTML report in Debian's headless Chromium (through playwright-core) and checks what
+// an animator relies on: the scene appears, nothing logs an error, playing advances the
+// animation time, the scrubber moves the character. Screenshots go to OUT_DIR.
+//
+//   node tools/report-viewer/browser_test.js REPORT.html OUT_DIR [--screenshot-only PNG]
+//
+// Exit codes: 0 passed, 1 failed, 77 skipped (no Chromium or no playwright-core: tools/setup.sh
+// installs both).
+'use strict';
+const fs = require('fs');
+const os = require('os');
+const path = require('path');
+const { pathToFileURL } = require('url');
+
+const CHROMIUM = process.env.POISE_CHROMIUM || '/usr/bin/chromium';
+const SKIP = 77;
+
+function fail(message) {
+  console.error('FAIL: ' + message);
+  process.exitCode = 1;
+}
+
+async function main() {
+  const [report, outDir, flag, shotPath] = process.argv.slice(2);
+  if (!report || !outDir) {
+    console.error('usage: browser_test.js REPORT.html OUT_DIR [--screenshot-only PNG]');
+    return 2;
+  }
+  let chromium;
+  try {
+    ({ chromium } = require('playwright-core'));
+  } catch (e) {
+    console.log('SKIP: playwright-core is not installed (tools/setup.sh installs it into tools/report-viewer)');
+    return SKIP;
+  }
+  if (!fs.existsSync(CHROMIUM)) {
+    console.log(`SKIP: no Chromium at ${CHROMIUM} (tools/setup.sh installs Debian's chromium)`);
+    return SKIP;
+  }
+  fs.mkdirSync(outDir, { recursive: true });
+  // As root, Chromium needs --no-sandbox; a fresh profile and no background traffic keep
+  // the run independent of anything else on the machine.
+  const profile = fs.mkdtempSync(path.join(os.tmpdir(), 'poise-chromium-'));
+  const context = await chromium.launchPersistentContext(profile, {
+    executablePath: CHROMIUM,
+    headless: true,
+    viewport: { width: 1400, height: 1000 },
+    args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--disable-background-networking',
+      '--disable-component-update', '--disable-sync', '--no-first-run'],
+  });
+  try {
+    const page = context.pages()[0] || (await context.newPage());
+    const errors = [];
+    const requests = [];
+    page.on('console', (m) => { if (m.type() === 'error') errors.push('console: ' + m.text()); });
+    page.on('pageerror', (e) => errors.push('page error: ' + e.message));
+    page.on('request', (r) => { if (!/^(file|data|blob):/.test(r.url())) requests.push(r.url()); });
+    await page.goto(pathToFileURL(path.resolve(report)).href);
+    await page.waitForFunction(() => window.poiseViewer && window.poiseViewer.ready, null, { timeout: 60000 });
+    const view = page.locator('#view canvas');
+
+    if (flag === '--screenshot-only') {
+      // The README's picture: a frame in the middle of the clip, the whole page's top.
+      await page.evaluate(() => { window.poiseViewer.pause(); window.poiseViewer.setFrame(Math.floor(window.poiseViewer.frames * 0.55)); });
+      await page.waitForTimeout(200);
+      await page.screenshot({ path: shotPath, clip: { x: 0, y: 0, width: 1400, height: 1000 } });
+      console.log('wrote ' + shotPath);
+      return errors.length ? (errors.forEach((e) => console.error(e)), 1) : 0;
+    }
+
+    // Playing advances the animation time.
+    await page.evaluate(() => { window.poiseViewer.setFrame(0); window.poiseViewer.play(); });
+    const t0 = await page.evaluate(() => window.poiseViewer.time());
+    await page.waitForTimeout(400);
+    const t1 = await page.evaluate(() => window.poiseViewer.time());
+    if (!(t1 !== t0)) fail(`the animation time did not advance while playing (${t0} -> ${t1})`);
+    else console.log(`playing: time ${t0.toFixed(3)} s -> ${t1.toFixed(3)} s`);
+
+    // The scrubber moves the character: first and last frame, through the page's own control.
+    const frames = await page.evaluate(() => window.poiseViewer.frames);
+    const scrub = async (frame) => {
+      await page.locator('#scrubber').evaluate((el, f) => {
+        el.value = String(f);
+        el.dispatchEvent(new Event('input', { bubbles: true }));
+      }, frame);
+      await page.waitForTimeout(150);
+      return page.evaluate(() => ({ frame: window.poiseViewer.frame, playing: window.poiseViewer.playing,
+        pelvis: window.poiseViewer.outputPelvis() }));
+    };
+    const first = await scrub(0);
+    const shotFirst = await view.screenshot({ path: path.join(outDir, 'report-first-frame.png') });
+    const last = await scrub(frames - 1);
+    const shotLast = await view.screenshot({ path: path.join(outDir, 'report-last-frame.png') });
+    await page.screenshot({ path: path.join(outDir, 'report-page.png'), fullPage: true });
+    if (first.frame !== 0 || last.frame !== frames - 1) fail(`scrubber frames ${first.frame}, ${last.frame}`);
+    if (first.playing || last.playing) fail('scrubbing must pause the playback');
+    const moved = Math.hypot(...first.pelvis.map((v, i) => v - last.pelvis[i]));
+    if (!(moved > 0.01)) fail(`the pelvis moved ${moved} m between the first and last frame`);
+    if (shotFirst.equals(shotLast)) fail('the screenshots of the first and last frame are identical');
+    else console.log(`scrubber: pelvis moved ${moved.toFixed(3)} m, screenshots differ`);
+
+    const plots = await page.locator('#plots svg').count();
+    const rows = await page.locator('#tables tr').count();
+    if (plots < 19) fail(`expected the 16 corner plots and 3 more, found ${plots} plots`);
+    if (rows < 20) fail(`expected the report's tables, found ${rows} rows`);
+    if (requests.length) fail('the report fetched from the network: ' + requests.join(', '));
+    for (const e of errors) fail(e);
+    if (!process.exitCode) console.log(`passed: ${plots} plots, ${rows} table rows, screenshots in ${outDir}`);
+    return process.exitCode || 0;
+  } finally {
+    await context.close();
+    fs.rmSync(profile, { recursive: true, force: true });
+  }
+}
+
+main().then((code) => { process.exitCode = code; }, (e) => { console.error('FAIL: ' + (e.stack || e)); process.exitCode = 1; });
