@@ -63,6 +63,8 @@ string(APPEND _gen "\nnamespace poise {\n\nbool viewerHasThree() { return ${POIS
   "  for (const Entry& e : entries)\n"
   "    if (name == e.name) return std::string_view(e.begin, static_cast<size_t>(e.end - e.begin));\n"
   "  return {};\n}\n\n}  // namespace poise\n")
+# Tests ask whether pages can be written (tests/CMakeLists.txt).
+set(POISE_HAVE_THREE ${POISE_HAVE_THREE} CACHE INTERNAL "three.js embedded into the HTML report")
 set(_out ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cpp)
 file(CONFIGURE OUTPUT ${_out} CONTENT "${_gen}" @ONLY)
 target_sources(poise_sdk PRIVATE ${_out})

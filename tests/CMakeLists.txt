@@ -88,6 +88,25 @@ add_test(NAME cli.clean_default_clip
           -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/clean_default.cmake)
 
+# The HTML report: written by the CLI and checked as a file, then opened in headless Chromium
+# (Debian's chromium driven by playwright-core, both installed by tools/setup.sh; the browser
+# test skips, exit 77, when either is missing). Screenshots land in build/artifacts/report/.
+add_test(NAME cli.html_report
+  COMMAND ${CMAKE_COMMAND} -DPOISE=$<TARGET_FILE:poise_cli> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/html_out
+          -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/html_report.cmake)
+set_tests_properties(cli.html_report PROPERTIES FIXTURES_SETUP html_report)
+find_program(POISE_NODE node)
+if(POISE_NODE AND NOT POISE_SANITIZE)
+  add_test(NAME browser.html_report
+    COMMAND ${POISE_NODE} ${PROJECT_SOURCE_DIR}/tools/report-viewer/browser_test.js
+            ${CMAKE_CURRENT_BINARY_DIR}/html_out/jump.html ${CMAKE_BINARY_DIR}/artifacts/report)
+  set_tests_properties(browser.html_report PROPERTIES FIXTURES_REQUIRED html_report SKIP_RETURN_CODE 77
+                       TIMEOUT 180)
+elseif(NOT POISE_SANITIZE)
+  message(WARNING "node not found (tools/setup.sh installs it): browser.html_report not registered")
+endif()
+
 # The command-line tool on import, bone maps, export and bad input.
 add_test(NAME cli.importers_and_export
   COMMAND ${CMAKE_COMMAND} -DPOISE=$<TARGET_FILE:poise_cli> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_importers
@@ -104,7 +123,7 @@ set_tests_properties(samples.retarget_to_gltf PROPERTIES PASS_REGULAR_EXPRESSION
 # `poise batch` over a temporary folder: two tiny clips, one corrupt file, a resumed rerun.
 add_test(NAME cli.batch
   COMMAND ${CMAKE_COMMAND} -DPOISE=$<TARGET_FILE:poise_cli> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/batch_out
-          -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh
+          -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh -DHTML=${POISE_HAVE_THREE}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/batch.cmake)
 
 # Packaging: install into a temporary prefix, build a separate C project against it with

@@ -1,5 +1,5 @@
 # The `poise` command-line tool; it links only the shared library and its C header.
-add_executable(poise_cli poise/main.cpp poise/batch.cpp poise/json_read.cpp common/openblas_kernel.cpp)
+add_executable(poise_cli poise/main.cpp poise/batch.cpp poise/batch_index.cpp poise/json_read.cpp common/openblas_kernel.cpp)
 set_target_properties(poise_cli PROPERTIES OUTPUT_NAME poise
   BUILD_RPATH "${CMAKE_BINARY_DIR}/lib")
 target_link_libraries(poise_cli PRIVATE poise_shared ${CMAKE_DL_LIBS})

@@ -115,6 +115,8 @@ static void test_abi_layout(void) {
   CHECK(offsetof(poise_result_info, output_hand_of_god_mean_bw) == 464);
   CHECK(offsetof(poise_result_info, ground_shift_m) == 472);
   CHECK(sizeof(poise_solver_step) == 104);
+  CHECK(sizeof(poise_html_def) == 16);
+  CHECK(offsetof(poise_html_def, title) == 8);
 }
 
 static void test_context(void) {
@@ -924,6 +926,49 @@ static void test_cleanup_options_refused(poise_context* ctx) {
 }
 
 /* A tiny solve, read through every result call; then the result's handle rules. */
+/* The HTML report of a result whose clip is already destroyed: its options refused, never
+ * over the input file, and the page itself (or, in a build without three.js, UNAVAILABLE). */
+static void test_result_html(const poise_result* result, poise_context* ctx) {
+  poise_html_def def;
+  char head[16] = {0};
+  FILE* f;
+  poise_html_def_default(&def);
+  CHECK(def.struct_size == sizeof def && def.include_mesh == 1 && def.title == NULL);
+  CHECK_STATUS(poise_result_write_html(result, "", NULL), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_MESSAGE(ctx, "poise_result_write_html: path");
+  def.struct_size = sizeof def + 8;
+  CHECK_STATUS(poise_result_write_html(result, POISE_TEST_OUT "/never.html", &def), POISE_ERROR_STRUCT_SIZE);
+  CHECK_MESSAGE(ctx, "poise_result_write_html: def->struct_size");
+  poise_html_def_default(&def);
+  def.include_mesh = 2;
+  CHECK_STATUS(poise_result_write_html(result, POISE_TEST_OUT "/never.html", &def), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_MESSAGE(ctx, "include_mesh");
+  def.include_mesh = 1;
+  def.title = "conformance <test>";
+  if (!poise_html_report_available()) {
+    CHECK_STATUS(poise_result_write_html(result, POISE_TEST_OUT "/conformance.html", &def), POISE_ERROR_UNAVAILABLE);
+    CHECK_MESSAGE(ctx, "three.js");
+    return;
+  }
+  CHECK_STATUS(poise_result_write_html(result, default_clip(), &def), POISE_ERROR_IO);
+  CHECK_MESSAGE(ctx, "input file");
+  f = fopen(default_clip(), "rb");
+  CHECK(f != NULL);
+  if (f) {
+    CHECK(fread(head, 1, 9, f) == 9 && strcmp(head, "HIERARCHY") == 0);
+    fclose(f);
+  }
+  CHECK_STATUS(poise_result_write_html(result, "/no/such/dir/r.html", NULL), POISE_ERROR_IO);
+  CHECK_STATUS(poise_result_write_html(result, POISE_TEST_OUT "/conformance.html", &def), POISE_OK);
+  f = fopen(POISE_TEST_OUT "/conformance.html", "rb");
+  CHECK(f != NULL);
+  if (f) {
+    memset(head, 0, sizeof head);
+    CHECK(fread(head, 1, 15, f) == 15 && strcmp(head, "<!DOCTYPE html>") == 0);
+    fclose(f);
+  }
+}
+
 static void test_result_calls(poise_context* ctx) {
   poise_clip* clip = NULL;
   poise_result* result = NULL;
@@ -966,6 +1011,8 @@ static void test_result_calls(poise_context* ctx) {
     CHECK_MESSAGE(NULL, "poise_result_get_contacts");
     CHECK_STATUS(poise_result_write_report(bad[i], POISE_TEST_OUT "/never.json"), expected[i]);
     CHECK_MESSAGE(NULL, "poise_result_write_report");
+    CHECK_STATUS(poise_result_write_html(bad[i], POISE_TEST_OUT "/never.html", NULL), expected[i]);
+    CHECK_MESSAGE(NULL, "poise_result_write_html");
   }
   CHECK_STATUS(poise_result_destroy((poise_result*)(size_t)0xfed0u), POISE_ERROR_INVALID_HANDLE);
   CHECK_MESSAGE(NULL, "poise_result_destroy");
@@ -1037,6 +1084,7 @@ static void test_result_calls(poise_context* ctx) {
   CHECK_STATUS(poise_result_get_joint_wrenches(result, buffer, need, NULL), POISE_OK);
   free(buffer);
   CHECK_STATUS(poise_result_write_report(result, POISE_TEST_OUT "/conformance_result.json"), POISE_OK);
+  test_result_html(result, ctx);
 
   /* Stale after destroy, double destroy refused. */
   CHECK_STATUS(poise_result_destroy(result), POISE_OK);
@@ -1044,6 +1092,7 @@ static void test_result_calls(poise_context* ctx) {
   CHECK_MESSAGE(NULL, "poise_result_get_step: not a live result handle");
   CHECK_STATUS(poise_result_get_trajectory(result, NULL, 0, &need), POISE_ERROR_INVALID_HANDLE);
   CHECK_STATUS(poise_result_write_report(result, POISE_TEST_OUT "/never.json"), POISE_ERROR_INVALID_HANDLE);
+  CHECK_STATUS(poise_result_write_html(result, POISE_TEST_OUT "/never.html", NULL), POISE_ERROR_INVALID_HANDLE);
   CHECK_STATUS(poise_result_destroy(result), POISE_ERROR_INVALID_HANDLE);
 }
 

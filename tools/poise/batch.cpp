@@ -18,16 +18,21 @@
 #include <fstream>
 #include <sstream>
 
+#include "batch_index.hpp"
 #include "json_read.hpp"
+#include "poise.h"
 
 namespace poise_cli {
 
 const char* const kBatchUsage =
-    "  batch IN_DIR -o OUT_DIR [-j N] [--force] [--progress bar|json|none] [clean options]\n"
+    "  batch IN_DIR -o OUT_DIR [-j N] [--force] [--no-html] [--progress bar|json|none]\n"
+    "        [clean options]\n"
     "        clean every .bvh/.fbx/.gltf/.glb file of IN_DIR (not recursive), one child\n"
     "        `poise clean` process per clip, N at a time (default 1), so a crash in one clip\n"
-    "        never stops the others. Per clip OUT_DIR gets <file>.report.json and <file>.log;\n"
-    "        at the end a table on stdout and OUT_DIR/summary.json. A clip whose report is\n"
+    "        never stops the others. Per clip OUT_DIR gets <file>.report.json, the HTML report\n"
+    "        <file>.report.html (unless --no-html) and <file>.log; at the end a table on\n"
+    "        stdout, OUT_DIR/summary.json and OUT_DIR/index.html (a sortable table linking\n"
+    "        every report). A clip whose report is\n"
     "        already in OUT_DIR is skipped (its row comes from that report) unless --force.\n"
     "        Progress goes to stderr: a bar on a terminal, one line per clip otherwise, JSON\n"
     "        lines with --progress json. Clean options (e.g. --range, --method) apply to\n"
@@ -43,13 +48,14 @@ struct BatchArgs {
   std::string in_dir, out_dir;
   int jobs = 1;
   bool force = false;
+  bool html = true;  // an HTML report per clip (when the library can write them)
   ProgressMode progress = ProgressMode::Auto;
   std::vector<std::string> clean_options;
 };
 
 // One clip's line of the summary.
 struct Row {
-  std::string clip, input, report, log;
+  std::string clip, input, report, log, html;
   std::string status = "pending";  // report status, or "failed" / "crashed" / "interrupted"
   std::string error;
   bool ok = false, skipped = false, have_report = false;
@@ -57,7 +63,7 @@ struct Row {
   double wall_seconds = NAN;
   double solve_seconds = NAN, iterations = NAN;
   double input_hog_max = NAN, input_hog_mean = NAN;
-  double force_max_bw = NAN, torque_max_bwm = NAN;
+  double force_max_bw = NAN, torque_max_bwm = NAN, output_hog_max = NAN;
   double link_position_rms_mm = NAN, com_rms_mm = NAN, orientation_rms_deg = NAN;
   // while running
   pid_t pid = -1;
@@ -89,6 +95,8 @@ bool parseArgs(int argc, char** argv, BatchArgs& a) {
       a.jobs = static_cast<int>(n);
     } else if (s == "--force") {
       a.force = true;
+    } else if (s == "--no-html") {
+      a.html = false;
     } else if (s == "--progress") {
       if (!value(v)) return false;
       if (v == "json") a.progress = ProgressMode::Json;
@@ -165,6 +173,7 @@ bool readReport(Row& r) {
   r.input_hog_mean = j.numberAt("input_residuals.hand_of_god_mean_bw", NAN);
   r.force_max_bw = j.numberAt("residuals.force_max_bw", NAN);
   r.torque_max_bwm = j.numberAt("residuals.torque_max_bwm", NAN);
+  r.output_hog_max = j.numberAt("residuals.hand_of_god_max_bw", NAN);
   r.link_position_rms_mm = j.numberAt("deviation.link_position_rms_mm", NAN);
   r.com_rms_mm = j.numberAt("deviation.com_rms_mm", NAN);
   r.orientation_rms_deg = j.numberAt("deviation.orientation_rms_deg", NAN);
@@ -221,10 +230,12 @@ std::string rowJson(const Row& r) {
     << ", \"input_hand_of_god_mean_bw\": " << jsonNumber(r.input_hog_mean)
     << ", \"output_force_residual_max_bw\": " << jsonNumber(r.force_max_bw)
     << ", \"output_torque_residual_max_bwm\": " << jsonNumber(r.torque_max_bwm)
+    << ", \"output_hand_of_god_max_bw\": " << jsonNumber(r.output_hog_max)
     << ", \"deviation_link_position_rms_mm\": " << jsonNumber(r.link_position_rms_mm)
     << ", \"deviation_com_rms_mm\": " << jsonNumber(r.com_rms_mm)
     << ", \"deviation_orientation_rms_deg\": " << jsonNumber(r.orientation_rms_deg)
-    << ", \"report\": " << (r.have_report ? jsonString(r.report) : "null") << ", \"log\": "
+    << ", \"report\": " << (r.have_report ? jsonString(r.report) : "null")
+    << ", \"html\": " << (exists(r.html) ? jsonString(r.html) : "null") << ", \"log\": "
     << (exists(r.log) ? jsonString(r.log) : "null") << ", \"error\": " << jsonString(r.error) << "}";
   return o.str();
 }
@@ -336,6 +347,7 @@ void printTable(const std::vector<Row>& rows) {
 // place when it ends).
 bool launch(const std::string& self, const BatchArgs& a, Row& r) {
   std::vector<std::string> args = {self, "clean", r.input, "--report", r.report, "--quiet"};
+  if (a.html) args.insert(args.end(), {"--html", r.html});
   args.insert(args.end(), a.clean_options.begin(), a.clean_options.end());
   std::vector<char*> argv;
   for (std::string& s : args) argv.push_back(&s[0]);
@@ -384,12 +396,36 @@ void collect(Row& r, int wstatus) {
   if (r.exit_code == 127 && r.error.empty()) r.error = "could not run " + selfPath();
 }
 
+// The index's rows, linking each clip's page (or its JSON report) by file name: the index
+// sits beside them in OUT_DIR.
+std::vector<IndexRow> indexRows(const std::vector<Row>& rows) {
+  auto base = [](const std::string& path) { return path.substr(path.find_last_of('/') + 1); };
+  std::vector<IndexRow> out;
+  for (const Row& r : rows) {
+    IndexRow i;
+    i.clip = r.clip;
+    i.status = r.status;
+    i.error = r.error;
+    i.ok = r.ok;
+    i.wall_seconds = r.wall_seconds;
+    i.solve_seconds = r.solve_seconds;
+    i.iterations = r.iterations;
+    i.input_hand_of_god_max_bw = r.input_hog_max;
+    i.output_hand_of_god_max_bw = r.output_hog_max;
+    i.output_force_residual_max_bw = r.force_max_bw;
+    i.deviation_link_position_rms_mm = r.link_position_rms_mm;
+    i.link = exists(r.html) ? base(r.html) : r.have_report ? base(r.report) : "";
+    out.push_back(i);
+  }
+  return out;
+}
+
 }  // namespace
 
 int runBatch(int argc, char** argv, const CleanOptionsCheck& valid_clean_options) {
   BatchArgs a;
   if (!parseArgs(argc, argv, a)) {
-    std::fprintf(stderr, "usage: poise batch IN_DIR -o OUT_DIR [-j N] [--force] [--progress bar|json|none] "
+    std::fprintf(stderr, "usage: poise batch IN_DIR -o OUT_DIR [-j N] [--force] [--no-html] [--progress bar|json|none] "
                          "[clean options]\n");
     return 2;
   }
@@ -415,6 +451,12 @@ int runBatch(int argc, char** argv, const CleanOptionsCheck& valid_clean_options
     std::fprintf(stderr, "poise batch: cannot find its own executable (/proc/self/exe)\n");
     return 2;
   }
+  if (a.html && !poise_html_report_available()) {
+    if (a.progress != ProgressMode::Json)  // stderr carries only JSON lines then
+      std::fprintf(stderr, "poise batch: this build cannot write HTML reports (no three.js at build time: "
+                           "tools/setup.sh); index.html links the JSON reports\n");
+    a.html = false;
+  }
   // Several clips at once on few cores: one BLAS thread per child unless the user chose.
   if (a.jobs > 1) setenv("OPENBLAS_NUM_THREADS", "1", 0);
 
@@ -425,6 +467,7 @@ int runBatch(int argc, char** argv, const CleanOptionsCheck& valid_clean_options
     r.input = a.in_dir + "/" + names[i];
     r.report = a.out_dir + "/" + names[i] + ".report.json";
     r.log = a.out_dir + "/" + names[i] + ".log";
+    r.html = a.out_dir + "/" + names[i] + ".report.html";
   }
 
   struct sigaction sa {};
@@ -501,12 +544,17 @@ int runBatch(int argc, char** argv, const CleanOptionsCheck& valid_clean_options
   const std::string summary_path = a.out_dir + "/summary.json";
   const bool wrote = writeAtomically(summary_path, summary.str());
 
+  const std::string index_path = a.out_dir + "/index.html";
+  const bool wrote_index = writeAtomically(index_path, batchIndexHtml(a.in_dir, indexRows(rows)));
+
   printTable(rows);
-  std::printf("%zu clips: %zu ok, %zu failed; summary: %s\n", rows.size(), rows.size() - failed, failed,
-              wrote ? summary_path.c_str() : "(could not be written)");
+  std::printf("%zu clips: %zu ok, %zu failed; summary: %s, index: %s\n", rows.size(), rows.size() - failed, failed,
+              wrote ? summary_path.c_str() : "(could not be written)",
+              wrote_index ? index_path.c_str() : "(could not be written)");
   if (!wrote) std::fprintf(stderr, "poise batch: cannot write %s\n", summary_path.c_str());
+  if (!wrote_index) std::fprintf(stderr, "poise batch: cannot write %s\n", index_path.c_str());
   if (g_interrupted) return 130;
-  return failed == 0 && wrote ? 0 : 1;
+  return failed == 0 && wrote && wrote_index ? 0 : 1;
 }
 
 }  // namespace poise_cli
