@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The main job in one command: set up, build, and clean the default clip (or the file given),
-# writing the report under build/out/ and printing where it is.
+# writing the JSON and HTML reports under build/out/ and printing where they are.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bash "$root/tools/build.sh"
@@ -10,4 +10,4 @@ name="$(basename "${input%.*}")"
 # A whole clip is still slow to solve (docs/solver.md): bound the wall time, 10 minutes by
 # default (POISE_MAX_SECONDS=0 for none). On the limit the report holds the best point found.
 exec "$root/build/bin/poise" clean "$input" --report "$root/build/out/$name.report.json" \
-  --max-seconds "${POISE_MAX_SECONDS:-600}"
+  --html "$root/build/out/$name.report.html" --max-seconds "${POISE_MAX_SECONDS:-600}"

@@ -14,6 +14,7 @@ PACKAGES=(
   assimp-testmodels                     # real CMU motion capture (default clip source, tests)
   valgrind                              # memcheck run of the C conformance test
   mono-mcs mono-runtime                 # C# bindings sample (Unity's scripts run on Mono)
+  chromium chromium-driver              # headless browser test of the HTML report
 )
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -40,4 +41,15 @@ if [ ! -d "$validator/node_modules/gltf-validator" ] && command -v npm >/dev/nul
   echo "poise setup: npm install gltf-validator"
   (cd "$validator" && npm install --no-audit --no-fund --silent) ||
     echo "poise setup: warning: npm install failed; glTF validation will be skipped"
+fi
+
+# three.js (vendored into the HTML report at build time) and playwright-core (drives the
+# headless Chromium of the report's browser test), pinned in tools/report-viewer/package.json.
+# Without three.js the build still succeeds and HTML reports fail with POISE_ERROR_UNAVAILABLE.
+viewer="$root/tools/report-viewer"
+if { [ ! -d "$viewer/node_modules/three" ] || [ ! -d "$viewer/node_modules/playwright-core" ]; } &&
+   command -v npm >/dev/null; then
+  echo "poise setup: npm install three playwright-core"
+  (cd "$viewer" && npm ci --no-audit --no-fund --silent) ||
+    echo "poise setup: warning: npm install failed; HTML reports and their browser test will be unavailable"
 fi

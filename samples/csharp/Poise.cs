@@ -13,7 +13,7 @@ public static class Status {
   public const int Ok = 0, InvalidArgument = -1, InvalidHandle = -2, StructSize = -3, VersionMismatch = -4,
                    FileNotFound = -5, ImportFailed = -6, NoAnimation = -7, NotHumanoid = -8, Io = -9,
                    OutOfRange = -10, BufferTooSmall = -11, SolverFailed = -12, Cancelled = -13, OutOfMemory = -14,
-                   Internal = -100;
+                   Unavailable = -15, Internal = -100;
 }
 
 public static class Version {
@@ -194,6 +194,12 @@ public static class Native {
                                                      out UIntPtr required);
   [DllImport(Lib, CallingConvention = C)]
   public static extern int poise_result_write_report(IntPtr result, [MarshalAs(UnmanagedType.LPStr)] string path);
+  // The HTML report; def may be IntPtr.Zero (defaults: the source character's mesh when it has one).
+  [DllImport(Lib, CallingConvention = C)]
+  public static extern int poise_html_report_available();
+  [DllImport(Lib, CallingConvention = C)]
+  public static extern int poise_result_write_html(IntPtr result, [MarshalAs(UnmanagedType.LPStr)] string path,
+                                                   IntPtr def);
 
   // Copies a library string at once (its pointer is valid only as long as the header says).
   public static string Str(IntPtr p) { return p == IntPtr.Zero ? null : Marshal.PtrToStringAnsi(p); }

@@ -103,8 +103,12 @@ export class ReportScene {
     const sun = new THREE.DirectionalLight(0xffffff, 1.6);
     sun.position.set(3, 6, 4);
     this.scene.add(sun);
-    const grid = new THREE.GridHelper(40, 80, 0x8899aa, 0xb8c2cc);
-    this.scene.add(grid);
+    const ground = new THREE.Mesh(new THREE.PlaneGeometry(40, 40),
+      new THREE.MeshStandardMaterial({ color: 0xc9d1d9, roughness: 1 }));
+    ground.rotation.x = -Math.PI / 2;
+    const grid = new THREE.GridHelper(40, 80, 0x6d7b89, 0x95a1ad);
+    grid.position.y = 0.001;  // above the ground plane, so its lines never flicker into it
+    this.scene.add(ground, grid);
 
     const outputPoses = (t) => report.trajectory.frames[t].links.map((l) => [...l.p, ...l.q]);
     this.input = new Character(data, (t) => data.input[t], 0xe0803a);
