@@ -10,6 +10,7 @@ add_executable(poise_tests
   sdk/rig_test.cpp
   sdk/motion_test.cpp
   sdk/json_writer_test.cpp
+  sdk/html_report_test.cpp
   sdk/formulation_test.cpp
   sdk/cleanup_test.cpp
   sdk/validation_test.cpp
