@@ -7,6 +7,9 @@ import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
 const SIDE_BY_SIDE = 0.6;  // metres each character stands off the middle, along x
 const PENETRATION_MM = 1.0;
 const FLOAT_MM = 5.0;
+const GRID_CELL = 0.5;  // metres
+const GRID_HALF_SIZE = 15;
+const ARROW_M_PER_BW = 2.0;  // a corner carries a fraction of the body weight: make it visible
 
 function decodeBase64(text) {
   const bin = atob(text);
@@ -24,6 +27,45 @@ function linkGeometry(link) {
     return g;
   }
   return new THREE.BoxGeometry(x, y, z);
+}
+
+// A ground grid of one-cell segments. Not three's GridHelper: its lines span the whole grid,
+// and software WebGL (SwiftShader, headless Chromium) drops every line with an end behind
+// the camera instead of clipping it, which leaves the ground near the character bare.
+function groundGrid(half, cell) {
+  const points = [];
+  const n = Math.round(half / cell);
+  for (let i = -n; i <= n; ++i)
+    for (let j = -n; j < n; ++j) {
+      points.push(i * cell, 0, j * cell, i * cell, 0, (j + 1) * cell);
+      points.push(j * cell, 0, i * cell, (j + 1) * cell, 0, i * cell);
+    }
+  const geometry = new THREE.BufferGeometry();
+  geometry.setAttribute('position', new THREE.Float32BufferAttribute(points, 3));
+  return new THREE.LineSegments(geometry, new THREE.LineBasicMaterial({ color: 0x8a97a4 }));
+}
+
+// A force as a solid arrow (a shaft and a cone), thick enough to see at any length: three's
+// ArrowHelper draws its shaft as a one-pixel line.
+class ForceArrow {
+  constructor(color) {
+    const material = new THREE.MeshBasicMaterial({ color });
+    this.shaft = new THREE.Mesh(new THREE.CylinderGeometry(0.006, 0.006, 1, 8).translate(0, 0.5, 0), material);
+    this.head = new THREE.Mesh(new THREE.ConeGeometry(0.018, 0.05, 10).translate(0, 0.025, 0), material);
+    this.group = new THREE.Group();
+    this.group.add(this.shaft, this.head);
+  }
+
+  // length in metres; the arrow starts at `at` and points along `force`.
+  show(visible, at, force, length) {
+    this.group.visible = visible;
+    if (!visible) return;
+    this.group.position.set(...at);
+    this.group.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), force.clone().normalize());
+    const shaft = Math.max(length, 0.02);
+    this.shaft.scale.set(1, shaft, 1);
+    this.head.position.y = shaft;
+  }
 }
 
 // One motion: poses(frame) gives 20 [px, py, pz, qw, qx, qy, qz].
@@ -103,22 +145,26 @@ export class ReportScene {
     const sun = new THREE.DirectionalLight(0xffffff, 1.6);
     sun.position.set(3, 6, 4);
     this.scene.add(sun);
-    const ground = new THREE.Mesh(new THREE.PlaneGeometry(40, 40),
+    const ground = new THREE.Mesh(new THREE.PlaneGeometry(2 * GRID_HALF_SIZE, 2 * GRID_HALF_SIZE),
       new THREE.MeshStandardMaterial({ color: 0xc9d1d9, roughness: 1 }));
     ground.rotation.x = -Math.PI / 2;
-    const grid = new THREE.GridHelper(40, 80, 0x6d7b89, 0x95a1ad);
+    const grid = groundGrid(GRID_HALF_SIZE, GRID_CELL);
     grid.position.y = 0.001;  // above the ground plane, so its lines never flicker into it
-    this.scene.add(ground, grid);
+    // Clips stand anywhere in their own coordinates: the ground moves with the character, by
+    // whole grid cells, so its lines stay fixed in the world.
+    this.ground = new THREE.Group();
+    this.ground.add(ground, grid);
+    this.scene.add(this.ground);
 
     const outputPoses = (t) => report.trajectory.frames[t].links.map((l) => [...l.p, ...l.q]);
     this.input = new Character(data, (t) => data.input[t], 0xe0803a);
     this.output = new Character(data, outputPoses, 0x3a7be0);
     this.scene.add(this.input.root, this.output.root);
 
-    // Contact forces of the output, one arrow per foot corner (1 body weight = 1 m).
+    // Contact forces of the output, one arrow per foot corner (ARROW_M_PER_BW metres per body weight).
     this.arrows = data.contacts.map(() => {
-      const a = new THREE.ArrowHelper(new THREE.Vector3(0, 1, 0), new THREE.Vector3(), 1, 0x22aa22, 0.06, 0.03);
-      this.output.root.add(a);
+      const a = new ForceArrow(0x22aa22);
+      this.output.root.add(a.group);
       return a;
     });
     // The input's corners: red where they sink into the ground, yellow where they float while
@@ -177,13 +223,7 @@ export class ReportScene {
       const c = this.data.report.contacts[k].frames[frame];
       const f = new THREE.Vector3(...c.force);
       const n = f.length();
-      const arrow = this.arrows[k];
-      arrow.visible = arrowsOn && n > 0.005 * bw;
-      if (arrow.visible) {
-        arrow.position.set(...c.position);
-        arrow.setDirection(f.clone().divideScalar(n));
-        arrow.setLength(Math.max(n / bw, 0.08), 0.05, 0.025);
-      }
+      this.arrows[k].show(arrowsOn && n > 0.005 * bw, c.position, f, ARROW_M_PER_BW * n / bw);
       const state = this.inputCornerState(k, frame);
       const mark = this.marks[k];
       mark.visible = state !== '';
@@ -193,6 +233,7 @@ export class ReportScene {
     // The camera follows the root: the output's pelvis (or the middle of the two).
     const target = this.output.pelvis(frame);
     if (this.sideBySide) target.add(this.input.pelvis(frame)).multiplyScalar(0.5);
+    this.ground.position.set(Math.round(target.x / GRID_CELL) * GRID_CELL, 0, Math.round(target.z / GRID_CELL) * GRID_CELL);
     target.y = Math.max(0.8, target.y * 0.8);
     this.camera.position.copy(target).add(new THREE.Vector3(1.2, 0.7, 3.8));
     this.camera.lookAt(target);
