@@ -20,6 +20,24 @@ function fail(message) {
   process.exitCode = 1;
 }
 
+// A copy of the page whose report has a `bullet` key in the layout docs/report.md names.
+function withBulletKey(page, copy) {
+  const html = fs.readFileSync(page, 'utf8');
+  const open = '<script type="application/json" id="poise-data">';
+  const start = html.indexOf(open) + open.length;
+  const end = html.indexOf('</script>', start);
+  const data = JSON.parse(html.slice(start, end));
+  const frames = data.report.trajectory.frames.length;
+  const run = (scale, fell) => ({
+    tracking_rms_mm: 10 * scale, tracking_max_mm: 25 * scale, root_drift_m: 0.01 * scale, fell,
+    fell_at_s: fell ? 0.5 : null, error_mm: Array.from({ length: frames }, (_, t) => scale * (5 + t)),
+  });
+  data.report.bullet = { cleaned_ff: run(1, false), cleaned_pd: run(0.5, false), input_pd: run(4, true) };
+  const json = JSON.stringify(data).replace(/<\//g, '<\\/');
+  fs.writeFileSync(copy, html.slice(0, start) + json + html.slice(end));
+  return copy;
+}
+
 async function main() {
   const [report, outDir, flag, shotPath] = process.argv.slice(2);
   if (!report || !outDir) {
@@ -105,6 +123,22 @@ async function main() {
     if (rows < 20) fail(`expected the report's tables, found ${rows} rows`);
     if (requests.length) fail('the report fetched from the network: ' + requests.join(', '));
     for (const e of errors) fail(e);
+
+    // The Bullet playback's key (issue 5), when a report carries it: a plot and a table more,
+    // still no error. Checked on a copy of the page with the key added to its data.
+    const bulletPage = withBulletKey(report, path.join(outDir, 'report-with-bullet.html'));
+    errors.length = 0;
+    await page.goto(pathToFileURL(bulletPage).href);
+    await page.waitForFunction(() => window.poiseViewer && window.poiseViewer.ready, null, { timeout: 60000 });
+    const bulletPlots = await page.locator('#plots svg').count();
+    const bulletRuns = await page.evaluate(() => {
+      const h = [...document.querySelectorAll('#tables h2')].find((e) => e.textContent === 'Bullet ragdoll playback');
+      return h ? [...h.nextElementSibling.querySelectorAll('td:first-child')].map((td) => td.textContent) : [];
+    });
+    if (bulletPlots !== plots + 1) fail(`bullet: ${bulletPlots} plots, want ${plots + 1}`);
+    if (bulletRuns.join() !== 'cleaned_ff,cleaned_pd,input_pd') fail(`bullet table rows: ${bulletRuns.join()}`);
+    for (const e of errors) fail('with bullet: ' + e);
+    if (!process.exitCode) console.log(`bullet key: a tracking plot and a table of ${bulletRuns.join(', ')}`);
     if (!process.exitCode) console.log(`passed: ${plots} plots, ${rows} table rows, screenshots in ${outDir}`);
     return process.exitCode || 0;
   } finally {
