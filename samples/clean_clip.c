@@ -16,7 +16,9 @@
 static volatile sig_atomic_t g_interrupted = 0;
 
 static void on_interrupt(int sig) {
-  (void)sig;
+  /* Strict C99 signal() may reset the handler on delivery, and a second Ctrl-C (`timeout`
+   * signals the child and then its process group) would then kill the program. */
+  signal(sig, on_interrupt);
   g_interrupted = 1;
 }
 
