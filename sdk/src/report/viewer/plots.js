@@ -45,7 +45,10 @@ export function linePlot(parent, series, options = {}) {
     for (const [x, y] of s.points)
       if (Number.isFinite(x) && Number.isFinite(y) && (!options.logY || y !== 0)) { xs.push(x); ys.push(ty(y)); }
   if (!xs.length) { xs = [0, 1]; ys = [0, 1]; }
-  let x0 = Math.min(...xs), x1 = Math.max(...xs), y0 = Math.min(...ys), y1 = Math.max(...ys);
+  // Loops, not Math.min(...xs): long clips have more points than a call takes arguments.
+  let x0 = Infinity, x1 = -Infinity, y0 = Infinity, y1 = -Infinity;
+  for (const x of xs) { x0 = Math.min(x0, x); x1 = Math.max(x1, x); }
+  for (const y of ys) { y0 = Math.min(y0, y); y1 = Math.max(y1, y); }
   if (options.yMin !== undefined) y0 = Math.min(y0, options.yMin);
   if (options.yMax !== undefined) y1 = Math.max(y1, options.yMax);
   if (x1 === x0) x1 = x0 + 1;

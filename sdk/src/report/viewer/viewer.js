@@ -131,6 +131,11 @@ function table(title, head, rows) {
   box.appendChild(t);
   $('tables').appendChild(box);
 }
+function inputPenetrationMm() {
+  let deepest = 0;
+  for (const c of report.contacts) for (const f of c.frames) deepest = Math.min(deepest, f.reference_gap_mm);
+  return -deepest;
+}
 const r = report.residuals || {}, ir = report.input_residuals || {}, dev = report.deviation || {};
 const solver = report.solver || {};
 table('Physical validity', ['', 'raw input', 'cleaned'], [
@@ -140,8 +145,7 @@ table('Physical validity', ['', 'raw input', 'cleaned'], [
   ['Newton residual, max (bw)', null, r.force_max_bw],
   ['Euler residual, max (bw m)', null, r.torque_max_bwm],
   ['joint gap, max (mm)', null, r.joint_gap_max_mm],
-  ['penetration, max (mm)', -Math.min(0, ...report.contacts.flatMap((c) => c.frames.map((f) => f.reference_gap_mm))),
-    r.penetration_max_mm],
+  ['penetration, max (mm)', inputPenetrationMm(), r.penetration_max_mm],
   ['friction cone violation, max (N)', null, r.friction_cone_max_n],
   ['complementarity, max (reference units)', null, r.complementarity_max],
 ]);
