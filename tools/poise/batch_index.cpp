@@ -7,6 +7,7 @@
 namespace poise_cli {
 namespace {
 
+// HTML text escaping. The library's page writer has its own: the CLI links only the C API.
 std::string escape(const std::string& s) {
   std::string o;
   for (char c : s) {
