@@ -26,7 +26,10 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$sup/ubsan
 # the same pipeline (formulation, Ipopt, validation, report) with the penalty method on open
 # clips; relaxation and cyclic terms are evaluated by the derivative tests, not solved. Also left out: the
 # packaging test (its consumer programs are not ASan builds, so they cannot load an ASan
-# libpoise); packaging is not a memory-safety question.
-slow='^(Cleanup\.ShortStandingWindowSolvesAndValidates|Cleanup\.RelaxationMethodSolvesAShortWindow|cli\.clean_default_clip|install\..*)$'
+# libpoise); packaging is not a memory-safety question. The ragdoll test and CLI check that
+# first solve a 12-frame window fully (Ragdoll.CleanedWindow..., cli.validate) are left out
+# for the same reason as the long solves; every other Ragdoll test and the conformance
+# test's validation checks run the Bullet code here.
+slow='^(Cleanup\.ShortStandingWindowSolvesAndValidates|Cleanup\.RelaxationMethodSolvesAShortWindow|cli\.clean_default_clip|Ragdoll\.CleanedWindowWithFeedforwardTracksBetterThanTheInput|cli\.validate|install\..*)$'
 cd "$root/build-asan"
 ctest --output-on-failure -j2 --timeout 900 -E "$slow"
