@@ -145,3 +145,46 @@ execute_process(COMMAND ${POISE} --help RESULT_VARIABLE rc OUTPUT_VARIABLE help)
 if(NOT rc EQUAL 0 OR NOT help MATCHES "exit codes" OR NOT help MATCHES "batch IN_DIR")
   message(FATAL_ERROR "poise --help must document batch and the exit codes")
 endif()
+
+# A clip whose process crashes (SIGSEGV sent from outside while it solves) is recorded as
+# crashed with its signal, and the clip after it still runs (a corrupt file, which fails at
+# once): -j 1, the victim first by name.
+file(MAKE_DIRECTORY ${OUT}/crash_in)
+file(COPY_FILE ${CLIP} ${OUT}/crash_in/a_victim.bvh)
+file(WRITE ${OUT}/crash_in/b_after.bvh "HIERARCHY\nROOT Hips\n")  # fails at once: the run goes on
+# The whole jump with no limits runs for minutes: long enough to be found and killed. The
+# pattern's [c] keeps pkill from matching the shell that runs it; the shell then drains the
+# pipe batch writes to, so batch does not die of SIGPIPE.
+execute_process(
+  COMMAND ${POISE} batch ${OUT}/crash_in -o ${OUT}/crash_out -j 1 --progress none --no-html --max-iterations 3000
+  COMMAND sh -c "for i in $(seq 1 300); do pkill -SEGV -f '[c]lean .*crash_in/a_victim[.]bvh' && { cat >/dev/null; exit 0; }; sleep 0.1; done; exit 1"
+  RESULTS_VARIABLE rcs OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 900)
+list(GET rcs 0 rc)
+list(GET rcs 1 killer)
+if(NOT killer EQUAL 0)
+  message(FATAL_ERROR "the victim's process was never found to kill (${rcs}): ${out} ${err}")
+endif()
+if(NOT rc EQUAL 1)
+  message(FATAL_ERROR "a batch with a crashed clip must exit 1, got ${rc}: ${out} ${err}")
+endif()
+file(READ ${OUT}/crash_out/summary.json summary)
+string(JSON n LENGTH "${summary}" clips)
+set(seen_crash FALSE)
+set(seen_after FALSE)
+math(EXPR last "${n} - 1")
+foreach(i RANGE ${last})
+  string(JSON file GET "${summary}" clips ${i} clip)
+  string(JSON status GET "${summary}" clips ${i} status)
+  if(file MATCHES "a_victim")
+    string(JSON sig GET "${summary}" clips ${i} signal)
+    if(NOT status STREQUAL "crashed" OR NOT sig EQUAL 11)
+      message(FATAL_ERROR "the killed clip: status ${status}, signal ${sig}")
+    endif()
+    set(seen_crash TRUE)
+  elseif(file MATCHES "b_after")
+    set(seen_after TRUE)
+  endif()
+endforeach()
+if(NOT seen_crash OR NOT seen_after)
+  message(FATAL_ERROR "summary must list the crashed clip and the one after it: ${summary}")
+endif()
