@@ -12,6 +12,7 @@
 #include "poise/importers/import.hpp"
 #include "poise/importers/retarget.hpp"
 #include "poise/ragdoll.hpp"
+#include "default_motion.hpp"
 #include "test_paths.hpp"
 #include "validation/bullet_ragdoll.hpp"
 
@@ -20,20 +21,6 @@ using validation::BulletRagdoll;
 using validation::RagdollState;
 
 namespace {
-
-const RetargetResult& defaultRetarget() {
-  static const RetargetResult r = [] {
-    SourceClip clip = importClip(defaultClip());
-    return retarget(clip, detectBoneMap(clip.skeleton));
-  }();
-  return r;
-}
-
-LinkTrajectory window(const LinkTrajectory& ref, int first, int count) {
-  LinkTrajectory w(count, ref.dt());
-  for (int t = 0; t < count; ++t) w.setFrame(t, ref.frame(first + t));
-  return w;
-}
 
 Eigen::Quaterniond randomRotation(std::mt19937& rng, double max_angle) {
   std::normal_distribution<double> n(0.0, 1.0);
