@@ -12,6 +12,7 @@ add_library(poise_sdk STATIC
   src/validation/residual_check.cpp
   src/validation/hand_of_god.cpp
   src/validation/deviation.cpp
+  src/validation/foot_metrics.cpp
   src/report/json_writer.cpp
   src/report/report.cpp
   src/motion/cyclic_offset_fit.cpp
@@ -20,6 +21,7 @@ add_library(poise_sdk STATIC
   src/formulation/scaling.cpp
   src/solver/ipopt_adapter.cpp
   src/solver/cleanup.cpp
+  src/solver/edit.cpp
   src/solver/blas_kernel.cpp
 )
 target_include_directories(poise_sdk

@@ -12,6 +12,7 @@ add_executable(poise_tests
   sdk/json_writer_test.cpp
   sdk/formulation_test.cpp
   sdk/cleanup_test.cpp
+  sdk/edit_test.cpp
   sdk/validation_test.cpp
   sdk/nnls_test.cpp
   importers/import_test.cpp

@@ -7,6 +7,7 @@
 #include "formulation/cleanup_problem.hpp"
 #include "formulation/contact_terms.hpp"
 #include "formulation/dynamics_terms.hpp"
+#include "formulation/editing_terms.hpp"
 #include "formulation/kinematic_terms.hpp"
 #include "formulation/objective_terms.hpp"
 #include "nlp/term.hpp"
@@ -97,6 +98,38 @@ TEST(FormulationTerms, ContactAndObjectiveDerivativesMatchFiniteDifferences) {
   lls.a(1, 2) = -2.0;
   lls.b(1) = 0.3;
   checkTerm(lls, "LinearLeastSquaresTerm");
+}
+
+TEST(FormulationTerms, EditingTermDerivativesMatchFiniteDifferences) {
+  checkTerm(*makeAutoDiff<8, 1>(RelativeOrientation{2.5, randomQuat()}), "RelativeOrientation");
+  checkTerm(*makeAutoDiff<16, 1>(RelativeAngularVelocity{1.5, Eigen::Vector3d(0.3, -1, 2)}), "RelativeAngularVelocity");
+  checkTerm(*makeAutoDiff<8, 1>(HeadingAngularVelocity{1.5, Eigen::Vector3d(0.3, -1, 2), randomQuat(), randomQuat(),
+                                                       randomMap()}),
+            "HeadingAngularVelocity");
+  checkTerm(*makeAutoDiff<6, 1>(SquaredDistance{}), "SquaredDistance");
+  // Piecewise terms: checked at points on either side of their switch (random points land on
+  // both sides; the switch itself has measure zero).
+  const KneeDirection knee{Eigen::Vector3d(0, 0.2, 0), Eigen::Vector3d(0, -0.2, 0.01), Eigen::Vector3d(0, -0.2, 0),
+                           Eigen::Vector3d::UnitZ(), 0.7};
+  checkTerm(*makeAutoDiff<18, 1>(knee), "KneeDirection", 12);
+  checkTerm(*makeAutoDiff<14, 1>(FootGroundVelocity{Eigen::Vector3d(0.05, -0.04, 0.1), 2.0, 3.0, randomMap()}),
+            "FootGroundVelocity", 12);
+}
+
+// The knee term is zero for a knee bent towards the toes and positive for one bent backwards.
+TEST(FormulationTerms, KneeDirectionPenalizesABackwardKneeOnly) {
+  const KneeDirection knee{Eigen::Vector3d(0, 0.2, 0), Eigen::Vector3d(0, -0.2, 0), Eigen::Vector3d(0, -0.2, 0),
+                           Eigen::Vector3d::UnitZ(), 1.0};
+  // Thigh at the origin, shin 0.4 m below: the knee point is at y = -0.2; move the shin so the
+  // knee sits in front of (or behind) the hip-ankle line.
+  double x[18] = {0, 0, 0, 1, 0, 0, 0, 0, -0.4, 0, 1, 0, 0, 0, 1, 0, 0, 0};
+  double f = 0.0;
+  x[9] = -0.1;  // ankle behind the knee: the knee is in front of the line
+  knee(x, &f);
+  EXPECT_EQ(f, 0.0);
+  x[9] = 0.1;   // ankle in front: the knee bends backwards
+  knee(x, &f);
+  EXPECT_GT(f, 0.0);
 }
 
 TEST(FormulationTerms, AngularMomentumMatchesRigidBodyFormula) {

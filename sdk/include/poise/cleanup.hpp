@@ -2,6 +2,7 @@
 // (DESIGN.md section 3; the chapter's sections 4.6.2-4.6.4).
 #pragma once
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,11 @@ struct ObjectiveWeights {
   double torque = 1e-5;              // sum |tau|^2                    (N^2 m^2)
   double contact_variability = 2e-5; // sum |f_t - f_t-1|^2            (N^2)
   double torque_variability = 2e-6;  // sum |tau_t - tau_t-1|^2        (N^2 m^2)
+  // Editing and synthesis (chapter 4.6.3 end, 4.7.4; docs/editing.md). com_over_feet is used
+  // with editing_objectives only; the other two whenever they are positive.
+  double com_over_feet = 10.0;       // sum |P_g(c) - mid feet - target|^2, heading frame  (m^2)
+  double knee_direction = 0.0;       // sum phi^2 for a knee bending against the foot (1)
+  double foot_ground_velocity = 0.0; // sum (1 - y/H)^2 |v_xz|^2 per foot corner below H (s^2/m^2 . m^2/s^2)
 };
 
 struct CleanupOptions {
@@ -48,6 +54,23 @@ struct CleanupOptions {
   int max_iterations = 3000;           // per continuation step
   double max_seconds = 0.0;            // whole cleanup, wall clock; 0 = none
   double tolerance = 1e-8;
+
+  // Motion editing and synthesis (docs/editing.md).
+  // Position terms relative to the whole-body COM in a frame turned by the COM velocity's
+  // heading, orientation and angular-velocity terms relative to each link's parent (the
+  // pelvis: to the heading frame), COM height, and the COM-over-feet term. Off: the world-space
+  // terms of physical processing.
+  bool editing_objectives = false;
+  // Frames that have target poses (transitions: none in the gap); empty = every frame. Frames
+  // without targets get the wider search limits below.
+  std::vector<char> target_frames;
+  double free_orientation_limit_deg = 60.0;
+  double free_position_limit_m = 0.6;
+  // Minimum distance between the two foot COMs and between each hand COM and the pelvis COM
+  // (constraints at every frame); 0 = off.
+  double min_foot_separation_m = 0.0;
+  double min_hand_hip_separation_m = 0.0;
+  double foot_velocity_height_m = 0.05;  // H of the foot-velocity term
 };
 
 struct Scaling {
@@ -80,6 +103,10 @@ struct CleanupProgress {
 // Return false to cancel.
 using CleanupProgressFn = std::function<bool(const CleanupProgress&)>;
 
+// The solver's last point with its multipliers, kept so that a following edit increment of the
+// same size starts warm (opaque here; sdk/src/solver/continuation.hpp).
+struct SolverState;
+
 struct CleanupResult {
   // "solved": every step reached Ipopt's optimal status. Otherwise "max_iterations",
   // "time_limit", "cancelled", "restoration_failed", "failed": the best point found is kept.
@@ -99,6 +126,7 @@ struct CleanupResult {
   // The objective at the result, term by term (weighted; SI-valued except "complementarity").
   std::vector<std::pair<std::string, double>> objective_terms;
   std::string blas_kernel;  // blasKernelName() during the solve
+  std::shared_ptr<const SolverState> solver_state;
   bool solved() const { return status == "solved"; }
 };
 

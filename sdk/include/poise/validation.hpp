@@ -64,3 +64,20 @@ struct Deviation {
 Deviation deviationFrom(const Rig& rig, const LinkTrajectory& result, const LinkTrajectory& reference);
 
 }  // namespace poise
+
+namespace poise {
+
+// Foot sliding and clearance of a motion (editing and synthesis reports). A corner is in
+// contact at a frame when it is within `contact_height_m` of the ground.
+struct FootMetrics {
+  int contact_frames = 0;                    // corner-frames in contact at this and the previous frame
+  double sliding_mm_per_contact_frame = 0.0; // mean horizontal corner displacement over those
+  double sliding_max_mm = 0.0;               // largest such displacement in one frame
+  // Per foot, the highest its lowest corner rises over the motion (swing height); the
+  // smaller of the two feet's, mm.
+  double clearance_min_mm = 0.0;
+};
+FootMetrics footMetrics(const Rig& rig, const LinkTrajectory& motion, const PhysicsSettings& physics,
+                        double contact_height_m = 0.005);
+
+}  // namespace poise

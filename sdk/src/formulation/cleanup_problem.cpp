@@ -5,6 +5,7 @@
 
 #include "formulation/contact_terms.hpp"
 #include "formulation/dynamics_terms.hpp"
+#include "formulation/editing_terms.hpp"
 #include "formulation/kinematic_terms.hpp"
 #include "formulation/objective_terms.hpp"
 #include "poise/error.hpp"
@@ -31,9 +32,20 @@ constexpr double kMaxSlipSpeed = 20.0;  // m/s
 }  // namespace
 
 CleanupProblem::CleanupProblem(const Rig& rig, const LinkTrajectory& reference, const CleanupOptions& options,
-                               const Units& units, const CyclicOffset& offset)
+                               const Units& units, const CyclicOffset& offset, const ProblemStart& start)
     : rig_(rig), ref_(reference), options_(options), units_(units), offset_(offset) {
   frames_ = reference.frames();
+  init_ = start.solution ? start.solution->trajectory : reference;
+  start_ = start.solution;
+  target_offset_ = start.target_offset;
+  if (!options.target_frames.empty() && options.target_frames.size() != static_cast<size_t>(frames_))
+    throw Error(ErrorCode::InvalidArgument, "cleanup: target_frames must have one entry per frame");
+  if (init_.frames() != frames_)
+    throw Error(ErrorCode::InvalidArgument, "cleanup: the start motion has " + std::to_string(init_.frames()) +
+                                                " frames, the targets " + std::to_string(frames_));
+  if (start_ && (start_->joint_force.size() != static_cast<size_t>(frames_ * kJointCount) ||
+                 start_->contact_force.size() != static_cast<size_t>(frames_ * rig.contacts.size())))
+    start_ = nullptr;  // a motion without forces: start them at zero
   contacts_ = static_cast<int>(rig.contacts.size());
   const int min_frames = options.physics.cyclic ? 2 : 3;
   if (frames_ < min_frames)
@@ -47,6 +59,7 @@ CleanupProblem::CleanupProblem(const Rig& rig, const LinkTrajectory& reference, 
   for (int t = cyclic ? 0 : 1; t < (cyclic ? frames_ : frames_ - 1); ++t) addDynamics(t);
   for (int t = 0; t < frames_; ++t) addContacts(t);
   addObjective();
+  addSynthesisTerms();
   nlp_.finalize();
 }
 
@@ -69,10 +82,11 @@ void CleanupProblem::addVariables() {
   const double L = units_.length;
   for (int t = 0; t < frames_; ++t) {
     nlp_.addVariables(vars_per_frame_, 0.0);
+    const double limit_m = hasTarget(t) ? options_.position_limit_m : options_.free_position_limit_m;
     for (int l = 0; l < kLinkCount; ++l) {
-      const LinkPose& r = ref_.pose(t, l);
+      const LinkPose& r = init_.pose(t, l);
       for (int i = 0; i < 3; ++i) {
-        const double v = r.p[i] / L, box = options_.position_limit_m / L;
+        const double v = r.p[i] / L, box = limit_m / L;
         nlp_.setInitial(p(t, l) + i, v);
         nlp_.setBounds(p(t, l) + i, v - box, v + box);
       }
@@ -92,7 +106,7 @@ void CleanupProblem::addVariables() {
       // Slacks start consistent with the reference; forces start at zero.
       const ContactPoint& cp = rig_.contacts[k];
       auto corner = [&](int frame) {
-        const LinkPose& pose = ref_.pose(frame, cp.link);
+        const LinkPose& pose = init_.pose(frame, cp.link);
         return Eigen::Vector3d((pose.p + pose.q * cp.body_point) / L);
       };
       const Eigen::Vector3d x = corner(t);
@@ -112,15 +126,36 @@ void CleanupProblem::addVariables() {
       nlp_.setInitial(c + kGamma, gamma);
       for (int i = 0; i < 4; ++i) nlp_.setInitial(c + kSlackSlip + i, gamma + kTangent[i].dot(v));
       nlp_.setInitial(c + kSlackCone, 0.0);
+      if (start_) {  // the start's ground force split into normal and pyramid components
+        const Eigen::Vector3d F = start_->contactForce(t, k, contacts_) / units_.force();
+        const double lambda = std::max(F.y(), 0.0);
+        const double beta[4] = {std::max(F.x(), 0.0), std::max(-F.x(), 0.0), std::max(F.z(), 0.0),
+                                std::max(-F.z(), 0.0)};
+        nlp_.setInitial(c + kLambda, lambda);
+        double sum = 0.0;
+        for (int i = 0; i < 4; ++i) {
+          nlp_.setInitial(c + kBeta + i, beta[i]);
+          sum += beta[i];
+        }
+        nlp_.setInitial(c + kSlackCone, std::max(options_.physics.friction * lambda - sum, 0.0));
+      }
+    }
+    if (start_) {
+      for (int j = 0; j < kJointCount; ++j)
+        for (int i = 0; i < 3; ++i) {
+          nlp_.setInitial(f(t, j) + i, start_->jointForce(t, j)[i] / units_.force());
+          nlp_.setInitial(tau(t, j) + i, start_->jointTorque(t, j)[i] / units_.torque());
+        }
     }
   }
 }
 
 void CleanupProblem::addKinematics() {
   const double L = units_.length;
-  const double cos_limit = std::cos(0.5 * options_.orientation_limit_deg * M_PI / 180.0);
   const bool cyclic = options_.physics.cyclic;
   for (int t = 0; t < frames_; ++t) {
+    const double limit_deg = hasTarget(t) ? options_.orientation_limit_deg : options_.free_orientation_limit_deg;
+    const double cos_limit = std::cos(0.5 * std::min(limit_deg, 179.0) * M_PI / 180.0);
     for (int l = 0; l < kLinkCount; ++l) {
       nlp_.addConstraint(makeAutoDiff<4, 1>(UnitQuaternion{}), range(q(t, l), 4), nlp_.addRows(1, 0.0, 0.0));
       if (t + 1 < frames_ || cyclic) {
@@ -130,11 +165,11 @@ void CleanupProblem::addKinematics() {
       }
     }
     // The root's orientation and each joint's stay within the limit of their initial values.
-    nlp_.addConstraint(makeAutoDiff<4, 1>(OrientationNear{ref_.pose(t, kPelvis).q}), range(q(t, kPelvis), 4),
+    nlp_.addConstraint(makeAutoDiff<4, 1>(OrientationNear{init_.pose(t, kPelvis).q}), range(q(t, kPelvis), 4),
                        nlp_.addRows(1, cos_limit, kInf));
     for (int j = 0; j < kJointCount; ++j) {
       const RigJoint& joint = rig_.joints[j];
-      const Eigen::Quaterniond r0 = ref_.pose(t, joint.parent).q.conjugate() * ref_.pose(t, joint.child).q;
+      const Eigen::Quaterniond r0 = init_.pose(t, joint.parent).q.conjugate() * init_.pose(t, joint.child).q;
       nlp_.addConstraint(makeAutoDiff<8, 1>(JointOrientationLimit{r0.normalized()}),
                          concat({range(q(t, joint.child), 4), range(q(t, joint.parent), 4)}),
                          nlp_.addRows(1, cos_limit, kInf));
@@ -306,9 +341,10 @@ void CleanupProblem::addObjective() {
   const int g_tvar = nlp_.addCostGroup("torque_variability", w.torque_variability * u.torque() * u.torque());
   const double total = rig_.total_mass / u.mass;
 
+  if (options_.editing_objectives) addEditingObjective(g_pos, g_com, g_ori, g_ang);
   for (int t = 0; t < frames_; ++t) {
     // COM of the whole body.
-    {
+    if (!options_.editing_objectives && hasTarget(t)) {
       auto com = std::make_unique<LinearLeastSquaresTerm>(3, 3 * kLinkCount);
       std::vector<int> vars;
       const Eigen::Vector3d target = ref_.com(rig_, t) / u.length;
@@ -321,7 +357,7 @@ void CleanupProblem::addObjective() {
       for (int r = 0; r < 3; ++r) com->b(r) = target[r];
       nlp_.addCost(std::move(com), vars, g_com);
     }
-    for (int l = 0; l < kLinkCount; ++l) {
+    for (int l = 0; l < kLinkCount && !options_.editing_objectives && hasTarget(t); ++l) {
       const double m = rig_.links[l].mass / u.mass;
       const LinkPose& r = ref_.pose(t, l);
       auto pos = std::make_unique<LinearLeastSquaresTerm>(3, 3);
@@ -336,7 +372,7 @@ void CleanupProblem::addObjective() {
       for (int i = 0; i < 4; ++i) ori->a(0, i) = -m * qr[i];
       ori->b(0) = m;
       nlp_.addCost(std::move(ori), range(q(t, l), 4), g_ori);
-      if (t + 1 < frames_ || cyclic) {
+      if ((t + 1 < frames_ || cyclic) && hasTarget(wrap(t + 1))) {
         const FrameMap next = mapFor(t + 1);
         const Eigen::Quaterniond qn = next.rot * ref_.pose(wrap(t + 1), l).q;
         const Eigen::Vector3d target = (2.0 / dt_) * (qn * r.q.conjugate()).vec();
@@ -379,6 +415,212 @@ void CleanupProblem::addObjective() {
         nlp_.addCost(std::move(var), concat({range(contact(t, k), 5), range(contact(wrap(t - 1), k), 5)}), g_cvar);
       }
     }
+  }
+}
+
+std::vector<Eigen::Quaterniond> headingFrames(const Rig& rig, const LinkTrajectory& motion, bool cyclic,
+                                              const CyclicOffset& offset) {
+  const int T = motion.frames();
+  std::vector<Eigen::Quaterniond> out(T, Eigen::Quaterniond::Identity());
+  if (T == 0) return out;
+  std::vector<Eigen::Vector3d> c(T);
+  for (int t = 0; t < T; ++t) c[t] = motion.com(rig, t);
+  const Eigen::Quaterniond r = offset.rotation();
+  auto comAt = [&](int t) -> Eigen::Vector3d {
+    if (!cyclic) return c[std::clamp(t, 0, T - 1)];
+    int n = 0;
+    while (t >= T) { t -= T; ++n; }
+    while (t < 0) { t += T; --n; }
+    Eigen::Vector3d x = c[t];
+    for (; n > 0; --n) x = r * x + offset.translation;
+    for (; n < 0; ++n) x = r.conjugate() * (x - offset.translation);
+    return x;
+  };
+  const int k = std::max(1, std::min(5, T / 4));
+  for (int t = 0; t < T; ++t) {
+    const int a = cyclic ? t - k : std::max(t - k, 0), b = cyclic ? t + k : std::min(t + k, T - 1);
+    Eigen::Vector3d v = comAt(b) - comAt(a);
+    v.y() = 0.0;
+    const double speed = b > a ? v.norm() / ((b - a) * motion.dt()) : 0.0;
+    const Eigen::Vector3d facing = motion.pose(t, kPelvis).q * Eigen::Vector3d::UnitZ();
+    const double yaw_f = std::atan2(facing.x(), facing.z());
+    double yaw = yaw_f;
+    if (speed > 1e-6) {
+      const double yaw_v = std::atan2(v.x(), v.z());
+      const double blend = std::clamp(speed / 0.3, 0.0, 1.0);
+      yaw = yaw_f + blend * std::remainder(yaw_v - yaw_f, 2.0 * M_PI);
+    }
+    out[t] = Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitY()));
+  }
+  return out;
+}
+
+namespace {
+// The short-way angular velocity of a relative rotation change a1 a0*, scaled by 2/dt.
+Eigen::Vector3d shortWayVelocity(const Eigen::Quaterniond& a1, const Eigen::Quaterniond& a0, double inv_dt) {
+  Eigen::Quaterniond d = a1 * a0.conjugate();
+  if (d.w() < 0.0) d.coeffs() = -d.coeffs();
+  return 2.0 * inv_dt * d.vec();
+}
+}  // namespace
+
+void CleanupProblem::addEditingObjective(int g_pos, int g_com, int g_ori, int g_ang) {
+  const Units& u = units_;
+  const ObjectiveWeights& w = options_.weights;
+  const bool cyclic = options_.physics.cyclic;
+  const double L = u.length;
+  const std::vector<Eigen::Quaterniond> Y = headingFrames(rig_, init_, cyclic, offset_);
+  const std::vector<Eigen::Quaterniond> Yr = headingFrames(rig_, ref_, cyclic, target_offset_);
+  const double total = rig_.total_mass;
+  const Eigen::Vector3d g = options_.physics.gravity;
+  if (!(std::abs(g.y()) > 0.1 * g.norm()))
+    throw Error(ErrorCode::InvalidArgument, "editing objectives need gravity with a vertical component");
+  const int g_feet = nlp_.addCostGroup("com_over_feet", w.com_over_feet * L * L);
+  const Eigen::Quaterniond rot = offset_.rotation(), rot_ref = target_offset_.rotation();
+  // Target frame t+1 for angular velocities: across the cycle boundary, frame 0 mapped by the
+  // targets' own offset.
+  auto refNext = [&](int t, int l) {
+    return t + 1 < frames_ ? ref_.pose(t + 1, l).q : rot_ref * ref_.pose(0, l).q;
+  };
+  auto refHeadingNext = [&](int t) { return t + 1 < frames_ ? Yr[t + 1] : rot_ref * Yr[0]; };
+  auto headingNext = [&](int t) { return t + 1 < frames_ ? Y[t + 1] : rot * Y[0]; };
+
+  for (int t = 0; t < frames_; ++t) {
+    if (!hasTarget(t)) continue;
+    std::vector<int> vars;
+    for (int l = 0; l < kLinkCount; ++l) {
+      const auto v = range(p(t, l), 3);
+      vars.insert(vars.end(), v.begin(), v.end());
+    }
+    const Eigen::Vector3d cbar = ref_.com(rig_, t);
+    // Link COMs relative to the whole-body COM, in the heading frame.
+    {
+      auto pos = std::make_unique<LinearLeastSquaresTerm>(3 * kLinkCount, 3 * kLinkCount);
+      for (int l = 0; l < kLinkCount; ++l) {
+        const double sq = std::sqrt(rig_.links[l].mass / u.mass);
+        const Eigen::Vector3d target = Y[t] * (Yr[t].conjugate() * (ref_.pose(t, l).p - cbar)) / L;
+        for (int i = 0; i < 3; ++i) {
+          const int row = 3 * l + i;
+          pos->a(row, 3 * l + i) += sq;
+          for (int k = 0; k < kLinkCount; ++k) pos->a(row, 3 * k + i) -= sq * rig_.links[k].mass / total;
+          pos->b(row) = sq * target[i];
+        }
+      }
+      nlp_.addCost(std::move(pos), vars, g_pos);
+    }
+    // COM height.
+    {
+      auto com = std::make_unique<LinearLeastSquaresTerm>(1, 3 * kLinkCount);
+      for (int k = 0; k < kLinkCount; ++k) com->a(0, 3 * k + 1) = rig_.links[k].mass / total;
+      com->b(0) = cbar.y() / L;
+      nlp_.addCost(std::move(com), vars, g_com);
+    }
+    // COM projected along gravity onto the ground, relative to the midpoint of the feet, in the
+    // heading frame; the target's gravity is vertical.
+    {
+      const Eigen::Matrix3d Rt = Y[t].conjugate().toRotationMatrix();
+      Eigen::Matrix3d proj = Eigen::Matrix3d::Identity();
+      proj.col(1) -= g / g.y();  // c - (c_y / g_y) g
+      proj.row(1).setZero();
+      auto feet = std::make_unique<LinearLeastSquaresTerm>(2, 3 * kLinkCount);
+      for (int k = 0; k < kLinkCount; ++k) {
+        Eigen::Matrix3d C = rig_.links[k].mass / total * proj;
+        if (k == kFootL || k == kFootR) C -= 0.5 * Eigen::Vector3d(1, 0, 1).asDiagonal().toDenseMatrix();
+        const Eigen::Matrix3d M = Rt * C;
+        for (int c = 0; c < 3; ++c) {
+          feet->a(0, 3 * k + c) = M(0, c);
+          feet->a(1, 3 * k + c) = M(2, c);
+        }
+      }
+      Eigen::Vector3d d = cbar - 0.5 * (ref_.pose(t, kFootL).p + ref_.pose(t, kFootR).p);
+      d.y() = 0.0;
+      const Eigen::Vector3d target = Yr[t].conjugate() * d / L;
+      feet->b(0) = target.x();
+      feet->b(1) = target.z();
+      nlp_.addCost(std::move(feet), vars, g_feet);
+    }
+    // Orientations: the pelvis in the heading frame, every other link relative to its parent.
+    {
+      const double m = rig_.links[kPelvis].mass / u.mass;
+      const Eigen::Quaterniond qt = Y[t] * Yr[t].conjugate() * ref_.pose(t, kPelvis).q;
+      auto ori = std::make_unique<LinearTerm>(1, 4);
+      const double qr[4] = {qt.w(), qt.x(), qt.y(), qt.z()};
+      for (int i = 0; i < 4; ++i) ori->a(0, i) = -m * qr[i];
+      ori->b(0) = m;
+      nlp_.addCost(std::move(ori), range(q(t, kPelvis), 4), g_ori);
+    }
+    for (int j = 0; j < kJointCount; ++j) {
+      const RigJoint& joint = rig_.joints[j];
+      const Eigen::Quaterniond r = ref_.pose(t, joint.parent).q.conjugate() * ref_.pose(t, joint.child).q;
+      RelativeOrientation ro{rig_.links[joint.child].mass / u.mass, r.normalized()};
+      nlp_.addCost(makeAutoDiff<8, 1>(ro), concat({range(q(t, joint.child), 4), range(q(t, joint.parent), 4)}), g_ori);
+    }
+    // Angular velocities over [t, t+1], relative like the orientations.
+    if ((t + 1 < frames_ || cyclic) && hasTarget(wrap(t + 1))) {
+      const double inv_dt = 1.0 / dt_;
+      {
+        const Eigen::Quaterniond s0 = Yr[t].conjugate() * ref_.pose(t, kPelvis).q;
+        const Eigen::Quaterniond s1 = refHeadingNext(t).conjugate() * refNext(t, kPelvis);
+        HeadingAngularVelocity hv{inv_dt, shortWayVelocity(s1, s0, inv_dt), Y[t], headingNext(t), mapFor(t + 1)};
+        nlp_.addCost(makeAutoDiff<8, 1>(hv), concat({range(q(t, kPelvis), 4), range(q(wrap(t + 1), kPelvis), 4)}),
+                     g_ang);
+      }
+      for (int j = 0; j < kJointCount; ++j) {
+        const RigJoint& joint = rig_.joints[j];
+        const Eigen::Quaterniond r0 = ref_.pose(t, joint.parent).q.conjugate() * ref_.pose(t, joint.child).q;
+        const Eigen::Quaterniond r1 = refNext(t, joint.parent).conjugate() * refNext(t, joint.child);
+        RelativeAngularVelocity rv{inv_dt, shortWayVelocity(r1, r0, inv_dt)};
+        const int tn = wrap(t + 1);
+        nlp_.addCost(makeAutoDiff<16, 1>(rv),
+                     concat({range(q(t, joint.child), 4), range(q(t, joint.parent), 4), range(q(tn, joint.child), 4),
+                             range(q(tn, joint.parent), 4)}),
+                     g_ang);
+      }
+    }
+  }
+}
+
+void CleanupProblem::addSynthesisTerms() {
+  const Units& u = units_;
+  const ObjectiveWeights& w = options_.weights;
+  const bool cyclic = options_.physics.cyclic;
+  const double L = u.length;
+  if (w.knee_direction > 0.0) {
+    const int group = nlp_.addCostGroup("knee_direction", w.knee_direction);
+    const int legs[2][3] = {{kThighL, kShinL, kFootL}, {kThighR, kShinR, kFootR}};
+    for (const auto& leg : legs) {
+      const RigJoint& hip = rig_.joints[leg[0] - 1];
+      const RigJoint& knee = rig_.joints[leg[1] - 1];
+      const RigJoint& ankle = rig_.joints[leg[2] - 1];
+      const double length = ((knee.rest_position - hip.rest_position).norm() +
+                             (ankle.rest_position - knee.rest_position).norm()) / L;
+      KneeDirection kd{hip.anchor_child / L, knee.anchor_parent / L, ankle.anchor_parent / L, Eigen::Vector3d::UnitZ(),
+                       1.0 / (length * length * length)};
+      for (int t = 0; t < frames_; ++t)
+        nlp_.addCost(makeAutoDiff<18, 1>(kd),
+                     concat({range(p(t, leg[0]), 7), range(p(t, leg[1]), 7), range(q(t, leg[2]), 4)}), group);
+    }
+  }
+  if (w.foot_ground_velocity > 0.0) {
+    const int group = nlp_.addCostGroup("foot_ground_velocity", w.foot_ground_velocity * u.velocity() * u.velocity());
+    for (int k = 0; k < contacts_; ++k) {
+      const ContactPoint& cp = rig_.contacts[k];
+      for (int t = cyclic ? 0 : 1; t < frames_; ++t) {
+        FootGroundVelocity fv{cp.body_point / L, 1.0 / dt_, options_.foot_velocity_height_m / L, mapFor(t - 1)};
+        nlp_.addCost(makeAutoDiff<14, 1>(fv), concat({range(p(t, cp.link), 7), range(p(wrap(t - 1), cp.link), 7)}),
+                     group);
+      }
+    }
+  }
+  auto separation = [&](int a, int b, double d) {
+    for (int t = 0; t < frames_; ++t)
+      nlp_.addConstraint(makeAutoDiff<6, 1>(SquaredDistance{}), concat({range(p(t, a), 3), range(p(t, b), 3)}),
+                         nlp_.addRows(1, d * d / (L * L), kInf));
+  };
+  if (options_.min_foot_separation_m > 0.0) separation(kFootL, kFootR, options_.min_foot_separation_m);
+  if (options_.min_hand_hip_separation_m > 0.0) {
+    separation(kHandL, kPelvis, options_.min_hand_hip_separation_m);
+    separation(kHandR, kPelvis, options_.min_hand_hip_separation_m);
   }
 }
 

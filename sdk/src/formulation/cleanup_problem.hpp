@@ -28,11 +28,25 @@ inline const Eigen::Vector3d kTangent[4] = {Eigen::Vector3d::UnitX(), -Eigen::Ve
                                             Eigen::Vector3d::UnitZ(), -Eigen::Vector3d::UnitZ()};
 constexpr int kLambda = 0, kBeta = 1, kGamma = 5, kSlackGap = 6, kSlackSlip = 7, kSlackCone = 11;
 
+// Where an editing solve starts: a motion with its forces (SI), on which the search limits are
+// centred and from which the heading frames of the editing objectives are taken. Without
+// one, the reference is the start (physical processing).
+struct ProblemStart {
+  const Solution* solution = nullptr;
+  CyclicOffset target_offset;  // the targets' own offset between cycles (editing objectives)
+};
+
+// Heading rotation (about vertical) of each frame: the whole-body COM velocity's direction,
+// blended towards the pelvis's facing when the COM moves slower than 0.3 m/s.
+std::vector<Eigen::Quaterniond> headingFrames(const Rig& rig, const LinkTrajectory& motion, bool cyclic,
+                                              const CyclicOffset& offset);
+
 class CleanupProblem {
  public:
-  // `reference` holds exactly the frames to optimize; `offset` is used when physics.cyclic.
+  // `reference` holds exactly the frames to optimize (the targets); `offset` is used when
+  // physics.cyclic.
   CleanupProblem(const Rig& rig, const LinkTrajectory& reference, const CleanupOptions& options, const Units& units,
-                 const CyclicOffset& offset);
+                 const CyclicOffset& offset, const ProblemStart& start = {});
 
   nlp::Problem& nlp() { return nlp_; }
   const nlp::Problem& nlp() const { return nlp_; }
@@ -64,9 +78,18 @@ class CleanupProblem {
   void addDynamics(int t);
   void addContacts(int t);
   void addObjective();
+  void addEditingObjective(int g_pos, int g_com, int g_ori, int g_ang);
+  void addSynthesisTerms();
+  bool hasTarget(int t) const {
+    return options_.target_frames.empty() || (t >= 0 && t < static_cast<int>(options_.target_frames.size()) &&
+                                              options_.target_frames[t] != 0);
+  }
 
   const Rig& rig_;
   const LinkTrajectory& ref_;
+  LinkTrajectory init_;       // the start: the reference, or ProblemStart's motion
+  const Solution* start_ = nullptr;
+  CyclicOffset target_offset_;
   CleanupOptions options_;
   Units units_;
   CyclicOffset offset_;

@@ -95,6 +95,11 @@ Pattern probe(const Term& term, uint32_t seed) {
   const int n = term.inputs(), m = term.outputs();
   Pattern p{std::vector<char>(static_cast<size_t>(m) * n, 0), std::vector<char>(static_cast<size_t>(n) * n, 0)};
   std::vector<double> x(n), w(m), f(m), J(static_cast<size_t>(m) * n), H(static_cast<size_t>(n) * n);
+  if (term.piecewise()) {
+    std::fill(p.jac.begin(), p.jac.end(), 1);
+    std::fill(p.hess.begin(), p.hess.end(), 1);
+    return p;
+  }
   for (int trial = 0; trial < 2; ++trial) {
     for (int i = 0; i < n; ++i) x[i] = 0.3 + 0.7 * ((seed = seed * 1664525u + 1013904223u) >> 8) / 16777216.0;
     for (int r = 0; r < m; ++r) w[r] = 0.5 + ((seed = seed * 1664525u + 1013904223u) >> 8) / 16777216.0;

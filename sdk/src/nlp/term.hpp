@@ -3,6 +3,7 @@
 // constraint rows; cost terms add one scalar to the objective.
 #pragma once
 #include <memory>
+#include <type_traits>
 #include <vector>
 
 #include "nlp/jet.hpp"
@@ -22,7 +23,16 @@ class Term {
   virtual void hessian(const double* x, const double* w, double* H) const = 0;
   // Linear terms have no Hessian; the assembler then reserves no entries for them.
   virtual bool linear() const { return false; }
+  // Piecewise terms (a branch on values, e.g. a one-sided penalty) may vanish at the random
+  // points the assembler probes for sparsity: every local entry is then kept.
+  virtual bool piecewise() const { return false; }
 };
+
+// A functor declares itself piecewise with `static constexpr bool kPiecewise = true;`.
+template <class F, class = void>
+struct IsPiecewise : std::false_type {};
+template <class F>
+struct IsPiecewise<F, std::void_t<decltype(F::kPiecewise)>> : std::bool_constant<F::kPiecewise> {};
 
 // Wraps a functor `template <class T> void operator()(const T* x, T* out) const` with N inputs
 // and M outputs; derivatives come from (nested) jets, exact to rounding.
@@ -32,6 +42,7 @@ class AutoDiffTerm final : public Term {
   explicit AutoDiffTerm(F f) : f_(std::move(f)) {}
   int inputs() const override { return N; }
   int outputs() const override { return M; }
+  bool piecewise() const override { return IsPiecewise<F>::value; }
 
   void value(const double* x, double* out) const override { f_(x, out); }
 

@@ -6,14 +6,15 @@
 #include "formulation/cleanup_problem.hpp"
 #include "poise/cleanup.hpp"
 #include "poise/error.hpp"
-#include "solver/ipopt_adapter.hpp"
+#include "solver/continuation.hpp"
 
 namespace poise {
 
 namespace {
 using Clock = std::chrono::steady_clock;
+}  // namespace
 
-void validate(const Rig& rig, const LinkTrajectory& ref, const CleanupOptions& o) {
+void validateCleanupOptions(const Rig& rig, const LinkTrajectory& ref, const CleanupOptions& o) {
   auto bad = [](const std::string& m) { throw Error(ErrorCode::InvalidArgument, "cleanup: " + m); };
   if (rig.links.size() != static_cast<size_t>(kLinkCount)) bad("the rig is not the 20-link rig");
   for (int t = 0; t < ref.frames(); ++t)
@@ -34,45 +35,24 @@ void validate(const Rig& rig, const LinkTrajectory& ref, const CleanupOptions& o
   for (double v : {w.link_position, w.com_position, w.link_orientation, w.angular_velocity, w.torque,
                    w.contact_variability, w.torque_variability})
     if (!(v >= 0.0) || !std::isfinite(v)) bad("objective weights must be >= 0");
+  for (double v : {w.com_over_feet, w.knee_direction, w.foot_ground_velocity, o.min_foot_separation_m,
+                   o.min_hand_hip_separation_m})
+    if (!(v >= 0.0) || !std::isfinite(v)) bad("editing weights and separations must be >= 0");
+  if (!(o.foot_velocity_height_m > 0.0) || !std::isfinite(o.foot_velocity_height_m))
+    bad("foot_velocity_height_m must be positive");
+  if (!(o.free_orientation_limit_deg > 0.0) || !(o.free_position_limit_m > 0.0) ||
+      !std::isfinite(o.free_orientation_limit_deg) || !std::isfinite(o.free_position_limit_m))
+    bad("search limits must be positive");
 }
-}  // namespace
 
-CleanupResult cleanup(const Rig& rig, const LinkTrajectory& reference, const CleanupOptions& options,
-                      const CleanupProgressFn& progress) {
-  validate(rig, reference, options);
+namespace solver {
+
+void runContinuation(formulation::CleanupProblem& problem, const CleanupOptions& options,
+                     const std::vector<double>& schedule, IpoptStart& start, bool warm_first,
+                     const CleanupProgressFn& progress, CleanupResult& result) {
   const auto t0 = Clock::now();
-  CleanupResult result;
-  result.blas_kernel = blasKernelName();
-  result.physics = options.physics;
-
-  // Cyclic with the offset from the reference: the reference's last frame is the first frame
-  // of the next cycle; it fixes the offset and is not optimized.
-  LinkTrajectory frames = reference;
-  if (options.physics.cyclic && options.offset_from_reference) {
-    result.physics.offset = cyclicOffsetFromReference(reference);
-    frames = LinkTrajectory(reference.frames() - 1, reference.dt());
-    for (int t = 0; t < frames.frames(); ++t) frames.setFrame(t, reference.frame(t));
-  }
-  if (options.ground_from_frames) {
-    result.ground_shift_m = -frames.lowestFootCorner(rig);
-    frames.raise(result.ground_shift_m);
-  }
-  result.reference = frames;
-
-  result.scaling = options.scaling ? fitScaling(rig, frames, options.physics, options.weights) : Scaling{false, 1.0, 1.0, 1.0};
-  if (options.scaling && options.unit_mass_kg > 0.0 && options.unit_length_m > 0.0 && options.unit_time_s > 0.0)
-    result.scaling = Scaling{true, options.unit_mass_kg, options.unit_length_m, options.unit_time_s};
-  formulation::Units units{result.scaling.mass_kg, result.scaling.length_m, result.scaling.time_s};
-  CleanupOptions opts = options;
-  opts.physics = result.physics;
-  formulation::CleanupProblem problem(rig, frames, opts, units, result.physics.offset);
   const nlp::Problem& nlp = problem.nlp();
-  result.size = {nlp.variableCount(), nlp.rowCount(), static_cast<int>(nlp.jacobianRows().size()),
-                 static_cast<int>(nlp.hessianRows().size())};
-
   const bool penalty = options.method == ComplementarityMethod::ExactPenalty;
-  const auto& schedule = penalty ? options.penalty_schedule : options.relaxation_schedule;
-  solver::IpoptStart start;
   result.status = "solved";
   for (size_t step = 0; step < schedule.size(); ++step) {
     if (penalty) {
@@ -84,7 +64,7 @@ CleanupResult cleanup(const Rig& rig, const LinkTrajectory& reference, const Cle
     solver::IpoptSettings s;
     s.max_iterations = options.max_iterations;
     s.tolerance = options.tolerance;
-    s.warm_start = step > 0;
+    s.warm_start = step > 0 || (warm_first && !start.lambda.empty());
     if (options.max_seconds > 0.0) {
       const double left = options.max_seconds - std::chrono::duration<double>(Clock::now() - t0).count();
       s.max_seconds = std::max(left, 1e-3);
@@ -131,8 +111,52 @@ CleanupResult cleanup(const Rig& rig, const LinkTrajectory& reference, const Cle
   if (result.solved()) result.message = "every continuation step reached Ipopt's optimal status";
   const std::vector<double>& x = start.x.empty() ? nlp.initial() : start.x;
   result.solution = problem.solution(x.data());
+  result.objective_terms.clear();
   for (int g = 0; g < nlp.groupCount(); ++g)
     result.objective_terms.push_back({nlp.groupName(g), nlp.groupObjective(x.data(), g)});
+}
+
+}  // namespace solver
+
+CleanupResult cleanup(const Rig& rig, const LinkTrajectory& reference, const CleanupOptions& options,
+                      const CleanupProgressFn& progress) {
+  validateCleanupOptions(rig, reference, options);
+  const auto t0 = Clock::now();
+  CleanupResult result;
+  result.blas_kernel = blasKernelName();
+  result.physics = options.physics;
+
+  // Cyclic with the offset from the reference: the reference's last frame is the first frame
+  // of the next cycle; it fixes the offset and is not optimized.
+  LinkTrajectory frames = reference;
+  if (options.physics.cyclic && options.offset_from_reference) {
+    result.physics.offset = cyclicOffsetFromReference(reference);
+    frames = LinkTrajectory(reference.frames() - 1, reference.dt());
+    for (int t = 0; t < frames.frames(); ++t) frames.setFrame(t, reference.frame(t));
+  }
+  if (options.ground_from_frames) {
+    result.ground_shift_m = -frames.lowestFootCorner(rig);
+    frames.raise(result.ground_shift_m);
+  }
+  result.reference = frames;
+
+  result.scaling = options.scaling ? fitScaling(rig, frames, options.physics, options.weights) : Scaling{false, 1.0, 1.0, 1.0};
+  if (options.scaling && options.unit_mass_kg > 0.0 && options.unit_length_m > 0.0 && options.unit_time_s > 0.0)
+    result.scaling = Scaling{true, options.unit_mass_kg, options.unit_length_m, options.unit_time_s};
+  formulation::Units units{result.scaling.mass_kg, result.scaling.length_m, result.scaling.time_s};
+  CleanupOptions opts = options;
+  opts.physics = result.physics;
+  formulation::CleanupProblem problem(rig, frames, opts, units, result.physics.offset);
+  const nlp::Problem& nlp = problem.nlp();
+  result.size = {nlp.variableCount(), nlp.rowCount(), static_cast<int>(nlp.jacobianRows().size()),
+                 static_cast<int>(nlp.hessianRows().size())};
+
+  const bool penalty = options.method == ComplementarityMethod::ExactPenalty;
+  solver::IpoptStart start;
+  solver::runContinuation(problem, options, penalty ? options.penalty_schedule : options.relaxation_schedule, start,
+                          false, progress, result);
+  result.solver_state = std::make_shared<SolverState>(SolverState{start, nlp.variableCount(), nlp.rowCount(),
+                                                                  result.steps.empty() ? 0.0 : result.steps.back().param});
   result.total_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   return result;
 }

@@ -1,0 +1,30 @@
+// The continuation shared by cleanup, edits and transitions: each penalty weight (or
+// relaxation bound) of a schedule solved in turn, warm-started from the last.
+#pragma once
+#include <vector>
+
+#include "formulation/cleanup_problem.hpp"
+#include "poise/cleanup.hpp"
+#include "solver/ipopt_adapter.hpp"
+
+namespace poise {
+
+struct SolverState {
+  solver::IpoptStart point;
+  int variables = 0, rows = 0;
+  double param = 0.0;  // the schedule value it solved for
+};
+
+// Throws Error(InvalidArgument) naming what is wrong.
+void validateCleanupOptions(const Rig& rig, const LinkTrajectory& reference, const CleanupOptions& options);
+
+namespace solver {
+// Solves `problem` for each value of `schedule`, from `start` (from its multipliers too when
+// warm_first and it has them), appending to result.steps and setting status, message,
+// solution and objective_terms. `start` ends as the last accepted point with its multipliers.
+void runContinuation(formulation::CleanupProblem& problem, const CleanupOptions& options,
+                     const std::vector<double>& schedule, IpoptStart& start, bool warm_first,
+                     const CleanupProgressFn& progress, CleanupResult& result);
+}  // namespace solver
+
+}  // namespace poise

@@ -1,0 +1,370 @@
+// Motion editing by continuation and transition synthesis (poise/edit.hpp).
+#include "poise/edit.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "formulation/cleanup_problem.hpp"
+#include "poise/error.hpp"
+#include "solver/continuation.hpp"
+
+namespace poise {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+constexpr double kDeg = M_PI / 180.0;
+
+[[noreturn]] void bad(const std::string& m) { throw Error(ErrorCode::InvalidArgument, m); }
+
+Eigen::Quaterniond yawRotation(double yaw) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitY()));
+}
+
+// Horizontal direction of travel of the unedited clip.
+Eigen::Vector3d travelDirection(const EditBase& base) {
+  Eigen::Vector3d d = base.offset.translation;
+  d.y() = 0.0;
+  if (d.norm() > 1e-3) return d.normalized();
+  Eigen::Vector3d f = base.targets.pose(0, kPelvis).q * Eigen::Vector3d::UnitZ();
+  f.y() = 0.0;
+  return f.norm() > 1e-6 ? f.normalized() : Eigen::Vector3d::UnitZ();
+}
+
+LinkPose lerpPose(const LinkPose& a, const LinkPose& b, double w) {
+  LinkPose p;
+  p.p = (1.0 - w) * a.p + w * b.p;
+  p.q = a.q.slerp(w, b.q).normalized();
+  return p;
+}
+
+// Phase sample of a cycle at s in [0, T): frames i and i+1 (i+1 == T: offset of frame 0).
+template <class Fn>
+void samplePhase(int T, int frames, Fn fn) {
+  for (int t = 0; t < frames; ++t) {
+    const double s = static_cast<double>(t) * T / frames;
+    int i = static_cast<int>(std::floor(s));
+    i = std::min(i, T - 1);
+    fn(t, i, s - i);
+  }
+}
+}  // namespace
+
+void validateEditParameters(const EditParameters& p) {
+  if (!std::isfinite(p.slope_deg) || !std::isfinite(p.heading_deg) || !std::isfinite(p.stride_m))
+    bad("edit: parameters must be finite");
+  if (std::abs(p.slope_deg) >= 60.0) bad("edit: slope must lie within (-60, 60) degrees");
+  if (std::abs(p.heading_deg) > 360.0) bad("edit: heading change per cycle must lie within [-360, 360] degrees");
+  if (p.stride_m < 0.0 || p.stride_m > 5.0) bad("edit: stride must be 0 (the clip's own) or in (0, 5] m");
+  if (p.frames != 0 && (p.frames < 8 || p.frames > 1000)) bad("edit: frames per cycle must be 0 or in [8, 1000]");
+}
+
+EditParameters baseParameters(const EditBase& base) {
+  EditParameters p;
+  Eigen::Vector3d d = base.offset.translation;
+  d.y() = 0.0;
+  p.stride_m = d.norm();
+  p.frames = base.targets.frames();
+  return p;
+}
+
+CyclicOffset editedOffset(const EditBase& base, const EditParameters& p) {
+  validateEditParameters(p);
+  const EditParameters own = baseParameters(base);
+  const double stride = p.stride_m > 0.0 ? p.stride_m : own.stride_m;
+  const double turn = p.heading_deg * kDeg;
+  CyclicOffset o;
+  o.yaw = base.offset.yaw + turn;
+  // The chord of a turning cycle points half the turn away from the start's travel.
+  o.translation = stride * (yawRotation(0.5 * turn) * travelDirection(base));
+  o.translation.y() = 0.0;
+  return o;
+}
+
+Eigen::Vector3d editedGravity(const EditBase& base, const EditParameters& p) {
+  validateEditParameters(p);
+  const double g = base.gravity.norm();
+  const double a = p.slope_deg * kDeg;
+  // Walking uphill along d on a slope seen in the slope's own frame (flat ground): gravity
+  // pulls back down the slope.
+  return g * (-std::sin(a) * travelDirection(base) - std::cos(a) * Eigen::Vector3d::UnitY());
+}
+
+LinkTrajectory timeWarpCycle(const LinkTrajectory& cycle, const CyclicOffset& offset, int frames) {
+  const int T = cycle.frames();
+  if (T < 2 || frames < 2) bad("time warp: a cycle needs at least 2 frames");
+  LinkTrajectory out(frames, cycle.dt());
+  samplePhase(T, frames, [&](int t, int i, double w) {
+    for (int l = 0; l < kLinkCount; ++l) {
+      const LinkPose& a = cycle.pose(i, l);
+      const LinkPose b = i + 1 < T ? cycle.pose(i + 1, l) : offset.apply(cycle.pose(0, l));
+      out.pose(t, l) = lerpPose(a, b, w);
+    }
+  });
+  out.alignHemispheres();
+  return out;
+}
+
+Solution timeWarpCycle(const Solution& cycle, const CyclicOffset& offset, int frames) {
+  const int T = cycle.trajectory.frames();
+  Solution out;
+  out.trajectory = timeWarpCycle(cycle.trajectory, offset, frames);
+  const int contacts = T > 0 ? static_cast<int>(cycle.contact_force.size()) / T : 0;
+  const Eigen::Quaterniond r = offset.rotation();
+  auto blend = [&](const std::vector<Eigen::Vector3d>& v, int per, std::vector<Eigen::Vector3d>& dst) {
+    dst.resize(static_cast<size_t>(frames) * per);
+    samplePhase(T, frames, [&](int t, int i, double w) {
+      for (int k = 0; k < per; ++k) {
+        const Eigen::Vector3d a = v[i * per + k];
+        const Eigen::Vector3d b = i + 1 < T ? v[(i + 1) * per + k] : Eigen::Vector3d(r * v[k]);
+        dst[t * per + k] = (1.0 - w) * a + w * b;
+      }
+    });
+  };
+  blend(cycle.joint_force, kJointCount, out.joint_force);
+  blend(cycle.joint_torque, kJointCount, out.joint_torque);
+  blend(cycle.contact_force, contacts, out.contact_force);
+  return out;
+}
+
+Solution bendCycle(const Rig& rig, const Solution& cycle, const CyclicOffset& from, const CyclicOffset& to) {
+  const int T = cycle.trajectory.frames();
+  Solution out = cycle;
+  if (T == 0) return out;
+  Eigen::Vector3d c0 = cycle.trajectory.com(rig, 0);
+  c0.y() = 0.0;
+  const double delta = to.yaw - from.yaw;
+  const Eigen::Vector3d dd = to.translation - c0 - yawRotation(delta) * (from.translation - c0);
+  const int contacts = static_cast<int>(cycle.contact_force.size()) / T;
+  for (int t = 0; t < T; ++t) {
+    const double s = static_cast<double>(t) / T;
+    const Eigen::Quaterniond R = yawRotation(s * delta);
+    for (int l = 0; l < kLinkCount; ++l) {
+      LinkPose& p = out.trajectory.pose(t, l);
+      p.p = R * (p.p - c0) + c0 + s * dd;
+      p.q = (R * p.q).normalized();
+    }
+    for (int j = 0; j < kJointCount; ++j) {
+      out.joint_force[t * kJointCount + j] = R * out.joint_force[t * kJointCount + j];
+      out.joint_torque[t * kJointCount + j] = R * out.joint_torque[t * kJointCount + j];
+    }
+    for (int k = 0; k < contacts; ++k) out.contact_force[t * contacts + k] = R * out.contact_force[t * contacts + k];
+  }
+  return out;
+}
+
+EditResult editCycle(const Rig& rig, const EditBase& base, const CleanupResult& start,
+                     const EditParameters& start_params, const EditOptions& options,
+                     const CleanupProgressFn& progress) {
+  const auto t0 = Clock::now();
+  if (!start.physics.cyclic) bad("edit: the start motion is not cyclic (clean the clip with cyclic on first)");
+  if (base.targets.frames() < 2) bad("edit: the base cycle is empty");
+  validateEditParameters(start_params);
+  validateEditParameters(options.target);
+  for (double s : {options.slope_step_deg, options.heading_step_deg, options.stride_step_m})
+    if (!(s > 0.0) || !std::isfinite(s)) bad("edit: increment sizes must be positive");
+  if (options.frames_step < 1) bad("edit: frames_step must be at least 1");
+  if (options.increment_schedule.empty()) bad("edit: the increment schedule is empty");
+  validateCleanupOptions(rig, base.targets, options.solve);
+  if (start.solution.trajectory.frames() < 2) bad("edit: the start motion is empty");
+
+  EditResult out;
+  out.base = baseParameters(base);
+  // Absolute values to interpolate: stride and frames resolved against the clip's own.
+  auto resolved = [&](EditParameters p) {
+    if (p.stride_m <= 0.0) p.stride_m = out.base.stride_m;
+    if (p.frames <= 0) p.frames = out.base.frames;
+    return p;
+  };
+  const EditParameters from = resolved(start_params), to = resolved(options.target);
+  if (start.solution.trajectory.frames() != from.frames)
+    bad("edit: the start motion has " + std::to_string(start.solution.trajectory.frames()) +
+        " frames but its parameters say " + std::to_string(from.frames));
+  int n = 1;
+  n = std::max(n, static_cast<int>(std::ceil(std::abs(to.slope_deg - from.slope_deg) / options.slope_step_deg - 1e-9)));
+  n = std::max(n, static_cast<int>(std::ceil(std::abs(to.heading_deg - from.heading_deg) / options.heading_step_deg - 1e-9)));
+  n = std::max(n, static_cast<int>(std::ceil(std::abs(to.stride_m - from.stride_m) / options.stride_step_m - 1e-9)));
+  n = std::max(n, static_cast<int>(std::ceil(std::abs(to.frames - from.frames) / static_cast<double>(options.frames_step) - 1e-9)));
+
+  const formulation::Units units{start.scaling.mass_kg, start.scaling.length_m, start.scaling.time_s};
+  Solution current = start.solution;
+  CyclicOffset current_offset = start.physics.offset;
+  std::shared_ptr<const SolverState> state = start.solver_state;
+  EditParameters reached = start_params;
+  CleanupResult last = start;
+  out.result = start;
+  out.result.steps.clear();
+  out.result.total_iterations = 0;
+  for (int i = 1; i <= n; ++i) {
+    const double w = static_cast<double>(i) / n;
+    EditParameters p;
+    p.slope_deg = from.slope_deg + w * (to.slope_deg - from.slope_deg);
+    p.heading_deg = from.heading_deg + w * (to.heading_deg - from.heading_deg);
+    p.stride_m = from.stride_m + w * (to.stride_m - from.stride_m);
+    p.frames = static_cast<int>(std::lround(from.frames + w * (to.frames - from.frames)));
+
+    CleanupOptions opts = options.solve;
+    opts.editing_objectives = true;
+    opts.physics.cyclic = true;
+    opts.offset_from_reference = false;
+    opts.physics.gravity = editedGravity(base, p);
+    opts.physics.offset = editedOffset(base, p);
+    opts.target_frames.clear();
+    if (options.solve.max_seconds > 0.0) {
+      const double left = options.solve.max_seconds - std::chrono::duration<double>(Clock::now() - t0).count();
+      opts.max_seconds = std::max(left, 1e-3);
+    }
+    const LinkTrajectory targets =
+        p.frames == base.targets.frames() ? base.targets : timeWarpCycle(base.targets, base.offset, p.frames);
+    const bool resized = current.trajectory.frames() != p.frames;
+    if (resized) current = timeWarpCycle(current, current_offset, p.frames);
+    const Solution init = bendCycle(rig, current, current_offset, opts.physics.offset);
+
+    formulation::CleanupProblem problem(rig, targets, opts, units, opts.physics.offset,
+                                        formulation::ProblemStart{&init, base.offset});
+    const nlp::Problem& nlp = problem.nlp();
+    solver::IpoptStart warm;
+    const bool warm_ok = state && !resized && state->variables == nlp.variableCount() && state->rows == nlp.rowCount();
+    if (warm_ok) {
+      warm = state->point;
+      warm.x = nlp.initial();
+    }
+    const bool penalty = opts.method == ComplementarityMethod::ExactPenalty;
+    const std::vector<double>& full = penalty ? opts.penalty_schedule : opts.relaxation_schedule;
+    const std::vector<double>& schedule = warm_ok ? options.increment_schedule : full;
+    if (warm_ok && penalty && schedule.front() > state->param)
+      problem.shiftPenaltyMultipliers(schedule.front() - state->param, warm.x, warm.z_lower);
+    CleanupResult r;
+    r.blas_kernel = start.blas_kernel;
+    r.scaling = start.scaling;
+    r.ground_shift_m = start.ground_shift_m;
+    r.physics = opts.physics;
+    r.reference = targets;
+    r.size = {nlp.variableCount(), nlp.rowCount(), static_cast<int>(nlp.jacobianRows().size()),
+              static_cast<int>(nlp.hessianRows().size())};
+    auto cb = [&](const CleanupProgress& pr) {
+      if (!progress) return true;
+      CleanupProgress q = pr;
+      q.step = (i - 1);
+      q.steps = n;
+      q.fraction = ((i - 1) + pr.fraction) / n;
+      return progress(q);
+    };
+    const auto ti = Clock::now();
+    solver::runContinuation(problem, opts, schedule, warm, warm_ok, cb, r);
+    r.solver_state = std::make_shared<SolverState>(SolverState{warm, nlp.variableCount(), nlp.rowCount(),
+                                                             r.steps.empty() ? 0.0 : r.steps.back().param});
+    EditIncrement inc;
+    inc.params = p;
+    inc.status = r.status;
+    inc.seconds = std::chrono::duration<double>(Clock::now() - ti).count();
+    for (const SolverStep& s : r.steps) {
+      inc.iterations += s.iterations;
+      inc.objective = s.objective;
+    }
+    out.increments.push_back(inc);
+    out.result.steps.insert(out.result.steps.end(), r.steps.begin(), r.steps.end());
+    out.result.total_iterations += r.total_iterations;
+    const std::vector<SolverStep> steps = out.result.steps;
+    const int total = out.result.total_iterations;
+    out.result = r;
+    out.result.steps = steps;
+    out.result.total_iterations = total;
+    if (!r.solved()) {
+      out.result.message = "increment " + std::to_string(i) + " of " + std::to_string(n) + ": " + r.message;
+      break;
+    }
+    reached = p;
+    current = r.solution;
+    current_offset = opts.physics.offset;
+    state = r.solver_state;
+  }
+  // Parameters as the caller gave them: stride and frames 0 stay "the clip's own" if reached.
+  out.params = reached;
+  if (out.result.solved()) {
+    out.params = options.target;
+    out.result.message = std::to_string(n) + " increment" + (n == 1 ? "" : "s") +
+                         ", every continuation step reached Ipopt's optimal status";
+  }
+  out.result.total_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  return out;
+}
+
+TransitionOptions transitionOptions() {
+  TransitionOptions o;
+  o.solve.editing_objectives = true;
+  o.solve.weights.knee_direction = 1000.0;
+  o.solve.min_foot_separation_m = 0.12;
+  o.solve.min_hand_hip_separation_m = 0.12;
+  return o;
+}
+
+TransitionSetup transitionSetup(const Rig& rig, const LinkTrajectory& a, const LinkTrajectory& b,
+                                const TransitionOptions& options) {
+  if (a.frames() < 2 || b.frames() < 2) bad("transition: each motion needs at least 2 frames");
+  if (options.gap_frames < 1 || options.gap_frames > 600) bad("transition: the gap must be 1 to 600 frames");
+  if (!(options.blend_steepness > 0.0) || !std::isfinite(options.blend_steepness) || options.blend_steepness > 100.0)
+    bad("transition: blend_steepness must be in (0, 100]");
+  if (std::abs(a.dt() - b.dt()) > 1e-9) bad("transition: the two motions have different frame rates");
+  const int na = a.frames(), nb = b.frames(), gap = options.gap_frames;
+  const double dt = a.dt();
+  auto velocity = [&](const LinkTrajectory& m, bool at_end) {
+    const int k = std::min(5, m.frames() - 1);
+    const int i0 = at_end ? m.frames() - 1 - k : 0, i1 = at_end ? m.frames() - 1 : k;
+    Eigen::Vector3d v = (m.com(rig, i1) - m.com(rig, i0)) / (k * dt);
+    v.y() = 0.0;
+    return v;
+  };
+  auto yawOf = [](const LinkPose& pelvis) {
+    const Eigen::Vector3d f = pelvis.q * Eigen::Vector3d::UnitZ();
+    return std::atan2(f.x(), f.z());
+  };
+  // b turned to face where a ends facing and moved to where a's COM would arrive over the gap.
+  const Eigen::Quaterniond turn = yawRotation(std::remainder(yawOf(a.pose(na - 1, kPelvis)) - yawOf(b.pose(0, kPelvis)), 2 * M_PI));
+  const Eigen::Vector3d va = velocity(a, true), vb = turn * velocity(b, false);
+  Eigen::Vector3d ca = a.com(rig, na - 1), cb = b.com(rig, 0);
+  ca.y() = cb.y() = 0.0;
+  const Eigen::Vector3d arrive = ca + 0.5 * (va + vb) * (gap + 1) * dt;
+  LinkTrajectory bb(nb, dt);
+  for (int t = 0; t < nb; ++t)
+    for (int l = 0; l < kLinkCount; ++l) {
+      const LinkPose& p = b.pose(t, l);
+      bb.pose(t, l).p = turn * (p.p - cb) + arrive;
+      bb.pose(t, l).q = (turn * p.q).normalized();
+    }
+
+  TransitionSetup s;
+  s.frames = LinkTrajectory(na + gap + nb, dt);
+  s.target_frames.assign(na + gap + nb, 1);
+  for (int t = 0; t < na; ++t) s.frames.setFrame(t, a.frame(t));
+  for (int t = 0; t < nb; ++t) s.frames.setFrame(na + gap + t, bb.frame(t));
+  const JointPose ja = jointPoseFromLinks(rig, a.frame(na - 1)), jb = jointPoseFromLinks(rig, bb.frame(0));
+  const double k = options.blend_steepness;
+  auto sigmoid = [](double x) { return 1.0 / (1.0 + std::exp(-x)); };
+  const double s0 = sigmoid(-0.5 * k), s1 = sigmoid(0.5 * k);
+  for (int g = 1; g <= gap; ++g) {
+    const double tau = static_cast<double>(g) / (gap + 1);
+    const double w = (sigmoid(k * (tau - 0.5)) - s0) / (s1 - s0);
+    JointPose j;
+    j.root_orientation = ja.root_orientation.slerp(w, jb.root_orientation).normalized();
+    j.root_position = (1.0 - tau) * ja.root_position + tau * jb.root_position;  // constant speed
+    j.root_position.y() = (1.0 - w) * ja.root_position.y() + w * jb.root_position.y();
+    j.rotation.resize(kJointCount);
+    for (int i = 0; i < kJointCount; ++i) j.rotation[i] = ja.rotation[i].slerp(w, jb.rotation[i]).normalized();
+    s.frames.setFrame(na + g - 1, forwardKinematics(rig, j));
+    s.target_frames[na + g - 1] = 0;
+  }
+  s.frames.alignHemispheres();
+  return s;
+}
+
+CleanupResult transition(const Rig& rig, const LinkTrajectory& a, const LinkTrajectory& b,
+                         const TransitionOptions& options, const CleanupProgressFn& progress) {
+  const TransitionSetup s = transitionSetup(rig, a, b, options);
+  CleanupOptions o = options.solve;
+  o.physics.cyclic = false;
+  o.target_frames = s.target_frames;
+  return cleanup(rig, s.frames, o, progress);
+}
+
+}  // namespace poise

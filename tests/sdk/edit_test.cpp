@@ -1,0 +1,295 @@
+// Motion editing and transitions: the editing problem's whole-problem derivatives, short real
+// edits checked by the independent validation (with the edited gravity), and bad parameters.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "formulation/cleanup_problem.hpp"
+#include "poise/edit.hpp"
+#include "poise/error.hpp"
+#include "poise/importers/bone_map.hpp"
+#include "poise/importers/import.hpp"
+#include "poise/importers/retarget.hpp"
+#include "poise/validation.hpp"
+#include "test_paths.hpp"
+
+using namespace poise;
+
+namespace {
+
+const RetargetResult& defaultRetarget() {
+  static const RetargetResult r = [] {
+    SourceClip clip = importClip(defaultClip());
+    return retarget(clip, detectBoneMap(clip.skeleton));
+  }();
+  return r;
+}
+
+LinkTrajectory window(const LinkTrajectory& ref, int first, int count) {
+  LinkTrajectory w(count, ref.dt());
+  for (int t = 0; t < count; ++t) w.setFrame(t, ref.frame(first + t));
+  return w;
+}
+
+// A short cyclic standing cycle of the default clip, cleaned: the start of every edit below.
+struct Base {
+  EditBase base;
+  CleanupResult clean;
+};
+const Base& cleanedStandingCycle() {
+  static const Base b = [] {
+    const RetargetResult& r = defaultRetarget();
+    CleanupOptions o;
+    o.physics.cyclic = true;
+    Base out;
+    out.clean = cleanup(r.rig, window(r.reference, 0, 9), o);
+    out.base.targets = out.clean.reference;
+    out.base.offset = out.clean.physics.offset;
+    return out;
+  }();
+  return b;
+}
+
+void printIncrements(const EditResult& e) {
+  for (const EditIncrement& i : e.increments)
+    std::printf("slope %.1f heading %.1f stride %.3f frames %d: %d iterations, %.2f s, %s\n", i.params.slope_deg,
+                i.params.heading_deg, i.params.stride_m, i.params.frames, i.iterations, i.seconds, i.status.c_str());
+}
+
+void expectValid(const Rig& rig, const CleanupResult& res) {
+  const ResidualReport rr = checkResiduals(rig, res.solution, res.physics);
+  std::printf("residuals: force %.3g bw, torque %.3g bwm, gap %.3g mm, penetration %.3g mm, compl %.3g\n",
+              rr.force_max_bw, rr.torque_max_bwm, rr.joint_gap_max_mm, rr.penetration_max_mm,
+              rr.complementarity_max_reference);
+  EXPECT_LT(rr.force_max_bw, 1e-3);
+  EXPECT_LT(rr.torque_max_bwm, 1e-3);
+  EXPECT_LT(rr.joint_gap_max_mm, 0.1);
+  EXPECT_LT(rr.penetration_max_mm, 1.0);
+  EXPECT_LT(rr.complementarity_max_reference, 1e-6);
+}
+
+}  // namespace
+
+// The editing problem (relative objectives, COM over feet, knee, foot velocity, separations,
+// a start other than the targets, an edited offset) has the exact sparse derivatives.
+TEST(EditProblem, WholeProblemDerivativesWithEditingTerms) {
+  const RetargetResult& r = defaultRetarget();
+  const LinkTrajectory ref = window(r.reference, 10, 5);
+  CleanupOptions o;
+  o.physics.cyclic = true;
+  o.editing_objectives = true;
+  o.weights.knee_direction = 1000.0;
+  o.weights.foot_ground_velocity = 10.0;
+  o.min_foot_separation_m = 0.1;
+  o.min_hand_hip_separation_m = 0.1;
+  o.target_frames = {1, 1, 0, 1, 1};
+  o.physics.gravity = Eigen::Vector3d(0.0, -9.81 * std::cos(0.2), -9.81 * std::sin(0.2));
+  CyclicOffset target_offset = cyclicOffsetFromReference(ref);
+  CyclicOffset offset = target_offset;
+  offset.yaw += 0.3;
+  Solution start;
+  start.trajectory = window(r.reference, 12, 5);
+  formulation::Units units{8.0, 0.5, 0.025};
+  formulation::CleanupProblem cp(r.rig, ref, o, units, offset, formulation::ProblemStart{&start, target_offset});
+  cp.setPenalty(10.0);
+  const nlp::Problem& p = cp.nlp();
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-0.05, 0.05);
+  std::vector<double> x = p.initial();
+  for (double& v : x) v += u(rng);
+  const int n = p.variableCount(), m = p.rowCount();
+  std::vector<double> lambda(m);
+  for (double& v : lambda) v = u(rng) * 20;
+  std::vector<double> grad(n), jac(p.jacobianRows().size()), hess(p.hessianRows().size());
+  p.gradient(x.data(), grad.data());
+  p.jacobianValues(x.data(), jac.data());
+  p.hessianValues(x.data(), 0.7, lambda.data(), hess.data());
+  const double h = 1e-6;
+  // Pose variables of every frame (the new terms read only those), sampled.
+  std::vector<int> cols;
+  for (int t = 0; t < 5; ++t)
+    for (int l : {kPelvis, kChest, kHandL, kThighR, kShinR, kFootR, kFootL})
+      for (int i = 0; i < 7; i += 2) cols.push_back(cp.p(t, l) + i);
+  for (int c : cols) {
+    std::vector<double> xp = x, xm = x;
+    xp[c] += h;
+    xm[c] -= h;
+    const double dfd = (p.objective(xp.data()) - p.objective(xm.data())) / (2 * h);
+    EXPECT_NEAR(grad[c], dfd, 1e-5 * (1 + std::abs(dfd))) << "gradient " << c;
+    std::vector<double> gp(m), gm(m), col(m, 0.0);
+    p.constraints(xp.data(), gp.data());
+    p.constraints(xm.data(), gm.data());
+    for (size_t k = 0; k < jac.size(); ++k)
+      if (p.jacobianCols()[k] == c) col[p.jacobianRows()[k]] += jac[k];
+    for (int r2 = 0; r2 < m; ++r2) EXPECT_NEAR(col[r2], (gp[r2] - gm[r2]) / (2 * h), 1e-5) << "J(" << r2 << "," << c << ")";
+    std::vector<double> lp(n, 0.0), lm(n, 0.0), jp(jac.size()), jm(jac.size()), fd(n), hc(n, 0.0);
+    p.gradient(xp.data(), lp.data());
+    p.gradient(xm.data(), lm.data());
+    p.jacobianValues(xp.data(), jp.data());
+    p.jacobianValues(xm.data(), jm.data());
+    for (int i = 0; i < n; ++i) fd[i] = 0.7 * (lp[i] - lm[i]) / (2 * h);
+    for (size_t k = 0; k < jac.size(); ++k)
+      fd[p.jacobianCols()[k]] += lambda[p.jacobianRows()[k]] * (jp[k] - jm[k]) / (2 * h);
+    for (size_t k = 0; k < hess.size(); ++k) {
+      const int a = p.hessianRows()[k], b = p.hessianCols()[k];
+      if (b == c) hc[a] += hess[k];
+      else if (a == c) hc[b] += hess[k];
+    }
+    for (int i = 0; i < n; ++i) EXPECT_NEAR(hc[i], fd[i], 1e-4 * (1 + std::abs(fd[i]))) << "H(" << i << "," << c << ")";
+  }
+  // The editing groups are there.
+  std::vector<std::string> names;
+  for (int g = 0; g < p.groupCount(); ++g) names.push_back(p.groupName(g));
+  for (const char* want : {"com_over_feet", "knee_direction", "foot_ground_velocity"})
+    EXPECT_NE(std::find(names.begin(), names.end(), want), names.end()) << want;
+}
+
+// With no edit and the start equal to the targets, the editing objective's tracking terms are
+// zero at the start: the relative targets are consistent with the world ones.
+TEST(EditProblem, RelativeTargetsVanishAtTheUneditedMotion) {
+  const RetargetResult& r = defaultRetarget();
+  const LinkTrajectory ref = window(r.reference, 10, 6);
+  CleanupOptions o;
+  o.physics.cyclic = true;
+  o.editing_objectives = true;
+  const CyclicOffset off = cyclicOffsetFromReference(ref);
+  formulation::CleanupProblem cp(r.rig, ref, o, formulation::Units{8.0, 0.5, 0.025}, off,
+                                 formulation::ProblemStart{nullptr, off});
+  const nlp::Problem& p = cp.nlp();
+  for (int g = 0; g < p.groupCount(); ++g) {
+    const std::string& name = p.groupName(g);
+    if (name == "link_position" || name == "com_position" || name == "link_orientation" || name == "com_over_feet") {
+      EXPECT_NEAR(p.groupObjective(p.initial().data(), g), 0.0, 1e-9) << name;
+    }
+  }
+}
+
+TEST(Edit, TimeWarpAndBendKeepTheCycleBoundary) {
+  const RetargetResult& r = defaultRetarget();
+  const LinkTrajectory cycle = window(r.reference, 10, 12);
+  CyclicOffset off;
+  off.yaw = 0.2;
+  off.translation = Eigen::Vector3d(0.3, 0, 0.9);
+  const LinkTrajectory warped = timeWarpCycle(cycle, off, 18);
+  ASSERT_EQ(warped.frames(), 18);
+  EXPECT_LT((warped.pose(0, kPelvis).p - cycle.pose(0, kPelvis).p).norm(), 1e-12);
+  // Bending by a new offset: frame 0 stays, and new(frame 0) continues from the last frame as
+  // old(frame 0) did.
+  Solution s;
+  s.trajectory = cycle;
+  s.joint_force.assign(12 * kJointCount, Eigen::Vector3d::Zero());
+  s.joint_torque = s.joint_force;
+  s.contact_force.assign(12 * r.rig.contacts.size(), Eigen::Vector3d::UnitY());
+  CyclicOffset to = off;
+  to.yaw += 0.5;
+  to.translation = Eigen::Vector3d(-0.2, 0, 1.2);
+  const Solution b = bendCycle(r.rig, s, off, to);
+  EXPECT_LT((b.trajectory.pose(0, kHandL).p - cycle.pose(0, kHandL).p).norm(), 1e-12);
+  const double gap_old = (off.apply(cycle.pose(0, kPelvis)).p - cycle.pose(11, kPelvis).p).norm();
+  const double gap_new = (to.apply(b.trajectory.pose(0, kPelvis)).p - b.trajectory.pose(11, kPelvis).p).norm();
+  EXPECT_NEAR(gap_old, gap_new, 0.05);
+}
+
+TEST(Edit, SlopeEditSatisfiesTheCheckWithRotatedGravity) {
+  const Base& b = cleanedStandingCycle();
+  ASSERT_TRUE(b.clean.solved()) << b.clean.message;
+  const Rig& rig = defaultRetarget().rig;
+  EditOptions o;
+  o.target.slope_deg = 5.0;
+  const EditResult e = editCycle(rig, b.base, b.clean, EditParameters{}, o);
+  printIncrements(e);
+  EXPECT_EQ(e.result.status, "solved") << e.result.message;
+  ASSERT_EQ(e.increments.size(), 1u);
+  EXPECT_NEAR(std::acos(-e.result.physics.gravity.normalized().y()) * 180.0 / M_PI, 5.0, 1e-9);
+  expectValid(rig, e.result);
+  // The same motion is not valid under the clip's own vertical gravity.
+  PhysicsSettings flat = e.result.physics;
+  flat.gravity = Eigen::Vector3d(0, -9.81, 0);
+  EXPECT_GT(checkResiduals(rig, e.result.solution, flat).force_max_bw, 1e-2);
+}
+
+TEST(Edit, HeadingEditChangesTheCyclicYawInIncrements) {
+  const Base& b = cleanedStandingCycle();
+  ASSERT_TRUE(b.clean.solved()) << b.clean.message;
+  const Rig& rig = defaultRetarget().rig;
+  EditOptions o;
+  o.target.heading_deg = 20.0;
+  const EditResult e = editCycle(rig, b.base, b.clean, EditParameters{}, o);
+  printIncrements(e);
+  EXPECT_EQ(e.result.status, "solved") << e.result.message;
+  ASSERT_EQ(e.increments.size(), 2u);  // 10 degrees each
+  EXPECT_NEAR(e.increments[0].params.heading_deg, 10.0, 1e-9);
+  EXPECT_NEAR((e.result.physics.offset.yaw - b.clean.physics.offset.yaw) * 180.0 / M_PI, 20.0, 1e-9);
+  expectValid(rig, e.result);
+  // The motion really turns: the pelvis's facing at the end of the cycle differs from its start
+  // by about the edit plus the clip's own turn.
+  const auto facing = [&](int t) {
+    const Eigen::Vector3d f = e.result.solution.trajectory.pose(t, kPelvis).q * Eigen::Vector3d::UnitZ();
+    return std::atan2(f.x(), f.z());
+  };
+  const int T = e.result.solution.trajectory.frames();
+  EXPECT_GT(std::remainder(facing(T - 1) - facing(0), 2 * M_PI) * 180.0 / M_PI, 8.0);
+}
+
+TEST(Edit, RefusesBadParameters) {
+  const Base& b = cleanedStandingCycle();
+  const Rig& rig = defaultRetarget().rig;
+  auto refused = [&](EditParameters p) {
+    EditOptions o;
+    o.target = p;
+    EXPECT_THROW(editCycle(rig, b.base, b.clean, EditParameters{}, o), Error);
+  };
+  EditParameters p;
+  p.slope_deg = std::nan("");
+  refused(p);
+  p = {};
+  p.slope_deg = 75.0;
+  refused(p);
+  p = {};
+  p.heading_deg = std::numeric_limits<double>::infinity();
+  refused(p);
+  p = {};
+  p.stride_m = -1.0;
+  refused(p);
+  p = {};
+  p.frames = 3;
+  refused(p);
+  // A non-cyclic start.
+  CleanupResult open = b.clean;
+  open.physics.cyclic = false;
+  EXPECT_THROW(editCycle(rig, b.base, open, EditParameters{}, EditOptions{}), Error);
+  EditOptions zero;
+  zero.slope_step_deg = 0.0;
+  EXPECT_THROW(editCycle(rig, b.base, b.clean, EditParameters{}, zero), Error);
+}
+
+TEST(Transition, SetupBlendsOverTheGapWithoutTargets) {
+  const RetargetResult& r = defaultRetarget();
+  TransitionOptions o = transitionOptions();
+  o.gap_frames = 6;
+  const LinkTrajectory a = window(r.reference, 0, 4), b = window(r.reference, 40, 4);
+  const TransitionSetup s = transitionSetup(r.rig, a, b, o);
+  ASSERT_EQ(s.frames.frames(), 14);
+  int free = 0;
+  for (char c : s.target_frames) free += c == 0;
+  EXPECT_EQ(free, 6);
+  EXPECT_EQ(s.target_frames[3], 1);
+  EXPECT_EQ(s.target_frames[4], 0);
+  EXPECT_EQ(s.target_frames[10], 1);
+  // The blend starts near a's last pose and ends near b's first (placed) pose.
+  EXPECT_LT((s.frames.pose(4, kHandL).p - s.frames.pose(3, kHandL).p).norm(), 0.1);
+  EXPECT_LT((s.frames.pose(9, kHandL).p - s.frames.pose(10, kHandL).p).norm(), 0.1);
+  TransitionOptions badgap = o;
+  badgap.gap_frames = 0;
+  EXPECT_THROW(transitionSetup(r.rig, a, b, badgap), Error);
+}
+
+TEST(Transition, ShortTransitionSolvesAndValidates) {
+  const RetargetResult& r = defaultRetarget();
+  TransitionOptions o = transitionOptions();
+  o.gap_frames = 4;
+  const CleanupResult res = transition(r.rig, window(r.reference, 0, 3), window(r.reference, 4, 3), o);
+  EXPECT_EQ(res.status, "solved") << res.message;
+  expectValid(r.rig, res);
+}
