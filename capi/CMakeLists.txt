@@ -7,6 +7,7 @@ add_library(poise_shared SHARED
   src/scene_api.cpp
   src/export_api.cpp
   src/cleanup_api.cpp
+  src/edit_api.cpp
   src/capi_objects.cpp
   src/handle_registry.cpp
 )

@@ -535,6 +535,122 @@ POISE_API poise_status poise_result_get_contacts(const poise_result* result, dou
  * on failure the file that was there is left untouched. Threads: the result's context's. */
 POISE_API poise_status poise_result_write_report(const poise_result* result, const char* path);
 
+/* ---- Editing and transitions (docs/editing.md) ------------------------------------- */
+
+/* Extra objective weights of editing and synthesis, in this order in .edit_weights. */
+#define POISE_EDIT_WEIGHT_COM_OVER_FEET        0  /* 10: COM over the feet (editing terms) */
+#define POISE_EDIT_WEIGHT_KNEE_DIRECTION       1  /* edits 0, transitions 1000 */
+#define POISE_EDIT_WEIGHT_FOOT_GROUND_VELOCITY 2  /* 0: foot velocity near the ground (Wampler 2014) */
+#define POISE_EDIT_WEIGHT_COUNT                3
+
+/* Result kinds (poise_edit_info.kind). */
+#define POISE_RESULT_CLEANUP    0
+#define POISE_RESULT_EDIT       1
+#define POISE_RESULT_TRANSITION 2
+
+/* An edit of a solved cyclic motion: parameters are absolute, measured from the unedited
+ * clip (slope 0, no heading change, the clip's stride and cycle length), and reached by
+ * continuation in increments of at most the step sizes, each a warm-started solve. */
+typedef struct poise_edit_def {
+  uint32_t struct_size;          /* sizeof(poise_edit_def) */
+  int32_t frames;                /* frames per cycle; 0 (default) = the clip's own; else 8..1000 */
+  double slope_deg;              /* ground slope along the travel, uphill > 0; |.| < 60 */
+  double heading_deg;            /* heading change per cycle (left > 0); |.| <= 360 */
+  double stride_m;               /* horizontal travel per cycle; 0 (default) = the clip's own */
+  double slope_step_deg;         /* increments: 5, 10, 0.05, 3 (the chapter's) */
+  double heading_step_deg;
+  double stride_step_m;
+  int32_t frames_step;
+  int32_t schedule_count;        /* 0: rho 1e7 per warm increment; a cold one (new cycle length)
+                                    uses the cleanup's schedule */
+  double schedule[POISE_MAX_SCHEDULE];
+  double edit_weights[POISE_EDIT_WEIGHT_COUNT];
+  double foot_velocity_height_m; /* H of the foot-velocity term; default 0.05 */
+  double min_foot_separation_m;  /* constraints; 0 (default) = off */
+  double min_hand_hip_separation_m;
+  double max_seconds;            /* whole edit, wall clock; 0 = no limit */
+  int32_t max_iterations;        /* per solve; 0 = the start's */
+  int32_t reserved0;             /* 0 */
+  poise_progress_fn progress;    /* step = increment; may be NULL */
+  void* progress_user_data;
+  int64_t reserved[4];           /* 0 */
+} poise_edit_def;
+
+POISE_API void poise_edit_def_default(poise_edit_def* def);
+
+/* Edits `start` (a cyclic cleanup result or an earlier edit, solved) into a new result of the
+ * same clip: poise_result_get_info, _get_trajectory, _write_report and poise_clip_export_gltf
+ * work on it as on a cleanup. Returns POISE_OK when every increment solved;
+ * POISE_ERROR_INVALID_ARGUMENT for bad parameters (NaN, out of range) or a start that is not
+ * cyclic or not solved; POISE_ERROR_SOLVER_FAILED / POISE_ERROR_CANCELLED with a result
+ * holding the best point as for poise_clip_clean. Threads: the start's context's; blocks. */
+POISE_API poise_status poise_result_edit(const poise_result* start, const poise_edit_def* def, poise_result** out);
+
+typedef struct poise_transition_def {
+  uint32_t struct_size;          /* sizeof(poise_transition_def) */
+  int32_t gap_frames;            /* frames without targets between the two; default 30 (1..600) */
+  double a_start, a_end;         /* seconds of clip A whose frames are targets; end <= start: whole clip */
+  double b_start, b_end;         /* idem for B */
+  const poise_result* b_result;  /* NULL (default): B's frames from clip B; else from this result's
+                                    optimized frames (e.g. an edited copy), b_start/b_end ignored */
+  double blend_steepness;        /* sigmoid of the initial blend; default 10 */
+  double edit_weights[POISE_EDIT_WEIGHT_COUNT];
+  double foot_velocity_height_m;
+  double min_foot_separation_m;  /* defaults 0.12 and 0.12 */
+  double min_hand_hip_separation_m;
+  int32_t schedule_count;        /* 0: the cleanup's default penalty schedule */
+  int32_t max_iterations;        /* per continuation step; default 3000 */
+  double schedule[POISE_MAX_SCHEDULE];
+  double max_seconds;            /* 0 = no limit */
+  poise_progress_fn progress;
+  void* progress_user_data;
+  int64_t reserved[4];           /* 0 */
+} poise_transition_def;
+
+POISE_API void poise_transition_def_default(poise_transition_def* def);
+
+/* Synthesizes a transition from clip A's range to clip B's (or to def->b_result's frames; B may
+ * then be NULL): targets from A over its frames, none over the gap, B's after (turned and moved
+ * to follow on), started from a sigmoid blend. A and B must share one rig (two animations or two
+ * ranges of one file). The result belongs to clip A (export it with A). Status codes as for
+ * poise_clip_clean. Threads: A's context's; blocks. */
+POISE_API poise_status poise_clip_transition(poise_clip* a, const poise_clip* b, const poise_transition_def* def,
+                                             poise_result** out);
+
+typedef struct poise_edit_info {
+  uint32_t struct_size;          /* set by the caller */
+  int32_t kind;                  /* POISE_RESULT_* */
+  int32_t frame_count;
+  int32_t increment_count;       /* edits: increments solved or tried */
+  int32_t base_frames;           /* edits: the clip's own cycle length */
+  int32_t gap_frames;            /* transitions */
+  int32_t contact_frames;        /* corner-frames in contact (foot metrics below) */
+  double slope_deg, heading_deg, stride_m;  /* edits: reached (stride/frames resolved) */
+  double base_stride_m;
+  double foot_sliding_mm;        /* mean horizontal corner slide per contact frame, mm */
+  double foot_sliding_max_mm;
+  double foot_clearance_mm;      /* smaller of the two feet's highest lowest-corner height */
+  double gravity[3];             /* the physics the result was solved and checked in */
+  int64_t reserved[2];
+} poise_edit_info;
+
+typedef struct poise_edit_increment {
+  uint32_t struct_size;
+  int32_t frames;
+  int32_t iterations;
+  int32_t reserved0;
+  double slope_deg, heading_deg, stride_m;
+  double seconds;
+  double objective;
+  char status[32];
+} poise_edit_increment;
+
+/* Any result (a cleanup gets kind CLEANUP and its foot metrics). Threads: the result's
+ * context's. */
+POISE_API poise_status poise_result_get_edit(const poise_result* result, poise_edit_info* info);
+POISE_API poise_status poise_result_get_increment(const poise_result* result, int32_t index,
+                                                  poise_edit_increment* info);
+
 #ifdef __cplusplus
 }
 #endif

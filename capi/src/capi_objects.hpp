@@ -10,6 +10,8 @@
 #include "poise.h"
 #include "poise/error.hpp"
 #include "poise/cleanup.hpp"
+#include "poise/edit.hpp"
+#include "poise/report.hpp"
 #include "poise/importers/retarget.hpp"
 #include "poise/importers/source_scene.hpp"
 #include "poise/validation.hpp"
@@ -59,7 +61,35 @@ struct Result {
   Deviation deviation;
   Rig rig;
   int contacts = 0;
+  // Editing and synthesis (poise_result_edit, poise_clip_transition).
+  int32_t kind = POISE_RESULT_CLEANUP;
+  CleanupOptions options;                      // what the solve used (an edit continues with it)
+  std::shared_ptr<const EditBase> edit_base;   // cyclic results: the unedited cycle
+  EditParameters edit_params;                  // as reached (cleanup: all zero)
+  EditParameters edit_base_params;             // the clip's own stride and frames
+  std::vector<EditIncrement> increments;
+  FootMetrics feet;
+  int gap_frames = 0;
+  std::string source_path, animation, bone_map, unit_name;  // for the reports of later edits
+  double unit_scale = 1.0, ground_offset_m = 0.0, retarget_rms_mm = 0.0;
 };
+
+// A result handle and its context, looked up for a call named fn.
+struct ResultCall {
+  std::shared_ptr<Result> result;
+  std::shared_ptr<Context> ctx;
+};
+poise_status openResult(const poise_result* handle, const char* fn, ResultCall& call);
+
+// Frames start..end s of a reference (end <= start: all of it); bad ranges throw naming fn.
+LinkTrajectory cutRange(const LinkTrajectory& ref, double start, double end, const char* fn);
+
+// Validation, foot metrics and the JSON report of a filled result (cleanup, edit or
+// transition); its header fields (source_path...) come from setSource.
+void setSource(Result& result, const Clip& clip);
+void completeResult(Result& result, const EditSection* edit);
+// Registers the result's handle into *out and returns the status its solve deserves.
+poise_status registerResult(const std::shared_ptr<Result>& result, Context* ctx, const char* fn, poise_result** out);
 
 poise_status toStatus(ErrorCode code);
 

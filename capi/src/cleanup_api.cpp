@@ -17,18 +17,6 @@ constexpr size_t kCleanupDefV1 = sizeof(poise_cleanup_def);
 constexpr size_t kResultInfoV1 = offsetof(poise_result_info, input_hand_of_god_torque_max_bwm);
 constexpr size_t kSolverStepV1 = sizeof(poise_solver_step);
 
-struct ResultCall {
-  std::shared_ptr<Result> result;
-  std::shared_ptr<Context> ctx;
-};
-
-poise_status openResult(const poise_result* handle, const char* fn, ResultCall& call) {
-  if (!handle) return fail(nullptr, POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": result is NULL");
-  call.result = findHandle<Result>(handle, HandleKind::Result);
-  if (!call.result) return fail(nullptr, POISE_ERROR_INVALID_HANDLE, std::string(fn) + ": not a live result handle");
-  call.ctx = findHandle<Context>(reinterpret_cast<const void*>(call.result->context), HandleKind::Context);
-  return POISE_OK;
-}
 
 // Translates the C options into the core's, refusing what makes no sense.
 CleanupOptions optionsFrom(const poise_cleanup_def& d) {
@@ -68,15 +56,23 @@ CleanupOptions optionsFrom(const poise_cleanup_def& d) {
   return o;
 }
 
-LinkTrajectory cut(const LinkTrajectory& ref, double start, double end) {
+void put(double* dst, const Eigen::Vector3d& v) {
+  for (int i = 0; i < 3; ++i) dst[i] = v[i];
+}
+
+}  // namespace
+
+namespace poise::capi {
+
+LinkTrajectory cutRange(const LinkTrajectory& ref, double start, double end, const char* fn) {
   if (!std::isfinite(start) || !std::isfinite(end))
-    throw Error(ErrorCode::InvalidArgument, "poise_clip_clean: range must be finite");
+    throw Error(ErrorCode::InvalidArgument, std::string(fn) + ": range must be finite");
   if (end <= start) return ref;
   const double rate = 1.0 / ref.dt();
   const int first = static_cast<int>(std::lround(start * rate));
   const int last = std::min(ref.frames() - 1, static_cast<int>(std::lround(end * rate)));
   if (first < 0 || first > last)
-    throw Error(ErrorCode::InvalidArgument, "poise_clip_clean: range " + std::to_string(start) + ":" +
+    throw Error(ErrorCode::InvalidArgument, std::string(fn) + ": range " + std::to_string(start) + ":" +
                                                 std::to_string(end) + " s lies outside the clip (0:" +
                                                 std::to_string(ref.duration()) + " s)");
   LinkTrajectory out(last - first + 1, ref.dt());
@@ -84,11 +80,67 @@ LinkTrajectory cut(const LinkTrajectory& ref, double start, double end) {
   return out;
 }
 
-void put(double* dst, const Eigen::Vector3d& v) {
-  for (int i = 0; i < 3; ++i) dst[i] = v[i];
+poise_status openResult(const poise_result* handle, const char* fn, ResultCall& call) {
+  if (!handle) return fail(nullptr, POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": result is NULL");
+  call.result = findHandle<Result>(handle, HandleKind::Result);
+  if (!call.result) return fail(nullptr, POISE_ERROR_INVALID_HANDLE, std::string(fn) + ": not a live result handle");
+  call.ctx = findHandle<Context>(reinterpret_cast<const void*>(call.result->context), HandleKind::Context);
+  return POISE_OK;
 }
 
-}  // namespace
+void setSource(Result& r, const Clip& clip) {
+  r.source_path = clip.source.source_path;
+  r.animation = clip.source.animation_name;
+  r.bone_map = clip.retarget.map.name;
+  r.unit_name = clip.source.unit_name;
+  r.unit_scale = clip.source.unit_scale;
+  r.retarget_rms_mm = clip.retarget.quality.rms_mm;
+}
+
+void completeResult(Result& r, const EditSection* edit) {
+  const CleanupResult& res = r.cleanup;
+  const Rig& rig = r.rig;
+  // The optimized frames' reference (cyclic: without the next cycle's first frame), on the
+  // ground the cleanup calibrated; for edits, the (time-warped) unedited targets.
+  const LinkTrajectory& optimized_ref = res.reference;
+  r.residuals = checkResiduals(rig, res.solution, res.physics);
+  r.input_hand_of_god = handOfGod(rig, optimized_ref, res.physics);
+  r.output_hand_of_god = handOfGod(rig, res.solution.trajectory, res.physics);
+  r.deviation = deviationFrom(rig, res.solution.trajectory, optimized_ref);
+  r.feet = footMetrics(rig, res.solution.trajectory, res.physics);
+  r.contacts = static_cast<int>(rig.contacts.size());
+
+  CleanupReport report;
+  report.header.source_path = r.source_path;
+  report.header.animation = r.animation;
+  report.header.bone_map = r.bone_map;
+  report.header.unit_name = r.unit_name;
+  report.header.unit_scale = r.unit_scale;
+  report.header.ground_offset_m = r.ground_offset_m;
+  report.header.method = r.options.method == ComplementarityMethod::ExactPenalty ? "penalty" : "relaxation";
+  report.rig = &rig;
+  report.reference = &optimized_ref;
+  report.result = &res;
+  report.residuals = r.residuals;
+  report.input_hand_of_god = r.input_hand_of_god;
+  report.output_hand_of_god = r.output_hand_of_god;
+  report.deviation = r.deviation;
+  report.quality.rms_mm = r.retarget_rms_mm;
+  report.feet = r.feet;
+  report.edit = edit;
+  r.report_json = cleanupReportJson(report);
+}
+
+poise_status registerResult(const std::shared_ptr<Result>& result, Context* ctx, const char* fn, poise_result** out) {
+  result->id = HandleRegistry::instance().add(HandleKind::Result, result, result->context);
+  *out = reinterpret_cast<poise_result*>(result->id);
+  const CleanupResult& res = result->cleanup;
+  if (res.solved()) return POISE_OK;
+  const poise_status s = res.status == "cancelled" ? POISE_ERROR_CANCELLED : POISE_ERROR_SOLVER_FAILED;
+  return fail(ctx, s, std::string(fn) + ": " + res.status + ": " + res.message);
+}
+
+}  // namespace poise::capi
 
 namespace {
 template <class Fill>
@@ -148,7 +200,7 @@ POISE_API poise_status poise_clip_clean(poise_clip* handle, const poise_cleanup_
       return structSizeError(ctx.get(), "poise_clip_clean: def", def->struct_size, sizeof d);
     const CleanupOptions options = optionsFrom(d);
     const Rig& rig = clip->retarget.rig;
-    const LinkTrajectory reference = cut(clip->retarget.reference, d.range_start, d.range_end);
+    const LinkTrajectory reference = cutRange(clip->retarget.reference, d.range_start, d.range_end, "poise_clip_clean");
 
     CleanupProgressFn progress;
     if (d.progress) {
@@ -161,44 +213,24 @@ POISE_API poise_status poise_clip_clean(poise_clip* handle, const poise_cleanup_
     if (ctx) ctx->log(POISE_LOG_INFO, "cleanup of " + std::to_string(reference.frames()) + " frames started");
     auto result = std::make_shared<Result>();
     result->cleanup = cleanup(rig, reference, options, progress);
-    const CleanupResult& res = result->cleanup;
-    // The optimized frames' reference (cyclic: without the next cycle's first frame), on the
-    // ground the cleanup calibrated.
-    const LinkTrajectory& optimized_ref = res.reference;
-    result->residuals = checkResiduals(rig, res.solution, res.physics);
-    result->input_hand_of_god = handOfGod(rig, optimized_ref, res.physics);
-    result->output_hand_of_god = handOfGod(rig, res.solution.trajectory, res.physics);
-    result->deviation = deviationFrom(rig, res.solution.trajectory, optimized_ref);
-    result->contacts = static_cast<int>(rig.contacts.size());
+    result->options = options;
     result->rig = rig;
-
-    CleanupReport report;
-    report.header.source_path = clip->source.source_path;
-    report.header.animation = clip->source.animation_name;
-    report.header.bone_map = clip->retarget.map.name;
-    report.header.unit_name = clip->source.unit_name;
-    report.header.unit_scale = clip->source.unit_scale;
-    report.header.ground_offset_m = clip->retarget.ground_offset + res.ground_shift_m;
-    report.header.method = options.method == ComplementarityMethod::ExactPenalty ? "penalty" : "relaxation";
-    report.rig = &rig;
-    report.reference = &optimized_ref;
-    report.result = &res;
-    report.residuals = result->residuals;
-    report.input_hand_of_god = result->input_hand_of_god;
-    report.output_hand_of_god = result->output_hand_of_god;
-    report.deviation = result->deviation;
-    report.quality = clip->retarget.quality;
-    result->report_json = cleanupReportJson(report);
-
     result->context = clip->context;
     result->clip = clip->id;
     if (d.range_end > d.range_start)
       result->first_frame = static_cast<int>(std::lround(d.range_start / clip->retarget.reference.dt()));
-    result->id = HandleRegistry::instance().add(HandleKind::Result, result, clip->context);
-    *out = reinterpret_cast<poise_result*>(result->id);
-    if (res.solved()) return POISE_OK;
-    const poise_status s = res.status == "cancelled" ? POISE_ERROR_CANCELLED : POISE_ERROR_SOLVER_FAILED;
-    return fail(ctx.get(), s, "poise_clip_clean: " + res.status + ": " + res.message);
+    setSource(*result, *clip);
+    result->ground_offset_m = clip->retarget.ground_offset + result->cleanup.ground_shift_m;
+    if (result->cleanup.physics.cyclic) {
+      auto base = std::make_shared<EditBase>();
+      base->targets = result->cleanup.reference;
+      base->offset = result->cleanup.physics.offset;
+      base->gravity = result->cleanup.physics.gravity;
+      result->edit_base = base;
+      result->edit_base_params = baseParameters(*base);
+    }
+    completeResult(*result, nullptr);
+    return registerResult(result, ctx.get(), "poise_clip_clean", out);
   });
 }
 

@@ -1,5 +1,7 @@
 // The `poise` command: the asset-pipeline face of Poise. It uses only the public C API, so
 // everything it can do an engine plugin can do too.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -31,6 +33,24 @@ const char* kUsage =
     "        ground, unless --keep-ground keeps the whole clip's ground. --schedule gives rho\n"
     "        (penalty, default 1e3,1e5,1e6,1e7) or alpha (relaxation, default 1e-4,...,1e-8) per\n"
     "        continuation step.\n"
+    "  edit IN [clean options] [--slope DEG] [--heading DEG] [--stride M] [--frames N]\n"
+    "        [--sweep PARAM=FROM:TO:STEP] [--foot-velocity W] [--knee W] [--min-foot-separation M]\n"
+    "        [--min-hand-hip-separation M] [-o OUT.glb] [--report R.json]\n"
+    "        clean IN's range as one cycle (--cyclic implied), then edit it by continuation in\n"
+    "        small warm-started increments (5 deg slope, 10 deg heading, 5 cm stride, 3 frames):\n"
+    "        --slope: ground slope along the travel (gravity rotated), uphill > 0; --heading: turn\n"
+    "        per cycle (the cyclic rotation); --stride: travel per cycle (the cyclic translation);\n"
+    "        --frames: frames per cycle (time warping). --sweep (PARAM slope, heading, stride or\n"
+    "        frames) solves every value from FROM to TO, each continued from its neighbour nearer\n"
+    "        the clip's own, and writes OUT.<param><value>.glb and .report.json per value and\n"
+    "        OUT.sweep.md, a summary table (OUT from -o, default the input's name)\n"
+    "  transition A [--anim X] [--range S:E] B [--anim Y] [--range S:E] [--gap N] [-o OUT.glb]\n"
+    "        [--report R.json] [--knee W] [--foot-velocity W] [--blend K] [--max-iterations N]\n"
+    "        [--b-heading DEG]\n"
+    "        synthesize a transition: targets from A's range, then N frames without targets\n"
+    "        (default 30), then B's range, started from a sigmoid blend; A and B may be one file.\n"
+    "        --b-heading DEG first cleans B's range as a cycle and edits its heading (a turning\n"
+    "        copy of B) and transitions into that\n"
     "  retarget IN [--anim NAME|INDEX] [--map MAP.json] [-o OUT.glb [--rig-skeleton]]\n"
     "        [--report R.json] [--mass KG]\n"
     "        import and retarget only: -o writes the retargeted reference on the source\n"
@@ -74,6 +94,21 @@ struct Args {
   double max_seconds = 0.0;
   bool given_offset = false;
   double yaw_deg = 0.0, dx = 0.0, dz = 0.0;
+  // edit and transition
+  double slope = 0.0, heading = 0.0, stride = 0.0;
+  int frames = 0;
+  std::string sweep_param;
+  double sweep_from = 0.0, sweep_to = 0.0, sweep_step = 0.0;
+  double knee = -1.0, foot_velocity = -1.0, min_foot_sep = -1.0, min_hand_hip = -1.0, blend = 0.0;
+  int gap = 0;
+  bool given_b_heading = false;
+  double b_heading = 0.0;
+  // transition: per input (A, B) its --anim and --range
+  struct Input {
+    std::string path, anim;
+    double start = 0.0, end = 0.0;
+  };
+  std::vector<Input> inputs;
 };
 
 bool number(const std::string& v, double& out) {
@@ -97,6 +132,7 @@ bool parse(int argc, char** argv, Args& a) {
       if (!next(a.report)) return false;
     } else if (s == "--anim") {
       if (!next(a.anim)) return false;
+      if (!a.inputs.empty()) a.inputs.back().anim = a.anim;
     } else if (s == "--map") {
       if (!next(a.map)) return false;
     } else if (s == "--json") {
@@ -113,6 +149,7 @@ bool parse(int argc, char** argv, Args& a) {
       if (colon == std::string::npos || !number(v.substr(0, colon), a.range_start) ||
           !number(v.substr(colon + 1), a.range_end) || a.range_end <= a.range_start)
         return false;
+      if (!a.inputs.empty()) a.inputs.back().start = a.range_start, a.inputs.back().end = a.range_end;
     } else if (s == "--cyclic") {
       a.cyclic = true;
     } else if (s == "--cyclic-offset") {
@@ -146,9 +183,42 @@ bool parse(int argc, char** argv, Args& a) {
         a.schedule.push_back(x);
         pos = comma + 1;
       }
+    } else if (s == "--slope" || s == "--heading" || s == "--stride" || s == "--knee" || s == "--foot-velocity" ||
+               s == "--min-foot-separation" || s == "--min-hand-hip-separation" || s == "--blend" ||
+               s == "--b-heading") {
+      double x;
+      if (!next(v) || !number(v, x)) return false;
+      if (s == "--slope") a.slope = x;
+      else if (s == "--heading") a.heading = x;
+      else if (s == "--stride") a.stride = x;
+      else if (s == "--knee") a.knee = x;
+      else if (s == "--foot-velocity") a.foot_velocity = x;
+      else if (s == "--min-foot-separation") a.min_foot_sep = x;
+      else if (s == "--min-hand-hip-separation") a.min_hand_hip = x;
+      else if (s == "--blend") a.blend = x;
+      else a.b_heading = x, a.given_b_heading = true;
+    } else if (s == "--frames" || s == "--gap") {
+      double n;
+      if (!next(v) || !number(v, n) || n < 1 || n != static_cast<int>(n)) return false;
+      (s == "--frames" ? a.frames : a.gap) = static_cast<int>(n);
+    } else if (s == "--sweep") {  // PARAM=FROM:TO:STEP
+      if (!next(v)) return false;
+      const size_t eq = v.find('=');
+      if (eq == std::string::npos) return false;
+      a.sweep_param = v.substr(0, eq);
+      if (a.sweep_param != "slope" && a.sweep_param != "heading" && a.sweep_param != "stride" &&
+          a.sweep_param != "frames")
+        return false;
+      char tail;
+      if (std::sscanf(v.c_str() + eq + 1, "%lf:%lf:%lf%c", &a.sweep_from, &a.sweep_to, &a.sweep_step, &tail) != 3 ||
+          !(a.sweep_step > 0.0) || !(a.sweep_to >= a.sweep_from) || (a.sweep_to - a.sweep_from) / a.sweep_step > 200)
+        return false;
     } else if (!s.empty() && s[0] == '-') {
       std::fprintf(stderr, "poise: unknown option '%s'\n", s.c_str());
       return false;
+    } else if (a.command == "transition" && a.inputs.size() < 2) {
+      a.inputs.push_back({s, "", 0.0, 0.0});
+      if (a.input.empty()) a.input = s;
     } else if (a.input.empty()) {
       a.input = s;
     } else {
@@ -437,14 +507,7 @@ int32_t printProgress(void* user, const poise_progress* p) {
   return 0;
 }
 
-int runClean(poise_context* ctx, Args a) {
-  if (a.input.empty()) a.input = POISE_DEFAULT_CLIP;
-  if (a.report.empty()) a.report = stem(a.input) + ".report.json";
-  int rc = 0;
-  poise_clip* clip = load(ctx, a, rc);
-  if (!clip) return rc;
-  printSummary(clip);
-  poise_cleanup_def def;
+void fillCleanDef(const Args& a, poise_cleanup_def& def) {
   poise_cleanup_def_default(&def);
   def.method = a.method;
   def.cyclic = a.cyclic ? 1 : 0;
@@ -466,38 +529,341 @@ int runClean(poise_context* ctx, Args a) {
   }
   def.max_seconds = a.max_seconds;
   def.progress = printProgress;
-  def.progress_user_data = &a;
+  def.progress_user_data = const_cast<Args*>(&a);
+}
+
+void printResult(const poise_result* result) {
+  poise_result_info info;
+  info.struct_size = sizeof info;
+  poise_result_get_info(result, &info);
+  std::printf("%s in %.1f s, %d iterations, %d steps: %s\n", info.status, info.total_seconds, info.total_iterations,
+              info.step_count, info.message);
+  for (int32_t i = 0; i < info.step_count; ++i) {
+    poise_solver_step st;
+    st.struct_size = sizeof st;
+    if (poise_result_get_step(result, i, &st) == POISE_OK)
+      std::printf("  step %d: param %-8g %4d iterations %7.2f s  objective %-10.5g complementarity %.2g\n", i + 1,
+                  st.param, st.iterations, st.seconds, st.objective, st.complementarity_max);
+  }
+  std::printf("residuals: force %.2g bw, torque %.2g bw m, joint gap %.3g mm, penetration %.3g mm, "
+              "complementarity %.2g\n",
+              info.force_max_bw, info.torque_max_bwm, info.joint_gap_max_mm, info.penetration_max_mm,
+              info.complementarity_max);
+  std::printf("hand of god: input max %.3f bw (mean %.3f), output max %.3g bw\n", info.input_hand_of_god_max_bw,
+              info.input_hand_of_god_mean_bw, info.output_hand_of_god_max_bw);
+  std::printf("deviation: link position %.1f mm, COM %.1f mm, orientation %.2f deg (RMS)\n",
+              info.link_position_rms_mm, info.com_rms_mm, info.orientation_rms_deg);
+  poise_edit_info e;
+  e.struct_size = sizeof e;
+  if (poise_result_get_edit(result, &e) == POISE_OK) {
+    for (int32_t i = 0; i < e.increment_count; ++i) {
+      poise_edit_increment inc;
+      inc.struct_size = sizeof inc;
+      if (poise_result_get_increment(result, i, &inc) == POISE_OK)
+        std::printf("  increment %d: slope %.1f deg, heading %.1f deg, stride %.3f m, %d frames: %d iterations "
+                    "%.1f s, %s\n",
+                    i + 1, inc.slope_deg, inc.heading_deg, inc.stride_m, inc.frames, inc.iterations, inc.seconds,
+                    inc.status);
+    }
+    std::printf("feet: sliding %.2f mm per contact frame (max %.1f mm, %d corner-frames), clearance %.1f mm\n",
+                e.foot_sliding_mm, e.foot_sliding_max_mm, e.contact_frames, e.foot_clearance_mm);
+  }
+}
+
+// Writes the report and the glTF of a result; 1 if either failed.
+int writeOutputs(poise_context* ctx, const poise_clip* clip, const poise_result* result, const std::string& report,
+                 const std::string& output, bool rig_skeleton) {
+  int rc = 0;
+  if (!report.empty()) {
+    if (poise_status w = poise_result_write_report(result, report.c_str())) rc = failWith(ctx, w);
+    else std::printf("report: %s\n", report.c_str());
+  }
+  if (!output.empty() && exportTo(ctx, clip, output, result, rig_skeleton)) rc = 1;
+  return rc;
+}
+
+int runClean(poise_context* ctx, Args a) {
+  if (a.input.empty()) a.input = POISE_DEFAULT_CLIP;
+  if (a.report.empty()) a.report = stem(a.input) + ".report.json";
+  int rc = 0;
+  poise_clip* clip = load(ctx, a, rc);
+  if (!clip) return rc;
+  printSummary(clip);
+  poise_cleanup_def def;
+  fillCleanDef(a, def);
   poise_result* result = nullptr;
   const poise_status s = poise_clip_clean(clip, &def, &result);
   if (!a.quiet) std::fprintf(stderr, "\n");
   if (!result) {
     rc = failWith(ctx, s);
   } else {
-    poise_result_info info;
-    info.struct_size = sizeof info;
-    poise_result_get_info(result, &info);
-    std::printf("%s in %.1f s, %d iterations, %d steps: %s\n", info.status, info.total_seconds,
-                info.total_iterations, info.step_count, info.message);
-    for (int32_t i = 0; i < info.step_count; ++i) {
-      poise_solver_step st;
-      st.struct_size = sizeof st;
-      if (poise_result_get_step(result, i, &st) == POISE_OK)
-        std::printf("  step %d: param %-8g %4d iterations %7.2f s  objective %-10.5g complementarity %.2g\n", i + 1,
-                    st.param, st.iterations, st.seconds, st.objective, st.complementarity_max);
-    }
-    std::printf("residuals: force %.2g bw, torque %.2g bw m, joint gap %.3g mm, penetration %.3g mm\n",
-                info.force_max_bw, info.torque_max_bwm, info.joint_gap_max_mm, info.penetration_max_mm);
-    std::printf("hand of god: input max %.3f bw (mean %.3f), output max %.3g bw\n", info.input_hand_of_god_max_bw,
-                info.input_hand_of_god_mean_bw, info.output_hand_of_god_max_bw);
-    std::printf("deviation: link position %.1f mm, COM %.1f mm, orientation %.2f deg (RMS)\n",
-                info.link_position_rms_mm, info.com_rms_mm, info.orientation_rms_deg);
-    if (poise_status w = poise_result_write_report(result, a.report.c_str())) rc = failWith(ctx, w);
-    else std::printf("report: %s\n", a.report.c_str());
-    if (!a.output.empty() && exportTo(ctx, clip, a.output, result, a.rig_skeleton)) rc = 1;
+    printResult(result);
+    rc = writeOutputs(ctx, clip, result, a.report, a.output, a.rig_skeleton);
     if (s != POISE_OK) rc = failWith(ctx, s);
     poise_result_destroy(result);
   }
   poise_clip_destroy(clip);
+  return rc;
+}
+
+void fillEditDef(const Args& a, poise_edit_def& def) {
+  poise_edit_def_default(&def);
+  def.slope_deg = a.slope;
+  def.heading_deg = a.heading;
+  def.stride_m = a.stride;
+  def.frames = a.frames;
+  if (a.knee >= 0.0) def.edit_weights[POISE_EDIT_WEIGHT_KNEE_DIRECTION] = a.knee;
+  if (a.foot_velocity >= 0.0) def.edit_weights[POISE_EDIT_WEIGHT_FOOT_GROUND_VELOCITY] = a.foot_velocity;
+  if (a.min_foot_sep >= 0.0) def.min_foot_separation_m = a.min_foot_sep;
+  if (a.min_hand_hip >= 0.0) def.min_hand_hip_separation_m = a.min_hand_hip;
+  if (a.max_iterations > 0) def.max_iterations = a.max_iterations;
+  def.max_seconds = a.max_seconds;
+  def.progress = printProgress;
+  def.progress_user_data = const_cast<Args*>(&a);
+}
+
+// The name of one sweep value's files: OUT.slope-5, OUT.stride1.25, OUT.frames40.
+std::string sweepName(const std::string& base, const std::string& param, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, ".%s%g", param.c_str(), v);
+  return base + buf;
+}
+
+int runEdit(poise_context* ctx, Args a) {
+  if (a.input.empty()) {
+    printUsage();
+    return 2;
+  }
+  a.cyclic = true;
+  const std::string out_stem = a.output.empty() ? stem(a.input) + ".edit" : a.output.substr(0, a.output.rfind(".glb") == std::string::npos ? a.output.size() : a.output.rfind(".glb"));
+  int rc = 0;
+  poise_clip* clip = load(ctx, a, rc);
+  if (!clip) return rc;
+  printSummary(clip);
+  poise_cleanup_def cdef;
+  fillCleanDef(a, cdef);
+  poise_result* base = nullptr;
+  std::printf("cleaning the cycle (the start of every edit)\n");
+  poise_status s = poise_clip_clean(clip, &cdef, &base);
+  if (!a.quiet) std::fprintf(stderr, "\n");
+  if (!base) {
+    poise_clip_destroy(clip);
+    return failWith(ctx, s);
+  }
+  printResult(base);
+  if (s != POISE_OK) {
+    rc = failWith(ctx, s);
+    poise_result_destroy(base);
+    poise_clip_destroy(clip);
+    return rc;
+  }
+  if (a.sweep_param.empty()) {
+    poise_edit_def def;
+    fillEditDef(a, def);
+    poise_result* edited = nullptr;
+    s = poise_result_edit(base, &def, &edited);
+    if (!a.quiet) std::fprintf(stderr, "\n");
+    if (!edited) {
+      rc = failWith(ctx, s);
+    } else {
+      printResult(edited);
+      rc = writeOutputs(ctx, clip, edited, a.report.empty() ? out_stem + ".report.json" : a.report,
+                        out_stem + ".glb", a.rig_skeleton);
+      if (s != POISE_OK) rc = failWith(ctx, s);
+      poise_result_destroy(edited);
+    }
+    poise_result_destroy(base);
+    poise_clip_destroy(clip);
+    return rc;
+  }
+
+  // Sweep: the clip's own value, then outwards on each side, each from its neighbour.
+  poise_result_info binfo;
+  binfo.struct_size = sizeof binfo;
+  poise_result_get_info(base, &binfo);
+  double own = 0.0;
+  if (a.sweep_param == "stride") own = std::hypot(binfo.cyclic_translation[0], binfo.cyclic_translation[2]);
+  if (a.sweep_param == "frames") own = binfo.frame_count;
+  std::vector<double> values;
+  for (int i = 0; a.sweep_from + i * a.sweep_step <= a.sweep_to + 1e-9; ++i) values.push_back(a.sweep_from + i * a.sweep_step);
+  std::vector<double> up, down;
+  for (double v : values) (v >= own ? up : down).push_back(v);
+  std::reverse(down.begin(), down.end());
+  struct Row {
+    double value;
+    std::string status;
+    int increments = 0;
+    double seconds = 0.0, force = 0.0, torque = 0.0, gap = 0.0, pen = 0.0, compl_ = 0.0, sliding = 0.0,
+           clearance = 0.0, dev = 0.0;
+  };
+  std::vector<Row> rows;
+  for (const std::vector<double>* side : {&up, &down}) {
+    const poise_result* from = base;
+    poise_result* previous = nullptr;
+    for (double v : *side) {
+      Args b = a;
+      if (a.sweep_param == "slope") b.slope = v;
+      else if (a.sweep_param == "heading") b.heading = v;
+      else if (a.sweep_param == "stride") b.stride = v;
+      else b.frames = static_cast<int>(std::lround(v));
+      poise_edit_def def;
+      fillEditDef(b, def);
+      poise_result* edited = nullptr;
+      std::printf("\n%s = %g\n", a.sweep_param.c_str(), v);
+      const poise_status es = poise_result_edit(from, &def, &edited);
+      if (!a.quiet) std::fprintf(stderr, "\n");
+      Row row{v, "error"};
+      if (!edited) {
+        failWith(ctx, es);
+        rows.push_back(row);
+        rc = 1;
+        break;
+      }
+      printResult(edited);
+      const std::string name = sweepName(out_stem, a.sweep_param, v);
+      if (writeOutputs(ctx, clip, edited, name + ".report.json", name + ".glb", a.rig_skeleton)) rc = 1;
+      poise_result_info info;
+      info.struct_size = sizeof info;
+      poise_result_get_info(edited, &info);
+      poise_edit_info e;
+      e.struct_size = sizeof e;
+      poise_result_get_edit(edited, &e);
+      row.status = info.status;
+      row.increments = info.step_count;
+      row.seconds = info.total_seconds;
+      row.force = info.force_max_bw;
+      row.torque = info.torque_max_bwm;
+      row.gap = info.joint_gap_max_mm;
+      row.pen = info.penetration_max_mm;
+      row.compl_ = info.complementarity_max;
+      row.sliding = e.foot_sliding_mm;
+      row.clearance = e.foot_clearance_mm;
+      row.dev = info.link_position_rms_mm;
+      rows.push_back(row);
+      poise_result_destroy(previous);
+      previous = edited;
+      from = edited;
+      if (es != POISE_OK) {
+        failWith(ctx, es);
+        rc = 1;
+        break;  // the next values would start from a failed point
+      }
+    }
+    poise_result_destroy(previous);
+  }
+  std::sort(rows.begin(), rows.end(), [](const Row& x, const Row& y) { return x.value < y.value; });
+  std::string table = "| " + a.sweep_param + " | status | solves | seconds | force max bw | torque max bw m | joint gap mm | "
+                      "penetration mm | complementarity | sliding mm/contact frame | clearance mm | link dev RMS mm |\n"
+                      "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const Row& r : rows) {
+    char line[512];
+    std::snprintf(line, sizeof line, "| %g | %s | %d | %.1f | %.2g | %.2g | %.2g | %.2g | %.2g | %.2f | %.1f | %.1f |\n",
+                  r.value, r.status.c_str(), r.increments, r.seconds, r.force, r.torque, r.gap, r.pen, r.compl_,
+                  r.sliding, r.clearance, r.dev);
+    table += line;
+  }
+  std::printf("\n%s", table.c_str());
+  const std::string md = out_stem + ".sweep.md";
+  if (std::FILE* f = std::fopen(md.c_str(), "w")) {
+    std::fprintf(f, "# poise edit --sweep %s=%g:%g:%g %s\n\n%s", a.sweep_param.c_str(), a.sweep_from, a.sweep_to,
+                 a.sweep_step, a.input.c_str(), table.c_str());
+    std::fclose(f);
+    std::printf("summary: %s\n", md.c_str());
+  } else {
+    std::fprintf(stderr, "poise: cannot write %s\n", md.c_str());
+    rc = 1;
+  }
+  poise_result_destroy(base);
+  poise_clip_destroy(clip);
+  return rc;
+}
+
+int runTransition(poise_context* ctx, Args a) {
+  if (a.inputs.size() != 2) {
+    printUsage();
+    return 2;
+  }
+  int rc = 0;
+  Args aa = a, ab = a;
+  aa.input = a.inputs[0].path;
+  aa.anim = a.inputs[0].anim;
+  ab.input = a.inputs[1].path;
+  ab.anim = a.inputs[1].anim;
+  poise_clip* ca = load(ctx, aa, rc);
+  if (!ca) return rc;
+  poise_clip* cb = load(ctx, ab, rc);
+  if (!cb) {
+    poise_clip_destroy(ca);
+    return rc;
+  }
+  printSummary(ca);
+  printSummary(cb);
+  poise_transition_def def;
+  poise_transition_def_default(&def);
+  def.a_start = a.inputs[0].start;
+  def.a_end = a.inputs[0].end;
+  def.b_start = a.inputs[1].start;
+  def.b_end = a.inputs[1].end;
+  if (a.gap > 0) def.gap_frames = a.gap;
+  if (a.blend > 0.0) def.blend_steepness = a.blend;
+  if (a.knee >= 0.0) def.edit_weights[POISE_EDIT_WEIGHT_KNEE_DIRECTION] = a.knee;
+  if (a.foot_velocity >= 0.0) def.edit_weights[POISE_EDIT_WEIGHT_FOOT_GROUND_VELOCITY] = a.foot_velocity;
+  if (a.min_foot_sep >= 0.0) def.min_foot_separation_m = a.min_foot_sep;
+  if (a.min_hand_hip >= 0.0) def.min_hand_hip_separation_m = a.min_hand_hip;
+  if (a.max_iterations > 0) def.max_iterations = a.max_iterations;
+  if (!a.schedule.empty()) {
+    def.schedule_count = static_cast<int32_t>(a.schedule.size());
+    for (size_t i = 0; i < a.schedule.size(); ++i) def.schedule[i] = a.schedule[i];
+  }
+  def.max_seconds = a.max_seconds;
+  def.progress = printProgress;
+  def.progress_user_data = &a;
+  poise_result* b_cycle = nullptr;
+  poise_result* b_turn = nullptr;
+  if (a.given_b_heading) {  // a turning copy of B: B's range cleaned as a cycle, heading edited
+    Args bc = ab;
+    bc.cyclic = true;
+    bc.range_start = a.inputs[1].start;
+    bc.range_end = a.inputs[1].end;
+    poise_cleanup_def cdef;
+    fillCleanDef(bc, cdef);
+    std::printf("cleaning B as a cycle, then editing its heading by %g deg per cycle\n", a.b_heading);
+    poise_status s = poise_clip_clean(cb, &cdef, &b_cycle);
+    if (s == POISE_OK) {
+      Args be = bc;
+      be.heading = a.b_heading;
+      poise_edit_def edef;
+      fillEditDef(be, edef);
+      s = poise_result_edit(b_cycle, &edef, &b_turn);
+    }
+    if (!a.quiet) std::fprintf(stderr, "\n");
+    if (s != POISE_OK) {
+      rc = failWith(ctx, s);
+      poise_result_destroy(b_turn);
+      poise_result_destroy(b_cycle);
+      poise_clip_destroy(cb);
+      poise_clip_destroy(ca);
+      return rc;
+    }
+    printResult(b_turn);
+    def.b_result = b_turn;
+  }
+  poise_result* result = nullptr;
+  const poise_status s = poise_clip_transition(ca, cb, &def, &result);
+  if (!a.quiet) std::fprintf(stderr, "\n");
+  if (!result) {
+    rc = failWith(ctx, s);
+  } else {
+    printResult(result);
+    const std::string out = a.output.empty() ? stem(aa.input) + ".transition.glb" : a.output;
+    rc = writeOutputs(ctx, ca, result, a.report.empty() ? stem(out) + ".report.json" : a.report, out, a.rig_skeleton);
+    if (s != POISE_OK) rc = failWith(ctx, s);
+    poise_result_destroy(result);
+  }
+  poise_result_destroy(b_turn);
+  poise_result_destroy(b_cycle);
+  poise_clip_destroy(cb);
+  poise_clip_destroy(ca);
   return rc;
 }
 
@@ -528,7 +894,7 @@ int main(int argc, char** argv) {
   if (argc >= 2 && std::strcmp(argv[1], "batch") == 0) return poise_cli::runBatch(argc, argv, validBatchCleanOptions);
   Args a;
   if (!parse(argc, argv, a) || (a.command != "clean" && a.command != "info" && a.command != "retarget" &&
-                                 a.command != "version")) {
+                                 a.command != "edit" && a.command != "transition" && a.command != "version")) {
     printUsage();
     return 2;
   }
@@ -546,7 +912,11 @@ int main(int argc, char** argv) {
   def.log_level = POISE_LOG_WARNING;
   poise_context* ctx = nullptr;
   if (poise_status s = poise_context_create(&def, &ctx)) return failWith(nullptr, s);
-  const int rc = a.command == "info" ? runInfo(ctx, a) : a.command == "retarget" ? runRetarget(ctx, a) : runClean(ctx, a);
+  const int rc = a.command == "info"         ? runInfo(ctx, a)
+                 : a.command == "retarget"   ? runRetarget(ctx, a)
+                 : a.command == "edit"       ? runEdit(ctx, a)
+                 : a.command == "transition" ? runTransition(ctx, a)
+                                             : runClean(ctx, a);
   poise_context_destroy(ctx);
   return rc;
 }

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "poise/cleanup.hpp"
+#include "poise/edit.hpp"
 #include "poise/motion.hpp"
 #include "poise/validation.hpp"
 #include "poise/rig.hpp"
@@ -36,6 +37,16 @@ struct ReportHeader {
 std::string reportJson(const ReportHeader& header, const Rig& rig, const LinkTrajectory& trajectory,
                        const RetargetQuality& quality);
 
+// What an edit or a transition adds to its report (key "edit").
+struct EditSection {
+  std::string kind;          // "edit" or "transition"
+  EditParameters params;     // edits: as reached (stride and frames resolved)
+  EditParameters base;       // edits: the clip's own stride and frames
+  std::vector<EditIncrement> increments;
+  int gap_frames = 0;        // transitions
+  int frames_a = 0, frames_b = 0;
+};
+
 // Everything a cleanup run reports; the keys of the optimizer issue are fixed.
 struct CleanupReport {
   ReportHeader header;
@@ -47,6 +58,8 @@ struct CleanupReport {
   HandOfGod output_hand_of_god;  // the cleaned motion, same measure
   Deviation deviation;
   RetargetQuality quality;
+  FootMetrics feet;                  // key "feet"
+  const EditSection* edit = nullptr; // key "edit" when set
 };
 
 std::string cleanupReportJson(const CleanupReport& report);

@@ -485,6 +485,8 @@ void CleanupProblem::addEditingObjective(int g_pos, int g_com, int g_ori, int g_
   auto refHeadingNext = [&](int t) { return t + 1 < frames_ ? Yr[t + 1] : rot_ref * Yr[0]; };
   auto headingNext = [&](int t) { return t + 1 < frames_ ? Y[t + 1] : rot * Y[0]; };
 
+  int first_target = 0;
+  while (first_target < frames_ && !hasTarget(first_target)) ++first_target;
   for (int t = 0; t < frames_; ++t) {
     if (!hasTarget(t)) continue;
     std::vector<int> vars;
@@ -508,11 +510,24 @@ void CleanupProblem::addEditingObjective(int g_pos, int g_com, int g_ori, int g_
       }
       nlp_.addCost(std::move(pos), vars, g_pos);
     }
-    // COM height.
+    // COM height; at the first frame with a target also its horizontal position, held at the
+    // start's: the relative terms leave the motion free to slide as a whole otherwise.
     {
-      auto com = std::make_unique<LinearLeastSquaresTerm>(1, 3 * kLinkCount);
-      for (int k = 0; k < kLinkCount; ++k) com->a(0, 3 * k + 1) = rig_.links[k].mass / total;
+      const bool anchor = t == first_target;
+      auto com = std::make_unique<LinearLeastSquaresTerm>(anchor ? 3 : 1, 3 * kLinkCount);
+      const Eigen::Vector3d c0 = init_.com(rig_, t) / L;
+      for (int k = 0; k < kLinkCount; ++k) {
+        com->a(0, 3 * k + 1) = rig_.links[k].mass / total;
+        if (anchor) {
+          com->a(1, 3 * k + 0) = rig_.links[k].mass / total;
+          com->a(2, 3 * k + 2) = rig_.links[k].mass / total;
+        }
+      }
       com->b(0) = cbar.y() / L;
+      if (anchor) {
+        com->b(1) = c0.x();
+        com->b(2) = c0.z();
+      }
       nlp_.addCost(std::move(com), vars, g_com);
     }
     // COM projected along gravity onto the ground, relative to the midpoint of the feet, in the

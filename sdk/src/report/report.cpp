@@ -146,6 +146,31 @@ std::string cleanupReportJson(const CleanupReport& r) {
       .field("com_rms_mm", r.deviation.com_rms_mm)
       .field("orientation_rms_deg", r.deviation.orientation_rms_deg).endObject();
 
+  w.key("feet").beginObject()
+      .field("sliding_mm_per_contact_frame", r.feet.sliding_mm_per_contact_frame)
+      .field("sliding_max_mm", r.feet.sliding_max_mm).field("contact_frames", r.feet.contact_frames)
+      .field("clearance_min_mm", r.feet.clearance_min_mm).endObject();
+  if (r.edit) {
+    const EditSection& e = *r.edit;
+    auto params = [&](const char* key, const EditParameters& p) {
+      w.key(key).beginObject().field("slope_deg", p.slope_deg).field("heading_deg", p.heading_deg)
+          .field("stride_m", p.stride_m).field("frames", p.frames).endObject();
+    };
+    w.key("edit").beginObject().field("kind", e.kind);
+    if (e.kind == "edit") {
+      params("parameters", e.params);
+      params("base", e.base);
+    } else {
+      w.field("gap_frames", e.gap_frames).field("frames_a", e.frames_a).field("frames_b", e.frames_b);
+    }
+    w.key("increments").beginArray();
+    for (const EditIncrement& i : e.increments) {
+      w.beginObject().field("slope_deg", i.params.slope_deg).field("heading_deg", i.params.heading_deg)
+          .field("stride_m", i.params.stride_m).field("frames", i.params.frames).field("iterations", i.iterations)
+          .field("seconds", i.seconds).field("objective", i.objective).field("status", i.status).endObject();
+    }
+    w.endArray().endObject();
+  }
   w.key("contacts").beginArray();
   for (int k = 0; k < contacts; ++k) {
     const ContactPoint& c = rig.contacts[k];
