@@ -553,7 +553,7 @@ POISE_API poise_status poise_result_write_report(const poise_result* result, con
  * continuation in increments of at most the step sizes, each a warm-started solve. */
 typedef struct poise_edit_def {
   uint32_t struct_size;          /* sizeof(poise_edit_def) */
-  int32_t frames;                /* frames per cycle; 0 (default) = the clip's own; else 8..1000 */
+  int32_t frames;                /* frames per cycle; 0 (default) = the clip's own; else 4..1000 */
   double slope_deg;              /* ground slope along the travel, uphill > 0; |.| < 60 */
   double heading_deg;            /* heading change per cycle (left > 0); |.| <= 360 */
   double stride_m;               /* horizontal travel per cycle; 0 (default) = the clip's own */

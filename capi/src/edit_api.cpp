@@ -87,12 +87,6 @@ POISE_API poise_status poise_result_edit(const poise_result* start_handle, const
     if (def && !readDef(def, d, sizeof(poise_edit_def)))
       return structSizeError(ctx, std::string(fn) + ": def", def->struct_size, sizeof d);
     const Result& start = *call.result;
-    if (!start.edit_base || !start.cleanup.physics.cyclic)
-      return fail(ctx, POISE_ERROR_INVALID_ARGUMENT,
-                  std::string(fn) + ": the start result is not cyclic (clean the clip with cyclic = 1 first)");
-    if (!start.cleanup.solved())
-      return fail(ctx, POISE_ERROR_INVALID_ARGUMENT,
-                  std::string(fn) + ": the start result is not solved (" + start.cleanup.status + ")");
     EditOptions o;
     o.solve = start.options;
     o.solve.target_frames.clear();
@@ -106,7 +100,17 @@ POISE_API poise_status poise_result_edit(const poise_result* start_handle, const
     o.heading_step_deg = d.heading_step_deg;
     o.stride_step_m = d.stride_step_m;
     o.frames_step = d.frames_step;
+    for (double v : {d.slope_step_deg, d.heading_step_deg, d.stride_step_m})
+      if (!(v > 0.0) || !std::isfinite(v)) bad(fn, "increment sizes must be positive");
+    if (d.frames_step < 1) bad(fn, "frames_step must be at least 1");
     if (d.schedule_count > 0) o.increment_schedule = scheduleFrom(d.schedule_count, d.schedule, fn);
+    // The parameters are checked first, then the start.
+    if (!start.edit_base || !start.cleanup.physics.cyclic)
+      return fail(ctx, POISE_ERROR_INVALID_ARGUMENT,
+                  std::string(fn) + ": the start result is not cyclic (clean the clip with cyclic = 1 first)");
+    if (!start.cleanup.solved())
+      return fail(ctx, POISE_ERROR_INVALID_ARGUMENT,
+                  std::string(fn) + ": the start result is not solved (" + start.cleanup.status + ")");
     if (ctx) ctx->log(POISE_LOG_INFO, std::string(fn) + ": started");
     EditResult e = editCycle(start.rig, *start.edit_base, start.cleanup, start.edit_params, o,
                              progressFrom(d.progress, d.progress_user_data));

@@ -115,6 +115,15 @@ static void test_abi_layout(void) {
   CHECK(offsetof(poise_result_info, output_hand_of_god_mean_bw) == 464);
   CHECK(offsetof(poise_result_info, ground_shift_m) == 472);
   CHECK(sizeof(poise_solver_step) == 104);
+  CHECK(sizeof(poise_edit_def) == 304);
+  CHECK(offsetof(poise_edit_def, progress) == 256);
+  CHECK(sizeof(poise_transition_def) == 296);
+  CHECK(offsetof(poise_transition_def, b_result) == 40);
+  CHECK(offsetof(poise_transition_def, progress) == 248);
+  CHECK(sizeof(poise_edit_info) == 128);
+  CHECK(offsetof(poise_edit_info, slope_deg) == 32);
+  CHECK(sizeof(poise_edit_increment) == 88);
+  CHECK(offsetof(poise_edit_increment, status) == 56);
 }
 
 static void test_context(void) {
@@ -924,6 +933,135 @@ static void test_cleanup_options_refused(poise_context* ctx) {
 }
 
 /* A tiny solve, read through every result call; then the result's handle rules. */
+/* Editing and transitions: every refusal has its code; nothing here solves to the end (a
+ * cancel from the callback ends the one transition solve at once). */
+static void test_edit_and_transition(poise_context* ctx) {
+  poise_clip* clip = NULL;
+  poise_result* open_result = NULL;
+  poise_result* out = (poise_result*)1;
+  poise_cleanup_def cdef;
+  poise_edit_def def;
+  poise_transition_def tdef;
+  poise_edit_info info;
+  poise_edit_increment inc;
+  int calls = 0;
+
+  CHECK_STATUS(poise_clip_load(ctx, default_clip(), NULL, &clip), POISE_OK);
+  if (!clip) return;
+  poise_edit_def_default(NULL);
+  poise_edit_def_default(&def);
+  CHECK(def.struct_size == sizeof def && def.slope_step_deg == 5.0 && def.heading_step_deg == 10.0);
+  CHECK(def.stride_step_m == 0.05 && def.frames_step == 3 && def.frames == 0 && def.stride_m == 0.0);
+  poise_transition_def_default(NULL);
+  poise_transition_def_default(&tdef);
+  CHECK(tdef.struct_size == sizeof tdef && tdef.gap_frames == 30);
+  CHECK(tdef.edit_weights[POISE_EDIT_WEIGHT_KNEE_DIRECTION] > 0.0 && tdef.min_foot_separation_m > 0.0);
+
+  /* A non-cyclic, unsolved start (cancelled at once). */
+  poise_cleanup_def_default(&cdef);
+  cdef.range_end = 0.1;
+  cdef.progress = cancel_at_first;
+  cdef.progress_user_data = &calls;
+  CHECK_STATUS(poise_clip_clean(clip, &cdef, &open_result), POISE_ERROR_CANCELLED);
+  if (!open_result) {
+    poise_clip_destroy(clip);
+    return;
+  }
+  CHECK_STATUS(poise_result_edit(NULL, &def, &out), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK(out == NULL);
+  CHECK_STATUS(poise_result_edit((const poise_result*)(size_t)0x5550u, &def, &out), POISE_ERROR_INVALID_HANDLE);
+  CHECK_STATUS(poise_result_edit(open_result, &def, NULL), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_STATUS(poise_result_edit(open_result, &def, &out), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_MESSAGE(ctx, "not cyclic");
+  def.struct_size = 4;
+  CHECK_STATUS(poise_result_edit(open_result, &def, &out), POISE_ERROR_STRUCT_SIZE);
+  def.struct_size = sizeof def + 8;
+  CHECK_STATUS(poise_result_edit(open_result, &def, &out), POISE_ERROR_STRUCT_SIZE);
+  poise_edit_def_default(&def);
+  def.slope_deg = strtod("nan", NULL);
+  CHECK_STATUS(poise_result_edit(open_result, &def, &out), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_MESSAGE(ctx, "finite");
+  poise_edit_def_default(&def);
+  def.slope_deg = 80.0;
+  CHECK_STATUS(poise_result_edit(open_result, &def, &out), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_MESSAGE(ctx, "slope");
+  poise_edit_def_default(&def);
+  def.stride_m = -0.5;
+  CHECK_STATUS(poise_result_edit(open_result, &def, &out), POISE_ERROR_INVALID_ARGUMENT);
+  poise_edit_def_default(&def);
+  def.frames = 2;
+  CHECK_STATUS(poise_result_edit(open_result, &def, &out), POISE_ERROR_INVALID_ARGUMENT);
+  poise_edit_def_default(&def);
+  def.heading_step_deg = 0.0;
+  CHECK_STATUS(poise_result_edit(open_result, &def, &out), POISE_ERROR_INVALID_ARGUMENT);
+  poise_edit_def_default(&def);
+  def.edit_weights[POISE_EDIT_WEIGHT_FOOT_GROUND_VELOCITY] = -1.0;
+  CHECK_STATUS(poise_result_edit(open_result, &def, &out), POISE_ERROR_INVALID_ARGUMENT);
+  poise_edit_def_default(&def);
+  def.schedule_count = POISE_MAX_SCHEDULE + 1;
+  CHECK_STATUS(poise_result_edit(open_result, &def, &out), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK(out == NULL);
+
+  /* Every result answers get_edit; a cleanup is kind CLEANUP without increments. */
+  info.struct_size = sizeof info;
+  CHECK_STATUS(poise_result_get_edit(open_result, &info), POISE_OK);
+  CHECK(info.kind == POISE_RESULT_CLEANUP && info.increment_count == 0 && info.frame_count == 7);
+  CHECK(info.gravity[1] < -9.0);
+  CHECK_STATUS(poise_result_get_edit(open_result, NULL), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_STATUS(poise_result_get_edit(NULL, &info), POISE_ERROR_INVALID_ARGUMENT);
+  info.struct_size = sizeof info + 4;
+  CHECK_STATUS(poise_result_get_edit(open_result, &info), POISE_ERROR_STRUCT_SIZE);
+  inc.struct_size = sizeof inc;
+  CHECK_STATUS(poise_result_get_increment(open_result, 0, &inc), POISE_ERROR_OUT_OF_RANGE);
+  CHECK_STATUS(poise_result_get_increment(open_result, -1, &inc), POISE_ERROR_OUT_OF_RANGE);
+  CHECK_STATUS(poise_result_get_increment((const poise_result*)(size_t)0x5550u, 0, &inc), POISE_ERROR_INVALID_HANDLE);
+
+  /* Transitions. */
+  CHECK_STATUS(poise_clip_transition(NULL, clip, &tdef, &out), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_STATUS(poise_clip_transition((poise_clip*)(size_t)0x5550u, clip, &tdef, &out), POISE_ERROR_INVALID_HANDLE);
+  CHECK_STATUS(poise_clip_transition(clip, clip, &tdef, NULL), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_STATUS(poise_clip_transition(clip, NULL, &tdef, &out), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_MESSAGE(ctx, "clip B is NULL");
+  tdef.gap_frames = 0;
+  CHECK_STATUS(poise_clip_transition(clip, clip, &tdef, &out), POISE_ERROR_INVALID_ARGUMENT);
+  poise_transition_def_default(&tdef);
+  tdef.blend_steepness = strtod("nan", NULL);
+  CHECK_STATUS(poise_clip_transition(clip, clip, &tdef, &out), POISE_ERROR_INVALID_ARGUMENT);
+  poise_transition_def_default(&tdef);
+  tdef.min_foot_separation_m = -0.1;
+  CHECK_STATUS(poise_clip_transition(clip, clip, &tdef, &out), POISE_ERROR_INVALID_ARGUMENT);
+  poise_transition_def_default(&tdef);
+  tdef.a_start = 50.0;
+  tdef.a_end = 60.0;
+  CHECK_STATUS(poise_clip_transition(clip, clip, &tdef, &out), POISE_ERROR_INVALID_ARGUMENT);
+  poise_transition_def_default(&tdef);
+  tdef.b_result = (const poise_result*)(size_t)0x5550u;
+  CHECK_STATUS(poise_clip_transition(clip, NULL, &tdef, &out), POISE_ERROR_INVALID_HANDLE);
+  tdef.struct_size = 2;
+  CHECK_STATUS(poise_clip_transition(clip, clip, &tdef, &out), POISE_ERROR_STRUCT_SIZE);
+  CHECK(out == NULL);
+  /* A real one, cancelled at its first iterations: a result of kind TRANSITION. */
+  poise_transition_def_default(&tdef);
+  tdef.a_end = 0.05;
+  tdef.b_start = 0.3;
+  tdef.b_end = 0.35;
+  tdef.gap_frames = 5;
+  tdef.progress = cancel_at_first;
+  calls = 0;
+  tdef.progress_user_data = &calls;
+  CHECK_STATUS(poise_clip_transition(clip, clip, &tdef, &out), POISE_ERROR_CANCELLED);
+  CHECK(out != NULL);
+  if (out) {
+    info.struct_size = sizeof info;
+    CHECK_STATUS(poise_result_get_edit(out, &info), POISE_OK);
+    CHECK(info.kind == POISE_RESULT_TRANSITION && info.gap_frames == 5 && info.frame_count == 4 + 5 + 4);
+    CHECK_STATUS(poise_result_write_report(out, POISE_TEST_OUT "/conformance_transition.json"), POISE_OK);
+    CHECK_STATUS(poise_result_destroy(out), POISE_OK);
+  }
+  CHECK_STATUS(poise_result_destroy(open_result), POISE_OK);
+  CHECK_STATUS(poise_clip_destroy(clip), POISE_OK);
+}
+
 static void test_result_calls(poise_context* ctx) {
   poise_clip* clip = NULL;
   poise_result* result = NULL;
@@ -1083,6 +1221,7 @@ int main(void) {
   test_clip_queries_refuse_bad_arguments(ctx);
   test_cleanup_options_refused(ctx);
   test_result_calls(ctx);
+  test_edit_and_transition(ctx);
   CHECK_STATUS(poise_context_destroy(ctx), POISE_OK);
   test_context_owns_clips();
   test_context_more();

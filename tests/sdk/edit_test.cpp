@@ -32,7 +32,9 @@ LinkTrajectory window(const LinkTrajectory& ref, int first, int count) {
   return w;
 }
 
-// A short cyclic standing cycle of the default clip, cleaned: the start of every edit below.
+// A short standing window of the default clip, cleaned as a cycle that repeats in place
+// (identity offset: a yaw offset would make standing a slow turn about a far centre): the
+// start of every edit below.
 struct Base {
   EditBase base;
   CleanupResult clean;
@@ -42,8 +44,9 @@ const Base& cleanedStandingCycle() {
     const RetargetResult& r = defaultRetarget();
     CleanupOptions o;
     o.physics.cyclic = true;
+    o.offset_from_reference = false;
     Base out;
-    out.clean = cleanup(r.rig, window(r.reference, 0, 9), o);
+    out.clean = cleanup(r.rig, window(r.reference, 0, 6), o);
     out.base.targets = out.clean.reference;
     out.base.offset = out.clean.physics.offset;
     return out;
@@ -233,7 +236,11 @@ TEST(Edit, HeadingEditChangesTheCyclicYawInIncrements) {
 }
 
 TEST(Edit, RefusesBadParameters) {
-  const Base& b = cleanedStandingCycle();
+  // Parameters are checked before any solve: a start that was never solved will do.
+  Base b;
+  b.base.targets = window(defaultRetarget().reference, 0, 6);
+  b.clean.physics.cyclic = true;
+  b.clean.solution.trajectory = b.base.targets;
   const Rig& rig = defaultRetarget().rig;
   auto refused = [&](EditParameters p) {
     EditOptions o;

@@ -187,7 +187,7 @@ bool parse(int argc, char** argv, Args& a) {
                s == "--min-foot-separation" || s == "--min-hand-hip-separation" || s == "--blend" ||
                s == "--b-heading") {
       double x;
-      if (!next(v) || !number(v, x)) return false;
+      if (!next(v) || !number(v, x) || !std::isfinite(x)) return false;  // NaN/inf: bad usage, before any solve
       if (s == "--slope") a.slope = x;
       else if (s == "--heading") a.heading = x;
       else if (s == "--stride") a.stride = x;
@@ -635,6 +635,13 @@ int runEdit(poise_context* ctx, Args a) {
     return 2;
   }
   a.cyclic = true;
+  // The library refuses these too, but only after the cleanup the edit starts from.
+  if (std::abs(a.slope) >= 60.0 || std::abs(a.heading) > 360.0 || a.stride < 0.0 || a.stride > 5.0 ||
+      (a.frames != 0 && (a.frames < 4 || a.frames > 1000))) {
+    std::fprintf(stderr, "poise: edit parameters out of range (|slope| < 60 deg, |heading| <= 360 deg, stride 0..5 m, "
+                         "frames 4..1000)\n");
+    return 2;
+  }
   const std::string out_stem = a.output.empty() ? stem(a.input) + ".edit" : a.output.substr(0, a.output.rfind(".glb") == std::string::npos ? a.output.size() : a.output.rfind(".glb"));
   int rc = 0;
   poise_clip* clip = load(ctx, a, rc);

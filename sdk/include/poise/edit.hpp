@@ -65,7 +65,7 @@ struct EditResult {
 EditParameters baseParameters(const EditBase& base);
 // Cyclic offset and gravity for a set of parameters. Throws Error(InvalidArgument) for
 // parameters outside what an edit can represent (non-finite, |slope| >= 60 deg, stride <= 0
-// or > 5 m, frames < 8 or > 1000).
+// or > 5 m, frames < 4 or > 1000).
 CyclicOffset editedOffset(const EditBase& base, const EditParameters& p);
 Eigen::Vector3d editedGravity(const EditBase& base, const EditParameters& p);
 void validateEditParameters(const EditParameters& p);

@@ -56,7 +56,7 @@ void validateEditParameters(const EditParameters& p) {
   if (std::abs(p.slope_deg) >= 60.0) bad("edit: slope must lie within (-60, 60) degrees");
   if (std::abs(p.heading_deg) > 360.0) bad("edit: heading change per cycle must lie within [-360, 360] degrees");
   if (p.stride_m < 0.0 || p.stride_m > 5.0) bad("edit: stride must be 0 (the clip's own) or in (0, 5] m");
-  if (p.frames != 0 && (p.frames < 8 || p.frames > 1000)) bad("edit: frames per cycle must be 0 or in [8, 1000]");
+  if (p.frames != 0 && (p.frames < 4 || p.frames > 1000)) bad("edit: frames per cycle must be 0 or in [4, 1000]");
 }
 
 EditParameters baseParameters(const EditBase& base) {

@@ -1,0 +1,22 @@
+# `poise edit` and `poise transition`: bad usage is exit code 2, bad values a clear error
+# (exit 1) before any solve, never a crash.
+function(expect_rc want)
+  execute_process(COMMAND ${POISE} ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL ${want})
+    message(FATAL_ERROR "poise ${ARGN}: exit ${rc}, expected ${want}: ${out} ${err}")
+  endif()
+  set(last_err "${err}" PARENT_SCOPE)
+endfunction()
+
+expect_rc(2 edit)                                             # no input
+expect_rc(2 edit ${CLIP} --sweep bogus=1:2:1)                 # unknown sweep parameter
+expect_rc(2 edit ${CLIP} --sweep slope=5:1:1)                 # empty range
+expect_rc(2 edit ${CLIP} --sweep slope=0:10:0)                # zero step
+expect_rc(2 edit ${CLIP} --slope)                             # missing value
+expect_rc(2 edit ${CLIP} --frames 2.5)                        # not an integer
+expect_rc(2 transition ${CLIP})                               # one input
+expect_rc(2 transition ${CLIP} --gap x ${CLIP})
+expect_rc(2 edit ${CLIP} --slope nan)                        # not finite
+expect_rc(2 edit ${CLIP} --heading inf)
+expect_rc(2 edit ${CLIP} --slope 75)                         # out of range
+expect_rc(2 edit ${CLIP} --frames 2)
