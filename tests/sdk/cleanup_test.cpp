@@ -12,25 +12,15 @@
 #include "poise/importers/import.hpp"
 #include "poise/importers/retarget.hpp"
 #include "poise/validation.hpp"
+#include "sdk/default_retarget.hpp"
 #include "test_paths.hpp"
 
 using namespace poise;
 
 namespace {
 
-const RetargetResult& defaultRetarget() {
-  static const RetargetResult r = [] {
-    SourceClip clip = importClip(defaultClip());
-    return retarget(clip, detectBoneMap(clip.skeleton));
-  }();
-  return r;
-}
-
-LinkTrajectory window(const LinkTrajectory& ref, int first, int count) {
-  LinkTrajectory w(count, ref.dt());
-  for (int t = 0; t < count; ++t) w.setFrame(t, ref.frame(first + t));
-  return w;
-}
+using poise::test_clips::defaultRetarget;
+using poise::test_clips::window;
 
 void checkWholeProblem(const CleanupOptions& o) {
   const RetargetResult& r = defaultRetarget();

@@ -12,25 +12,15 @@
 #include "poise/importers/import.hpp"
 #include "poise/importers/retarget.hpp"
 #include "poise/validation.hpp"
+#include "sdk/default_retarget.hpp"
 #include "test_paths.hpp"
 
 using namespace poise;
 
 namespace {
 
-const RetargetResult& defaultRetarget() {
-  static const RetargetResult r = [] {
-    SourceClip clip = importClip(defaultClip());
-    return retarget(clip, detectBoneMap(clip.skeleton));
-  }();
-  return r;
-}
-
-LinkTrajectory window(const LinkTrajectory& ref, int first, int count) {
-  LinkTrajectory w(count, ref.dt());
-  for (int t = 0; t < count; ++t) w.setFrame(t, ref.frame(first + t));
-  return w;
-}
+using poise::test_clips::defaultRetarget;
+using poise::test_clips::window;
 
 // A short standing window of the default clip, cleaned as a cycle that repeats in place
 // (identity offset: a yaw offset would make standing a slow turn about a far centre): the
@@ -216,14 +206,16 @@ TEST(Edit, HeadingEditChangesTheCyclicYawInIncrements) {
   const Base& b = cleanedStandingCycle();
   ASSERT_TRUE(b.clean.solved()) << b.clean.message;
   const Rig& rig = defaultRetarget().rig;
+  // 10 degrees per 0.1 s cycle is already a brisk turn on the spot: in two increments.
   EditOptions o;
-  o.target.heading_deg = 20.0;
+  o.target.heading_deg = 10.0;
+  o.heading_step_deg = 5.0;
   const EditResult e = editCycle(rig, b.base, b.clean, EditParameters{}, o);
   printIncrements(e);
   EXPECT_EQ(e.result.status, "solved") << e.result.message;
-  ASSERT_EQ(e.increments.size(), 2u);  // 10 degrees each
-  EXPECT_NEAR(e.increments[0].params.heading_deg, 10.0, 1e-9);
-  EXPECT_NEAR((e.result.physics.offset.yaw - b.clean.physics.offset.yaw) * 180.0 / M_PI, 20.0, 1e-9);
+  ASSERT_EQ(e.increments.size(), 2u);  // 5 degrees each
+  EXPECT_NEAR(e.increments[0].params.heading_deg, 5.0, 1e-9);
+  EXPECT_NEAR((e.result.physics.offset.yaw - b.clean.physics.offset.yaw) * 180.0 / M_PI, 10.0, 1e-9);
   expectValid(rig, e.result);
   // The motion really turns: the pelvis's facing at the end of the cycle differs from its start
   // by about the edit plus the clip's own turn.
@@ -232,7 +224,7 @@ TEST(Edit, HeadingEditChangesTheCyclicYawInIncrements) {
     return std::atan2(f.x(), f.z());
   };
   const int T = e.result.solution.trajectory.frames();
-  EXPECT_GT(std::remainder(facing(T - 1) - facing(0), 2 * M_PI) * 180.0 / M_PI, 8.0);
+  EXPECT_GT(std::remainder(facing(T - 1) - facing(0), 2 * M_PI) * 180.0 / M_PI, 4.0);
 }
 
 TEST(Edit, RefusesBadParameters) {

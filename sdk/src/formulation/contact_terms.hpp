@@ -9,6 +9,16 @@
 
 namespace poise::formulation {
 
+// Velocity (x_t - map(x_prev)) / dt of a body point b, from p_t, q_t, p_prev, q_prev (x[0..13]);
+// `now` receives x_t.
+template <class T>
+V3<T> cornerVelocity(const T* x, const Eigen::Vector3d& corner, double inv_dt, const FrameMap& prev, V3<T>& now) {
+  const V3<T> b = constant<T>(corner);
+  now = load3(x) + rotate(load4(x + 3), b);
+  const V3<T> before = prev.position(load3(x + 7) + rotate(load4(x + 10), b));
+  return scale(inv_dt, now - before);
+}
+
 // -(p + R(q) b)_y. Inputs: p, q (7).
 struct NegativeCornerHeight {
   Eigen::Vector3d corner;
@@ -26,10 +36,8 @@ struct NegativeCornerSlip {
   FrameMap prev;
   template <class T>
   void operator()(const T* x, T* out) const {
-    const V3<T> b = constant<T>(corner);
-    const V3<T> now = load3(x) + rotate(load4(x + 3), b);
-    const V3<T> before = prev.position(load3(x + 7) + rotate(load4(x + 10), b));
-    const V3<T> v = scale(inv_dt, now - before);
+    V3<T> now;
+    const V3<T> v = cornerVelocity(x, corner, inv_dt, prev, now);
     out[0] = -v.x;
     out[1] = v.x;
     out[2] = -v.z;

@@ -4,6 +4,7 @@
 // position and COM-over-feet terms are linear least squares and are built directly in
 // cleanup_problem.cpp.
 #pragma once
+#include "formulation/contact_terms.hpp"
 #include "formulation/quat.hpp"
 #include "nlp/jet.hpp"
 
@@ -87,10 +88,8 @@ struct FootGroundVelocity {
   FrameMap prev;
   template <class T>
   void operator()(const T* x, T* out) const {
-    const V3<T> b = constant<T>(corner);
-    const V3<T> now = load3(x) + rotate(load4(x + 3), b);
-    const V3<T> before = prev.position(load3(x + 7) + rotate(load4(x + 10), b));
-    const V3<T> v = scale(inv_dt, now - before);
+    V3<T> now;
+    const V3<T> v = cornerVelocity(x, corner, inv_dt, prev, now);
     if (nlp::scalar(now.y) >= height) {
       out[0] = T(0.0);
       return;
