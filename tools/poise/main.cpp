@@ -606,12 +606,9 @@ int runClean(poise_context* ctx, Args a) {
   return rc;
 }
 
-void fillEditDef(const Args& a, poise_edit_def& def) {
-  poise_edit_def_default(&def);
-  def.slope_deg = a.slope;
-  def.heading_deg = a.heading;
-  def.stride_m = a.stride;
-  def.frames = a.frames;
+// The options poise_edit_def and poise_transition_def share.
+template <class Def>
+void applyEditArgs(const Args& a, Def& def) {
   if (a.knee >= 0.0) def.edit_weights[POISE_EDIT_WEIGHT_KNEE_DIRECTION] = a.knee;
   if (a.foot_velocity >= 0.0) def.edit_weights[POISE_EDIT_WEIGHT_FOOT_GROUND_VELOCITY] = a.foot_velocity;
   if (a.min_foot_sep >= 0.0) def.min_foot_separation_m = a.min_foot_sep;
@@ -620,6 +617,15 @@ void fillEditDef(const Args& a, poise_edit_def& def) {
   def.max_seconds = a.max_seconds;
   def.progress = printProgress;
   def.progress_user_data = const_cast<Args*>(&a);
+}
+
+void fillEditDef(const Args& a, poise_edit_def& def) {
+  poise_edit_def_default(&def);
+  def.slope_deg = a.slope;
+  def.heading_deg = a.heading;
+  def.stride_m = a.stride;
+  def.frames = a.frames;
+  applyEditArgs(a, def);
 }
 
 // The name of one sweep value's files: OUT.slope-5, OUT.stride1.25, OUT.frames40.
@@ -813,18 +819,11 @@ int runTransition(poise_context* ctx, Args a) {
   def.b_end = a.inputs[1].end;
   if (a.gap > 0) def.gap_frames = a.gap;
   if (a.blend > 0.0) def.blend_steepness = a.blend;
-  if (a.knee >= 0.0) def.edit_weights[POISE_EDIT_WEIGHT_KNEE_DIRECTION] = a.knee;
-  if (a.foot_velocity >= 0.0) def.edit_weights[POISE_EDIT_WEIGHT_FOOT_GROUND_VELOCITY] = a.foot_velocity;
-  if (a.min_foot_sep >= 0.0) def.min_foot_separation_m = a.min_foot_sep;
-  if (a.min_hand_hip >= 0.0) def.min_hand_hip_separation_m = a.min_hand_hip;
-  if (a.max_iterations > 0) def.max_iterations = a.max_iterations;
+  applyEditArgs(a, def);
   if (!a.schedule.empty()) {
     def.schedule_count = static_cast<int32_t>(a.schedule.size());
     for (size_t i = 0; i < a.schedule.size(); ++i) def.schedule[i] = a.schedule[i];
   }
-  def.max_seconds = a.max_seconds;
-  def.progress = printProgress;
-  def.progress_user_data = &a;
   poise_result* b_cycle = nullptr;
   poise_result* b_turn = nullptr;
   if (a.given_b_heading) {  // a turning copy of B: B's range cleaned as a cycle, heading edited
