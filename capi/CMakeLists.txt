@@ -9,6 +9,7 @@ add_library(poise_shared SHARED
   src/cleanup_api.cpp
   src/validate_api.cpp
   src/html_api.cpp
+  src/edit_api.cpp
   src/capi_objects.cpp
   src/handle_registry.cpp
 )

@@ -14,6 +14,7 @@ add_library(poise_sdk STATIC
   src/validation/deviation.cpp
   src/validation/bullet_ragdoll.cpp
   src/validation/ragdoll_playback.cpp
+  src/validation/foot_metrics.cpp
   src/report/json_writer.cpp
   src/report/report.cpp
   src/report/html_report.cpp
@@ -24,6 +25,7 @@ add_library(poise_sdk STATIC
   src/formulation/scaling.cpp
   src/solver/ipopt_adapter.cpp
   src/solver/cleanup.cpp
+  src/solver/edit.cpp
   src/solver/blas_kernel.cpp
 )
 target_include_directories(poise_sdk

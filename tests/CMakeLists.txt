@@ -13,6 +13,7 @@ add_executable(poise_tests
   sdk/html_report_test.cpp
   sdk/formulation_test.cpp
   sdk/cleanup_test.cpp
+  sdk/edit_test.cpp
   sdk/validation_test.cpp
   sdk/nnls_test.cpp
   sdk/ragdoll_test.cpp
@@ -115,6 +116,10 @@ elseif(NOT POISE_SANITIZE)
 endif()
 
 # The command-line tool on import, bone maps, export and bad input.
+add_test(NAME cli.edit_errors
+  COMMAND ${CMAKE_COMMAND} -DPOISE=$<TARGET_FILE:poise_cli> -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/edit_errors.cmake)
+
 add_test(NAME cli.importers_and_export
   COMMAND ${CMAKE_COMMAND} -DPOISE=$<TARGET_FILE:poise_cli> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_importers
           -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh

@@ -14,6 +14,8 @@
 #include "poise/report.hpp"
 #include "poise/error.hpp"
 #include "poise/cleanup.hpp"
+#include "poise/edit.hpp"
+#include "poise/report.hpp"
 #include "poise/importers/retarget.hpp"
 #include "poise/importers/source_scene.hpp"
 #include "poise/validation.hpp"
@@ -68,9 +70,19 @@ struct Result {
   Deviation deviation;
   Rig rig;
   int contacts = 0;
-  ReportHeader header;         // for rebuilding the report
-  RetargetQuality quality;
-  std::optional<RagdollValidation> ragdoll;  // after poise_result_validate
+  // Editing and synthesis (poise_result_edit, poise_clip_transition).
+  int32_t kind = POISE_RESULT_CLEANUP;
+  CleanupOptions options;                      // what the solve used (an edit continues with it)
+  std::shared_ptr<const EditBase> edit_base;   // cyclic results: the unedited cycle
+  EditParameters edit_params;                  // as reached (cleanup: all zero)
+  EditParameters edit_base_params;             // the clip's own stride and frames
+  std::vector<EditIncrement> increments;
+  FootMetrics feet;
+  int gap_frames = 0;
+  std::string source_path, animation, bone_map, unit_name;  // for the reports of later edits
+  double unit_scale = 1.0, ground_offset_m = 0.0, retarget_rms_mm = 0.0;
+  std::optional<EditSection> edit_section;     // the report's "edit", kept for rebuilds
+  std::optional<RagdollValidation> ragdoll;    // after poise_result_validate: "bullet"
 };
 
 // A handle looked up for one call: the object and its context, kept alive for the call.
@@ -89,8 +101,18 @@ poise_status openResult(const poise_result* handle, const char* fn, ResultCall& 
 poise_status openClip(const poise_clip* handle, const char* fn, ClipCall& call);
 poise_status openContext(poise_context* handle, const char* fn, std::shared_ptr<Context>& ctx);
 
-// Rebuilds result.report_json from its parts (after a validation adds the "bullet" section).
+// Frames start..end s of a reference (end <= start: all of it); bad ranges throw naming fn.
+LinkTrajectory cutRange(const LinkTrajectory& ref, double start, double end, const char* fn);
+
+// Validation, foot metrics and the JSON report of a filled result (cleanup, edit or
+// transition); its header fields (source_path...) come from setSource.
+void setSource(Result& result, const Clip& clip);
+void completeResult(Result& result, const EditSection* edit);
+// Rebuilds result.report_json from its parts (completeResult's last step; again after a
+// validation adds the "bullet" section).
 void rebuildReport(Result& result);
+// Registers the result's handle into *out and returns the status its solve deserves.
+poise_status registerResult(const std::shared_ptr<Result>& result, Context* ctx, const char* fn, poise_result** out);
 
 poise_status toStatus(ErrorCode code);
 

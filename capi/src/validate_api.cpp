@@ -156,16 +156,19 @@ POISE_API poise_status poise_result_load_report(poise_context* handle, const cha
     auto result = std::make_shared<Result>();
     result->rig = std::move(loaded.rig);
     result->cleanup = std::move(loaded.result);
-    result->header = loaded.header;
-    result->quality.rms_mm = loaded.retarget_rms_mm;
-    const CleanupResult& res = result->cleanup;
-    // The independent check, recomputed from what the report holds rather than trusted.
-    result->residuals = checkResiduals(result->rig, res.solution, res.physics);
-    result->input_hand_of_god = handOfGod(result->rig, res.reference, res.physics);
-    result->output_hand_of_god = handOfGod(result->rig, res.solution.trajectory, res.physics);
-    result->deviation = deviationFrom(result->rig, res.solution.trajectory, res.reference);
-    result->contacts = static_cast<int>(result->rig.contacts.size());
-    rebuildReport(*result);
+    result->source_path = loaded.header.source_path;
+    result->animation = loaded.header.animation;
+    result->bone_map = loaded.header.bone_map;
+    result->unit_name = loaded.header.unit_name;
+    result->unit_scale = loaded.header.unit_scale;
+    result->ground_offset_m = loaded.header.ground_offset_m;
+    result->retarget_rms_mm = loaded.retarget_rms_mm;
+    result->options.method =
+        loaded.header.method == "relaxation" ? ComplementarityMethod::Relaxation : ComplementarityMethod::ExactPenalty;
+    result->options.physics = result->cleanup.physics;
+    // The independent check, foot metrics and the report recomputed from what the file holds
+    // rather than trusted.
+    completeResult(*result, nullptr);
     result->context = ctx->id;
     result->id = HandleRegistry::instance().add(HandleKind::Result, result, ctx->id);
     *out = reinterpret_cast<poise_result*>(result->id);

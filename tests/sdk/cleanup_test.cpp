@@ -12,12 +12,15 @@
 #include "poise/importers/import.hpp"
 #include "poise/importers/retarget.hpp"
 #include "poise/validation.hpp"
-#include "default_motion.hpp"
+#include "sdk/default_retarget.hpp"
 #include "test_paths.hpp"
 
 using namespace poise;
 
 namespace {
+
+using poise::test_clips::defaultRetarget;
+using poise::test_clips::window;
 
 void checkWholeProblem(const CleanupOptions& o) {
   const RetargetResult& r = defaultRetarget();

@@ -12,11 +12,13 @@
 #include "poise/importers/import.hpp"
 #include "poise/importers/retarget.hpp"
 #include "poise/ragdoll.hpp"
-#include "default_motion.hpp"
+#include "sdk/default_retarget.hpp"
 #include "test_paths.hpp"
 #include "validation/bullet_ragdoll.hpp"
 
 using namespace poise;
+using poise::test_clips::defaultRetarget;
+using poise::test_clips::window;
 using validation::BulletRagdoll;
 using validation::RagdollState;
 
