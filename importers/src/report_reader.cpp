@@ -169,6 +169,23 @@ LoadedCleanup readCleanupReport(const std::string& path) {
     res.total_seconds += step.seconds;
   }
 
+  const JsonValue& solver = doc["solver"];
+  if (solver.has("scaling")) {
+    const JsonValue& sc = solver["scaling"];
+    res.scaling.enabled = sc["enabled"].boolean(true);
+    res.scaling.mass_kg = sc["mass_kg"].number(1.0);
+    res.scaling.length_m = sc["length_m"].number(1.0);
+    res.scaling.time_s = sc["time_s"].number(1.0);
+  }
+  if (solver.has("size")) {
+    const JsonValue& sz = solver["size"];
+    res.size.variables = static_cast<int>(sz["variables"].number());
+    res.size.constraints = static_cast<int>(sz["constraints"].number());
+    res.size.jacobian_nonzeros = static_cast<int>(sz["jacobian_nonzeros"].number());
+    res.size.hessian_nonzeros = static_cast<int>(sz["hessian_nonzeros"].number());
+  }
+  res.blas_kernel = solver["blas_kernel"].string();
+
   const JsonValue& traj = in.need(doc, "trajectory");
   Solution& sol = res.solution;
   sol.trajectory = in.poses(traj, "trajectory");

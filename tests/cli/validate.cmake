@@ -44,6 +44,17 @@ string(JSON ff_rms2 GET "${json2}" bullet cleaned_ff tracking_rms_mm)
 if(NOT ff_rms2 LESS 2.0 OR NOT ff_rms2 LESS in_rms)
   message(FATAL_ERROR "the report read back plays differently: ${ff_rms} vs ${ff_rms2} mm")
 endif()
+# The page of a validated report carries the tracking (the viewer draws it).
+execute_process(COMMAND ${POISE} validate ${OUT}/short.json --cycles 2 --report ${OUT}/again.json --html ${OUT}/short.html
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(EXISTS ${OUT}/short.html)
+  file(READ ${OUT}/short.html page)
+  if(NOT rc EQUAL 0 OR NOT page MATCHES "\"bullet\":" OR NOT page MATCHES "cleaned_ff")
+    message(FATAL_ERROR "validate --html: rc=${rc}, no bullet section in the page: ${out} ${err}")
+  endif()
+elseif(NOT err MATCHES "POISE_ERROR_UNAVAILABLE")  # a build without three.js says so
+  message(FATAL_ERROR "validate --html wrote no page (${rc}): ${out} ${err}")
+endif()
 execute_process(COMMAND ${POISE} validate ${OUT}/short.json --report ${OUT}/short.json
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(rc EQUAL 0)

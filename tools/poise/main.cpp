@@ -908,7 +908,7 @@ int runTransition(poise_context* ctx, Args a) {
 // other file is imported and its raw retargeted input played, PD only.
 int runValidate(poise_context* ctx, const Args& a) {
   const std::string ext = a.input.size() >= 5 ? a.input.substr(a.input.size() - 5) : std::string();
-  if (ext == ".json" || ext == ".JSON") return poise_cli::validateReport(ctx, a.input, a.report, a.ragdoll);
+  if (ext == ".json" || ext == ".JSON") return poise_cli::validateReport(ctx, a.input, a.report, a.ragdoll, a.html);
   int rc = 0;
   poise_clip* clip = load(ctx, a, rc);
   if (!clip) return rc;

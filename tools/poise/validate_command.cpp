@@ -6,12 +6,14 @@ namespace poise_cli {
 
 const char* const kValidateUsage =
     "  validate FILE_OR_REPORT [--anim NAME|INDEX] [--map MAP.json] [--mass KG] [--report R.json]\n"
+    "        [--html OUT.html]\n"
     "        [--cycles N] [--substeps N] [--pd-hz F] [--no-self-collision]\n"
     "        play a motion on a Bullet ragdoll (floating pelvis, joint motors, nothing on the\n"
     "        root) and print its tracking error, root drift and whether it fell. A cleanup report\n"
     "        (R.json from `poise clean`): the cleaned motion with and without its joint torques\n"
     "        as feedforward and the raw input, written with a \"bullet\" section to --report\n"
-    "        (default <name>.validated.json); a motion file: its raw retargeted input, PD only.\n"
+    "        (default <name>.validated.json; --html: its page, with the tracking); a motion\n"
+    "        file: its raw retargeted input, PD only.\n"
     "        Exit 1 when the cleaned motion with feedforward fell. `clean --validate` (same\n"
     "        options) adds the section to the clean's report.\n";
 
@@ -51,7 +53,7 @@ int validateResult(poise_context* ctx, poise_result* result, const RagdollFlags&
 }
 
 int validateReport(poise_context* ctx, const std::string& path, const std::string& out_report,
-                   const RagdollFlags& flags) {
+                   const RagdollFlags& flags, const std::string& html) {
   poise_result* result = nullptr;
   if (poise_status s = poise_result_load_report(ctx, path.c_str(), &result)) {
     std::fprintf(stderr, "poise: %s (%s)\n", poise_last_error(ctx), poise_status_name(s));
@@ -71,6 +73,17 @@ int validateReport(poise_context* ctx, const std::string& path, const std::strin
     rc = 1;
   } else {
     std::printf("report: %s\n", out.c_str());
+  }
+  if (!html.empty()) {
+    if (html == path || html == out) {
+      std::fprintf(stderr, "poise: --html must name a file of its own\n");
+      rc = 1;
+    } else if (poise_status s = poise_result_write_html(result, html.c_str(), nullptr)) {
+      std::fprintf(stderr, "poise: %s (%s)\n", poise_last_error(ctx), poise_status_name(s));
+      rc = 1;
+    } else {
+      std::printf("html: %s\n", html.c_str());
+    }
   }
   poise_result_destroy(result);
   return rc;

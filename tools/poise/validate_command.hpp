@@ -23,8 +23,10 @@ void printValidation(const poise_validation_info& info);
 // `poise validate REPORT.json`: a cleanup report read back and validated; the report is
 // rewritten with its "bullet" section at `out_report` (default: REPORT itself is left alone and
 // <stem>.validated.json is written beside it).
+// `html`, when not empty, also gets the HTML page of the validated result (rig boxes: a
+// report does not carry the source character).
 int validateReport(poise_context* ctx, const std::string& path, const std::string& out_report,
-                   const RagdollFlags& flags);
+                   const RagdollFlags& flags, const std::string& html);
 
 extern const char* const kValidateUsage;
 

@@ -32,10 +32,11 @@ function withBulletKey(page, copy) {
     tracking_rms_mm: 10 * scale, tracking_max_mm: 25 * scale, root_drift_m: 0.01 * scale, fell,
     fell_at_s: fell ? 0.5 : null, error_mm: Array.from({ length: frames }, (_, t) => scale * (5 + t)),
   });
+  const had = Boolean(data.report.bullet);
   data.report.bullet = { cleaned_ff: run(1, false), cleaned_pd: run(0.5, false), input_pd: run(4, true) };
   const json = JSON.stringify(data).replace(/<\//g, '<\\/');
   fs.writeFileSync(copy, html.slice(0, start) + json + html.slice(end));
-  return copy;
+  return { copy, had };
 }
 
 async function main() {
@@ -126,7 +127,8 @@ async function main() {
 
     // The Bullet playback's key (issue 5), when a report carries it: a plot and a table more,
     // still no error. Checked on a copy of the page with the key added to its data.
-    const bulletPage = withBulletKey(report, path.join(outDir, 'report-with-bullet.html'));
+    // A page validated already (`--validate`) has the plot: the copy then replaces its data.
+    const { copy: bulletPage, had: hadBullet } = withBulletKey(report, path.join(outDir, 'report-with-bullet.html'));
     errors.length = 0;
     await page.goto(pathToFileURL(bulletPage).href);
     await page.waitForFunction(() => window.poiseViewer && window.poiseViewer.ready, null, { timeout: 60000 });
@@ -135,7 +137,8 @@ async function main() {
       const h = [...document.querySelectorAll('#tables h2')].find((e) => e.textContent === 'Bullet ragdoll playback');
       return h ? [...h.nextElementSibling.querySelectorAll('td:first-child')].map((td) => td.textContent) : [];
     });
-    if (bulletPlots !== plots + 1) fail(`bullet: ${bulletPlots} plots, want ${plots + 1}`);
+    const wantPlots = hadBullet ? plots : plots + 1;
+    if (bulletPlots !== wantPlots) fail(`bullet: ${bulletPlots} plots, want ${wantPlots}`);
     if (bulletRuns.join() !== 'cleaned_ff,cleaned_pd,input_pd') fail(`bullet table rows: ${bulletRuns.join()}`);
     for (const e of errors) fail('with bullet: ' + e);
     if (!process.exitCode) console.log(`bullet key: a tracking plot and a table of ${bulletRuns.join(', ')}`);

@@ -167,7 +167,7 @@ table('Continuation steps (chapter Tables 4.7.2-4.7.3)', ['step', 'param', 'iter
   s.complementarity_max, s.ipopt_status]));
 if (bullet) {
   table('Bullet ragdoll playback', ['run', 'tracking RMS (mm)', 'tracking max (mm)', 'root drift (m)', 'fell', 'fell at (s)'],
-    Object.entries(bullet).filter(([, b]) => b && typeof b === 'object')
+    Object.entries(bullet).filter(([, b]) => b && Array.isArray(b.error_mm))  // the runs, not "options"
       .map(([name, b]) => [name, b.tracking_rms_mm, b.tracking_max_mm, b.root_drift_m, b.fell, b.fell_at_s]));
 }
 const src = report.source || {};
