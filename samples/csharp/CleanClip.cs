@@ -18,6 +18,8 @@ static class CleanClip {
     {"poise_link_info", typeof(LinkInfo)}, {"poise_contact_info", typeof(ContactInfo)},
     {"poise_progress", typeof(Progress)}, {"poise_cleanup_def", typeof(CleanupDef)},
     {"poise_result_info", typeof(ResultInfo)}, {"poise_solver_step", typeof(SolverStep)},
+    {"poise_validate_def", typeof(ValidateDef)}, {"poise_ragdoll_run", typeof(RagdollRun)},
+    {"poise_validation_info", typeof(ValidationInfo)},
   };
 
   static int CheckLayouts(string path) {
@@ -120,6 +122,23 @@ static class CleanClip {
                    c.Length == info.frame_count * rig.contact_count * 4;
       if (!sizes || progressCalls != info.total_iterations + info.step_count) {
         Console.Error.WriteLine("unexpected result sizes or progress call count");
+        return 1;
+      }
+
+      // The result on the Bullet ragdoll: with its torques, without, and the raw input.
+      var vdef = new ValidateDef();
+      Native.poise_validate_def_default(ref vdef);
+      vdef.cycles = 1;
+      var vinfo = new ValidationInfo { struct_size = (uint)Marshal.SizeOf(typeof(ValidationInfo)) };
+      Check(Native.poise_result_validate(result, ref vdef, ref vinfo), ctx, "poise_result_validate");
+      RagdollRun ff = vinfo.runs[Ragdoll.CleanedFeedforward], raw = vinfo.runs[Ragdoll.InputPd];
+      UIntPtr frames;
+      Native.poise_result_get_tracking_curve(result, Ragdoll.CleanedFeedforward, null, UIntPtr.Zero, out frames);
+      Console.WriteLine("ragdoll: cleaned with feedforward " + ff.tracking_rms_mm.ToString("F2") + " mm RMS over " +
+                        frames + " frames (fell " + ff.fell + "), raw input " + raw.tracking_rms_mm.ToString("F2") +
+                        " mm RMS");
+      if (ff.played != 1 || ff.feedforward != 1 || (ulong)frames != (ulong)ff.frames || ff.frames < 1) {
+        Console.Error.WriteLine("unexpected validation info");
         return 1;
       }
       return solve == Status.Ok ? 0 : 1;

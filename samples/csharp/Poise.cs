@@ -139,6 +139,31 @@ public struct SolverStep {
   [MarshalAs(UnmanagedType.ByValTStr, SizeConst = 48)] public string solver_status;
 }
 
+// Ragdoll validation (poise_result_validate): run indices of ValidationInfo.runs.
+public static class Ragdoll {
+  public const int CleanedFeedforward = 0, CleanedPd = 1, InputPd = 2;
+}
+
+[StructLayout(LayoutKind.Sequential)]
+public struct ValidateDef {
+  public uint struct_size;
+  public int substeps, cycles, self_collision, solver_iterations, reserved;
+  public double pd_frequency_hz, pd_damping_ratio;
+}
+
+[StructLayout(LayoutKind.Sequential)]
+public struct RagdollRun {
+  public int played, feedforward, frames, fell;
+  public double fell_at_s, tracking_rms_mm, tracking_max_mm, root_drift_m;
+}
+
+[StructLayout(LayoutKind.Sequential)]
+public struct ValidationInfo {
+  public uint struct_size;
+  public int reserved;
+  [MarshalAs(UnmanagedType.ByValArray, SizeConst = 3)] public RagdollRun[] runs;
+}
+
 public static class Native {
   const string Lib = "poise";  // libpoise.so on Linux, poise.dll on Windows
   const CallingConvention C = CallingConvention.Cdecl;
@@ -200,6 +225,19 @@ public static class Native {
   [DllImport(Lib, CallingConvention = C)]
   public static extern int poise_result_write_html(IntPtr result, [MarshalAs(UnmanagedType.LPStr)] string path,
                                                    IntPtr def);
+
+  // Bullet ragdoll playback of a result (def may be IntPtr.Zero through the second overload).
+  [DllImport(Lib, CallingConvention = C)] public static extern void poise_validate_def_default(ref ValidateDef def);
+  [DllImport(Lib, CallingConvention = C)]
+  public static extern int poise_result_validate(IntPtr result, ref ValidateDef def, ref ValidationInfo info);
+  [DllImport(Lib, CallingConvention = C)]
+  public static extern int poise_clip_validate(IntPtr clip, ref ValidateDef def, ref ValidationInfo info);
+  [DllImport(Lib, CallingConvention = C)]
+  public static extern int poise_result_get_tracking_curve(IntPtr result, int run, double[] buffer, UIntPtr capacity,
+                                                           out UIntPtr required);
+  [DllImport(Lib, CallingConvention = C)]
+  public static extern int poise_result_load_report(IntPtr ctx, [MarshalAs(UnmanagedType.LPStr)] string path,
+                                                    out IntPtr result);
 
   // Copies a library string at once (its pointer is valid only as long as the header says).
   public static string Str(IntPtr p) { return p == IntPtr.Zero ? null : Marshal.PtrToStringAnsi(p); }

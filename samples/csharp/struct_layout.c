@@ -40,5 +40,11 @@ int main(void) {
   OFFSET(poise_result_info, ground_shift_m);
   SIZE(poise_solver_step);
   OFFSET(poise_solver_step, solver_status);
+  SIZE(poise_validate_def);
+  OFFSET(poise_validate_def, pd_frequency_hz);
+  SIZE(poise_ragdoll_run);
+  OFFSET(poise_ragdoll_run, tracking_rms_mm);
+  SIZE(poise_validation_info);
+  OFFSET(poise_validation_info, runs);
   return 0;
 }
