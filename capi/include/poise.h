@@ -25,8 +25,9 @@
  *    threads at once, and give the same results as when used one after the other (tested:
  *    tests/capi/threading_test.cpp). Solves are serialized process-wide, because Debian's
  *    MUMPS is not thread-safe: a second thread's poise_clip_clean waits for the first to
- *    finish; import, retargeting and validation run in parallel. Callbacks (log, progress)
- *    run on the thread that made the call, before it returns. Functions marked "any thread"
+ *    finish; so are ragdoll playbacks (poise_result_validate, poise_clip_validate: Bullet
+ *    keeps process-wide state); import, retargeting and the residual check run in parallel.
+ *    Callbacks (log, progress) run on the thread that made the call, before it returns. Functions marked "any thread"
  *    below take no context and may be called from any thread at any time. For parallel
  *    solves use one process per clip (what `poise batch` does).
  *  Per call below: "Owns:" says who owns what the call returns, "Threads:" any rule beyond

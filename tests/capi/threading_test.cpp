@@ -34,6 +34,7 @@ struct Outcome {
   int32_t iterations = -1;
   double force_max_bw = -1.0;
   std::vector<double> trajectory, wrenches, contacts;
+  std::vector<double> ragdoll;  // the three runs' RMS and the feedforward run's curve
 };
 
 // A short window with a small iteration cap: every step ends by its iteration limit, so
@@ -79,6 +80,17 @@ Outcome solveInOwnContext() {
       o.trajectory = readArray(poise_result_get_trajectory, result);
       o.wrenches = readArray(poise_result_get_joint_wrenches, result);
       o.contacts = readArray(poise_result_get_contacts, result);
+      // Ragdoll playback too: serialized inside, the same numbers from any thread.
+      poise_validation_info vi;
+      vi.struct_size = sizeof vi;
+      if (poise_result_validate(result, nullptr, &vi) == POISE_OK) {
+        for (const poise_ragdoll_run& r : vi.runs) o.ragdoll.push_back(r.tracking_rms_mm);
+        size_t n = 0;
+        poise_result_get_tracking_curve(result, POISE_RAGDOLL_CLEANED_FF, nullptr, 0, &n);
+        std::vector<double> curve(n);
+        poise_result_get_tracking_curve(result, POISE_RAGDOLL_CLEANED_FF, curve.data(), n, nullptr);
+        o.ragdoll.insert(o.ragdoll.end(), curve.begin(), curve.end());
+      }
     }
   }
   poise_context_destroy(ctx);
@@ -94,6 +106,7 @@ void expectSame(const Outcome& a, const Outcome& b) {
   EXPECT_EQ(a.trajectory, b.trajectory);
   EXPECT_EQ(a.wrenches, b.wrenches);
   EXPECT_EQ(a.contacts, b.contacts);
+  EXPECT_EQ(a.ragdoll, b.ragdoll);
 }
 
 TEST(CapiThreading, TwoContextsInTwoThreadsMatchSequentialRuns) {
@@ -102,6 +115,7 @@ TEST(CapiThreading, TwoContextsInTwoThreadsMatchSequentialRuns) {
   ASSERT_EQ(first.result_status, "max_iterations");
   ASSERT_EQ(first.trajectory.size(), size_t{7} * 20 * 7);
   ASSERT_GT(first.iterations, 0);
+  ASSERT_EQ(first.ragdoll.size(), size_t{3} + 6);  // three runs, then frames 1..6 of 0..6
 
   Outcome a, b;
   std::thread ta([&] { a = solveInOwnContext(); });

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <Eigen/LU>
 #include <cmath>
+#include <mutex>
 
 #include "poise/error.hpp"
 #include "poise/ragdoll.hpp"
@@ -91,6 +92,11 @@ RagdollRun playRagdoll(const Rig& rig, const LinkTrajectory& target_traj, const 
       static_cast<int>(feedforward->joint_torque.size()) != T * kJointCount)
     throw Error(ErrorCode::InvalidArgument, "ragdoll: the joint torques do not match the motion's frames");
 
+  // One playback at a time in the process: Bullet keeps process-wide state (its profiler,
+  // contact thresholds, the broadphase's static counters) that we do not rely on being
+  // thread-safe. A playback takes seconds, so contexts on other threads just wait.
+  static std::mutex bullet_mutex;
+  const std::lock_guard<std::mutex> lock(bullet_mutex);
   const double h = target_traj.dt();
   const Target target{target_traj, physics};
   // Cyclic: every frame has dynamics, play from frame 0 for `cycles` periods. Otherwise the
