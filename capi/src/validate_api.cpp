@@ -91,8 +91,15 @@ POISE_API poise_status poise_result_validate(poise_result* handle, const poise_v
     if (ctx)
       ctx->log(POISE_LOG_INFO, "ragdoll: cleaned with feedforward " + std::to_string(v.cleaned_ff.tracking_rms_mm) +
                                    " mm RMS, input " + std::to_string(v.input_pd.tracking_rms_mm) + " mm RMS");
+    // Both or neither: a rebuild that throws leaves the earlier validation and report.
+    std::optional<RagdollValidation> previous = std::move(r.ragdoll);
     r.ragdoll = std::move(v);
-    rebuildReport(r);
+    try {
+      rebuildReport(r);
+    } catch (...) {
+      r.ragdoll = std::move(previous);
+      throw;
+    }
     return fillInfo(ctx, "poise_result_validate", *r.ragdoll, info);
   });
 }

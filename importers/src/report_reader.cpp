@@ -1,5 +1,6 @@
 #include "poise/importers/report_reader.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -25,6 +26,15 @@ struct Reader {
   double number(const JsonValue& v, const std::string& what) const {
     if (!v.isNumber() || !std::isfinite(v.number())) bad(path, what + " is not a finite number");
     return v.number();
+  }
+  // An optional number: absent gives the fallback; present, it must be finite.
+  double optional(const JsonValue& v, const std::string& what, double fallback) const {
+    return v.type() == JsonValue::Type::Null ? fallback : number(v, what);
+  }
+  int count(const JsonValue& v, const std::string& what) const {
+    const double x = optional(v, what, 0.0);
+    if (x < 0 || x > 1e9) bad(path, what + " is out of range");
+    return static_cast<int>(x);
   }
   Eigen::Vector3d vec(const JsonValue& v, const std::string& what) const {
     if (!v.isArray() || v.items().size() != 3) bad(path, what + " is not [x, y, z]");
@@ -75,7 +85,14 @@ struct Reader {
       out.shape.size = vec(need(j, "shape_size"), out.name + ".shape_size");
       out.shape.orientation = quat(need(j, "shape_orientation"), out.name + ".shape_orientation");
       out.rest_com = vec(need(j, "rest_com"), out.name + ".rest_com");
-      if (!(out.mass > 0.0) || !(out.shape.size.minCoeff() >= 0.0)) bad(path, out.name + " has no mass or a negative size");
+      if (!(out.mass > 0.0 && out.mass < 1e4) || !(out.shape.size.minCoeff() >= 0.0 && out.shape.size.maxCoeff() < 10.0))
+        bad(path, out.name + ": mass must be in (0, 1e4) kg and shape sizes in [0, 10) m");
+      // A physical inertia: symmetric, positive definite, each moment at most the sum of the other two.
+      const Eigen::Matrix3d& I = out.inertia;
+      const Eigen::Vector3d m = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(0.5 * (I + I.transpose())).eigenvalues();
+      if ((I - I.transpose()).cwiseAbs().maxCoeff() > 1e-6 * (1.0 + I.cwiseAbs().maxCoeff()) || !(m.minCoeff() > 0.0) ||
+          m(2) > (m(0) + m(1)) * (1.0 + 1e-6) || m(2) > 1e3)
+        bad(path, out.name + ".inertia is not a physical inertia tensor");
     }
     const auto& joints = array(need(r, "joints"), kJointCount, "rig.joints");
     rig.joints.resize(kJointCount);
@@ -101,7 +118,7 @@ struct Reader {
   LinkTrajectory poses(const JsonValue& block, const std::string& what) const {
     const double dt = number(need(block, "dt"), what + ".dt");
     const auto& frames = array(need(block, "frames"), 0, what + ".frames");
-    if (!(dt > 0.0) || frames.empty()) bad(path, what + " has no frames");
+    if (!(dt >= 1e-4 && dt <= 1.0) || frames.empty()) bad(path, what + " has no frames or a frame time outside 0.1 ms..1 s");
     LinkTrajectory traj(static_cast<int>(frames.size()), dt);
     for (int t = 0; t < traj.frames(); ++t) {
       const auto& links = array(frames[t]["links"], kLinkCount, what + ".frames[].links");
@@ -135,16 +152,16 @@ LoadedCleanup readCleanupReport(const std::string& path) {
   out.header.animation = source["animation"].string();
   out.header.bone_map = source["bone_map"].string();
   out.header.unit_name = source["unit"].string();
-  out.header.unit_scale = source["unit_scale_m"].number(1.0);
-  out.header.ground_offset_m = source["ground_offset_m"].number(0.0);
-  out.retarget_rms_mm = source["retarget_joint_distance_rms_mm"].number(0.0);
+  out.header.unit_scale = in.optional(source["unit_scale_m"], "source.unit_scale_m", 1.0);
+  out.header.ground_offset_m = in.optional(source["ground_offset_m"], "source.ground_offset_m", 0.0);
+  out.retarget_rms_mm = in.optional(source["retarget_joint_distance_rms_mm"], "source.retarget_joint_distance_rms_mm", 0.0);
   out.header.method = in.need(in.need(doc, "solver"), "method").string();
   out.rig = in.rig(in.need(doc, "rig"));
 
   CleanupResult& res = out.result;
   res.status = in.need(doc, "status").string();
   res.message = doc["message"].string();
-  res.ground_shift_m = doc["ground_shift_m"].number(0.0);
+  res.ground_shift_m = in.optional(doc["ground_shift_m"], "ground_shift_m", 0.0);
   const JsonValue& physics = in.need(doc, "physics");
   res.physics.gravity = in.vec(in.need(physics, "gravity"), "physics.gravity");
   res.physics.friction = in.number(in.need(physics, "friction"), "physics.friction");
@@ -158,11 +175,11 @@ LoadedCleanup readCleanupReport(const std::string& path) {
   }
   for (const JsonValue& s : in.array(in.need(in.need(doc, "solver"), "steps"), 0, "solver.steps")) {
     SolverStep step;
-    step.param = s["param"].number();
-    step.iterations = static_cast<int>(s["iterations"].number());
-    step.seconds = s["seconds"].number();
-    step.objective = s["objective"].number();
-    step.complementarity_max = s["complementarity_max"].number();
+    step.param = in.optional(s["param"], "solver.steps[].param", 0.0);
+    step.iterations = in.count(s["iterations"], "solver.steps[].iterations");
+    step.seconds = in.optional(s["seconds"], "solver.steps[].seconds", 0.0);
+    step.objective = in.optional(s["objective"], "solver.steps[].objective", 0.0);
+    step.complementarity_max = in.optional(s["complementarity_max"], "solver.steps[].complementarity_max", 0.0);
     step.ipopt_status = s["ipopt_status"].string();
     res.steps.push_back(step);
     res.total_iterations += step.iterations;
@@ -173,16 +190,16 @@ LoadedCleanup readCleanupReport(const std::string& path) {
   if (solver.has("scaling")) {
     const JsonValue& sc = solver["scaling"];
     res.scaling.enabled = sc["enabled"].boolean(true);
-    res.scaling.mass_kg = sc["mass_kg"].number(1.0);
-    res.scaling.length_m = sc["length_m"].number(1.0);
-    res.scaling.time_s = sc["time_s"].number(1.0);
+    res.scaling.mass_kg = in.optional(sc["mass_kg"], "solver.scaling.mass_kg", 1.0);
+    res.scaling.length_m = in.optional(sc["length_m"], "solver.scaling.length_m", 1.0);
+    res.scaling.time_s = in.optional(sc["time_s"], "solver.scaling.time_s", 1.0);
   }
   if (solver.has("size")) {
     const JsonValue& sz = solver["size"];
-    res.size.variables = static_cast<int>(sz["variables"].number());
-    res.size.constraints = static_cast<int>(sz["constraints"].number());
-    res.size.jacobian_nonzeros = static_cast<int>(sz["jacobian_nonzeros"].number());
-    res.size.hessian_nonzeros = static_cast<int>(sz["hessian_nonzeros"].number());
+    res.size.variables = in.count(sz["variables"], "solver.size.variables");
+    res.size.constraints = in.count(sz["constraints"], "solver.size.constraints");
+    res.size.jacobian_nonzeros = in.count(sz["jacobian_nonzeros"], "solver.size.jacobian_nonzeros");
+    res.size.hessian_nonzeros = in.count(sz["hessian_nonzeros"], "solver.size.hessian_nonzeros");
   }
   res.blas_kernel = solver["blas_kernel"].string();
 
@@ -205,7 +222,8 @@ LoadedCleanup readCleanupReport(const std::string& path) {
     for (int t = 0; t < T; ++t) sol.contact_force[t * contacts + k] = in.vec(frames[t]["force"], "contact force");
   }
   res.reference = in.poses(in.need(doc, "reference"), "reference");
-  if (res.reference.frames() != T) bad(path, "reference and trajectory differ in frames");
+  if (res.reference.frames() != T || std::abs(res.reference.dt() - sol.trajectory.dt()) > 1e-9)
+    bad(path, "reference and trajectory differ in frames or frame time");
   return out;
 }
 

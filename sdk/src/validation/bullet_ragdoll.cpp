@@ -192,15 +192,16 @@ BulletRagdoll::BulletRagdoll(const Rig& rig, const PhysicsSettings& physics, con
     collider->setCollisionShape(compound.get());
     collider->setFriction(physics.friction);  // Bullet multiplies the two; the ground's is 1
     collider->setRestitution(0.0);
-    m.world.addCollisionObject(collider.get(), btBroadphaseProxy::DefaultFilter,
-                               btBroadphaseProxy::AllFilter);
-    if (l == kPelvis)
-      m.body->setBaseCollider(collider.get());
-    else
-      m.body->getLink(l - 1).m_collider = collider.get();
+    // Owned before the world sees them: nothing can free an object the world holds.
     m.shapes.push_back(std::move(convex));
     m.shapes.push_back(std::move(compound));
     m.colliders[l] = std::move(collider);
+    btMultiBodyLinkCollider* added = m.colliders[l].get();
+    m.world.addCollisionObject(added, btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::AllFilter);
+    if (l == kPelvis)
+      m.body->setBaseCollider(added);
+    else
+      m.body->getLink(l - 1).m_collider = added;
   }
   m.ground_shape = std::make_unique<btStaticPlaneShape>(btVector3(0, 1, 0), 0.0);
   m.ground.setCollisionShape(m.ground_shape.get());

@@ -44,15 +44,30 @@ Eigen::Matrix3d subtreeInertia(const Rig& rig, int j) {
 struct Target {
   const LinkTrajectory& traj;
   const PhysicsSettings& physics;
-  int period() const { return traj.frames(); }
+  // H^c for c = -1..cycles+1, each one rotation and translation: applying H c times per
+  // query would cost cycles^2 over a playback.
+  std::vector<std::pair<Eigen::Quaterniond, Eigen::Vector3d>> powers;
+  Target(const LinkTrajectory& t, const PhysicsSettings& ph, int cycles) : traj(t), physics(ph) {
+    if (!physics.cyclic) return;
+    const Eigen::Quaterniond r = physics.offset.rotation();
+    Eigen::Quaterniond q = r.conjugate();
+    Eigen::Vector3d p = -(r.conjugate() * physics.offset.translation);  // H^-1
+    for (int c = -1; c <= cycles + 1; ++c) {
+      powers.emplace_back(q.normalized(), p);
+      p = r * p + physics.offset.translation;  // H o H^c
+      q = r * q;
+    }
+  }
   LinkPose pose(int k, int l) const {
     if (!physics.cyclic) return traj.pose(std::clamp(k, 0, traj.frames() - 1), l);
     const int T = traj.frames();
-    int c = k >= 0 ? k / T : -((-k + T - 1) / T);
-    LinkPose p = traj.pose(k - c * T, l);
-    for (; c > 0; --c) p = physics.offset.apply(p);
-    for (; c < 0; ++c) p = physics.offset.applyInverse(p);
-    return p;
+    const int c = std::clamp(k >= 0 ? k / T : -((-k + T - 1) / T), -1, static_cast<int>(powers.size()) - 2);
+    const LinkPose& base = traj.pose(k - c * T, l);
+    const auto& [rot, shift] = powers[c + 1];
+    LinkPose out;
+    out.p = rot * base.p + shift;
+    out.q = (rot * base.q).normalized();
+    return out;
   }
   RigPose frame(int k) const {
     RigPose r(kLinkCount);
@@ -78,8 +93,16 @@ RagdollRun playRagdoll(const Rig& rig, const LinkTrajectory& target_traj, const 
   const int T = target_traj.frames();
   if (T < 3) throw Error(ErrorCode::InvalidArgument, "ragdoll: a motion of " + std::to_string(T) +
                                                          " frames cannot be played (3 or more needed)");
-  if (!(target_traj.dt() > 0.0) || !std::isfinite(target_traj.dt()))
-    throw Error(ErrorCode::InvalidArgument, "ragdoll: the motion has no valid frame time");
+  // 1e-4..1 s: below, Bullet's stepSimulation treats a substep as zero and does nothing (a
+  // false pass); above, nothing here is a motion.
+  if (!(target_traj.dt() >= 1e-4 && target_traj.dt() <= 1.0))
+    throw Error(ErrorCode::InvalidArgument, "ragdoll: the motion's frame time must be 0.1 ms to 1 s");
+  if (static_cast<int>(rig.links.size()) != kLinkCount || static_cast<int>(rig.joints.size()) != kJointCount)
+    throw Error(ErrorCode::InvalidArgument, "ragdoll: the rig must have 20 links and 19 joints");
+  for (int j = 0; j < kJointCount; ++j)
+    if (rig.joints[j].child != j + 1 || rig.joints[j].parent < 0 || rig.joints[j].parent > j ||
+        rig.links[j + 1].parent != rig.joints[j].parent)
+      throw Error(ErrorCode::InvalidArgument, "ragdoll: the rig's joints are not in the 20-link tree's order");
   if (options.substeps < 1 || options.substeps > 1000 || options.cycles < 1 || options.cycles > 1000 ||
       !(options.pd_frequency_hz >= 0.0) || !std::isfinite(options.pd_frequency_hz) ||
       !(options.pd_damping_ratio >= 0.0) || !std::isfinite(options.pd_damping_ratio))
@@ -98,10 +121,12 @@ RagdollRun playRagdoll(const Rig& rig, const LinkTrajectory& target_traj, const 
   static std::mutex bullet_mutex;
   const std::lock_guard<std::mutex> lock(bullet_mutex);
   const double h = target_traj.dt();
-  const Target target{target_traj, physics};
+  const Target target(target_traj, physics, options.cycles);
   // Cyclic: every frame has dynamics, play from frame 0 for `cycles` periods. Otherwise the
   // first and last frames have none (the optimizer leaves them free): play frames 1..T-1.
   const int first = physics.cyclic ? 0 : 1;
+  if (physics.cyclic && static_cast<long long>(options.cycles) * T > 10'000'000)
+    throw Error(ErrorCode::InvalidArgument, "ragdoll: cycles x frames over 10 million");
   const int last = physics.cyclic ? options.cycles * T : T - 1;
 
   // Joint-space targets: relative rotations (child in parent) per played frame.
@@ -109,7 +134,8 @@ RagdollRun playRagdoll(const Rig& rig, const LinkTrajectory& target_traj, const 
   // The optimizer's torques in each child's body frame at the target: the joint-local torque an
   // engine would store, which does not change from cycle to cycle.
   auto ffTorque = [&](int k, int j) -> Eigen::Vector3d {
-    const int t = physics.cyclic ? ((k % T) + T) % T : std::clamp(k, 0, T - 1);
+    // Open motions: the end frames have no dynamics, so their torques are unconstrained.
+    const int t = physics.cyclic ? ((k % T) + T) % T : std::clamp(k, 1, T - 2);
     return target_traj.pose(t, j + 1).q.conjugate() * feedforward->jointTorque(t, j);
   };
 
@@ -163,7 +189,7 @@ RagdollRun playRagdoll(const Rig& rig, const LinkTrajectory& target_traj, const 
     count += kLinkCount;
     run.error_mm.push_back(std::sqrt(frame_sq / kLinkCount));
     const Eigen::Vector3d up = physics.gravity.norm() > 0 ? Eigen::Vector3d(-physics.gravity.normalized()) : Eigen::Vector3d::UnitY();
-    const double height = sim[kPelvis].p.dot(up), want_height = want[kPelvis].p.dot(up);
+    const double height = sim[kPelvis].p.y(), want_height = want[kPelvis].p.y();  // above the ground y = 0
     const double tilt = std::acos(std::clamp((sim[kChest].q * Eigen::Vector3d::UnitY()).dot(up), -1.0, 1.0));
     if (!run.fell && (height < 0.5 * want_height || tilt > M_PI / 3.0)) {
       run.fell = true;
@@ -172,11 +198,15 @@ RagdollRun playRagdoll(const Rig& rig, const LinkTrajectory& target_traj, const 
     run.root_drift_m = (sim[kPelvis].p - want[kPelvis].p).norm();
   };
   record(first);
-  for (int k = first; k < last; ++k) {
+  for (int k = first; k < last && !blew_up; ++k) {
     const JointPose to = jointTarget(k + 1);
     for (int s = 0; s < n; ++s) {
       const double a = static_cast<double>(s) / n, mid = (s + 0.5) / n;
       const RagdollState now = ragdoll.state();
+      if (!now.pose.root_position.allFinite() || !now.root_velocity.allFinite()) {
+        blew_up = true;  // never hand Bullet a non-finite state to step
+        break;
+      }
       // PD made implicit in its own effect ("stable PD", Tan et al. 2011): the torque is solved
       // so that it acts on the velocities it produces over this step, tau = Kp (e - hs v+) +
       // Kd (v* - v+), v+ = v + hs A tau with A the joint block of the inverse mass matrix.
