@@ -20,6 +20,8 @@ static class CleanClip {
     {"poise_result_info", typeof(ResultInfo)}, {"poise_solver_step", typeof(SolverStep)},
     {"poise_validate_def", typeof(ValidateDef)}, {"poise_ragdoll_run", typeof(RagdollRun)},
     {"poise_validation_info", typeof(ValidationInfo)},
+    {"poise_edit_def", typeof(EditDef)}, {"poise_transition_def", typeof(TransitionDef)},
+    {"poise_edit_info", typeof(EditInfo)}, {"poise_edit_increment", typeof(EditIncrement)},
   };
 
   static int CheckLayouts(string path) {
@@ -139,6 +141,20 @@ static class CleanClip {
                         " mm RMS");
       if (ff.played != 1 || ff.feedforward != 1 || (ulong)frames != (ulong)ff.frames || ff.frames < 1) {
         Console.Error.WriteLine("unexpected validation info");
+        return 1;
+      }
+      // The editing binding: its defaults come back as the header gives them, and an edit
+      // the library must refuse (a slope of 100 degrees) is refused with its code.
+      var edef = new EditDef();
+      Native.poise_edit_def_default(ref edef);
+      edef.slope_deg = 100.0;
+      IntPtr edited;
+      int refused = Native.poise_result_edit(result, ref edef, out edited);
+      Console.WriteLine("edit binding: slope step " + edef.slope_step_deg + " deg, frames step " + edef.frames_step +
+                        ", a 100 degree slope: " + Native.StatusName(refused));
+      if (edef.slope_step_deg != 5.0 || edef.frames_step != 3 || refused != Status.InvalidArgument ||
+          edited != IntPtr.Zero) {
+        Console.Error.WriteLine("unexpected edit binding behaviour");
         return 1;
       }
       return solve == Status.Ok ? 0 : 1;

@@ -164,6 +164,62 @@ public struct ValidationInfo {
   [MarshalAs(UnmanagedType.ByValArray, SizeConst = 3)] public RagdollRun[] runs;
 }
 
+// Motion editing and transitions (docs/editing.md).
+public static class EditWeight {
+  public const int ComOverFeet = 0, KneeDirection = 1, FootGroundVelocity = 2, Count = 3;
+}
+
+[StructLayout(LayoutKind.Sequential)]
+public struct EditDef {
+  public uint struct_size;
+  public int frames;
+  public double slope_deg, heading_deg, stride_m;
+  public double slope_step_deg, heading_step_deg, stride_step_m;
+  public int frames_step, schedule_count;
+  [MarshalAs(UnmanagedType.ByValArray, SizeConst = 16)] public double[] schedule;
+  [MarshalAs(UnmanagedType.ByValArray, SizeConst = 3)] public double[] edit_weights;
+  public double foot_velocity_height_m, min_foot_separation_m, min_hand_hip_separation_m, max_seconds;
+  public int max_iterations, reserved0;
+  public IntPtr progress;            // Marshal.GetFunctionPointerForDelegate(ProgressFn); keep it alive
+  public IntPtr progress_user_data;
+  [MarshalAs(UnmanagedType.ByValArray, SizeConst = 4)] public long[] reserved;
+}
+
+[StructLayout(LayoutKind.Sequential)]
+public struct TransitionDef {
+  public uint struct_size;
+  public int gap_frames;
+  public double a_start, a_end, b_start, b_end;
+  public IntPtr b_result;            // IntPtr.Zero or a result (an edited copy of B)
+  public double blend_steepness;
+  [MarshalAs(UnmanagedType.ByValArray, SizeConst = 3)] public double[] edit_weights;
+  public double foot_velocity_height_m, min_foot_separation_m, min_hand_hip_separation_m;
+  public int schedule_count, max_iterations;
+  [MarshalAs(UnmanagedType.ByValArray, SizeConst = 16)] public double[] schedule;
+  public double max_seconds;
+  public IntPtr progress;
+  public IntPtr progress_user_data;
+  [MarshalAs(UnmanagedType.ByValArray, SizeConst = 4)] public long[] reserved;
+}
+
+[StructLayout(LayoutKind.Sequential)]
+public struct EditInfo {
+  public uint struct_size;
+  public int kind, frame_count, increment_count, base_frames, gap_frames, contact_frames;
+  public double slope_deg, heading_deg, stride_m, base_stride_m;
+  public double foot_sliding_mm, foot_sliding_max_mm, foot_clearance_mm;
+  [MarshalAs(UnmanagedType.ByValArray, SizeConst = 3)] public double[] gravity;
+  [MarshalAs(UnmanagedType.ByValArray, SizeConst = 2)] public long[] reserved;
+}
+
+[StructLayout(LayoutKind.Sequential, CharSet = CharSet.Ansi)]
+public struct EditIncrement {
+  public uint struct_size;
+  public int frames, iterations, reserved0;
+  public double slope_deg, heading_deg, stride_m, seconds, objective;
+  [MarshalAs(UnmanagedType.ByValTStr, SizeConst = 32)] public string status;
+}
+
 public static class Native {
   const string Lib = "poise";  // libpoise.so on Linux, poise.dll on Windows
   const CallingConvention C = CallingConvention.Cdecl;
@@ -238,6 +294,17 @@ public static class Native {
   [DllImport(Lib, CallingConvention = C)]
   public static extern int poise_result_load_report(IntPtr ctx, [MarshalAs(UnmanagedType.LPStr)] string path,
                                                     out IntPtr result);
+
+  // Editing and transitions: results are ordinary results (report, export, validate).
+  [DllImport(Lib, CallingConvention = C)] public static extern void poise_edit_def_default(ref EditDef def);
+  [DllImport(Lib, CallingConvention = C)]
+  public static extern int poise_result_edit(IntPtr start, ref EditDef def, out IntPtr result);
+  [DllImport(Lib, CallingConvention = C)] public static extern void poise_transition_def_default(ref TransitionDef def);
+  [DllImport(Lib, CallingConvention = C)]
+  public static extern int poise_clip_transition(IntPtr a, IntPtr b, ref TransitionDef def, out IntPtr result);
+  [DllImport(Lib, CallingConvention = C)] public static extern int poise_result_get_edit(IntPtr result, ref EditInfo info);
+  [DllImport(Lib, CallingConvention = C)]
+  public static extern int poise_result_get_increment(IntPtr result, int index, ref EditIncrement info);
 
   // Copies a library string at once (its pointer is valid only as long as the header says).
   public static string Str(IntPtr p) { return p == IntPtr.Zero ? null : Marshal.PtrToStringAnsi(p); }

@@ -46,5 +46,19 @@ int main(void) {
   OFFSET(poise_ragdoll_run, tracking_rms_mm);
   SIZE(poise_validation_info);
   OFFSET(poise_validation_info, runs);
+  SIZE(poise_edit_def);
+  OFFSET(poise_edit_def, schedule);
+  OFFSET(poise_edit_def, edit_weights);
+  OFFSET(poise_edit_def, progress);
+  OFFSET(poise_edit_def, reserved);
+  SIZE(poise_transition_def);
+  OFFSET(poise_transition_def, b_result);
+  OFFSET(poise_transition_def, schedule);
+  OFFSET(poise_transition_def, progress);
+  SIZE(poise_edit_info);
+  OFFSET(poise_edit_info, slope_deg);
+  OFFSET(poise_edit_info, gravity);
+  SIZE(poise_edit_increment);
+  OFFSET(poise_edit_increment, status);
   return 0;
 }

@@ -9,7 +9,7 @@ endif()
 execute_process(COMMAND ${CMAKE_COMMAND} -E env LD_LIBRARY_PATH=${LIBDIR}
                 ${MONO} ${EXE} ${CLIP} ${OUT}.layout.txt 0 0.034
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL 0 OR NOT out MATCHES "0 differ" OR NOT out MATCHES "solved: 3 frames" OR NOT out MATCHES "ragdoll: cleaned")
+if(NOT rc EQUAL 0 OR NOT out MATCHES "0 differ" OR NOT out MATCHES "solved: 3 frames" OR NOT out MATCHES "ragdoll: cleaned" OR NOT out MATCHES "edit binding")
   message(FATAL_ERROR "mono CleanClip.exe (${rc}):\n${out}\n${err}")
 endif()
 message(STATUS "${out}")
