@@ -146,7 +146,8 @@ if(NOT rc EQUAL 0 OR NOT help MATCHES "exit codes" OR NOT help MATCHES "batch IN
   message(FATAL_ERROR "poise --help must document batch and the exit codes")
 endif()
 
-# A clip whose process crashes (SIGSEGV sent from outside while it solves) is recorded as
+# A clip whose process crashes (SIGABRT, what a failed assertion or std::terminate raises, sent
+# from outside while it solves; not SIGSEGV, which ASan catches and turns into an exit code) is recorded as
 # crashed with its signal, and the clip after it still runs (a corrupt file, which fails at
 # once): -j 1, the victim first by name.
 file(MAKE_DIRECTORY ${OUT}/crash_in)
@@ -157,7 +158,7 @@ file(WRITE ${OUT}/crash_in/b_after.bvh "HIERARCHY\nROOT Hips\n")  # fails at onc
 # pipe batch writes to, so batch does not die of SIGPIPE.
 execute_process(
   COMMAND ${POISE} batch ${OUT}/crash_in -o ${OUT}/crash_out -j 1 --progress none --no-html --max-iterations 3000
-  COMMAND sh -c "for i in $(seq 1 300); do pkill -SEGV -f '[c]lean .*crash_in/a_victim[.]bvh' && { cat >/dev/null; exit 0; }; sleep 0.1; done; exit 1"
+  COMMAND sh -c "for i in $(seq 1 300); do pkill -ABRT -f '[c]lean .*crash_in/a_victim[.]bvh' && { cat >/dev/null; exit 0; }; sleep 0.1; done; exit 1"
   RESULTS_VARIABLE rcs OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 900)
 list(GET rcs 0 rc)
 list(GET rcs 1 killer)
@@ -177,7 +178,7 @@ foreach(i RANGE ${last})
   string(JSON status GET "${summary}" clips ${i} status)
   if(file MATCHES "a_victim")
     string(JSON sig GET "${summary}" clips ${i} signal)
-    if(NOT status STREQUAL "crashed" OR NOT sig EQUAL 11)
+    if(NOT status STREQUAL "crashed" OR NOT sig EQUAL 6)
       message(FATAL_ERROR "the killed clip: status ${status}, signal ${sig}")
     endif()
     set(seen_crash TRUE)
