@@ -29,7 +29,9 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$sup/ubsan
 # libpoise); packaging is not a memory-safety question. The ragdoll test and CLI check that
 # first solve a 12-frame window fully (Ragdoll.CleanedWindow..., cli.validate) are left out
 # for the same reason as the long solves; every other Ragdoll test and the conformance
-# test's validation checks run the Bullet code here.
-slow='^(Cleanup\.ShortStandingWindowSolvesAndValidates|Cleanup\.RelaxationMethodSolvesAShortWindow|cli\.clean_default_clip|Ragdoll\.CleanedWindowWithFeedforwardTracksBetterThanTheInput|cli\.validate|install\..*)$'
+# test's validation checks run the Bullet code here. So are the two edit tests that solve
+# increments (254 s and 85 s in the normal build, over ASan's 900 s limit for the first);
+# the edit formulation's derivative tests and the short transition solve run here.
+slow='^(Cleanup\.ShortStandingWindowSolvesAndValidates|Cleanup\.RelaxationMethodSolvesAShortWindow|cli\.clean_default_clip|Ragdoll\.CleanedWindowWithFeedforwardTracksBetterThanTheInput|cli\.validate|Edit\.HeadingEditChangesTheCyclicYawInIncrements|Edit\.SlopeEditSatisfiesTheCheckWithRotatedGravity|install\..*)$'
 cd "$root/build-asan"
 ctest --output-on-failure -j2 --timeout 900 -E "$slow"
