@@ -584,7 +584,7 @@ POISE_API void poise_validate_def_default(poise_validate_def* def);
 /* Plays the cleaned motion (with and without feedforward) and the raw input it was optimized
  * against on the ragdoll; info (may be NULL) receives the three runs, and the result's report
  * gains its "bullet" section (replacing an earlier validation's). def NULL: defaults. Takes
- * seconds (about 1 s per 100 frames per run). Owns: def and info are the caller's.
+ * a second or less (the default jump's three runs: 0.5 s). Owns: def and info are the caller's.
  * Threads: the result's context's. */
 POISE_API poise_status poise_result_validate(poise_result* result, const poise_validate_def* def,
                                              poise_validation_info* info);

@@ -14,22 +14,27 @@ namespace {
 constexpr size_t kValidateDefV1 = sizeof(poise_validate_def);
 constexpr size_t kValidationInfoV1 = sizeof(poise_validation_info);
 
-RagdollOptions optionsFrom(const char* fn, const poise_validate_def* def) {
+// The caller's def (NULL: defaults) as options, after both structs' sizes are checked; the
+// ranges of substeps, cycles and the gains are checked by playRagdoll.
+poise_status readOptions(Context* ctx, const char* fn, const poise_validate_def* def, const poise_validation_info* info,
+                         RagdollOptions& o) {
+  if (info && (info->struct_size < kValidationInfoV1 || info->struct_size > sizeof *info))
+    return structSizeError(ctx, std::string(fn) + ": info", info->struct_size, sizeof *info);
   poise_validate_def d;
   poise_validate_def_default(&d);
-  if (def) readDef(def, d, kValidateDefV1);  // struct_size checked by the caller
+  if (def && !readDef(def, d, kValidateDefV1))
+    return structSizeError(ctx, std::string(fn) + ": def", def->struct_size, sizeof d);
   if (d.self_collision != 0 && d.self_collision != 1)
     throw Error(ErrorCode::InvalidArgument, std::string(fn) + ": self_collision must be 0 or 1");
   if (d.solver_iterations < 1 || d.solver_iterations > 10000)
     throw Error(ErrorCode::InvalidArgument, std::string(fn) + ": solver_iterations must be 1..10000");
-  RagdollOptions o;
   o.substeps = d.substeps;
   o.cycles = d.cycles;
   o.self_collision = d.self_collision != 0;
   o.solver_iterations = d.solver_iterations;
   o.pd_frequency_hz = d.pd_frequency_hz;
   o.pd_damping_ratio = d.pd_damping_ratio;
-  return o;  // the rest is checked by playRagdoll
+  return POISE_OK;
 }
 
 poise_ragdoll_run runInfo(const RagdollRun& r, bool played) {
@@ -80,11 +85,8 @@ POISE_API poise_status poise_result_validate(poise_result* handle, const poise_v
   if (poise_status s = openResult(handle, "poise_result_validate", call)) return s;
   Context* ctx = call.ctx.get();
   return guarded(ctx, "poise_result_validate", [&]() -> poise_status {
-    if (info && (info->struct_size < kValidationInfoV1 || info->struct_size > sizeof *info))
-      return structSizeError(ctx, "poise_result_validate: info", info->struct_size, sizeof *info);
-    if (def && (def->struct_size < kValidateDefV1 || def->struct_size > sizeof *def))
-      return structSizeError(ctx, "poise_result_validate: def", def->struct_size, sizeof *def);
-    const RagdollOptions options = optionsFrom("poise_result_validate", def);
+    RagdollOptions options;
+    if (poise_status bad = readOptions(ctx, "poise_result_validate", def, info, options)) return bad;
     Result& r = *call.result;
     RagdollValidation v =
         validateOnRagdoll(r.rig, r.cleanup.solution, r.cleanup.reference, r.cleanup.physics, options);
@@ -110,11 +112,8 @@ POISE_API poise_status poise_clip_validate(poise_clip* handle, const poise_valid
   if (poise_status s = openClip(handle, "poise_clip_validate", call)) return s;
   Context* ctx = call.ctx.get();
   return guarded(ctx, "poise_clip_validate", [&]() -> poise_status {
-    if (info && (info->struct_size < kValidationInfoV1 || info->struct_size > sizeof *info))
-      return structSizeError(ctx, "poise_clip_validate: info", info->struct_size, sizeof *info);
-    if (def && (def->struct_size < kValidateDefV1 || def->struct_size > sizeof *def))
-      return structSizeError(ctx, "poise_clip_validate: def", def->struct_size, sizeof *def);
-    const RagdollOptions options = optionsFrom("poise_clip_validate", def);
+    RagdollOptions options;
+    if (poise_status bad = readOptions(ctx, "poise_clip_validate", def, info, options)) return bad;
     Clip& c = *call.clip;
     PhysicsSettings physics;  // the clip as it is: open, default gravity and friction
     c.ragdoll = validateInputOnRagdoll(c.retarget.rig, c.retarget.reference, physics, options);

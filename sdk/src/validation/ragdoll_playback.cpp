@@ -173,11 +173,12 @@ RagdollRun playRagdoll(const Rig& rig, const LinkTrajectory& target_traj, const 
   Eigen::PartialPivLU<Eigen::MatrixXd> implicit;
   double sum_sq = 0.0;
   long count = 0;
-  JointPose from = jointTarget(first);
   bool blew_up = false;
-  auto record = [&](int k) {
+  const Eigen::Vector3d up =
+      physics.gravity.norm() > 0 ? Eigen::Vector3d(-physics.gravity.normalized()) : Eigen::Vector3d::UnitY();
+  // Compares the ragdoll with the target frame k (its link poses `want`).
+  auto record = [&](int k, const RigPose& want) {
     const RigPose sim = ragdoll.linkPoses();
-    const RigPose want = target.frame(k);
     double frame_sq = 0.0;
     for (int l = 0; l < kLinkCount; ++l) {
       const double e = 1000.0 * (sim[l].p - want[l].p).norm();
@@ -188,7 +189,6 @@ RagdollRun playRagdoll(const Rig& rig, const LinkTrajectory& target_traj, const 
     sum_sq += frame_sq;
     count += kLinkCount;
     run.error_mm.push_back(std::sqrt(frame_sq / kLinkCount));
-    const Eigen::Vector3d up = physics.gravity.norm() > 0 ? Eigen::Vector3d(-physics.gravity.normalized()) : Eigen::Vector3d::UnitY();
     const double height = sim[kPelvis].p.y(), want_height = want[kPelvis].p.y();  // above the ground y = 0
     const double tilt = std::acos(std::clamp((sim[kChest].q * Eigen::Vector3d::UnitY()).dot(up), -1.0, 1.0));
     if (!run.fell && (height < 0.5 * want_height || tilt > M_PI / 3.0)) {
@@ -197,9 +197,23 @@ RagdollRun playRagdoll(const Rig& rig, const LinkTrajectory& target_traj, const 
     }
     run.root_drift_m = (sim[kPelvis].p - want[kPelvis].p).norm();
   };
-  record(first);
+  RigPose want = target.frame(first);
+  JointPose from = jointPoseFromLinks(rig, want);
+  record(first, want);
+  // Per frame: the target's relative angular velocity and the feedforward at both ends; per
+  // substep only what changes within the frame.
+  std::vector<Eigen::Vector3d> want_omega(kJointCount), ff_from(kJointCount), ff_to(kJointCount);
+  Eigen::VectorXd rhs(3 * kJointCount), tau = Eigen::VectorXd::Zero(3 * kJointCount);
   for (int k = first; k < last && !blew_up; ++k) {
-    const JointPose to = jointTarget(k + 1);
+    want = target.frame(k + 1);
+    const JointPose to = jointPoseFromLinks(rig, want);
+    for (int j = 0; j < kJointCount; ++j) {
+      want_omega[j] = rotationVector(from.rotation[j].conjugate() * to.rotation[j]) / h;
+      if (feedforward) {
+        ff_from[j] = ffTorque(k, j);
+        ff_to[j] = ffTorque(k + 1, j);
+      }
+    }
     for (int s = 0; s < n; ++s) {
       const double a = static_cast<double>(s) / n, mid = (s + 0.5) / n;
       const RagdollState now = ragdoll.state();
@@ -212,15 +226,13 @@ RagdollRun playRagdoll(const Rig& rig, const LinkTrajectory& target_traj, const 
       // Kd (v* - v+), v+ = v + hs A tau with A the joint block of the inverse mass matrix.
       // Explicit PD diverged at any useful gain: the spine's light links between heavy
       // subtrees have effective inertias a hundred times below their joints' gains.
-      Eigen::VectorXd rhs(3 * kJointCount);
       for (int j = 0; j < kJointCount; ++j) {
-        const Eigen::Quaterniond want = from.rotation[j].slerp(a, to.rotation[j]);
-        const Eigen::Vector3d want_omega = rotationVector(from.rotation[j].conjugate() * to.rotation[j]) / h;
+        const Eigen::Quaterniond target_rotation = from.rotation[j].slerp(a, to.rotation[j]);
         // Error and velocities in the child's frame, where Bullet's joint torque lives too.
-        const Eigen::Vector3d err = rotationVector(now.pose.rotation[j].conjugate() * want);
-        rhs.segment<3>(3 * j) = kp[j] * err + kd[j] * (want_omega - now.joint_omega[j]) - (hs * kp[j]) * now.joint_omega[j];
+        const Eigen::Vector3d err = rotationVector(now.pose.rotation[j].conjugate() * target_rotation);
+        rhs.segment<3>(3 * j) =
+            kp[j] * err + kd[j] * (want_omega[j] - now.joint_omega[j]) - (hs * kp[j]) * now.joint_omega[j];
       }
-      Eigen::VectorXd tau = Eigen::VectorXd::Zero(3 * kJointCount);
       if (w > 0.0) {
         // Once per frame: the mass matrix changes little in 1/60 s, and this is most of the cost.
         if (s == 0) {
@@ -234,13 +246,12 @@ RagdollRun playRagdoll(const Rig& rig, const LinkTrajectory& target_traj, const 
       }
       for (int j = 0; j < kJointCount; ++j) {
         torque[j] = tau.segment<3>(3 * j);
-        if (feedforward) torque[j] += (1.0 - mid) * ffTorque(k, j) + mid * ffTorque(k + 1, j);
+        if (feedforward) torque[j] += (1.0 - mid) * ff_from[j] + mid * ff_to[j];
       }
       ragdoll.step(hs, torque);
     }
-    record(k + 1);
+    record(k + 1, want);
     from = to;
-    if (blew_up) break;  // say it fell; never feed Bullet's broadphase non-finite boxes
   }
   run.frames = static_cast<int>(run.error_mm.size());
   run.tracking_rms_mm = count > 0 ? std::sqrt(sum_sq / count) : 0.0;
