@@ -13,6 +13,7 @@
 #include "poise/importers/retarget.hpp"
 #include "poise/validation.hpp"
 #include "sdk/default_retarget.hpp"
+#include "sdk/derivative_check.hpp"
 #include "test_paths.hpp"
 
 using namespace poise;
@@ -87,50 +88,14 @@ TEST(EditProblem, WholeProblemDerivativesWithEditingTerms) {
   formulation::CleanupProblem cp(r.rig, ref, o, units, offset, formulation::ProblemStart{&start, target_offset});
   cp.setPenalty(10.0);
   const nlp::Problem& p = cp.nlp();
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<double> u(-0.05, 0.05);
-  std::vector<double> x = p.initial();
-  for (double& v : x) v += u(rng);
-  const int n = p.variableCount(), m = p.rowCount();
-  std::vector<double> lambda(m);
-  for (double& v : lambda) v = u(rng) * 20;
-  std::vector<double> grad(n), jac(p.jacobianRows().size()), hess(p.hessianRows().size());
-  p.gradient(x.data(), grad.data());
-  p.jacobianValues(x.data(), jac.data());
-  p.hessianValues(x.data(), 0.7, lambda.data(), hess.data());
-  const double h = 1e-6;
   // Pose variables of every frame (the new terms read only those), sampled.
-  std::vector<int> cols;
-  for (int t = 0; t < 5; ++t)
-    for (int l : {kPelvis, kChest, kHandL, kThighR, kShinR, kFootR, kFootL})
-      for (int i = 0; i < 7; i += 2) cols.push_back(cp.p(t, l) + i);
-  for (int c : cols) {
-    std::vector<double> xp = x, xm = x;
-    xp[c] += h;
-    xm[c] -= h;
-    const double dfd = (p.objective(xp.data()) - p.objective(xm.data())) / (2 * h);
-    EXPECT_NEAR(grad[c], dfd, 1e-5 * (1 + std::abs(dfd))) << "gradient " << c;
-    std::vector<double> gp(m), gm(m), col(m, 0.0);
-    p.constraints(xp.data(), gp.data());
-    p.constraints(xm.data(), gm.data());
-    for (size_t k = 0; k < jac.size(); ++k)
-      if (p.jacobianCols()[k] == c) col[p.jacobianRows()[k]] += jac[k];
-    for (int r2 = 0; r2 < m; ++r2) EXPECT_NEAR(col[r2], (gp[r2] - gm[r2]) / (2 * h), 1e-5) << "J(" << r2 << "," << c << ")";
-    std::vector<double> lp(n, 0.0), lm(n, 0.0), jp(jac.size()), jm(jac.size()), fd(n), hc(n, 0.0);
-    p.gradient(xp.data(), lp.data());
-    p.gradient(xm.data(), lm.data());
-    p.jacobianValues(xp.data(), jp.data());
-    p.jacobianValues(xm.data(), jm.data());
-    for (int i = 0; i < n; ++i) fd[i] = 0.7 * (lp[i] - lm[i]) / (2 * h);
-    for (size_t k = 0; k < jac.size(); ++k)
-      fd[p.jacobianCols()[k]] += lambda[p.jacobianRows()[k]] * (jp[k] - jm[k]) / (2 * h);
-    for (size_t k = 0; k < hess.size(); ++k) {
-      const int a = p.hessianRows()[k], b = p.hessianCols()[k];
-      if (b == c) hc[a] += hess[k];
-      else if (a == c) hc[b] += hess[k];
-    }
-    for (int i = 0; i < n; ++i) EXPECT_NEAR(hc[i], fd[i], 1e-4 * (1 + std::abs(fd[i]))) << "H(" << i << "," << c << ")";
-  }
+  test_clips::expectDerivativesMatchFiniteDifferences(p, 11, [&](std::mt19937&, int) {
+    std::vector<int> cols;
+    for (int t = 0; t < 5; ++t)
+      for (int l : {kPelvis, kChest, kHandL, kThighR, kShinR, kFootR, kFootL})
+        for (int i = 0; i < 7; i += 2) cols.push_back(cp.p(t, l) + i);
+    return cols;
+  });
   // The editing groups are there.
   std::vector<std::string> names;
   for (int g = 0; g < p.groupCount(); ++g) names.push_back(p.groupName(g));
