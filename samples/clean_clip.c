@@ -4,7 +4,10 @@
  * usage: sample_clean_clip FILE [START END] [REPORT.json]
  * exit:  0 solved, 1 error, 2 usage, 3 cancelled or not solved (report written anyway)
  *
- * C99, no POSIX needed: signal() and sig_atomic_t are standard C. */
+ * C99; on POSIX systems the handler is installed with sigaction, elsewhere with signal(). */
+#if defined(__unix__) || defined(__APPLE__)
+#define _POSIX_C_SOURCE 200809L /* sigaction under -std=c99 */
+#endif
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -16,10 +19,28 @@
 static volatile sig_atomic_t g_interrupted = 0;
 
 static void on_interrupt(int sig) {
-  /* Strict C99 signal() may reset the handler on delivery, and a second Ctrl-C (`timeout`
-   * signals the child and then its process group) would then kill the program. */
+#ifndef SA_RESTART
+  /* Plain C signal() may reset the handler on delivery; re-arm it. A second Ctrl-C that
+   * lands before this line still kills the program, which is why POSIX uses sigaction. */
   signal(sig, on_interrupt);
+#else
+  (void)sig;
+#endif
   g_interrupted = 1;
+}
+
+/* The handler stays installed across deliveries, so a second Ctrl-C (or `timeout`, which
+ * signals the child and then its process group) does not kill the solve mid-report. */
+static void install_interrupt_handler(void) {
+#ifdef SA_RESTART
+  struct sigaction sa;
+  sa.sa_handler = on_interrupt;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESTART;
+  sigaction(SIGINT, &sa, NULL);
+#else
+  signal(SIGINT, on_interrupt);
+#endif
 }
 
 static int32_t draw_progress(void* user_data, const poise_progress* p) {
@@ -58,7 +79,7 @@ int main(int argc, char** argv) {
     fprintf(stderr, "libpoise %s does not fit this program's poise.h\n", poise_version_string());
     return 1;
   }
-  signal(SIGINT, on_interrupt);
+  install_interrupt_handler();
 
   if (poise_context_create(NULL, &ctx) != POISE_OK) {
     fprintf(stderr, "%s\n", poise_last_error(NULL));

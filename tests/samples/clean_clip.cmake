@@ -1,5 +1,5 @@
 # The samples run on a tiny range: the C one solves and writes its report, and cancels on
-# Ctrl-C (SIGINT from `timeout`) with the best point still reported; the C++ one solves and
+# Ctrl-C (SIGINT once it is solving) with the best point still reported; the C++ one solves and
 # finds the whole-body Newton balance in the arrays it read back.
 cmake_minimum_required(VERSION 3.20)
 file(REMOVE_RECURSE ${OUT})
@@ -14,9 +14,21 @@ if(NOT err MATCHES "\\[#+\\.*\\] +[0-9]+%")
   message(FATAL_ERROR "no progress bar: ${err}")
 endif()
 
-# Ctrl-C: a window long enough to be still solving when SIGINT comes after 3 s.
-execute_process(COMMAND timeout --preserve-status -s INT -k 120 3 ${SAMPLE_C} ${CLIP} 0 0.5 ${OUT}/cancel.json
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+# Ctrl-C: one SIGINT, sent once the progress bar shows the solve running. (The earlier
+# `timeout -s INT` signalled the child and then its process group: two signals, and the
+# sample's strict-C99 signal() handler reset itself in between, so the second one killed it
+# now and then, exit 130. The sample now uses sigaction on POSIX.)
+execute_process(COMMAND sh -c "
+  \"$0\" \"$1\" 0 0.5 \"$2/cancel.json\" >\"$2/cancel.out\" 2>\"$2/cancel.err\" & pid=$!
+  for i in $(seq 1 1200); do
+    grep -q iteration \"$2/cancel.err\" 2>/dev/null && break
+    kill -0 $pid 2>/dev/null || break
+    sleep 0.1
+  done
+  kill -INT $pid 2>/dev/null; wait $pid" ${SAMPLE_C} ${CLIP} ${OUT}
+                RESULT_VARIABLE rc TIMEOUT 600)
+file(READ ${OUT}/cancel.out out)
+file(READ ${OUT}/cancel.err err)
 if(NOT rc EQUAL 3 OR NOT out MATCHES "cancelled: the report holds the best point")
   message(FATAL_ERROR "Ctrl-C should cancel with exit 3 (${rc}): ${out} ${err}")
 endif()
