@@ -20,3 +20,5 @@ expect_rc(2 edit ${CLIP} --slope nan)                        # not finite
 expect_rc(2 edit ${CLIP} --heading inf)
 expect_rc(2 edit ${CLIP} --slope 75)                         # out of range
 expect_rc(2 edit ${CLIP} --frames 2)
+expect_rc(2 edit ${CLIP} --increment-schedule 0)             # rho must be positive
+expect_rc(2 edit ${CLIP} --increment-schedule 1e5,,1e7)

@@ -179,6 +179,11 @@ for name, r in runs.items():
         w(f"- {name}: `{r['_cmd']}` ({r['solver'].get('blas_kernel', '')})")
 w("")
 
+# The hand-kept record of experiments (what helped and what did not) follows the tables.
+with open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "tried.md")) as f:
+    lines.append(f.read().rstrip("\n"))
+w("")
+
 with open(out_path, "w") as f:
     f.write("\n".join(lines))
 print("\n".join(lines))

@@ -41,7 +41,8 @@ const char* kUsage =
     "        and adds its \"bullet\" section to the report; edit and transition take it too.\n"
     "  edit IN [clean options] [--slope DEG] [--heading DEG] [--stride M] [--frames N]\n"
     "        [--sweep PARAM=FROM:TO:STEP] [--foot-velocity W] [--knee W] [--min-foot-separation M]\n"
-    "        [--min-hand-hip-separation M] [-o OUT.glb] [--report R.json]\n"
+    "        [--min-hand-hip-separation M] [--increment-schedule P1,...] [-o OUT.glb]\n"
+    "        [--report R.json]\n"
     "        clean IN's range as one cycle (--cyclic implied), then edit it by continuation in\n"
     "        small warm-started increments (5 deg slope, 10 deg heading, 5 cm stride, 3 frames):\n"
     "        --slope: ground slope along the travel (gravity rotated), uphill > 0; --heading: turn\n"
@@ -49,7 +50,9 @@ const char* kUsage =
     "        --frames: frames per cycle (time warping). --sweep (PARAM slope, heading, stride or\n"
     "        frames) solves every value from FROM to TO, each continued from its neighbour nearer\n"
     "        the clip's own, and writes OUT.<param><value>.glb and .report.json per value and\n"
-    "        OUT.sweep.md, a summary table (OUT from -o, default the input's name)\n"
+    "        OUT.sweep.md, a summary table (OUT from -o, default the input's name).\n"
+    "        --increment-schedule: rho per warm increment (default 1e7; --schedule is the\n"
+    "        start's cleanup)\n"
     "  transition A [--anim X] [--range S:E] B [--anim Y] [--range S:E] [--gap N] [-o OUT.glb]\n"
     "        [--report R.json] [--knee W] [--foot-velocity W] [--blend K] [--max-iterations N]\n"
     "        [--b-heading DEG]\n"
@@ -99,6 +102,7 @@ struct Args {
   double friction = 0.0;  // 0: library default
   int max_iterations = 0;
   std::vector<double> schedule;  // empty: the method's default
+  std::vector<double> increment_schedule;  // edit: per warm increment; empty: the library's (1e7)
   double max_seconds = 0.0;
   bool given_offset = false;
   double yaw_deg = 0.0, dx = 0.0, dz = 0.0;
@@ -192,15 +196,16 @@ bool parse(int argc, char** argv, Args& a) {
       a.max_iterations = static_cast<int>(n);
     } else if (s == "--max-seconds") {
       if (!next(v) || !number(v, a.max_seconds)) return false;
-    } else if (s == "--schedule") {  // rho or alpha per continuation step, comma-separated
+    } else if (s == "--schedule" || s == "--increment-schedule") {  // rho or alpha per step, comma-separated
       if (!next(v)) return false;
-      a.schedule.clear();
+      std::vector<double>& list = s == "--schedule" ? a.schedule : a.increment_schedule;
+      list.clear();
       size_t pos = 0;
       while (pos <= v.size()) {
         const size_t comma = std::min(v.find(',', pos), v.size());
         double x;
-        if (!number(v.substr(pos, comma - pos), x) || !(x > 0.0) || a.schedule.size() >= POISE_MAX_SCHEDULE) return false;
-        a.schedule.push_back(x);
+        if (!number(v.substr(pos, comma - pos), x) || !(x > 0.0) || list.size() >= POISE_MAX_SCHEDULE) return false;
+        list.push_back(x);
         pos = comma + 1;
       }
     } else if (s == "--slope" || s == "--heading" || s == "--stride" || s == "--knee" || s == "--foot-velocity" ||
@@ -655,6 +660,10 @@ void fillEditDef(const Args& a, poise_edit_def& def) {
   def.heading_deg = a.heading;
   def.stride_m = a.stride;
   def.frames = a.frames;
+  if (!a.increment_schedule.empty()) {
+    def.schedule_count = static_cast<int32_t>(a.increment_schedule.size());
+    for (size_t i = 0; i < a.increment_schedule.size(); ++i) def.schedule[i] = a.increment_schedule[i];
+  }
   applyEditArgs(a, def);
 }
 

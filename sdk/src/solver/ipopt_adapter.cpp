@@ -4,6 +4,8 @@
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 
+#include <dlfcn.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -177,6 +179,20 @@ const char* statusName(Ipopt::ApplicationReturnStatus s) {
   return "Unknown";
 }
 
+// MUMPS orders the KKT matrix with SCOTCH, whose pseudo-random generator Debian's build seeds
+// from the clock: the same clip then took 144, 173 or 212 iterations to different optima
+// from run to run. Seeding it before every solve makes a solve repeat exactly. SCOTCH is
+// reached through the symbols MUMPS already loaded (its headers are not installed); when they
+// are absent nothing happens. SCOTCH_Num is passed as a long: right for 32- and 64-bit builds.
+void reseedScotch() {
+  using SeedFn = void (*)(long);
+  using ResetFn = void (*)();
+  static const auto seed = reinterpret_cast<SeedFn>(dlsym(RTLD_DEFAULT, "SCOTCH_randomSeed"));
+  static const auto reset = reinterpret_cast<ResetFn>(dlsym(RTLD_DEFAULT, "SCOTCH_randomReset"));
+  if (seed) seed(1);
+  if (reset) reset();
+}
+
 }  // namespace
 
 IpoptResult solveWithIpopt(const nlp::Problem& problem, const IpoptStart& start, const IpoptSettings& s,
@@ -232,6 +248,7 @@ IpoptResult solveWithIpopt(const nlp::Problem& problem, const IpoptStart& start,
   }
   if (app->Initialize() != Ipopt::Solve_Succeeded) throw Error(ErrorCode::Internal, "Ipopt failed to initialize");
 
+  if (!std::getenv("POISE_SCOTCH_UNSEEDED")) reseedScotch();  // the hook: to measure the difference
   Ipopt::SmartPtr<Ipopt::TNLP> tnlp = new ProblemTnlp(problem, start, on_iteration, s.max_seconds, result);
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(tnlp);
   result.status = static_cast<int>(status);
