@@ -235,14 +235,21 @@ IpoptResult solveWithIpopt(const nlp::Problem& problem, const IpoptStart& start,
   if (const char* v = std::getenv("POISE_MUMPS_ORDERING")) o.SetIntegerValue("mumps_pivot_order", std::atoi(v));
   if (const char* v = std::getenv("POISE_MUMPS_SCALING")) o.SetIntegerValue("mumps_scaling", std::atoi(v));
   // POISE_IPOPT_NUMERIC="name=value,name=value": numeric Ipopt options for solver experiments.
-  if (const char* v = std::getenv("POISE_IPOPT_NUMERIC")) {
+  // POISE_IPOPT_STRING="name=value,...": string options the same way (mu_strategy=monotone).
+  for (const char* hook : {"POISE_IPOPT_NUMERIC", "POISE_IPOPT_STRING"}) {
+    const char* v = std::getenv(hook);
+    if (!v) continue;
+    const bool numeric = hook[12] == 'N';
     std::string spec(v);
     size_t pos = 0;
     while (pos < spec.size()) {
       const size_t comma = std::min(spec.find(',', pos), spec.size());
       const std::string item = spec.substr(pos, comma - pos);
       const size_t eq = item.find('=');
-      if (eq != std::string::npos) o.SetNumericValue(item.substr(0, eq), std::atof(item.c_str() + eq + 1));
+      if (eq != std::string::npos) {
+        if (numeric) o.SetNumericValue(item.substr(0, eq), std::atof(item.c_str() + eq + 1));
+        else o.SetStringValue(item.substr(0, eq), item.substr(eq + 1));
+      }
       pos = comma + 1;
     }
   }
