@@ -200,14 +200,26 @@ POISE_API poise_status poise_clip_transition(poise_clip* a_handle, const poise_c
       frames_b = cutRange(b->retarget.reference, d.b_start, d.b_end, fn);
       rig_b = &b->retarget.rig;
     }
+    // The transition is solved on A's rig. Two animations of one file share the skeleton's
+    // rest pose but not quite the rig: each foot's sole is measured in its own animation's
+    // stance (RobotExpressive's Idle and Walking differ so). B's link trajectories are world
+    // poses that fit A's rig as well, so small differences are accepted (and logged); other
+    // characters are refused.
     const Rig& rig = a->retarget.rig;
     bool same = std::abs(rig_b->total_mass - rig.total_mass) < 1e-6 && rig_b->links.size() == rig.links.size();
-    for (size_t l = 0; same && l < rig.links.size(); ++l)
-      same = std::abs(rig_b->links[l].mass - rig.links[l].mass) < 1e-6 &&
-             (rig_b->links[l].rest_com - rig.links[l].rest_com).norm() < 1e-4;
+    double max_com_shift = 0.0, max_mass_change = 0.0;
+    for (size_t l = 0; same && l < rig.links.size(); ++l) {
+      max_mass_change = std::max(max_mass_change, std::abs(rig_b->links[l].mass - rig.links[l].mass));
+      max_com_shift = std::max(max_com_shift, (rig_b->links[l].rest_com - rig.links[l].rest_com).norm());
+    }
+    same = same && max_mass_change <= 0.01 * rig.total_mass && max_com_shift <= 0.02 * rig.height;
     if (!same)
       return fail(ctx, POISE_ERROR_INVALID_ARGUMENT,
                   std::string(fn) + ": A and B have different rigs (use two animations or ranges of one file)");
+    if (ctx && (max_mass_change > 1e-6 || max_com_shift > 1e-4))
+      ctx->log(POISE_LOG_WARNING, std::string(fn) + ": B's rig differs slightly from A's (link COM up to " +
+                                      std::to_string(max_com_shift * 1000.0) + " mm, mass up to " +
+                                      std::to_string(max_mass_change) + " kg); solving on A's rig");
     if (ctx) ctx->log(POISE_LOG_INFO, std::string(fn) + ": started");
     auto result = std::make_shared<Result>();
     result->kind = POISE_RESULT_TRANSITION;

@@ -1382,6 +1382,43 @@ static void test_edit_and_transition(poise_context* ctx) {
     CHECK_STATUS(poise_result_write_report(out, POISE_TEST_OUT "/conformance_transition.json"), POISE_OK);
     CHECK_STATUS(poise_result_destroy(out), POISE_OK);
   }
+  {
+    /* Two animations of one file (their rigs differ in the soles, measured per animation)
+     * are accepted; another character is refused. */
+    const char* robot = POISE_SHARED_DATA "/RobotExpressive.glb";
+    if (file_size(robot) <= 0) {
+      printf("conformance: skipping the two-animation transition: needs %s (../shared/data)\n", robot);
+    } else {
+      poise_import_def idef;
+      poise_clip* idle = NULL;
+      poise_clip* walking = NULL;
+      poise_import_def_default(&idef);
+      idef.animation_name = "Idle";
+      CHECK_STATUS(poise_clip_load(ctx, robot, &idef, &idle), POISE_OK);
+      idef.animation_name = "Walking";
+      CHECK_STATUS(poise_clip_load(ctx, robot, &idef, &walking), POISE_OK);
+      if (idle && walking) {
+        poise_transition_def_default(&tdef);
+        tdef.a_end = 0.05;
+        tdef.b_end = 0.05;
+        tdef.gap_frames = 5;
+        tdef.progress = cancel_at_first;
+        calls = 0;
+        tdef.progress_user_data = &calls;
+        CHECK_STATUS(poise_clip_transition(idle, walking, &tdef, &out), POISE_ERROR_CANCELLED);
+        CHECK(out != NULL);
+        if (out) CHECK_STATUS(poise_result_destroy(out), POISE_OK);
+        out = NULL;
+        tdef.b_start = 0.3;
+        tdef.b_end = 0.35;
+        CHECK_STATUS(poise_clip_transition(idle, clip, &tdef, &out), POISE_ERROR_INVALID_ARGUMENT);
+        CHECK_MESSAGE(ctx, "different rigs");
+        CHECK(out == NULL);
+      }
+      if (idle) CHECK_STATUS(poise_clip_destroy(idle), POISE_OK);
+      if (walking) CHECK_STATUS(poise_clip_destroy(walking), POISE_OK);
+    }
+  }
   CHECK_STATUS(poise_result_destroy(open_result), POISE_OK);
   CHECK_STATUS(poise_clip_destroy(clip), POISE_OK);
 }
