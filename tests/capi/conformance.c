@@ -1259,6 +1259,19 @@ static void test_context_owns_results(void) {
 
 /* Editing and transitions: every refusal has its code; nothing here solves to the end (a
  * cancel from the callback ends the one transition solve at once). */
+/* A transition of 0.05 s of A, a 5-frame gap and B's [b_start, b_end], cancelled at its
+ * first iteration. */
+static void tiny_cancelled_transition(poise_transition_def* d, int* calls, double b_start, double b_end) {
+  poise_transition_def_default(d);
+  d->a_end = 0.05;
+  d->b_start = b_start;
+  d->b_end = b_end;
+  d->gap_frames = 5;
+  d->progress = cancel_at_first;
+  *calls = 0;
+  d->progress_user_data = calls;
+}
+
 static void test_edit_and_transition(poise_context* ctx) {
   poise_clip* clip = NULL;
   poise_result* open_result = NULL;
@@ -1365,14 +1378,7 @@ static void test_edit_and_transition(poise_context* ctx) {
   CHECK_STATUS(poise_clip_transition(clip, clip, &tdef, &out), POISE_ERROR_STRUCT_SIZE);
   CHECK(out == NULL);
   /* A real one, cancelled at its first iterations: a result of kind TRANSITION. */
-  poise_transition_def_default(&tdef);
-  tdef.a_end = 0.05;
-  tdef.b_start = 0.3;
-  tdef.b_end = 0.35;
-  tdef.gap_frames = 5;
-  tdef.progress = cancel_at_first;
-  calls = 0;
-  tdef.progress_user_data = &calls;
+  tiny_cancelled_transition(&tdef, &calls, 0.3, 0.35);
   CHECK_STATUS(poise_clip_transition(clip, clip, &tdef, &out), POISE_ERROR_CANCELLED);
   CHECK(out != NULL);
   if (out) {
@@ -1398,19 +1404,12 @@ static void test_edit_and_transition(poise_context* ctx) {
       idef.animation_name = "Walking";
       CHECK_STATUS(poise_clip_load(ctx, robot, &idef, &walking), POISE_OK);
       if (idle && walking) {
-        poise_transition_def_default(&tdef);
-        tdef.a_end = 0.05;
-        tdef.b_end = 0.05;
-        tdef.gap_frames = 5;
-        tdef.progress = cancel_at_first;
-        calls = 0;
-        tdef.progress_user_data = &calls;
+        tiny_cancelled_transition(&tdef, &calls, 0.0, 0.05);
         CHECK_STATUS(poise_clip_transition(idle, walking, &tdef, &out), POISE_ERROR_CANCELLED);
         CHECK(out != NULL);
         if (out) CHECK_STATUS(poise_result_destroy(out), POISE_OK);
         out = NULL;
-        tdef.b_start = 0.3;
-        tdef.b_end = 0.35;
+        tiny_cancelled_transition(&tdef, &calls, 0.3, 0.35);
         CHECK_STATUS(poise_clip_transition(idle, clip, &tdef, &out), POISE_ERROR_INVALID_ARGUMENT);
         CHECK_MESSAGE(ctx, "different rigs");
         CHECK(out == NULL);
