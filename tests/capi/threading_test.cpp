@@ -16,11 +16,17 @@ namespace {
 
 const char* clipPath() { return POISE_TEST_DATA "/cmu_01_01_jump.bvh"; }
 
-// MUMPS's default ordering here, SCOTCH, draws random numbers; Debian's SCOTCH seeds them
-// from the clock, and unseeded two runs of the same problem differed (by up to 4e-11 m after
-// one iteration here; by 144 against 212 iterations on a 30-frame window). The solver
-// adapter seeds SCOTCH before every solve, so "the same result" below means bit for bit
-// with the default ordering: this test also checks that seeding.
+// MUMPS's default ordering here, SCOTCH, draws random numbers. The solver adapter reseeds
+// SCOTCH before every solve, which makes separate runs of a program repeat exactly, but two
+// solves in one process can still differ in the last digits from the second on (some state,
+// probably SCOTCH's own per-context generator, is out of the reseed's reach), and under AddressSanitizer even first solves in
+// two threads differed. PORD repeats in every case, so with it "the same result" below can
+// mean bit for bit. Set before any thread starts (setenv is not thread-safe).
+class DeterministicOrdering : public ::testing::Environment {
+ public:
+  void SetUp() override { setenv("POISE_MUMPS_ORDERING", "4", 1); }
+};
+const auto* const g_ordering = ::testing::AddGlobalTestEnvironment(new DeterministicOrdering);
 
 // What one tiny solve produced, enough to compare two runs bit for bit.
 struct Outcome {
