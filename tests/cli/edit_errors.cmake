@@ -21,4 +21,7 @@ expect_rc(2 edit ${CLIP} --heading inf)
 expect_rc(2 edit ${CLIP} --slope 75)                         # out of range
 expect_rc(2 edit ${CLIP} --frames 2)
 expect_rc(2 edit ${CLIP} --increment-schedule 0)             # rho must be positive
+if(last_err MATCHES "unknown option")                        # refused as a value, not as an option
+  message(FATAL_ERROR "--increment-schedule is not an option of edit: ${last_err}")
+endif()
 expect_rc(2 edit ${CLIP} --increment-schedule 1e5,,1e7)

@@ -532,6 +532,15 @@ int32_t printProgress(void* user, const poise_progress* p) {
   return 0;
 }
 
+// A parsed --schedule list into a def's fixed array (parse() caps it at POISE_MAX_SCHEDULE);
+// an empty list leaves the library's default.
+template <class Def>
+void setSchedule(const std::vector<double>& list, Def& def) {
+  if (list.empty()) return;
+  def.schedule_count = static_cast<int32_t>(list.size());
+  for (size_t i = 0; i < list.size(); ++i) def.schedule[i] = list[i];
+}
+
 void fillCleanDef(const Args& a, poise_cleanup_def& def) {
   poise_cleanup_def_default(&def);
   def.method = a.method;
@@ -548,10 +557,7 @@ void fillCleanDef(const Args& a, poise_cleanup_def& def) {
   def.range_end = a.range_end;
   if (a.friction > 0.0) def.friction = a.friction;
   if (a.max_iterations > 0) def.max_iterations = a.max_iterations;
-  if (!a.schedule.empty()) {
-    def.schedule_count = static_cast<int32_t>(a.schedule.size());
-    for (size_t i = 0; i < a.schedule.size(); ++i) def.schedule[i] = a.schedule[i];
-  }
+  setSchedule(a.schedule, def);
   def.max_seconds = a.max_seconds;
   def.progress = printProgress;
   def.progress_user_data = const_cast<Args*>(&a);
@@ -660,10 +666,7 @@ void fillEditDef(const Args& a, poise_edit_def& def) {
   def.heading_deg = a.heading;
   def.stride_m = a.stride;
   def.frames = a.frames;
-  if (!a.increment_schedule.empty()) {
-    def.schedule_count = static_cast<int32_t>(a.increment_schedule.size());
-    for (size_t i = 0; i < a.increment_schedule.size(); ++i) def.schedule[i] = a.increment_schedule[i];
-  }
+  setSchedule(a.increment_schedule, def);
   applyEditArgs(a, def);
 }
 
@@ -859,10 +862,7 @@ int runTransition(poise_context* ctx, Args a) {
   if (a.gap > 0) def.gap_frames = a.gap;
   if (a.blend > 0.0) def.blend_steepness = a.blend;
   applyEditArgs(a, def);
-  if (!a.schedule.empty()) {
-    def.schedule_count = static_cast<int32_t>(a.schedule.size());
-    for (size_t i = 0; i < a.schedule.size(); ++i) def.schedule[i] = a.schedule[i];
-  }
+  setSchedule(a.schedule, def);
   poise_result* b_cycle = nullptr;
   poise_result* b_turn = nullptr;
   if (a.given_b_heading) {  // a turning copy of B: B's range cleaned as a cycle, heading edited

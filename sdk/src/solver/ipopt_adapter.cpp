@@ -181,7 +181,9 @@ const char* statusName(Ipopt::ApplicationReturnStatus s) {
 
 // MUMPS orders the KKT matrix with SCOTCH, whose pseudo-random generator Debian's build seeds
 // from the clock: the same clip then took 144, 173 or 212 iterations to different optima
-// from run to run. Seeding it before every solve makes a solve repeat exactly. SCOTCH is
+// from run to run. Seeding it before every solve makes separate runs of a program repeat
+// exactly; a second solve in one process can still differ in the last digits (docs/solver.md,
+// so the threading test compares with PORD). SCOTCH is
 // reached through the symbols MUMPS already loaded (its headers are not installed); when they
 // are absent nothing happens. SCOTCH_Num is passed as a long: right for 32- and 64-bit builds.
 void reseedScotch() {
@@ -236,10 +238,12 @@ IpoptResult solveWithIpopt(const nlp::Problem& problem, const IpoptStart& start,
   if (const char* v = std::getenv("POISE_MUMPS_SCALING")) o.SetIntegerValue("mumps_scaling", std::atoi(v));
   // POISE_IPOPT_NUMERIC="name=value,name=value": numeric Ipopt options for solver experiments.
   // POISE_IPOPT_STRING="name=value,...": string options the same way (mu_strategy=monotone).
-  for (const char* hook : {"POISE_IPOPT_NUMERIC", "POISE_IPOPT_STRING"}) {
-    const char* v = std::getenv(hook);
+  const struct { const char* name; bool numeric; } hooks[] = {{"POISE_IPOPT_NUMERIC", true},
+                                                              {"POISE_IPOPT_STRING", false}};
+  for (const auto& hook : hooks) {
+    const char* v = std::getenv(hook.name);
     if (!v) continue;
-    const bool numeric = hook[12] == 'N';
+    const bool numeric = hook.numeric;
     std::string spec(v);
     size_t pos = 0;
     while (pos < spec.size()) {
