@@ -3,7 +3,10 @@
  * factorizations and back-solves, the factor size and the peak resident memory as one JSON
  * object to $POISE_MUMPS_STATS. Ipopt 3.11's own linear-solver timers read 0 with MUMPS,
  * so this is the only way to split a solve's time (docs/benchmarks.md).
- *   POISE_MUMPS_STATS=out.json LD_PRELOAD=build/lib/poise_mumps_timer.so poise clean ... */
+ *   POISE_MUMPS_STATS=out.json LD_PRELOAD=build/lib/poise_mumps_timer.so poise clean ...
+ * For experiments with MUMPS controls Ipopt 3.11 does not expose, POISE_MUMPS_ICNTL="35=2,12=2"
+ * and POISE_MUMPS_CNTL="7=1e-8" override ICNTL(i) / CNTL(i) before every analysis and
+ * factorization (1-based, as in the MUMPS manual). */
 #define _GNU_SOURCE
 #include <dlfcn.h>
 #include <stdio.h>
@@ -41,6 +44,20 @@ static void report(void) {
   fclose(f);
 }
 
+/* "i=v,i=v": sets ICNTL(i) (integer) or CNTL(i) (real) to v */
+static void override_controls(const char* spec, DMUMPS_STRUC_C* id, int integer) {
+  while (spec && *spec) {
+    char* end;
+    const long i = strtol(spec, &end, 10);
+    if (*end != '=') return;
+    const double v = strtod(end + 1, &end);
+    if (integer && i >= 1 && i <= 60) id->icntl[i - 1] = (int)v;
+    if (!integer && i >= 1 && i <= 15) id->cntl[i - 1] = v;
+    spec = *end == ',' ? end + 1 : end;
+    if (*end != ',') return;
+  }
+}
+
 void dmumps_c(DMUMPS_STRUC_C* id) {
   static void (*real)(DMUMPS_STRUC_C*) = NULL;
   if (!real) {
@@ -48,6 +65,10 @@ void dmumps_c(DMUMPS_STRUC_C* id) {
     atexit(report);
   }
   const int job = id->job;
+  if (job != -1 && job != -2) {
+    override_controls(getenv("POISE_MUMPS_ICNTL"), id, 1);
+    override_controls(getenv("POISE_MUMPS_CNTL"), id, 0);
+  }
   const double t0 = now();
   real(id);
   const double dt = now() - t0;

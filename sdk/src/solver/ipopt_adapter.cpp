@@ -226,6 +226,8 @@ IpoptResult solveWithIpopt(const nlp::Problem& problem, const IpoptStart& start,
     o.SetNumericValue("warm_start_mult_bound_push", 1e-9);
     o.SetNumericValue("mu_init", 1e-6);
   }
+  // POISE_WARM_ADAPTIVE=1 keeps the adaptive rule there too, to measure the difference.
+  if (s.monotone_mu && !std::getenv("POISE_WARM_ADAPTIVE")) o.SetStringValue("mu_strategy", "monotone");
   const int ordering = s.mumps_ordering == "amd" ? 0 : s.mumps_ordering == "amf" ? 2 : s.mumps_ordering == "scotch" ? 3
                        : s.mumps_ordering == "qamd" ? 6 : 4;  // 4 = PORD
   o.SetIntegerValue("mumps_pivot_order", ordering);

@@ -16,6 +16,10 @@ struct IpoptSettings {
   double constraint_tolerance = 1e-8;
   int print_level = 0;
   bool warm_start = false;          // start from the multipliers of `start`
+  // Ipopt's monotone barrier rule instead of the adaptive one. Wins on edit increments (a
+  // warm start at full penalty from a nearby optimum), loses on cold solves and on the
+  // cleanup's later steps (docs/solver.md).
+  bool monotone_mu = false;
   std::string mumps_ordering = "scotch";  // measured fastest at 45 frames (docs/solver.md)
 };
 
