@@ -640,7 +640,7 @@ POISE_API poise_status poise_result_write_html(const poise_result* result, const
 /* Extra objective weights of editing and synthesis, in this order in .edit_weights. */
 #define POISE_EDIT_WEIGHT_COM_OVER_FEET        0  /* 10: COM over the feet (editing terms) */
 #define POISE_EDIT_WEIGHT_KNEE_DIRECTION       1  /* edits 0, transitions 1000 */
-#define POISE_EDIT_WEIGHT_FOOT_GROUND_VELOCITY 2  /* 0: foot velocity near the ground (Wampler 2014) */
+#define POISE_EDIT_WEIGHT_FOOT_GROUND_VELOCITY 2  /* 10: foot velocity near the ground (Wampler 2014) */
 #define POISE_EDIT_WEIGHT_COUNT                3
 
 /* Result kinds (poise_edit_info.kind). */

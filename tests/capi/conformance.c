@@ -1289,10 +1289,13 @@ static void test_edit_and_transition(poise_context* ctx) {
   poise_edit_def_default(&def);
   CHECK(def.struct_size == sizeof def && def.slope_step_deg == 5.0 && def.heading_step_deg == 10.0);
   CHECK(def.stride_step_m == 0.05 && def.frames_step == 3 && def.frames == 0 && def.stride_m == 0.0);
+  /* Edits and transitions weigh foot velocity near the ground by default (docs/editing.md). */
+  CHECK(def.edit_weights[POISE_EDIT_WEIGHT_FOOT_GROUND_VELOCITY] == 10.0 && def.foot_velocity_height_m == 0.05);
   poise_transition_def_default(NULL);
   poise_transition_def_default(&tdef);
   CHECK(tdef.struct_size == sizeof tdef && tdef.gap_frames == 30);
   CHECK(tdef.edit_weights[POISE_EDIT_WEIGHT_KNEE_DIRECTION] > 0.0 && tdef.min_foot_separation_m > 0.0);
+  CHECK(tdef.edit_weights[POISE_EDIT_WEIGHT_FOOT_GROUND_VELOCITY] == 10.0);
 
   /* A non-cyclic, unsolved start (cancelled at once). */
   poise_cleanup_def_default(&cdef);

@@ -30,10 +30,20 @@ struct EditBase {
   Eigen::Vector3d gravity = Eigen::Vector3d(0.0, -9.81, 0.0);
 };
 
+// Edits and transitions weigh foot velocity near the ground at 10 (the cleanup at 0): on the
+// benchmark walk edited with the editing terms it cut sliding from 5.41 to 0.02 mm per
+// contact frame (docs/editing.md).
+constexpr double kEditFootGroundVelocityWeight = 10.0;
+inline CleanupOptions editSolveDefaults() {
+  CleanupOptions o;
+  o.weights.foot_ground_velocity = kEditFootGroundVelocityWeight;
+  return o;
+}
+
 struct EditOptions {
   // Weights, limits, method, friction, tolerance and iteration limit of every solve; the
   // editing objectives are switched on, cyclic forced, gravity and offset set per increment.
-  CleanupOptions solve;
+  CleanupOptions solve = editSolveDefaults();
   EditParameters target;
   // Largest change per increment (the chapter's 5 deg, 10 deg, 5 cm, 3 frames).
   double slope_step_deg = 5.0;
@@ -93,8 +103,8 @@ struct TransitionOptions {
   int gap_frames = 30;          // frames without targets between the two motions
   double blend_steepness = 10.0;  // sigmoid steepness of the initial blend over the gap
 };
-// The defaults for transitions: editing objectives on, knee direction 1000, foot separation
-// 0.12 m, hand-hip separation 0.12 m.
+// The defaults for transitions: editing objectives on, knee direction 1000, foot velocity
+// near the ground 10, foot separation 0.12 m, hand-hip separation 0.12 m.
 TransitionOptions transitionOptions();
 
 struct TransitionSetup {

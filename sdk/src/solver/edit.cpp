@@ -292,6 +292,7 @@ EditResult editCycle(const Rig& rig, const EditBase& base, const CleanupResult& 
 
 TransitionOptions transitionOptions() {
   TransitionOptions o;
+  o.solve = editSolveDefaults();
   o.solve.editing_objectives = true;
   o.solve.weights.knee_direction = 1000.0;
   o.solve.min_foot_separation_m = 0.12;
