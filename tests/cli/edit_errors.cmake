@@ -25,3 +25,7 @@ if(last_err MATCHES "unknown option")                        # refused as a valu
   message(FATAL_ERROR "--increment-schedule is not an option of edit: ${last_err}")
 endif()
 expect_rc(2 edit ${CLIP} --increment-schedule 1e5,,1e7)
+expect_rc(2 clean ${CLIP} --increment-schedule 1e7)         # a cleanup has no increments
+if(NOT last_err MATCHES "clean uses --schedule")
+  message(FATAL_ERROR "clean should refuse --increment-schedule by name: ${last_err}")
+endif()

@@ -626,6 +626,10 @@ int runClean(poise_context* ctx, Args a) {
     std::fprintf(stderr, "poise: --html must name a file of its own, not the report or the glTF output\n");
     return 2;
   }
+  if (!a.increment_schedule.empty()) {  // a cleanup has no increments: say so, do not ignore it
+    std::fprintf(stderr, "poise: --increment-schedule is for edit and transition --b-heading; clean uses --schedule\n");
+    return 2;
+  }
   int rc = 0;
   poise_clip* clip = load(ctx, a, rc);
   if (!clip) return rc;
