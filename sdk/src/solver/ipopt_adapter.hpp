@@ -18,7 +18,7 @@ struct IpoptSettings {
   bool warm_start = false;          // start from the multipliers of `start`
   // Ipopt's monotone barrier rule instead of the adaptive one. Wins on edit increments (a
   // warm start at full penalty from a nearby optimum), loses on cold solves and on the
-  // cleanup's later steps (docs/solver.md).
+  // cleanup's later steps (docs/editing.md, tools/bench/tried.md).
   bool monotone_mu = false;
   std::string mumps_ordering = "scotch";  // measured fastest at 45 frames (docs/solver.md)
 };
