@@ -17,11 +17,11 @@ namespace {
 const char* clipPath() { return POISE_TEST_DATA "/cmu_01_01_jump.bvh"; }
 
 // MUMPS's default ordering here, SCOTCH, draws random numbers. The solver adapter reseeds
-// SCOTCH before every solve, which makes separate runs of a program repeat exactly, but two
-// solves in one process can still differ in the last digits from the second on (some state,
-// probably SCOTCH's own per-context generator, is out of the reseed's reach), and under AddressSanitizer even first solves in
-// two threads differed. PORD repeats in every case, so with it "the same result" below can
-// mean bit for bit. Set before any thread starts (setenv is not thread-safe).
+// SCOTCH before every solve, but that does not make solves repeat: a second solve in one
+// process differs in the last digits, under AddressSanitizer first solves in two threads
+// differed, and two separate runs of the walk side by side took 144 and 155 iterations
+// (docs/solver.md). PORD repeats in every case, so with it "the same result" below can mean
+// bit for bit. Set before any thread starts (setenv is not thread-safe).
 class DeterministicOrdering : public ::testing::Environment {
  public:
   void SetUp() override { setenv("POISE_MUMPS_ORDERING", "4", 1); }

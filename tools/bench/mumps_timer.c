@@ -53,8 +53,8 @@ static void override_controls(const char* spec, DMUMPS_STRUC_C* id, int integer)
     const double v = strtod(end + 1, &end);
     if (integer && i >= 1 && i <= 60) id->icntl[i - 1] = (int)v;
     if (!integer && i >= 1 && i <= 15) id->cntl[i - 1] = v;
-    spec = *end == ',' ? end + 1 : end;
     if (*end != ',') return;
+    spec = end + 1;
   }
 }
 

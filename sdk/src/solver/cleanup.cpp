@@ -64,12 +64,13 @@ void runContinuation(formulation::CleanupProblem& problem, const CleanupOptions&
     solver::IpoptSettings s;
     s.max_iterations = options.max_iterations;
     s.tolerance = options.tolerance;
-    s.warm_start = step > 0 || (warm_first && !start.lambda.empty());
-    // A warm first step is an edit increment's: from the last increment's optimum, at full
-    // penalty. There the adaptive barrier rule drives mu to 1e-11 and back, each time with a
-    // Hessian shift of 1 to 100 (primal steps of 1e-3 for 40 iterations); the monotone rule
-    // took 15 % fewer iterations over a slope sweep (docs/editing.md).
-    s.monotone_mu = step == 0 && warm_first && !start.lambda.empty();
+    // The caller's start is warm only for an edit increment: the last increment's optimum,
+    // at full penalty. There the adaptive barrier rule drives mu to 1e-11 and back, each time
+    // with a Hessian shift of 1 to 100 (primal steps of 1e-3 for 40 iterations), so that one
+    // step runs the monotone rule (docs/editing.md); later steps start from this call's own.
+    const bool warm_from_caller = step == 0 && warm_first && !start.lambda.empty();
+    s.warm_start = step > 0 || warm_from_caller;
+    s.monotone_mu = warm_from_caller;
     if (options.max_seconds > 0.0) {
       const double left = options.max_seconds - std::chrono::duration<double>(Clock::now() - t0).count();
       s.max_seconds = std::max(left, 1e-3);

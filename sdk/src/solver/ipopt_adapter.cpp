@@ -181,9 +181,10 @@ const char* statusName(Ipopt::ApplicationReturnStatus s) {
 
 // MUMPS orders the KKT matrix with SCOTCH, whose pseudo-random generator Debian's build seeds
 // from the clock: the same clip then took 144, 173 or 212 iterations to different optima
-// from run to run. Seeding it before every solve makes separate runs of a program repeat
-// exactly; a second solve in one process can still differ in the last digits (docs/solver.md,
-// so the threading test compares with PORD). SCOTCH is
+// from run to run. Seeded before every solve, four separate runs of that clip repeated their
+// first 25 iterations exactly; but two runs of the walk side by side still took 144 and 155
+// iterations, and a second solve in one process differs in the last digits (docs/solver.md;
+// the threading test compares with PORD). SCOTCH is
 // reached through the symbols MUMPS already loaded (its headers are not installed); when they
 // are absent nothing happens. SCOTCH_Num is passed as a long: right for 32- and 64-bit builds.
 void reseedScotch() {
