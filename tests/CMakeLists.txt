@@ -115,6 +115,12 @@ elseif(NOT POISE_SANITIZE)
   message(WARNING "node not found (tools/setup.sh installs it): browser.html_report not registered")
 endif()
 
+# `--load-spread` end to end on the default clip's standing cycle (two short solves).
+add_test(NAME cli.load_spread
+  COMMAND ${CMAKE_COMMAND} -DPOISE=$<TARGET_FILE:poise_cli> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_load_spread
+          -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/load_spread.cmake)
+
 # The command-line tool on import, bone maps, export and bad input.
 add_test(NAME cli.edit_errors
   COMMAND ${CMAKE_COMMAND} -DPOISE=$<TARGET_FILE:poise_cli> -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh

@@ -448,6 +448,10 @@ typedef struct poise_cleanup_def {
   double unit_time;
   poise_progress_fn progress;    /* may be NULL */
   void* progress_user_data;
+  /* Appended after the first layout (which ended here): */
+  double foot_load_spread;       /* weight of sum (lambda_c - mean)^2 over each foot's four
+                                    corners and every frame, 1/N^2: spreads the load over the
+                                    sole instead of one corner (docs/ragdoll.md); default 0 */
 } poise_cleanup_def;
 
 /* Fills *def with defaults (the chapter's method, schedules and weights). NULL is ignored.
@@ -674,6 +678,8 @@ typedef struct poise_edit_def {
   poise_progress_fn progress;    /* step = increment; may be NULL */
   void* progress_user_data;
   int64_t reserved[4];           /* 0 */
+  /* Appended after the first layout (which ended here): */
+  double foot_load_spread;       /* as in poise_cleanup_def; default 0 */
 } poise_edit_def;
 
 POISE_API void poise_edit_def_default(poise_edit_def* def);
@@ -705,6 +711,8 @@ typedef struct poise_transition_def {
   poise_progress_fn progress;
   void* progress_user_data;
   int64_t reserved[4];           /* 0 */
+  /* Appended after the first layout (which ended here): */
+  double foot_load_spread;       /* as in poise_cleanup_def; default 0 */
 } poise_transition_def;
 
 POISE_API void poise_transition_def_default(poise_transition_def* def);
@@ -732,6 +740,11 @@ typedef struct poise_edit_info {
   double foot_clearance_mm;      /* smaller of the two feet's highest lowest-corner height */
   double gravity[3];             /* the physics the result was solved and checked in */
   int64_t reserved[2];
+  /* Appended after the first layout (which ended here): how the feet bear their load, from
+     the contact forces, over the foot-frames bearing at least 0.1 body weight. */
+  int32_t stance_foot_frames;
+  int32_t single_corner_frames;  /* of those, frames with >= 90 % of the foot's load on one corner */
+  double max_corner_share_mean;  /* mean share of the most loaded corner: 0.25 even, 1 one corner */
 } poise_edit_info;
 
 typedef struct poise_edit_increment {

@@ -12,7 +12,8 @@ using namespace poise::capi;
 
 namespace {
 
-constexpr size_t kCleanupDefV1 = sizeof(poise_cleanup_def);
+// The first published layouts ended before the fields appended since.
+constexpr size_t kCleanupDefV1 = offsetof(poise_cleanup_def, foot_load_spread);
 // The first published layout ended at `message`; later fields are appended after it.
 constexpr size_t kResultInfoV1 = offsetof(poise_result_info, input_hand_of_god_torque_max_bwm);
 constexpr size_t kSolverStepV1 = sizeof(poise_solver_step);
@@ -33,6 +34,8 @@ CleanupOptions optionsFrom(const poise_cleanup_def& d) {
   double* fields[POISE_WEIGHT_COUNT] = {&w.link_position, &w.com_position, &w.link_orientation, &w.angular_velocity,
                                         &w.torque, &w.contact_variability, &w.torque_variability};
   for (int i = 0; i < POISE_WEIGHT_COUNT; ++i) *fields[i] = d.weights[i];
+  if (!(d.foot_load_spread >= 0.0) || !std::isfinite(d.foot_load_spread)) bad("foot_load_spread must be >= 0");
+  w.foot_load_spread = d.foot_load_spread;
   o.physics.friction = d.friction;
   o.physics.gravity = Eigen::Vector3d(d.gravity[0], d.gravity[1], d.gravity[2]);
   o.physics.cyclic = d.cyclic != 0;
@@ -100,6 +103,7 @@ void completeResult(Result& r, const EditSection* edit) {
   r.output_hand_of_god = handOfGod(rig, res.solution.trajectory, res.physics);
   r.deviation = deviationFrom(rig, res.solution.trajectory, optimized_ref);
   r.feet = footMetrics(rig, res.solution.trajectory, res.physics);
+  footLoadMetrics(rig, res.solution, r.feet);
   r.contacts = static_cast<int>(rig.contacts.size());
 
   if (edit) r.edit_section = *edit;
@@ -177,6 +181,7 @@ POISE_API void poise_cleanup_def_default(poise_cleanup_def* def) {
                                         o.weights.angular_velocity, o.weights.torque, o.weights.contact_variability,
                                         o.weights.torque_variability};
   for (int i = 0; i < POISE_WEIGHT_COUNT; ++i) def->weights[i] = w[i];
+  def->foot_load_spread = o.weights.foot_load_spread;
   def->friction = o.physics.friction;
   put(def->gravity, o.physics.gravity);
   def->orientation_limit_deg = o.orientation_limit_deg;

@@ -1,6 +1,7 @@
 // Editing and transitions through the C API: poise_result_edit, poise_clip_transition and
 // what they add to a result (poise_result_get_edit, poise_result_get_increment).
 #include <cmath>
+#include <cstddef>
 
 #include "capi_objects.hpp"
 
@@ -24,6 +25,8 @@ void applyEditTerms(const Def& d, CleanupOptions& o, const char* fn) {
   o.weights.com_over_feet = d.edit_weights[POISE_EDIT_WEIGHT_COM_OVER_FEET];
   o.weights.knee_direction = d.edit_weights[POISE_EDIT_WEIGHT_KNEE_DIRECTION];
   o.weights.foot_ground_velocity = d.edit_weights[POISE_EDIT_WEIGHT_FOOT_GROUND_VELOCITY];
+  if (!nonNegative(d.foot_load_spread)) bad(fn, "foot_load_spread must be finite and >= 0");
+  o.weights.foot_load_spread = d.foot_load_spread;
   if (!(d.foot_velocity_height_m > 0.0) || !std::isfinite(d.foot_velocity_height_m))
     bad(fn, "foot_velocity_height_m must be positive");
   o.foot_velocity_height_m = d.foot_velocity_height_m;
@@ -71,6 +74,7 @@ POISE_API void poise_edit_def_default(poise_edit_def* def) {
   def->edit_weights[POISE_EDIT_WEIGHT_KNEE_DIRECTION] = o.solve.weights.knee_direction;
   def->edit_weights[POISE_EDIT_WEIGHT_FOOT_GROUND_VELOCITY] = o.solve.weights.foot_ground_velocity;
   def->foot_velocity_height_m = o.solve.foot_velocity_height_m;
+  def->foot_load_spread = o.solve.weights.foot_load_spread;
 }
 
 POISE_API poise_status poise_result_edit(const poise_result* start_handle, const poise_edit_def* def,
@@ -84,7 +88,7 @@ POISE_API poise_status poise_result_edit(const poise_result* start_handle, const
     if (!out) return fail(ctx, POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": out is NULL");
     poise_edit_def d;
     poise_edit_def_default(&d);
-    if (def && !readDef(def, d, sizeof(poise_edit_def)))
+    if (def && !readDef(def, d, offsetof(poise_edit_def, foot_load_spread)))
       return structSizeError(ctx, std::string(fn) + ": def", def->struct_size, sizeof d);
     const Result& start = *call.result;
     EditOptions o;
@@ -161,6 +165,7 @@ POISE_API void poise_transition_def_default(poise_transition_def* def) {
   def->min_foot_separation_m = o.solve.min_foot_separation_m;
   def->min_hand_hip_separation_m = o.solve.min_hand_hip_separation_m;
   def->max_iterations = o.solve.max_iterations;
+  def->foot_load_spread = o.solve.weights.foot_load_spread;
 }
 
 POISE_API poise_status poise_clip_transition(poise_clip* a_handle, const poise_clip* b_handle,
@@ -176,7 +181,7 @@ POISE_API poise_status poise_clip_transition(poise_clip* a_handle, const poise_c
     if (!out) return fail(ctx, POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": out is NULL");
     poise_transition_def d;
     poise_transition_def_default(&d);
-    if (def && !readDef(def, d, sizeof(poise_transition_def)))
+    if (def && !readDef(def, d, offsetof(poise_transition_def, foot_load_spread)))
       return structSizeError(ctx, std::string(fn) + ": def", def->struct_size, sizeof d);
     TransitionOptions o = transitionOptions();
     applyEditTerms(d, o.solve, fn);
@@ -265,7 +270,10 @@ POISE_API poise_status poise_result_get_edit(const poise_result* handle, poise_e
     f.foot_sliding_max_mm = r.feet.sliding_max_mm;
     f.foot_clearance_mm = r.feet.clearance_min_mm;
     for (int i = 0; i < 3; ++i) f.gravity[i] = r.cleanup.physics.gravity[i];
-    if (!writeInfo(f, info, sizeof f))
+    f.stance_foot_frames = r.feet.stance_foot_frames;
+    f.single_corner_frames = r.feet.single_corner_frames;
+    f.max_corner_share_mean = r.feet.max_corner_share_mean;
+    if (!writeInfo(f, info, offsetof(poise_edit_info, stance_foot_frames)))
       return structSizeError(call.ctx.get(), std::string(fn) + ": info", info->struct_size, sizeof f);
     return POISE_OK;
   });

@@ -114,6 +114,7 @@ public struct CleanupDef {
   public double max_seconds, tolerance, unit_mass, unit_length, unit_time;
   public IntPtr progress;            // Marshal.GetFunctionPointerForDelegate(a ProgressFn kept alive)
   public IntPtr progress_user_data;
+  public double foot_load_spread;    // since 0.1 (struct_size >= 376)
 }
 
 [StructLayout(LayoutKind.Sequential, CharSet = CharSet.Ansi)]
@@ -183,6 +184,7 @@ public struct EditDef {
   public IntPtr progress;            // Marshal.GetFunctionPointerForDelegate(ProgressFn); keep it alive
   public IntPtr progress_user_data;
   [MarshalAs(UnmanagedType.ByValArray, SizeConst = 4)] public long[] reserved;
+  public double foot_load_spread;    // since 0.1 (struct_size >= 312)
 }
 
 [StructLayout(LayoutKind.Sequential)]
@@ -200,6 +202,7 @@ public struct TransitionDef {
   public IntPtr progress;
   public IntPtr progress_user_data;
   [MarshalAs(UnmanagedType.ByValArray, SizeConst = 4)] public long[] reserved;
+  public double foot_load_spread;    // since 0.1 (struct_size >= 304)
 }
 
 [StructLayout(LayoutKind.Sequential)]
@@ -210,6 +213,8 @@ public struct EditInfo {
   public double foot_sliding_mm, foot_sliding_max_mm, foot_clearance_mm;
   [MarshalAs(UnmanagedType.ByValArray, SizeConst = 3)] public double[] gravity;
   [MarshalAs(UnmanagedType.ByValArray, SizeConst = 2)] public long[] reserved;
+  public int stance_foot_frames, single_corner_frames;  // since 0.1 (struct_size >= 144)
+  public double max_corner_share_mean;
 }
 
 [StructLayout(LayoutKind.Sequential, CharSet = CharSet.Ansi)]

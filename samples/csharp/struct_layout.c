@@ -33,6 +33,7 @@ int main(void) {
   OFFSET(poise_cleanup_def, max_iterations);
   OFFSET(poise_cleanup_def, progress);
   OFFSET(poise_cleanup_def, progress_user_data);
+  OFFSET(poise_cleanup_def, foot_load_spread);
   SIZE(poise_result_info);
   OFFSET(poise_result_info, total_seconds);
   OFFSET(poise_result_info, status);
@@ -51,13 +52,16 @@ int main(void) {
   OFFSET(poise_edit_def, edit_weights);
   OFFSET(poise_edit_def, progress);
   OFFSET(poise_edit_def, reserved);
+  OFFSET(poise_edit_def, foot_load_spread);
   SIZE(poise_transition_def);
   OFFSET(poise_transition_def, b_result);
   OFFSET(poise_transition_def, schedule);
   OFFSET(poise_transition_def, progress);
+  OFFSET(poise_transition_def, foot_load_spread);
   SIZE(poise_edit_info);
   OFFSET(poise_edit_info, slope_deg);
   OFFSET(poise_edit_info, gravity);
+  OFFSET(poise_edit_info, max_corner_share_mean);
   SIZE(poise_edit_increment);
   OFFSET(poise_edit_increment, status);
   return 0;

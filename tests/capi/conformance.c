@@ -106,7 +106,8 @@ static void test_abi_layout(void) {
   CHECK(offsetof(poise_link_info, name) == 224);
   CHECK(sizeof(poise_contact_info) == 80);
   CHECK(sizeof(poise_progress) == 40);
-  CHECK(sizeof(poise_cleanup_def) == 368);
+  CHECK(sizeof(poise_cleanup_def) == 376);
+  CHECK(offsetof(poise_cleanup_def, foot_load_spread) == 368); /* 368 = the first layout's size */
   CHECK(offsetof(poise_cleanup_def, schedule) == 24);
   CHECK(offsetof(poise_cleanup_def, progress) == 352);
   CHECK(sizeof(poise_result_info) == 480);
@@ -121,12 +122,15 @@ static void test_abi_layout(void) {
   CHECK(sizeof(poise_validation_info) == 8 + 3 * 48);
   CHECK(sizeof(poise_html_def) == 16);
   CHECK(offsetof(poise_html_def, title) == 8);
-  CHECK(sizeof(poise_edit_def) == 304);
+  CHECK(sizeof(poise_edit_def) == 312);
+  CHECK(offsetof(poise_edit_def, foot_load_spread) == 304); /* 304 = the first layout's size */
   CHECK(offsetof(poise_edit_def, progress) == 256);
-  CHECK(sizeof(poise_transition_def) == 296);
+  CHECK(sizeof(poise_transition_def) == 304);
+  CHECK(offsetof(poise_transition_def, foot_load_spread) == 296); /* the first layout's size */
   CHECK(offsetof(poise_transition_def, b_result) == 40);
   CHECK(offsetof(poise_transition_def, progress) == 248);
-  CHECK(sizeof(poise_edit_info) == 128);
+  CHECK(sizeof(poise_edit_info) == 144);
+  CHECK(offsetof(poise_edit_info, stance_foot_frames) == 128); /* the first layout's size */
   CHECK(offsetof(poise_edit_info, slope_deg) == 32);
   CHECK(sizeof(poise_edit_increment) == 88);
   CHECK(offsetof(poise_edit_increment, status) == 56);
@@ -338,12 +342,21 @@ static void test_cleanup(poise_context* ctx) {
   CHECK(def.struct_size == sizeof def && def.method == POISE_METHOD_PENALTY && def.scaling == 1);
   CHECK(def.weights[POISE_WEIGHT_LINK_POSITION] == 50.0 && def.weights[POISE_WEIGHT_TORQUE] == 1e-5);
   CHECK(def.friction == 1.0 && def.gravity[1] == -9.81);
+  CHECK(def.foot_load_spread == 0.0); /* cleanups keep the chapter's objective */
 
   CHECK_STATUS(poise_clip_clean(NULL, &def, &result), POISE_ERROR_INVALID_ARGUMENT);
   CHECK(result == NULL);
   CHECK_STATUS(poise_clip_clean(clip, &def, NULL), POISE_ERROR_INVALID_ARGUMENT);
   CHECK_STATUS(poise_clip_clean((poise_clip*)(size_t)0x9990u, &def, &result), POISE_ERROR_INVALID_HANDLE);
   def.struct_size = 8;
+  CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_STRUCT_SIZE);
+  /* The first layout (368 bytes, before foot_load_spread) is read: its bad method is seen. */
+  poise_cleanup_def_default(&def);
+  def.struct_size = 368;
+  def.method = 7;
+  CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK(strstr(poise_last_error(ctx), "method") != NULL);
+  def.struct_size = 367;
   CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_STRUCT_SIZE);
   poise_cleanup_def_default(&def);
   def.method = 7;
@@ -365,6 +378,13 @@ static void test_cleanup(poise_context* ctx) {
   poise_cleanup_def_default(&def);
   def.schedule_count = POISE_MAX_SCHEDULE + 1;
   CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_INVALID_ARGUMENT);
+  poise_cleanup_def_default(&def);
+  def.foot_load_spread = -1.0;
+  CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK(strstr(poise_last_error(ctx), "foot_load_spread") != NULL);
+  def.foot_load_spread = strtod("nan", NULL);
+  CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK(result == NULL);
 
   /* A cancel from the progress callback stops within one iteration and keeps the best point. */
   poise_cleanup_def_default(&def);
@@ -1061,7 +1081,7 @@ static void test_cleanup_options_refused(poise_context* ctx) {
   def.struct_size = sizeof def + 8;
   CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_STRUCT_SIZE);
   CHECK_MESSAGE(ctx, "poise_clip_clean: def->struct_size");
-  def.struct_size = sizeof def - 8; /* no older layout exists yet: the first is the minimum */
+  def.struct_size = 368 - 8; /* shorter than the first layout (368 bytes), the minimum */
   CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_STRUCT_SIZE);
   CHECK_STATUS(poise_clip_destroy(clip), POISE_OK);
 }
@@ -1296,6 +1316,8 @@ static void test_edit_and_transition(poise_context* ctx) {
   CHECK(tdef.struct_size == sizeof tdef && tdef.gap_frames == 30);
   CHECK(tdef.edit_weights[POISE_EDIT_WEIGHT_KNEE_DIRECTION] > 0.0 && tdef.min_foot_separation_m > 0.0);
   CHECK(tdef.edit_weights[POISE_EDIT_WEIGHT_FOOT_GROUND_VELOCITY] == 10.0);
+  /* The load-spread term is off by default (docs/ragdoll.md: it did not stop the falls). */
+  CHECK(def.foot_load_spread == 0.0 && tdef.foot_load_spread == 0.0);
 
   /* A non-cyclic, unsolved start (cancelled at once). */
   poise_cleanup_def_default(&cdef);
@@ -1341,6 +1363,18 @@ static void test_edit_and_transition(poise_context* ctx) {
   def.schedule_count = POISE_MAX_SCHEDULE + 1;
   CHECK_STATUS(poise_result_edit(open_result, &def, &out), POISE_ERROR_INVALID_ARGUMENT);
   CHECK(out == NULL);
+  poise_edit_def_default(&def);
+  def.foot_load_spread = -1.0;
+  CHECK_STATUS(poise_result_edit(open_result, &def, &out), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_MESSAGE(ctx, "foot_load_spread");
+  /* A caller built against the first layout (304 bytes, before foot_load_spread) gets past
+   * the size check to the start's. */
+  poise_edit_def_default(&def);
+  def.struct_size = 304;
+  CHECK_STATUS(poise_result_edit(open_result, &def, &out), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_MESSAGE(ctx, "not cyclic");
+  def.struct_size = 303;
+  CHECK_STATUS(poise_result_edit(open_result, &def, &out), POISE_ERROR_STRUCT_SIZE);
 
   /* Every result answers get_edit; a cleanup is kind CLEANUP without increments. */
   info.struct_size = sizeof info;
@@ -1349,8 +1383,24 @@ static void test_edit_and_transition(poise_context* ctx) {
   CHECK(info.gravity[1] < -9.0);
   CHECK_STATUS(poise_result_get_edit(open_result, NULL), POISE_ERROR_INVALID_ARGUMENT);
   CHECK_STATUS(poise_result_get_edit(NULL, &info), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK(info.stance_foot_frames >= info.single_corner_frames && info.single_corner_frames >= 0);
+  CHECK(info.stance_foot_frames == 0 ? info.max_corner_share_mean == 0.0
+                                     : info.max_corner_share_mean >= 0.25 && info.max_corner_share_mean <= 1.0);
   info.struct_size = sizeof info + 4;
   CHECK_STATUS(poise_result_get_edit(open_result, &info), POISE_ERROR_STRUCT_SIZE);
+  {
+    /* The first layout (128 bytes) is filled and nothing past it written. */
+    unsigned char bytes[sizeof(poise_edit_info) + 8];
+    poise_edit_info* old = (poise_edit_info*)(void*)bytes;
+    size_t k;
+    int untouched = 1;
+    memset(bytes, 0xCD, sizeof bytes);
+    old->struct_size = 128;
+    CHECK_STATUS(poise_result_get_edit(open_result, old), POISE_OK);
+    CHECK(old->kind == POISE_RESULT_CLEANUP && old->frame_count == 7);
+    for (k = 128; k < sizeof bytes; ++k) untouched &= bytes[k] == 0xCD;
+    CHECK(untouched);
+  }
   inc.struct_size = sizeof inc;
   CHECK_STATUS(poise_result_get_increment(open_result, 0, &inc), POISE_ERROR_OUT_OF_RANGE);
   CHECK_STATUS(poise_result_get_increment(open_result, -1, &inc), POISE_ERROR_OUT_OF_RANGE);
@@ -1391,6 +1441,17 @@ static void test_edit_and_transition(poise_context* ctx) {
     CHECK_STATUS(poise_result_write_report(out, POISE_TEST_OUT "/conformance_transition.json"), POISE_OK);
     CHECK_STATUS(poise_result_destroy(out), POISE_OK);
   }
+  /* The same from a caller built against the first layout (296 bytes). */
+  tiny_cancelled_transition(&tdef, &calls, 0.3, 0.35);
+  tdef.struct_size = 296;
+  out = NULL;
+  CHECK_STATUS(poise_clip_transition(clip, clip, &tdef, &out), POISE_ERROR_CANCELLED);
+  CHECK(out != NULL);
+  if (out) CHECK_STATUS(poise_result_destroy(out), POISE_OK);
+  tdef.struct_size = 295;
+  out = NULL;
+  CHECK_STATUS(poise_clip_transition(clip, clip, &tdef, &out), POISE_ERROR_STRUCT_SIZE);
+  CHECK(out == NULL);
   {
     /* Two animations of one file (their rigs differ in the soles, measured per animation)
      * are accepted; another character is refused. */

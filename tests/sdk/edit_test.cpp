@@ -103,6 +103,43 @@ TEST(EditProblem, WholeProblemDerivativesWithEditingTerms) {
     EXPECT_NE(std::find(names.begin(), names.end(), want), names.end()) << want;
 }
 
+// The load-spread term is the weighted sum over feet and frames of (lambda_c - mean)^2, in N:
+// zero for a load spread evenly over a foot's corners, w (3/4) F^2 for a load F on one corner.
+TEST(EditProblem, FootLoadSpreadWeighsHowUnevenlyAFootBears) {
+  const RetargetResult& r = defaultRetarget();
+  const LinkTrajectory ref = window(r.reference, 10, 4);
+  CleanupOptions o;
+  o.physics.cyclic = true;
+  o.weights.foot_load_spread = 1e-5;
+  const formulation::Units units{8.0, 0.5, 0.025};
+  const CyclicOffset off = cyclicOffsetFromReference(ref);
+  formulation::CleanupProblem cp(r.rig, ref, o, units, off);
+  const nlp::Problem& p = cp.nlp();
+  int group = -1;
+  for (int g = 0; g < p.groupCount(); ++g)
+    if (p.groupName(g) == "foot_load_spread") group = g;
+  ASSERT_GE(group, 0);
+  std::vector<int> left;
+  for (int k = 0; k < static_cast<int>(r.rig.contacts.size()); ++k)
+    if (r.rig.contacts[k].link == kFootL) left.push_back(k);
+  ASSERT_EQ(left.size(), 4u);
+  std::vector<double> x = p.initial();
+  auto setLoads = [&](const std::vector<double>& newtons) {
+    for (int t = 0; t < cp.frames(); ++t)
+      for (int k = 0; k < static_cast<int>(r.rig.contacts.size()); ++k) x[cp.contact(t, k) + formulation::kLambda] = 0.0;
+    for (int i = 0; i < 4; ++i) x[cp.contact(1, left[i]) + formulation::kLambda] = newtons[i] / units.force();
+  };
+  setLoads({700.0, 0.0, 0.0, 0.0});
+  EXPECT_NEAR(p.groupObjective(x.data(), group), 1e-5 * 0.75 * 700.0 * 700.0, 1e-9);
+  setLoads({175.0, 175.0, 175.0, 175.0});
+  EXPECT_NEAR(p.groupObjective(x.data(), group), 0.0, 1e-12);
+  setLoads({350.0, 350.0, 0.0, 0.0});  // on an edge: two corners
+  EXPECT_NEAR(p.groupObjective(x.data(), group), 1e-5 * 4 * 175.0 * 175.0, 1e-9);
+  o.weights.foot_load_spread = 0.0;
+  formulation::CleanupProblem without(r.rig, ref, o, units, off);
+  for (int g = 0; g < without.nlp().groupCount(); ++g) EXPECT_NE(without.nlp().groupName(g), "foot_load_spread");
+}
+
 // With no edit and the start equal to the targets, the editing objective's tracking terms are
 // zero at the start: the relative targets are consistent with the world ones.
 TEST(EditProblem, RelativeTargetsVanishAtTheUneditedMotion) {

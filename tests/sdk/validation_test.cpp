@@ -402,3 +402,35 @@ TEST(CyclicResiduals, TurningWalkWrapsLikeEveryOtherFrame) {
   ASSERT_EQ(hog.force_bw.size(), size_t(T));
   for (double f : hog.force_bw) EXPECT_NEAR(f, hog.force_bw[0], 1e-9);
 }
+
+// Frames: both feet evenly loaded; left on one corner, right on two; left below a tenth of body
+// weight (not stance), right lifted.
+TEST(ValidationFootLoad, SharesOfTheMostLoadedCorner) {
+  const Rig rig = defaultRig();
+  Solution s = withoutForces(rig, standing(rig, 3));
+  const int K = static_cast<int>(rig.contacts.size());
+  const double weight = rig.total_mass * 9.81;
+  std::vector<int> corners[2];
+  for (int k = 0; k < K; ++k) corners[rig.contacts[k].link == kFootL ? 0 : 1].push_back(k);
+  ASSERT_EQ(corners[0].size(), 4u);
+  ASSERT_EQ(corners[1].size(), 4u);
+  auto load = [&](int t, int foot, int i, double n) {
+    s.contact_force[size_t(t) * K + corners[foot][i]] = Eigen::Vector3d(0.3 * n, n, 0.0);
+  };
+  for (int foot = 0; foot < 2; ++foot)
+    for (int i = 0; i < 4; ++i) load(0, foot, i, weight / 8);
+  load(1, 0, 2, 0.5 * weight);
+  load(1, 1, 0, 0.25 * weight);
+  load(1, 1, 3, 0.25 * weight);
+  load(2, 0, 1, 0.05 * weight);
+  FootMetrics m;
+  footLoadMetrics(rig, s, m);
+  EXPECT_EQ(m.stance_foot_frames, 4);  // frame 0 both, frame 1 both
+  EXPECT_EQ(m.single_corner_frames, 1);
+  EXPECT_NEAR(m.max_corner_share_mean, (0.25 + 0.25 + 1.0 + 0.5) / 4, 1e-12);
+  // A solution whose forces do not match its frames leaves the fields empty.
+  s.contact_force.pop_back();
+  footLoadMetrics(rig, s, m);
+  EXPECT_EQ(m.stance_foot_frames, 0);
+  EXPECT_EQ(m.max_corner_share_mean, 0.0);
+}

@@ -23,6 +23,7 @@ const char* kUsage =
     "        [--range START:END] [--cyclic] [--method penalty|relaxation] [--no-scaling]\n"
     "        [--friction MU] [--max-iterations N] [--max-seconds S] [--mass KG]\n"
     "        [--cyclic-offset YAW_DEG,DX,DZ] [--schedule P1,P2,...] [--keep-ground] [--quiet]\n"
+    "        [--load-spread W]\n"
     "        [--validate [--cycles N] [--substeps N] [--pd-hz F] [--no-self-collision]]\n"
     "        [--html OUT.html]\n"
     "        import IN (default: the bundled CMU 01_01 jump), retarget it, optimize it into a\n"
@@ -39,8 +40,12 @@ const char* kUsage =
     "        (penalty, default 1e3,1e5,1e6,1e7) or alpha (relaxation, default 1e-4,...,1e-8) per\n"
     "        continuation step. --validate plays the result on the Bullet ragdoll (see validate)\n"
     "        and adds its \"bullet\" section to the report; edit and transition take it too.\n"
+    "        --load-spread W weighs how unevenly each foot's load falls on its four corners\n"
+    "        (1/N^2, default 0; 1e-5 spreads it): a sole on one corner is valid but a ragdoll's\n"
+    "        box foot rolls off it (docs/ragdoll.md); edit and transition take it too.\n"
     "  edit IN [clean options] [--slope DEG] [--heading DEG] [--stride M] [--frames N]\n"
     "        [--sweep PARAM=FROM:TO:STEP] [--foot-velocity W] [--knee W] [--min-foot-separation M]\n"
+    "        [--load-spread W]\n"
     "        [--min-hand-hip-separation M] [--increment-schedule P1,...] [-o OUT.glb]\n"
     "        [--report R.json]\n"
     "        clean IN's range as one cycle (--cyclic implied), then edit it by continuation in\n"
@@ -55,7 +60,7 @@ const char* kUsage =
     "        start's cleanup)\n"
     "  transition A [--anim X] [--range S:E] B [--anim Y] [--range S:E] [--gap N] [-o OUT.glb]\n"
     "        [--report R.json] [--knee W] [--foot-velocity W] [--blend K] [--max-iterations N]\n"
-    "        [--b-heading DEG]\n"
+    "        [--b-heading DEG] [--load-spread W]\n"
     "        synthesize a transition: targets from A's range, then N frames without targets\n"
     "        (default 30), then B's range, started from a sigmoid blend; A and B may be one file.\n"
     "        --b-heading DEG first cleans B's range as a cycle and edits its heading (a turning\n"
@@ -112,6 +117,7 @@ struct Args {
   std::string sweep_param;
   double sweep_from = 0.0, sweep_to = 0.0, sweep_step = 0.0;
   double knee = -1.0, foot_velocity = -1.0, min_foot_sep = -1.0, min_hand_hip = -1.0, blend = 0.0;
+  double load_spread = -1.0;  // < 0: the command's default
   int gap = 0;
   bool given_b_heading = false;
   double b_heading = 0.0;
@@ -208,16 +214,22 @@ bool parse(int argc, char** argv, Args& a) {
         list.push_back(x);
         pos = comma + 1;
       }
-    } else if (s == "--slope" || s == "--heading" || s == "--stride" || s == "--knee" || s == "--foot-velocity" ||
+    } else if (s == "--slope" || s == "--heading" || s == "--stride" || s == "--knee" || s == "--foot-velocity" || s == "--load-spread" ||
                s == "--min-foot-separation" || s == "--min-hand-hip-separation" || s == "--blend" ||
                s == "--b-heading") {
       double x;
       if (!next(v) || !number(v, x) || !std::isfinite(x)) return false;  // NaN/inf: bad usage, before any solve
+      // Weights and separations: a negative value would otherwise read as "the default".
+      if (x < 0.0 && s != "--slope" && s != "--heading" && s != "--stride" && s != "--b-heading") {
+        std::fprintf(stderr, "poise: %s must be >= 0\n", s.c_str());
+        return false;
+      }
       if (s == "--slope") a.slope = x;
       else if (s == "--heading") a.heading = x;
       else if (s == "--stride") a.stride = x;
       else if (s == "--knee") a.knee = x;
       else if (s == "--foot-velocity") a.foot_velocity = x;
+      else if (s == "--load-spread") a.load_spread = x;
       else if (s == "--min-foot-separation") a.min_foot_sep = x;
       else if (s == "--min-hand-hip-separation") a.min_hand_hip = x;
       else if (s == "--blend") a.blend = x;
@@ -557,6 +569,7 @@ void fillCleanDef(const Args& a, poise_cleanup_def& def) {
   def.range_end = a.range_end;
   if (a.friction > 0.0) def.friction = a.friction;
   if (a.max_iterations > 0) def.max_iterations = a.max_iterations;
+  if (a.load_spread >= 0.0) def.foot_load_spread = a.load_spread;
   setSchedule(a.schedule, def);
   def.max_seconds = a.max_seconds;
   def.progress = printProgress;
@@ -656,6 +669,7 @@ template <class Def>
 void applyEditArgs(const Args& a, Def& def) {
   if (a.knee >= 0.0) def.edit_weights[POISE_EDIT_WEIGHT_KNEE_DIRECTION] = a.knee;
   if (a.foot_velocity >= 0.0) def.edit_weights[POISE_EDIT_WEIGHT_FOOT_GROUND_VELOCITY] = a.foot_velocity;
+  if (a.load_spread >= 0.0) def.foot_load_spread = a.load_spread;
   if (a.min_foot_sep >= 0.0) def.min_foot_separation_m = a.min_foot_sep;
   if (a.min_hand_hip >= 0.0) def.min_hand_hip_separation_m = a.min_hand_hip;
   if (a.max_iterations > 0) def.max_iterations = a.max_iterations;

@@ -28,6 +28,10 @@ struct ObjectiveWeights {
   double com_over_feet = 10.0;       // sum |P_g(c) - mid feet - target|^2, heading frame  (m^2)
   double knee_direction = 0.0;       // sum phi^2 for a knee bending against the foot (1)
   double foot_ground_velocity = 0.0; // sum (1 - y/H)^2 |v_xz|^2 per foot corner below H (s^2/m^2 . m^2/s^2)
+  // sum over frames and feet of sum_c (lambda_c - mean lambda)^2, the spread of a foot's load
+  // over its four corners (1/N^2). A foot standing on one corner is a valid support for the
+  // optimizer but an unstable one for a rigid box foot in Bullet (docs/ragdoll.md).
+  double foot_load_spread = 0.0;
 };
 
 struct CleanupOptions {

@@ -76,8 +76,18 @@ struct FootMetrics {
   // Per foot, the highest its lowest corner rises over the motion (swing height); the
   // smaller of the two feet's, mm.
   double clearance_min_mm = 0.0;
+  // From the contact forces (footLoadMetrics), over the foot-frames that bear at least a tenth
+  // of body weight: how many, the mean share of the foot's load on its most loaded corner
+  // (0.25 = spread evenly, 1 = one corner), and how many stand on one corner (share >= 0.9).
+  // A rigid box foot balanced on one corner is what makes ragdoll playback tip (docs/ragdoll.md).
+  int stance_foot_frames = 0;
+  double max_corner_share_mean = 0.0;
+  int single_corner_frames = 0;
 };
 FootMetrics footMetrics(const Rig& rig, const LinkTrajectory& motion, const PhysicsSettings& physics,
                         double contact_height_m = 0.005);
+// Fills the load fields of `m` from the solution's contact forces (normal: the ground's +Y,
+// also on a slope edit, which turns gravity, not the ground).
+void footLoadMetrics(const Rig& rig, const Solution& solution, FootMetrics& m);
 
 }  // namespace poise

@@ -627,6 +627,25 @@ void CleanupProblem::addSynthesisTerms() {
       }
     }
   }
+  if (w.foot_load_spread > 0.0) {
+    const int group = nlp_.addCostGroup("foot_load_spread", w.foot_load_spread * u.force() * u.force());
+    for (int foot : {kFootL, kFootR}) {
+      std::vector<int> corners;
+      for (int k = 0; k < contacts_; ++k)
+        if (rig_.contacts[k].link == foot) corners.push_back(k);
+      const int n = static_cast<int>(corners.size());
+      if (n < 2) continue;
+      for (int t = 0; t < frames_; ++t) {
+        auto spread = std::make_unique<LinearLeastSquaresTerm>(n, n);
+        std::vector<int> vars;
+        for (int i = 0; i < n; ++i) {
+          for (int j = 0; j < n; ++j) spread->a(i, j) = (i == j ? 1.0 : 0.0) - 1.0 / n;
+          vars.push_back(contact(t, corners[i]) + kLambda);
+        }
+        nlp_.addCost(std::move(spread), vars, group);
+      }
+    }
+  }
   auto separation = [&](int a, int b, double d) {
     for (int t = 0; t < frames_; ++t)
       nlp_.addConstraint(makeAutoDiff<6, 1>(SquaredDistance{}), concat({range(p(t, a), 3), range(p(t, b), 3)}),

@@ -186,7 +186,10 @@ std::string cleanupReportJson(const CleanupReport& r) {
   w.key("feet").beginObject()
       .field("sliding_mm_per_contact_frame", r.feet.sliding_mm_per_contact_frame)
       .field("sliding_max_mm", r.feet.sliding_max_mm).field("contact_frames", r.feet.contact_frames)
-      .field("clearance_min_mm", r.feet.clearance_min_mm).endObject();
+      .field("clearance_min_mm", r.feet.clearance_min_mm)
+      .field("stance_foot_frames", r.feet.stance_foot_frames)
+      .field("max_corner_share_mean", r.feet.max_corner_share_mean)
+      .field("single_corner_frames", r.feet.single_corner_frames).endObject();
   if (r.edit) {
     const EditSection& e = *r.edit;
     auto params = [&](const char* key, const EditParameters& p) {

@@ -47,4 +47,29 @@ FootMetrics footMetrics(const Rig& rig, const LinkTrajectory& motion, const Phys
   return m;
 }
 
+void footLoadMetrics(const Rig& rig, const Solution& solution, FootMetrics& m) {
+  const int K = static_cast<int>(rig.contacts.size());
+  const int T = solution.trajectory.frames();
+  m.stance_foot_frames = m.single_corner_frames = 0;
+  m.max_corner_share_mean = 0.0;
+  if (K == 0 || static_cast<int>(solution.contact_force.size()) != T * K) return;
+  const double stance = 0.1 * rig.total_mass * 9.81;
+  double share_sum = 0.0;
+  for (int foot : {kFootL, kFootR})
+    for (int t = 0; t < T; ++t) {
+      double total = 0.0, most = 0.0;
+      for (int k = 0; k < K; ++k)
+        if (rig.contacts[k].link == foot) {
+          const double n = std::max(0.0, solution.contactForce(t, k, K).y());
+          total += n;
+          most = std::max(most, n);
+        }
+      if (!(total >= stance)) continue;
+      ++m.stance_foot_frames;
+      share_sum += most / total;
+      if (most >= 0.9 * total) ++m.single_corner_frames;
+    }
+  if (m.stance_foot_frames > 0) m.max_corner_share_mean = share_sum / m.stance_foot_frames;
+}
+
 }  // namespace poise
