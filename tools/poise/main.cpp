@@ -45,9 +45,8 @@ const char* kUsage =
     "        box foot rolls off it (docs/ragdoll.md); edit and transition take it too.\n"
     "  edit IN [clean options] [--slope DEG] [--heading DEG] [--stride M] [--frames N]\n"
     "        [--sweep PARAM=FROM:TO:STEP] [--foot-velocity W] [--knee W] [--min-foot-separation M]\n"
-    "        [--load-spread W]\n"
-    "        [--min-hand-hip-separation M] [--increment-schedule P1,...] [-o OUT.glb]\n"
-    "        [--report R.json]\n"
+    "        [--min-hand-hip-separation M] [--increment-schedule P1,...] [--load-spread W]\n"
+    "        [-o OUT.glb] [--report R.json]\n"
     "        clean IN's range as one cycle (--cyclic implied), then edit it by continuation in\n"
     "        small warm-started increments (5 deg slope, 10 deg heading, 5 cm stride, 3 frames):\n"
     "        --slope: ground slope along the travel (gravity rotated), uphill > 0; --heading: turn\n"
@@ -214,9 +213,9 @@ bool parse(int argc, char** argv, Args& a) {
         list.push_back(x);
         pos = comma + 1;
       }
-    } else if (s == "--slope" || s == "--heading" || s == "--stride" || s == "--knee" || s == "--foot-velocity" || s == "--load-spread" ||
-               s == "--min-foot-separation" || s == "--min-hand-hip-separation" || s == "--blend" ||
-               s == "--b-heading") {
+    } else if (s == "--slope" || s == "--heading" || s == "--stride" || s == "--knee" || s == "--foot-velocity" ||
+               s == "--load-spread" || s == "--min-foot-separation" || s == "--min-hand-hip-separation" ||
+               s == "--blend" || s == "--b-heading") {
       double x;
       if (!next(v) || !number(v, x) || !std::isfinite(x)) return false;  // NaN/inf: bad usage, before any solve
       // Weights and separations: a negative value would otherwise read as "the default".
