@@ -34,7 +34,6 @@ CleanupOptions optionsFrom(const poise_cleanup_def& d) {
   double* fields[POISE_WEIGHT_COUNT] = {&w.link_position, &w.com_position, &w.link_orientation, &w.angular_velocity,
                                         &w.torque, &w.contact_variability, &w.torque_variability};
   for (int i = 0; i < POISE_WEIGHT_COUNT; ++i) *fields[i] = d.weights[i];
-  if (!(d.foot_load_spread >= 0.0) || !std::isfinite(d.foot_load_spread)) bad("foot_load_spread must be >= 0");
   w.foot_load_spread = d.foot_load_spread;
   o.physics.friction = d.friction;
   o.physics.gravity = Eigen::Vector3d(d.gravity[0], d.gravity[1], d.gravity[2]);
@@ -102,8 +101,7 @@ void completeResult(Result& r, const EditSection* edit) {
   r.input_hand_of_god = handOfGod(rig, optimized_ref, res.physics);
   r.output_hand_of_god = handOfGod(rig, res.solution.trajectory, res.physics);
   r.deviation = deviationFrom(rig, res.solution.trajectory, optimized_ref);
-  r.feet = footMetrics(rig, res.solution.trajectory, res.physics);
-  footLoadMetrics(rig, res.solution, r.feet);
+  r.feet = footMetrics(rig, res.solution, res.physics);
   r.contacts = static_cast<int>(rig.contacts.size());
 
   if (edit) r.edit_section = *edit;

@@ -423,14 +423,13 @@ TEST(ValidationFootLoad, SharesOfTheMostLoadedCorner) {
   load(1, 1, 0, 0.25 * weight);
   load(1, 1, 3, 0.25 * weight);
   load(2, 0, 1, 0.05 * weight);
-  FootMetrics m;
-  footLoadMetrics(rig, s, m);
+  FootMetrics m = footMetrics(rig, s, PhysicsSettings{});
   EXPECT_EQ(m.stance_foot_frames, 4);  // frame 0 both, frame 1 both
   EXPECT_EQ(m.single_corner_frames, 1);
   EXPECT_NEAR(m.max_corner_share_mean, (0.25 + 0.25 + 1.0 + 0.5) / 4, 1e-12);
   // A solution whose forces do not match its frames leaves the fields empty.
   s.contact_force.pop_back();
-  footLoadMetrics(rig, s, m);
+  m = footMetrics(rig, s, PhysicsSettings{});
   EXPECT_EQ(m.stance_foot_frames, 0);
   EXPECT_EQ(m.max_corner_share_mean, 0.0);
 }

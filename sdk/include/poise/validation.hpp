@@ -67,8 +67,9 @@ Deviation deviationFrom(const Rig& rig, const LinkTrajectory& result, const Link
 
 namespace poise {
 
-// Foot sliding and clearance of a motion (editing and synthesis reports). A corner is in
-// contact at a frame when it is within `contact_height_m` of the ground.
+// Foot sliding and clearance of a motion (editing and synthesis reports) and how its feet bear
+// their load. A corner is in contact at a frame when it is within `contact_height_m` of the
+// ground.
 struct FootMetrics {
   int contact_frames = 0;                    // corner-frames in contact at this and the previous frame
   double sliding_mm_per_contact_frame = 0.0; // mean horizontal corner displacement over those
@@ -76,18 +77,18 @@ struct FootMetrics {
   // Per foot, the highest its lowest corner rises over the motion (swing height); the
   // smaller of the two feet's, mm.
   double clearance_min_mm = 0.0;
-  // From the contact forces (footLoadMetrics), over the foot-frames that bear at least a tenth
-  // of body weight: how many, the mean share of the foot's load on its most loaded corner
-  // (0.25 = spread evenly, 1 = one corner), and how many stand on one corner (share >= 0.9).
-  // A rigid box foot balanced on one corner is what makes ragdoll playback tip (docs/ragdoll.md).
+  // From the contact forces, over the foot-frames that bear at least a tenth of body weight:
+  // how many, the mean share of the foot's load on its most loaded corner (0.25 = spread
+  // evenly, 1 = one corner), and how many stand on one corner (share >= 0.9). A rigid box foot
+  // balanced on one corner is what makes ragdoll playback tip (docs/ragdoll.md). Zero when the
+  // forces do not match the frames.
   int stance_foot_frames = 0;
   double max_corner_share_mean = 0.0;
   int single_corner_frames = 0;
 };
-FootMetrics footMetrics(const Rig& rig, const LinkTrajectory& motion, const PhysicsSettings& physics,
+// Normal forces are along the ground's +Y, also on a slope edit (which turns gravity, not the
+// ground); body weight is the rig's mass times |physics.gravity|.
+FootMetrics footMetrics(const Rig& rig, const Solution& solution, const PhysicsSettings& physics,
                         double contact_height_m = 0.005);
-// Fills the load fields of `m` from the solution's contact forces (normal: the ground's +Y,
-// also on a slope edit, which turns gravity, not the ground).
-void footLoadMetrics(const Rig& rig, const Solution& solution, FootMetrics& m);
 
 }  // namespace poise

@@ -1,4 +1,5 @@
-// Foot sliding and clearance, from the trajectory alone (poise/validation.hpp).
+// Foot sliding and clearance from the trajectory, load shares from the contact forces
+// (poise/validation.hpp).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -7,9 +8,37 @@
 
 namespace poise {
 
-FootMetrics footMetrics(const Rig& rig, const LinkTrajectory& motion, const PhysicsSettings& physics,
+namespace {
+
+void addLoadShares(const Rig& rig, const Solution& solution, double body_weight, FootMetrics& m) {
+  const int K = static_cast<int>(rig.contacts.size());
+  const int T = solution.trajectory.frames();
+  if (K == 0 || static_cast<int>(solution.contact_force.size()) != T * K) return;
+  double share_sum = 0.0;
+  for (int foot : {kFootL, kFootR})
+    for (int t = 0; t < T; ++t) {
+      double total = 0.0, most = 0.0;
+      for (int k = 0; k < K; ++k)
+        if (rig.contacts[k].link == foot) {
+          const double n = std::max(0.0, solution.contactForce(t, k, K).y());
+          total += n;
+          most = std::max(most, n);
+        }
+      if (!(total >= 0.1 * body_weight) || !(total > 0.0)) continue;
+      ++m.stance_foot_frames;
+      share_sum += most / total;
+      if (most >= 0.9 * total) ++m.single_corner_frames;
+    }
+  if (m.stance_foot_frames > 0) m.max_corner_share_mean = share_sum / m.stance_foot_frames;
+}
+
+}  // namespace
+
+FootMetrics footMetrics(const Rig& rig, const Solution& solution, const PhysicsSettings& physics,
                         double contact_height_m) {
   FootMetrics m;
+  addLoadShares(rig, solution, rig.total_mass * physics.gravity.norm(), m);
+  const LinkTrajectory& motion = solution.trajectory;
   const int T = motion.frames();
   if (T < 2) return m;
   auto corner = [&](int t, const ContactPoint& c) {
@@ -45,31 +74,6 @@ FootMetrics footMetrics(const Rig& rig, const LinkTrajectory& motion, const Phys
   }
   if (!std::isfinite(m.clearance_min_mm)) m.clearance_min_mm = 0.0;
   return m;
-}
-
-void footLoadMetrics(const Rig& rig, const Solution& solution, FootMetrics& m) {
-  const int K = static_cast<int>(rig.contacts.size());
-  const int T = solution.trajectory.frames();
-  m.stance_foot_frames = m.single_corner_frames = 0;
-  m.max_corner_share_mean = 0.0;
-  if (K == 0 || static_cast<int>(solution.contact_force.size()) != T * K) return;
-  const double stance = 0.1 * rig.total_mass * 9.81;
-  double share_sum = 0.0;
-  for (int foot : {kFootL, kFootR})
-    for (int t = 0; t < T; ++t) {
-      double total = 0.0, most = 0.0;
-      for (int k = 0; k < K; ++k)
-        if (rig.contacts[k].link == foot) {
-          const double n = std::max(0.0, solution.contactForce(t, k, K).y());
-          total += n;
-          most = std::max(most, n);
-        }
-      if (!(total >= stance)) continue;
-      ++m.stance_foot_frames;
-      share_sum += most / total;
-      if (most >= 0.9 * total) ++m.single_corner_frames;
-    }
-  if (m.stance_foot_frames > 0) m.max_corner_share_mean = share_sum / m.stance_foot_frames;
 }
 
 }  // namespace poise
