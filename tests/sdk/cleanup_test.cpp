@@ -12,6 +12,7 @@
 #include "poise/importers/import.hpp"
 #include "poise/importers/retarget.hpp"
 #include "poise/validation.hpp"
+#include "solver/continuation.hpp"
 #include "sdk/default_retarget.hpp"
 #include "sdk/derivative_check.hpp"
 #include "test_paths.hpp"
@@ -115,6 +116,25 @@ TEST(Cleanup, ShortStandingWindowSolvesAndValidates) {
   EXPECT_LT(rr.torque_max_bwm, 1e-3);
   EXPECT_LT(rr.joint_gap_max_mm, 0.1);
   EXPECT_LT(rr.penetration_max_mm, 1.0);
+}
+
+// Which step results the continuation goes on from: optimal always; acceptable only before
+// the last step; nothing else.
+TEST(Cleanup, ContinuationGoesOnFromAnAcceptableStepButNotFromAnAcceptableLastOne) {
+  solver::IpoptResult r;
+  r.optimal = true;
+  r.status_name = "Solve_Succeeded";
+  EXPECT_TRUE(solver::continuationStepUsable(r, false));
+  EXPECT_TRUE(solver::continuationStepUsable(r, true));
+  r.optimal = false;
+  r.status_name = "Solved_To_Acceptable_Level";
+  EXPECT_TRUE(solver::continuationStepUsable(r, false));
+  EXPECT_FALSE(solver::continuationStepUsable(r, true));
+  for (const char* failed : {"Maximum_Iterations_Exceeded", "Restoration_Failed", "Time_Limit_Exceeded",
+                             "User_Requested_Stop", "Infeasible_Problem_Detected"}) {
+    r.status_name = failed;
+    EXPECT_FALSE(solver::continuationStepUsable(r, false)) << failed;
+  }
 }
 
 TEST(Cleanup, TimeLimitIsAResultNotACrash) {

@@ -160,6 +160,39 @@ TEST(EditProblem, RelativeTargetsVanishAtTheUneditedMotion) {
   }
 }
 
+// The editing terms are blind to where the motion is; only the anchor (the first target
+// frame's horizontal COM, at the start's) holds it, and it weighs like the COM term over every
+// target frame: a shift d of the whole motion costs w_com T |d|^2, and a lift costs nothing
+// more than the COM height terms say.
+TEST(EditProblem, AnchorHoldsTheMotionWithTheWeightOfEveryTargetFrame) {
+  const RetargetResult& r = defaultRetarget();
+  const LinkTrajectory ref = window(r.reference, 10, 6);
+  CleanupOptions o;
+  o.physics.cyclic = true;
+  o.editing_objectives = true;
+  o.target_frames = {1, 1, 0, 1, 1, 1};  // 5 target frames, the gap in the middle
+  const CyclicOffset off = cyclicOffsetFromReference(ref);
+  const formulation::Units units{8.0, 0.5, 0.025};
+  formulation::CleanupProblem cp(r.rig, ref, o, units, off, formulation::ProblemStart{nullptr, off});
+  const nlp::Problem& p = cp.nlp();
+  int com = -1, pos = -1;
+  for (int g = 0; g < p.groupCount(); ++g) {
+    if (p.groupName(g) == "com_position") com = g;
+    if (p.groupName(g) == "link_position") pos = g;
+  }
+  ASSERT_GE(com, 0);
+  ASSERT_GE(pos, 0);
+  std::vector<double> x = p.initial();
+  const double before = p.groupObjective(x.data(), com);
+  EXPECT_NEAR(before, 0.0, 1e-12);
+  const Eigen::Vector3d d(0.06, 0.0, -0.08);  // 0.1 m sideways and back
+  for (int t = 0; t < cp.frames(); ++t)
+    for (int l = 0; l < kLinkCount; ++l)
+      for (int i = 0; i < 3; ++i) x[cp.p(t, l) + i] += d[i] / units.length;
+  EXPECT_NEAR(p.groupObjective(x.data(), com), o.weights.com_position * 5 * d.squaredNorm(), 1e-9);
+  EXPECT_NEAR(p.groupObjective(x.data(), pos), 0.0, 1e-9);  // relative to the COM: unchanged
+}
+
 TEST(Edit, TimeWarpAndBendKeepTheCycleBoundary) {
   const RetargetResult& r = defaultRetarget();
   const LinkTrajectory cycle = window(r.reference, 10, 12);

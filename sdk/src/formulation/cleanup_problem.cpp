@@ -485,8 +485,10 @@ void CleanupProblem::addEditingObjective(int g_pos, int g_com, int g_ori, int g_
   auto refHeadingNext = [&](int t) { return t + 1 < frames_ ? Yr[t + 1] : rot_ref * Yr[0]; };
   auto headingNext = [&](int t) { return t + 1 < frames_ ? Y[t + 1] : rot * Y[0]; };
 
-  int first_target = 0;
+  int first_target = 0, target_count = 0;
   while (first_target < frames_ && !hasTarget(first_target)) ++first_target;
+  for (int t = 0; t < frames_; ++t) target_count += hasTarget(t) ? 1 : 0;
+  const double anchor_scale = std::sqrt(static_cast<double>(target_count));
   for (int t = 0; t < frames_; ++t) {
     if (!hasTarget(t)) continue;
     std::vector<int> vars;
@@ -511,7 +513,10 @@ void CleanupProblem::addEditingObjective(int g_pos, int g_com, int g_ori, int g_
       nlp_.addCost(std::move(pos), vars, g_pos);
     }
     // COM height; at the first frame with a target also its horizontal position, held at the
-    // start's: the relative terms leave the motion free to slide as a whole otherwise.
+    // start's: the relative terms leave the motion free to slide as a whole otherwise. That
+    // anchor weighs as much as the COM term over every target frame: at one frame's weight a
+    // cycle whose offset turns a little (the jog's 1.7 deg) drifted sideways 0.10 m per
+    // 3-frame increment of its length, a shift that cost less than it saved (docs/editing.md).
     {
       const bool anchor = t == first_target;
       auto com = std::make_unique<LinearLeastSquaresTerm>(anchor ? 3 : 1, 3 * kLinkCount);
@@ -519,14 +524,14 @@ void CleanupProblem::addEditingObjective(int g_pos, int g_com, int g_ori, int g_
       for (int k = 0; k < kLinkCount; ++k) {
         com->a(0, 3 * k + 1) = rig_.links[k].mass / total;
         if (anchor) {
-          com->a(1, 3 * k + 0) = rig_.links[k].mass / total;
-          com->a(2, 3 * k + 2) = rig_.links[k].mass / total;
+          com->a(1, 3 * k + 0) = anchor_scale * rig_.links[k].mass / total;
+          com->a(2, 3 * k + 2) = anchor_scale * rig_.links[k].mass / total;
         }
       }
       com->b(0) = cbar.y() / L;
       if (anchor) {
-        com->b(1) = c0.x();
-        com->b(2) = c0.z();
+        com->b(1) = anchor_scale * c0.x();
+        com->b(2) = anchor_scale * c0.z();
       }
       nlp_.addCost(std::move(com), vars, g_com);
     }

@@ -2,6 +2,7 @@
 // relaxation bounds down), each step warm-started from the last, and reports every step.
 #include <chrono>
 #include <cmath>
+#include <string>
 
 #include "formulation/cleanup_problem.hpp"
 #include "poise/cleanup.hpp"
@@ -48,6 +49,10 @@ void validateCleanupOptions(const Rig& rig, const LinkTrajectory& ref, const Cle
 
 namespace solver {
 
+bool continuationStepUsable(const IpoptResult& r, bool last) {
+  return r.optimal || (!last && r.status_name == "Solved_To_Acceptable_Level");
+}
+
 void runContinuation(formulation::CleanupProblem& problem, const CleanupOptions& options,
                      const std::vector<double>& schedule, IpoptStart& start, bool warm_first,
                      const CleanupProgressFn& progress, CleanupResult& result) {
@@ -55,6 +60,7 @@ void runContinuation(formulation::CleanupProblem& problem, const CleanupOptions&
   const nlp::Problem& nlp = problem.nlp();
   const bool penalty = options.method == ComplementarityMethod::ExactPenalty;
   result.status = "solved";
+  std::string acceptable_steps;
   for (size_t step = 0; step < schedule.size(); ++step) {
     if (penalty) {
       problem.setPenalty(schedule[step]);
@@ -98,12 +104,14 @@ void runContinuation(formulation::CleanupProblem& problem, const CleanupOptions&
     rec.linear_solver_seconds = r.linear_solver_seconds;
     rec.ipopt_status = r.status_name;
     if (!r.solution.x.empty()) rec.complementarity_max = problem.complementarityMax(r.solution.x.data());
+    const bool usable = continuationStepUsable(r, step + 1 == schedule.size());
+    if (!r.optimal && usable) acceptable_steps += (acceptable_steps.empty() ? "" : ", ") + std::to_string(step + 1);
     // A failed later step keeps the last optimal point: its iterate may be far from feasible.
-    const bool keep_previous = !r.optimal && step > 0 && !start.x.empty();
+    const bool keep_previous = !usable && step > 0 && !start.x.empty();
     if (!r.solution.x.empty() && !keep_previous) start = r.solution;
     result.steps.push_back(rec);
     result.total_iterations += r.iterations;
-    if (!r.optimal) {
+    if (!usable) {
       result.status = r.cancelled ? "cancelled" : r.time_limit ? "time_limit"
                     : r.status_name == "Maximum_Iterations_Exceeded" ? "max_iterations"
                     : r.status_name == "Solved_To_Acceptable_Level" ? "acceptable"
@@ -115,7 +123,10 @@ void runContinuation(formulation::CleanupProblem& problem, const CleanupOptions&
       break;
     }
   }
-  if (result.solved()) result.message = "every continuation step reached Ipopt's optimal status";
+  if (result.solved())
+    result.message = acceptable_steps.empty() ? "every continuation step reached Ipopt's optimal status"
+                     : "the last continuation step reached Ipopt's optimal status (step " + acceptable_steps +
+                           " stopped at its acceptable level)";
   const std::vector<double>& x = start.x.empty() ? nlp.initial() : start.x;
   result.solution = problem.solution(x.data());
   result.objective_terms.clear();

@@ -19,6 +19,12 @@ struct SolverState {
 void validateCleanupOptions(const Rig& rig, const LinkTrajectory& reference, const CleanupOptions& options);
 
 namespace solver {
+// Whether the continuation goes on from a step's result. A step before the last only starts
+// the next, which is held to the full tolerance, so one that stops at Ipopt's acceptable level
+// (a tiny step at a near-optimal point: a standing window's third step, at complementarity
+// 1e-15, in one run of three) goes on; the last step must be optimal.
+bool continuationStepUsable(const IpoptResult& result, bool last);
+
 // Solves `problem` for each value of `schedule`, from `start` (from its multipliers too when
 // warm_first and it has them), appending to result.steps and setting status, message,
 // solution and objective_terms. `start` ends as the last accepted point with its multipliers.
