@@ -162,8 +162,8 @@ TEST(EditProblem, RelativeTargetsVanishAtTheUneditedMotion) {
 
 // The editing terms are blind to where the motion is; only the anchor (the first target
 // frame's horizontal COM, at the start's) holds it, and it weighs like the COM term over every
-// target frame: a shift d of the whole motion costs w_com T |d|^2, and a lift costs nothing
-// more than the COM height terms say.
+// target frame: a horizontal shift d of the whole motion costs w_com T |d|^2 and leaves the
+// COM-relative link positions as they were.
 TEST(EditProblem, AnchorHoldsTheMotionWithTheWeightOfEveryTargetFrame) {
   const RetargetResult& r = defaultRetarget();
   const LinkTrajectory ref = window(r.reference, 10, 6);
