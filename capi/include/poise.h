@@ -460,8 +460,9 @@ POISE_API void poise_cleanup_def_default(poise_cleanup_def* def);
 
 /* Optimizes the clip's reference into a physically valid motion and validates it.
  * Blocks until done. Solves are serialized process-wide (Debian's MUMPS is not thread-safe):
- * a second thread's call waits. Returns POISE_OK when every continuation step reached the
- * solver's optimal status; POISE_ERROR_SOLVER_FAILED when a step did not (iteration or time
+ * a second thread's call waits. Returns POISE_OK when the last continuation step reached the
+ * solver's optimal status and every earlier one its optimal or acceptable status (an earlier
+ * step only starts the next); POISE_ERROR_SOLVER_FAILED when a step did not (iteration or time
  * limit, solver failure) and POISE_ERROR_CANCELLED when the progress callback stopped it: in
  * both cases *out still receives a result holding the best point found and its residuals.
  * Owns: def is read during the call only; the result belongs to the clip's context (freed
@@ -475,7 +476,7 @@ POISE_API poise_status poise_result_destroy(poise_result* result);
 
 typedef struct poise_result_info {
   uint32_t struct_size;
-  int32_t solved;                /* 1 when every step reached the optimal status */
+  int32_t solved;                /* 1 when the last step reached the optimal status (above) */
   int32_t frame_count;           /* optimized frames */
   int32_t cyclic;
   int32_t step_count;
