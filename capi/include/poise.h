@@ -714,6 +714,10 @@ typedef struct poise_transition_def {
   int64_t reserved[4];           /* 0 */
   /* Appended after the first layout (which ended here): */
   double foot_load_spread;       /* as in poise_cleanup_def; default 0 */
+  /* Appended after the second layout (304 bytes, which ended here): */
+  double gap_angular_velocity;   /* weight of each link's angular velocity relative to its parent
+                                    against the initial blend's, over the gap (rad^2/s^2);
+                                    default 0.1, 0 = off (the gap free to swing light links) */
 } poise_transition_def;
 
 POISE_API void poise_transition_def_default(poise_transition_def* def);

@@ -166,6 +166,7 @@ POISE_API void poise_transition_def_default(poise_transition_def* def) {
   def->min_hand_hip_separation_m = o.solve.min_hand_hip_separation_m;
   def->max_iterations = o.solve.max_iterations;
   def->foot_load_spread = o.solve.weights.foot_load_spread;
+  def->gap_angular_velocity = o.solve.weights.gap_angular_velocity;
 }
 
 POISE_API poise_status poise_clip_transition(poise_clip* a_handle, const poise_clip* b_handle,
@@ -185,6 +186,8 @@ POISE_API poise_status poise_clip_transition(poise_clip* a_handle, const poise_c
       return structSizeError(ctx, std::string(fn) + ": def", def->struct_size, sizeof d);
     TransitionOptions o = transitionOptions();
     applyEditTerms(d, o.solve, fn);
+    if (!nonNegative(d.gap_angular_velocity)) bad(fn, "gap_angular_velocity must be finite and >= 0");
+    o.solve.weights.gap_angular_velocity = d.gap_angular_velocity;
     o.gap_frames = d.gap_frames;
     o.blend_steepness = d.blend_steepness;
     if (d.schedule_count > 0) o.solve.penalty_schedule = scheduleFrom(d.schedule_count, d.schedule, fn);

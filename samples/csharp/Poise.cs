@@ -203,6 +203,7 @@ public struct TransitionDef {
   public IntPtr progress_user_data;
   [MarshalAs(UnmanagedType.ByValArray, SizeConst = 4)] public long[] reserved;
   public double foot_load_spread;    // since 0.1 (struct_size >= 304)
+  public double gap_angular_velocity; // since 0.1 (struct_size >= 312)
 }
 
 [StructLayout(LayoutKind.Sequential)]

@@ -58,6 +58,7 @@ int main(void) {
   OFFSET(poise_transition_def, schedule);
   OFFSET(poise_transition_def, progress);
   OFFSET(poise_transition_def, foot_load_spread);
+  OFFSET(poise_transition_def, gap_angular_velocity);
   SIZE(poise_edit_info);
   OFFSET(poise_edit_info, slope_deg);
   OFFSET(poise_edit_info, gravity);

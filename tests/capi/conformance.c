@@ -125,8 +125,9 @@ static void test_abi_layout(void) {
   CHECK(sizeof(poise_edit_def) == 312);
   CHECK(offsetof(poise_edit_def, foot_load_spread) == 304); /* 304 = the first layout's size */
   CHECK(offsetof(poise_edit_def, progress) == 256);
-  CHECK(sizeof(poise_transition_def) == 304);
+  CHECK(sizeof(poise_transition_def) == 312);
   CHECK(offsetof(poise_transition_def, foot_load_spread) == 296); /* the first layout's size */
+  CHECK(offsetof(poise_transition_def, gap_angular_velocity) == 304); /* the second's */
   CHECK(offsetof(poise_transition_def, b_result) == 40);
   CHECK(offsetof(poise_transition_def, progress) == 248);
   CHECK(sizeof(poise_edit_info) == 144);
@@ -1318,6 +1319,8 @@ static void test_edit_and_transition(poise_context* ctx) {
   CHECK(tdef.edit_weights[POISE_EDIT_WEIGHT_FOOT_GROUND_VELOCITY] == 10.0);
   /* The load-spread term is off by default (docs/ragdoll.md: it did not stop the falls). */
   CHECK(def.foot_load_spread == 0.0 && tdef.foot_load_spread == 0.0);
+  /* The gap's relative angular velocities are held to the blend's (docs/editing.md). */
+  CHECK(tdef.gap_angular_velocity == 0.1);
 
   /* A non-cyclic, unsolved start (cancelled at once). */
   poise_cleanup_def_default(&cdef);
@@ -1420,6 +1423,20 @@ static void test_edit_and_transition(poise_context* ctx) {
   poise_transition_def_default(&tdef);
   tdef.min_foot_separation_m = -0.1;
   CHECK_STATUS(poise_clip_transition(clip, clip, &tdef, &out), POISE_ERROR_INVALID_ARGUMENT);
+  poise_transition_def_default(&tdef);
+  tdef.gap_angular_velocity = -1.0;
+  CHECK_STATUS(poise_clip_transition(clip, clip, &tdef, &out), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_MESSAGE(ctx, "gap_angular_velocity");
+  tdef.gap_angular_velocity = strtod("nan", NULL);
+  CHECK_STATUS(poise_clip_transition(clip, clip, &tdef, &out), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_MESSAGE(ctx, "gap_angular_velocity");
+  /* A caller built against the second layout (304 bytes, before gap_angular_velocity) gets
+   * its default: its bad weight beyond the struct is not read, so the next check is reached. */
+  tdef.struct_size = 304;
+  tdef.a_start = 50.0;
+  tdef.a_end = 60.0;
+  CHECK_STATUS(poise_clip_transition(clip, clip, &tdef, &out), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK(strstr(poise_last_error(ctx), "gap_angular_velocity") == NULL);
   poise_transition_def_default(&tdef);
   tdef.a_start = 50.0;
   tdef.a_end = 60.0;

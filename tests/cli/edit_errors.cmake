@@ -16,6 +16,11 @@ expect_rc(2 edit ${CLIP} --slope)                             # missing value
 expect_rc(2 edit ${CLIP} --frames 2.5)                        # not an integer
 expect_rc(2 transition ${CLIP})                               # one input
 expect_rc(2 transition ${CLIP} --gap x ${CLIP})
+expect_rc(2 transition ${CLIP} ${CLIP} --gap-angular-velocity -1)  # a weight: >= 0
+if(NOT last_err MATCHES "--gap-angular-velocity must be >= 0")
+  message(FATAL_ERROR "transition should refuse a negative --gap-angular-velocity by name: ${last_err}")
+endif()
+expect_rc(2 transition ${CLIP} ${CLIP} --gap-angular-velocity nan)
 expect_rc(2 edit ${CLIP} --slope nan)                        # not finite
 expect_rc(2 edit ${CLIP} --heading inf)
 expect_rc(2 edit ${CLIP} --slope 75)                         # out of range

@@ -77,6 +77,7 @@ TEST(EditProblem, WholeProblemDerivativesWithEditingTerms) {
   o.weights.foot_ground_velocity = 10.0;
   o.min_foot_separation_m = 0.1;
   o.min_hand_hip_separation_m = 0.1;
+  o.weights.gap_angular_velocity = 0.1;
   o.target_frames = {1, 1, 0, 1, 1};
   o.physics.gravity = Eigen::Vector3d(0.0, -9.81 * std::cos(0.2), -9.81 * std::sin(0.2));
   CyclicOffset target_offset = cyclicOffsetFromReference(ref);
@@ -99,7 +100,7 @@ TEST(EditProblem, WholeProblemDerivativesWithEditingTerms) {
   // The editing groups are there.
   std::vector<std::string> names;
   for (int g = 0; g < p.groupCount(); ++g) names.push_back(p.groupName(g));
-  for (const char* want : {"com_over_feet", "knee_direction", "foot_ground_velocity"})
+  for (const char* want : {"com_over_feet", "knee_direction", "foot_ground_velocity", "gap_angular_velocity"})
     EXPECT_NE(std::find(names.begin(), names.end(), want), names.end()) << want;
 }
 
@@ -191,6 +192,40 @@ TEST(EditProblem, AnchorHoldsTheMotionWithTheWeightOfEveryTargetFrame) {
       for (int i = 0; i < 3; ++i) x[cp.p(t, l) + i] += d[i] / units.length;
   EXPECT_NEAR(p.groupObjective(x.data(), com), o.weights.com_position * 5 * d.squaredNorm(), 1e-9);
   EXPECT_NEAR(p.groupObjective(x.data(), pos), 0.0, 1e-9);  // relative to the COM: unchanged
+}
+
+// Over frame pairs with a frame lacking targets, each joint's relative angular velocity is held
+// to the start's: zero at the start; a held pose whose forearm turns by theta at one gap frame
+// costs w (2 sin(theta/2) / dt)^2 for each of the two pairs it joins and each of the two joints
+// it moves (elbow and wrist).
+TEST(EditProblem, GapAngularVelocityHoldsTheGapToTheStartsMotion) {
+  const RetargetResult& r = defaultRetarget();
+  LinkTrajectory ref = window(r.reference, 10, 6);
+  for (int t = 1; t < ref.frames(); ++t)
+    for (int l = 0; l < kLinkCount; ++l) ref.pose(t, l) = ref.pose(0, l);  // one pose, held
+  CleanupOptions o;
+  o.editing_objectives = true;
+  o.weights.gap_angular_velocity = 0.1;
+  o.target_frames = {1, 1, 0, 0, 1, 1};  // gap pairs (1,2), (2,3), (3,4)
+  const formulation::Units units{8.0, 0.5, 0.025};
+  formulation::CleanupProblem cp(r.rig, ref, o, units, CyclicOffset{}, formulation::ProblemStart{nullptr, {}});
+  const nlp::Problem& p = cp.nlp();
+  int group = -1;
+  for (int g = 0; g < p.groupCount(); ++g)
+    if (p.groupName(g) == "gap_angular_velocity") group = g;
+  ASSERT_GE(group, 0);
+  std::vector<double> x = p.initial();
+  EXPECT_NEAR(p.groupObjective(x.data(), group), 0.0, 1e-12);
+  const double theta = 0.3;
+  const Eigen::Quaterniond turned =
+      ref.pose(2, kForearmL).q * Eigen::Quaterniond(Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitX()));
+  const double qv[4] = {turned.w(), turned.x(), turned.y(), turned.z()};
+  for (int i = 0; i < 4; ++i) x[cp.q(2, kForearmL) + i] = qv[i];
+  const double w = 2.0 * std::sin(theta / 2.0) / ref.dt();
+  EXPECT_NEAR(p.groupObjective(x.data(), group), 0.1 * 4 * w * w, 1e-9 * w * w);
+  o.weights.gap_angular_velocity = 0.0;
+  formulation::CleanupProblem without(r.rig, ref, o, units, CyclicOffset{}, formulation::ProblemStart{nullptr, {}});
+  for (int g = 0; g < without.nlp().groupCount(); ++g) EXPECT_NE(without.nlp().groupName(g), "gap_angular_velocity");
 }
 
 TEST(Edit, TimeWarpAndBendKeepTheCycleBoundary) {

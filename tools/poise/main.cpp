@@ -59,9 +59,11 @@ const char* kUsage =
     "        start's cleanup)\n"
     "  transition A [--anim X] [--range S:E] B [--anim Y] [--range S:E] [--gap N] [-o OUT.glb]\n"
     "        [--report R.json] [--knee W] [--foot-velocity W] [--blend K] [--max-iterations N]\n"
-    "        [--b-heading DEG] [--load-spread W]\n"
+    "        [--b-heading DEG] [--load-spread W] [--gap-angular-velocity W]\n"
     "        synthesize a transition: targets from A's range, then N frames without targets\n"
     "        (default 30), then B's range, started from a sigmoid blend; A and B may be one file.\n"
+    "        --gap-angular-velocity W holds the gap's joint angular velocities to the blend's\n"
+    "        (default 0.1; 0 leaves the gap free to swing light links a radian a frame).\n"
     "        --b-heading DEG first cleans B's range as a cycle and edits its heading (a turning\n"
     "        copy of B) and transitions into that\n"
     "  retarget IN [--anim NAME|INDEX] [--map MAP.json] [-o OUT.glb [--rig-skeleton]]\n"
@@ -117,6 +119,7 @@ struct Args {
   double sweep_from = 0.0, sweep_to = 0.0, sweep_step = 0.0;
   double knee = -1.0, foot_velocity = -1.0, min_foot_sep = -1.0, min_hand_hip = -1.0, blend = 0.0;
   double load_spread = -1.0;  // < 0: the command's default
+  double gap_angular_velocity = -1.0;  // < 0: the default
   int gap = 0;
   bool given_b_heading = false;
   double b_heading = 0.0;
@@ -215,7 +218,7 @@ bool parse(int argc, char** argv, Args& a) {
       }
     } else if (s == "--slope" || s == "--heading" || s == "--stride" || s == "--knee" || s == "--foot-velocity" ||
                s == "--load-spread" || s == "--min-foot-separation" || s == "--min-hand-hip-separation" ||
-               s == "--blend" || s == "--b-heading") {
+               s == "--blend" || s == "--b-heading" || s == "--gap-angular-velocity") {
       double x;
       if (!next(v) || !number(v, x) || !std::isfinite(x)) return false;  // NaN/inf: bad usage, before any solve
       // Weights and separations: a negative value would otherwise read as "the default".
@@ -229,6 +232,7 @@ bool parse(int argc, char** argv, Args& a) {
       else if (s == "--knee") a.knee = x;
       else if (s == "--foot-velocity") a.foot_velocity = x;
       else if (s == "--load-spread") a.load_spread = x;
+      else if (s == "--gap-angular-velocity") a.gap_angular_velocity = x;
       else if (s == "--min-foot-separation") a.min_foot_sep = x;
       else if (s == "--min-hand-hip-separation") a.min_hand_hip = x;
       else if (s == "--blend") a.blend = x;
@@ -878,6 +882,7 @@ int runTransition(poise_context* ctx, Args a) {
   def.b_end = a.inputs[1].end;
   if (a.gap > 0) def.gap_frames = a.gap;
   if (a.blend > 0.0) def.blend_steepness = a.blend;
+  if (a.gap_angular_velocity >= 0.0) def.gap_angular_velocity = a.gap_angular_velocity;
   applyEditArgs(a, def);
   setSchedule(a.schedule, def);
   poise_result* b_cycle = nullptr;

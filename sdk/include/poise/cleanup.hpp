@@ -32,6 +32,12 @@ struct ObjectiveWeights {
   // over its four corners (1/N^2). A foot standing on one corner is a valid support for the
   // optimizer but an unstable one for a rigid box foot in Bullet (docs/ragdoll.md).
   double foot_load_spread = 0.0;
+  // Over frame pairs without targets (a transition's gap): sum over joints of |w_rel -
+  // w_rel,start|^2, each link's angular velocity relative to its parent against the start's
+  // (the transition's blend) (rad^2/s^2). Without it the gap is free to swing light links at
+  // 60-100 rad/s, one radian a frame, where the finite-difference dynamics no longer match a
+  // simulator's (docs/editing.md).
+  double gap_angular_velocity = 0.0;
 };
 
 struct CleanupOptions {

@@ -103,8 +103,12 @@ struct TransitionOptions {
   int gap_frames = 30;          // frames without targets between the two motions
   double blend_steepness = 10.0;  // sigmoid steepness of the initial blend over the gap
 };
+// The gap's relative angular velocities against the blend's, at the angular-velocity term's
+// weight (docs/editing.md).
+constexpr double kTransitionGapAngularVelocityWeight = 0.1;
 // The defaults for transitions: editing objectives on, knee direction 1000, foot velocity
-// near the ground 10, foot separation 0.12 m, hand-hip separation 0.12 m.
+// near the ground 10, gap angular velocity 0.1, foot separation 0.12 m, hand-hip separation
+// 0.12 m.
 TransitionOptions transitionOptions();
 
 struct TransitionSetup {

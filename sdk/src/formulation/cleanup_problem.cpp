@@ -632,6 +632,22 @@ void CleanupProblem::addSynthesisTerms() {
       }
     }
   }
+  if (w.gap_angular_velocity > 0.0) {
+    // Frame pairs where either end has no target; the wrap pair of a cycle is left out.
+    const int group = nlp_.addCostGroup("gap_angular_velocity", w.gap_angular_velocity / (u.time * u.time));
+    for (int t = 0; t + 1 < frames_; ++t) {
+      if (hasTarget(t) && hasTarget(t + 1)) continue;
+      for (int j = 0; j < kJointCount; ++j) {
+        const RigJoint& joint = rig_.joints[j];
+        auto relative = [&](int f) { return init_.pose(f, joint.parent).q.conjugate() * init_.pose(f, joint.child).q; };
+        RelativeAngularVelocity rv{1.0 / dt_, shortWayVelocity(relative(t + 1), relative(t), 1.0 / dt_)};
+        nlp_.addCost(makeAutoDiff<16, 1>(rv),
+                     concat({range(q(t, joint.child), 4), range(q(t, joint.parent), 4), range(q(t + 1, joint.child), 4),
+                             range(q(t + 1, joint.parent), 4)}),
+                     group);
+      }
+    }
+  }
   if (w.foot_load_spread > 0.0) {
     const int group = nlp_.addCostGroup("foot_load_spread", w.foot_load_spread * u.force() * u.force());
     for (int foot : {kFootL, kFootR}) {

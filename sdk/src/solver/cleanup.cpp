@@ -36,8 +36,8 @@ void validateCleanupOptions(const Rig& rig, const LinkTrajectory& ref, const Cle
   for (double v : {w.link_position, w.com_position, w.link_orientation, w.angular_velocity, w.torque,
                    w.contact_variability, w.torque_variability})
     if (!(v >= 0.0) || !std::isfinite(v)) bad("objective weights must be >= 0");
-  for (double v : {w.com_over_feet, w.knee_direction, w.foot_ground_velocity, o.min_foot_separation_m,
-                   o.min_hand_hip_separation_m})
+  for (double v : {w.com_over_feet, w.knee_direction, w.foot_ground_velocity, w.gap_angular_velocity,
+                   o.min_foot_separation_m, o.min_hand_hip_separation_m})
     if (!(v >= 0.0) || !std::isfinite(v)) bad("editing weights and separations must be >= 0");
   if (!(w.foot_load_spread >= 0.0) || !std::isfinite(w.foot_load_spread)) bad("foot_load_spread must be >= 0");
   if (!(o.foot_velocity_height_m > 0.0) || !std::isfinite(o.foot_velocity_height_m))

@@ -295,6 +295,7 @@ TransitionOptions transitionOptions() {
   o.solve = editSolveDefaults();
   o.solve.editing_objectives = true;
   o.solve.weights.knee_direction = 1000.0;
+  o.solve.weights.gap_angular_velocity = kTransitionGapAngularVelocityWeight;
   o.solve.min_foot_separation_m = 0.12;
   o.solve.min_hand_hip_separation_m = 0.12;
   return o;
