@@ -589,15 +589,20 @@ void CleanupProblem::addEditingObjective(int g_pos, int g_com, int g_ori, int g_
         const RigJoint& joint = rig_.joints[j];
         const Eigen::Quaterniond r0 = ref_.pose(t, joint.parent).q.conjugate() * ref_.pose(t, joint.child).q;
         const Eigen::Quaterniond r1 = refNext(t, joint.parent).conjugate() * refNext(t, joint.child);
-        RelativeAngularVelocity rv{inv_dt, shortWayVelocity(r1, r0, inv_dt)};
-        const int tn = wrap(t + 1);
-        nlp_.addCost(makeAutoDiff<16, 1>(rv),
-                     concat({range(q(t, joint.child), 4), range(q(t, joint.parent), 4), range(q(tn, joint.child), 4),
-                             range(q(tn, joint.parent), 4)}),
-                     g_ang);
+        addRelativeAngularVelocity(t, joint, shortWayVelocity(r1, r0, inv_dt), g_ang);
       }
     }
   }
+}
+
+void CleanupProblem::addRelativeAngularVelocity(int t, const RigJoint& joint, const Eigen::Vector3d& target,
+                                                int group) {
+  const int tn = wrap(t + 1);
+  RelativeAngularVelocity rv{1.0 / dt_, target};
+  nlp_.addCost(makeAutoDiff<16, 1>(rv),
+               concat({range(q(t, joint.child), 4), range(q(t, joint.parent), 4), range(q(tn, joint.child), 4),
+                       range(q(tn, joint.parent), 4)}),
+               group);
 }
 
 void CleanupProblem::addSynthesisTerms() {
@@ -637,14 +642,9 @@ void CleanupProblem::addSynthesisTerms() {
     const int group = nlp_.addCostGroup("gap_angular_velocity", w.gap_angular_velocity / (u.time * u.time));
     for (int t = 0; t + 1 < frames_; ++t) {
       if (hasTarget(t) && hasTarget(t + 1)) continue;
-      for (int j = 0; j < kJointCount; ++j) {
-        const RigJoint& joint = rig_.joints[j];
+      for (const RigJoint& joint : rig_.joints) {
         auto relative = [&](int f) { return init_.pose(f, joint.parent).q.conjugate() * init_.pose(f, joint.child).q; };
-        RelativeAngularVelocity rv{1.0 / dt_, shortWayVelocity(relative(t + 1), relative(t), 1.0 / dt_)};
-        nlp_.addCost(makeAutoDiff<16, 1>(rv),
-                     concat({range(q(t, joint.child), 4), range(q(t, joint.parent), 4), range(q(t + 1, joint.child), 4),
-                             range(q(t + 1, joint.parent), 4)}),
-                     group);
+        addRelativeAngularVelocity(t, joint, shortWayVelocity(relative(t + 1), relative(t), 1.0 / dt_), group);
       }
     }
   }

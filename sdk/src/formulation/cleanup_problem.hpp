@@ -80,6 +80,9 @@ class CleanupProblem {
   void addObjective();
   void addEditingObjective(int g_pos, int g_com, int g_ori, int g_ang);
   void addSynthesisTerms();
+  // |w_rel - target|^2 for `joint` over frames t, t+1 (wrapped), w_rel its child's angular
+  // velocity relative to its parent: the editing term and the gap term.
+  void addRelativeAngularVelocity(int t, const RigJoint& joint, const Eigen::Vector3d& target, int group);
   bool hasTarget(int t) const {
     return options_.target_frames.empty() || (t >= 0 && t < static_cast<int>(options_.target_frames.size()) &&
                                               options_.target_frames[t] != 0);
