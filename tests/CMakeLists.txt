@@ -34,6 +34,14 @@ target_compile_definitions(poise_tests PRIVATE
   POISE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(poise_tests DISCOVERY_TIMEOUT 60)
 
+# Evaluation without allocation: its own binary, as it replaces the global operator new.
+add_executable(poise_eval_alloc_tests sdk/evaluation_alloc_test.cpp)
+target_include_directories(poise_eval_alloc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/sdk/src)
+target_link_libraries(poise_eval_alloc_tests PRIVATE poise_importers poise_sdk GTest::gtest_main)
+target_compile_definitions(poise_eval_alloc_tests PRIVATE
+  POISE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data" POISE_SHARED_DATA="${POISE_SHARED_DATA}")
+gtest_discover_tests(poise_eval_alloc_tests DISCOVERY_TIMEOUT 60)
+
 # The C conformance test: compiled as C99, pedantic, warnings as errors, against the public
 # header and the shared library only.
 add_executable(poise_capi_conformance capi/conformance.c)

@@ -6,7 +6,9 @@
  *   POISE_MUMPS_STATS=out.json LD_PRELOAD=build/lib/poise_mumps_timer.so poise clean ...
  * For experiments with MUMPS controls Ipopt 3.11 does not expose, POISE_MUMPS_ICNTL="35=2,12=2"
  * and POISE_MUMPS_CNTL="7=1e-8" override ICNTL(i) / CNTL(i) before every analysis and
- * factorization (1-based, as in the MUMPS manual). */
+ * factorization (1-based, as in the MUMPS manual). POISE_MUMPS_RCM=1 hands MUMPS a reverse
+ * Cuthill-McKee ordering of the KKT graph as its own (ICNTL(7) = 1): a banded ordering, which
+ * for these problems is banded in time, to compare with SCOTCH's nested dissection. */
 #define _GNU_SOURCE
 #include <dlfcn.h>
 #include <stdio.h>
@@ -44,6 +46,75 @@ static void report(void) {
   fclose(f);
 }
 
+/* Reverse Cuthill-McKee on the symmetric pattern (1-based irn/jcn); perm[v] = 1-based rank. */
+static const int* degree_of;
+static int by_degree(const void* a, const void* b) {
+  const int x = *(const int*)a, y = *(const int*)b;
+  return degree_of[x] != degree_of[y] ? degree_of[x] - degree_of[y] : x - y;
+}
+static int bfs_last(int start, const int* ptr, const int* adj, int* level, int n, int* queue) {
+  int head = 0, tail = 0, i;
+  for (i = 0; i < n; ++i) level[i] = -1;
+  queue[tail++] = start;
+  level[start] = 0;
+  while (head < tail) {
+    const int v = queue[head++];
+    int k;
+    for (k = ptr[v]; k < ptr[v + 1]; ++k)
+      if (level[adj[k]] < 0) {
+        level[adj[k]] = level[v] + 1;
+        queue[tail++] = adj[k];
+      }
+  }
+  return queue[tail - 1];
+}
+static int* rcm_ordering(int n, long long nz, const int* irn, const int* jcn) {
+  int* deg = calloc((size_t)n, sizeof(int));
+  int* ptr = calloc((size_t)n + 1, sizeof(int));
+  int *adj, *fill, *order, *level, *queue, *perm;
+  int placed = 0, i;
+  long long k;
+  for (k = 0; k < nz; ++k)
+    if (irn[k] != jcn[k]) deg[irn[k] - 1]++, deg[jcn[k] - 1]++;
+  for (i = 0; i < n; ++i) ptr[i + 1] = ptr[i] + deg[i];
+  adj = malloc(sizeof(int) * (size_t)(ptr[n] > 0 ? ptr[n] : 1));
+  fill = calloc((size_t)n, sizeof(int));
+  for (k = 0; k < nz; ++k)
+    if (irn[k] != jcn[k]) {
+      const int a = irn[k] - 1, b = jcn[k] - 1;
+      adj[ptr[a] + fill[a]++] = b;
+      adj[ptr[b] + fill[b]++] = a;
+    }
+  degree_of = deg;
+  for (i = 0; i < n; ++i) qsort(adj + ptr[i], (size_t)(ptr[i + 1] - ptr[i]), sizeof(int), by_degree);
+  order = malloc(sizeof(int) * (size_t)n);
+  level = malloc(sizeof(int) * (size_t)n);
+  queue = malloc(sizeof(int) * (size_t)n);
+  perm = malloc(sizeof(int) * (size_t)n);
+  for (i = 0; i < n; ++i) fill[i] = 0; /* visited */
+  while (placed < n) {
+    int start = -1, head, v, j, round;
+    for (i = 0; i < n; ++i)
+      if (!fill[i] && (start < 0 || deg[i] < deg[start])) start = i;
+    /* a pseudo-peripheral start, within this component */
+    for (round = 0; round < 3; ++round) start = bfs_last(start, ptr, adj, level, n, queue);
+    head = placed;
+    order[placed++] = start;
+    fill[start] = 1;
+    while (head < placed) {
+      v = order[head++];
+      for (j = ptr[v]; j < ptr[v + 1]; ++j)
+        if (!fill[adj[j]]) {
+          fill[adj[j]] = 1;
+          order[placed++] = adj[j];
+        }
+    }
+  }
+  for (i = 0; i < n; ++i) perm[order[n - 1 - i]] = i + 1;
+  free(deg), free(ptr), free(adj), free(fill), free(order), free(level), free(queue);
+  return perm;
+}
+
 /* "i=v,i=v": sets ICNTL(i) (integer) or CNTL(i) (real) to v */
 static void override_controls(const char* spec, DMUMPS_STRUC_C* id, int integer) {
   while (spec && *spec) {
@@ -68,6 +139,13 @@ void dmumps_c(DMUMPS_STRUC_C* id) {
   if (job != -1 && job != -2) {
     override_controls(getenv("POISE_MUMPS_ICNTL"), id, 1);
     override_controls(getenv("POISE_MUMPS_CNTL"), id, 0);
+  }
+  if ((job == 1 || job == 4 || job == 6) && getenv("POISE_MUMPS_RCM")) {
+    static int* perm = NULL;
+    free(perm);
+    perm = rcm_ordering(id->n, id->nnz > 0 ? (long long)id->nnz : (long long)id->nz, id->irn, id->jcn);
+    id->perm_in = perm;
+    id->icntl[6] = 1;
   }
   const double t0 = now();
   real(id);

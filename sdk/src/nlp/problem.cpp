@@ -57,7 +57,7 @@ void Problem::setRowBounds(int row, double lower, double upper) {
 
 void Problem::addConstraint(std::unique_ptr<Term> term, std::vector<int> vars, int row) {
   if (finalized_ || static_cast<int>(vars.size()) != term->inputs() || term->inputs() > kMaxLocal ||
-      row < 0 || row + term->outputs() > rowCount())
+      term->outputs() > kMaxLocal || row < 0 || row + term->outputs() > rowCount())
     throw Error(ErrorCode::Internal, "nlp: malformed constraint term");
   Instance in;
   in.term = std::move(term);
@@ -189,26 +189,24 @@ void Problem::constraints(const double* x, double* g) const {
 
 void Problem::jacobianValues(const double* x, double* values) const {
   std::fill(values, values + jac_rows_.size(), 0.0);
-  double local[kMaxLocal], out[kMaxLocal];
-  std::vector<double> J;
+  // Fixed local buffers (terms have at most kMaxLocal inputs and outputs): no allocation
+  // per evaluation.
+  double local[kMaxLocal], out[kMaxLocal], J[kMaxLocal * kMaxLocal];
   for (const Instance& in : constraints_) {
     gather(in, x, local);
-    J.resize(in.jac_slot.size());
-    in.term->jacobian(local, out, J.data());
-    for (size_t i = 0; i < J.size(); ++i)
+    in.term->jacobian(local, out, J);
+    for (size_t i = 0; i < in.jac_slot.size(); ++i)
       if (in.jac_slot[i] >= 0) values[in.jac_slot[i]] += J[i];
   }
 }
 
 void Problem::hessianValues(const double* x, double sigma, const double* lambda, double* values) const {
   std::fill(values, values + hess_rows_.size(), 0.0);
-  double local[kMaxLocal], w[kMaxLocal];
-  std::vector<double> H;
+  double local[kMaxLocal], w[kMaxLocal], H[kMaxLocal * kMaxLocal];
   auto add = [&](const Instance& in) {
     const int n = in.term->inputs();
-    H.resize(static_cast<size_t>(n) * n);
     gather(in, x, local);
-    in.term->hessian(local, w, H.data());
+    in.term->hessian(local, w, H);
     for (int a = 0; a < n; ++a)
       for (int b = 0; b < n; ++b) {
         const int s = in.hess_slot[a * n + b];
