@@ -137,6 +137,42 @@ TEST(Cleanup, ContinuationGoesOnFromAnAcceptableStepButNotFromAnAcceptableLastOn
   }
 }
 
+// A later step that fails in the solver (the jog -> turning jog transition's rho 1e6 ended in
+// Restoration_Failed) is retried from the last optimum with a smaller increase: twice per gap,
+// at the geometric mean of what solved and what failed. Limits and cancellation never are.
+TEST(Cleanup, ContinuationRetriesAFailedStepWithASmallerIncrease) {
+  solver::IpoptResult r;
+  for (const char* s : {"Restoration_Failed", "Error_In_Step_Computation", "Diverging_Iterates",
+                        "Infeasible_Problem_Detected", "Search_Direction_Becomes_Too_Small"}) {
+    r.status_name = s;
+    EXPECT_TRUE(solver::continuationStepRetryable(r)) << s;
+  }
+  for (const char* s : {"Maximum_Iterations_Exceeded", "User_Requested_Stop", "Solve_Succeeded"}) {
+    r.status_name = s;
+    EXPECT_FALSE(solver::continuationStepRetryable(r)) << s;
+  }
+  r.status_name = "Restoration_Failed";
+  r.time_limit = true;
+  EXPECT_FALSE(solver::continuationStepRetryable(r));
+  r.time_limit = false;
+  r.cancelled = true;
+  EXPECT_FALSE(solver::continuationStepRetryable(r));
+
+  std::vector<double> plan{1e3, 1e5, 1e6, 1e7};
+  int retries = 0;
+  EXPECT_FALSE(solver::insertContinuationRetry(plan, 0, retries));  // nothing solved before it
+  ASSERT_TRUE(solver::insertContinuationRetry(plan, 2, retries));   // 1e6 failed after 1e5
+  ASSERT_EQ(plan.size(), 5u);
+  EXPECT_NEAR(plan[2], std::sqrt(1e5 * 1e6), 1e-6);
+  EXPECT_EQ(plan[3], 1e6);
+  ASSERT_TRUE(solver::insertContinuationRetry(plan, 2, retries));  // and the mean failed too
+  EXPECT_NEAR(plan[2], std::sqrt(1e5 * std::sqrt(1e5 * 1e6)), 1e-6);
+  EXPECT_FALSE(solver::insertContinuationRetry(plan, 2, retries));  // two per gap
+  EXPECT_EQ(plan.size(), 6u);
+  retries = 0;  // a solved step resets the count
+  EXPECT_TRUE(solver::insertContinuationRetry(plan, 5, retries));
+}
+
 TEST(Cleanup, TimeLimitIsAResultNotACrash) {
   const RetargetResult& r = defaultRetarget();
   const LinkTrajectory ref = window(r.reference, 0, 10);

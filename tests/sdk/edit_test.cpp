@@ -254,6 +254,82 @@ TEST(Edit, TimeWarpAndBendKeepTheCycleBoundary) {
   EXPECT_NEAR(gap_old, gap_new, 0.05);
 }
 
+// A heading increment's start bends the cycle. The added turn is made about the planted foot,
+// so a foot that bears weight in two successive frames moves between them exactly as far as
+// it did unbent: the bend adds no sliding, which the exact penalty would charge at rho 1e7.
+TEST(Edit, BendTurnsAboutThePlantedFoot) {
+  const RetargetResult& r = defaultRetarget();
+  const int T = 12, contacts = static_cast<int>(r.rig.contacts.size());
+  Solution s;
+  s.trajectory = window(r.reference, 10, T);
+  s.joint_force.assign(T * kJointCount, Eigen::Vector3d::Zero());
+  s.joint_torque = s.joint_force;
+  s.contact_force.assign(T * contacts, Eigen::Vector3d::Zero());
+  // Left foot planted in frames 0-5, right in 6-11, each corner a quarter of the weight.
+  const double w = r.rig.total_mass * 9.81 / 4.0;
+  for (int t = 0; t < T; ++t)
+    for (int k = 0; k < contacts; ++k)
+      if (r.rig.contacts[k].link == (t < 6 ? kFootL : kFootR)) s.contact_force[t * contacts + k] = Eigen::Vector3d(0, w, 0);
+  CyclicOffset from;
+  from.translation = Eigen::Vector3d(0.0, 0.0, 0.4);
+  CyclicOffset to = from;
+  to.yaw = 0.3;
+  const Solution b = bendCycle(r.rig, s, from, to);
+  auto centre = [&](const Solution& m, int t, int foot) {
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (int k = 0; k < contacts; ++k)
+      if (r.rig.contacts[k].link == foot) {
+        const LinkPose& p = m.trajectory.pose(t, foot);
+        c += 0.25 * (p.q * r.rig.contacts[k].body_point + p.p);
+      }
+    return c;
+  };
+  double turned = 0.0;
+  for (int t = 0; t + 1 < T; ++t) {
+    if (t == 5) continue;  // the change of feet
+    const int foot = t < 6 ? kFootL : kFootR;
+    const double own = (centre(s, t + 1, foot) - centre(s, t, foot)).norm();
+    const double bent = (centre(b, t + 1, foot) - centre(b, t, foot)).norm();
+    EXPECT_NEAR(bent, own, 1e-9) << "frame " << t;
+    turned += std::abs(Eigen::AngleAxisd(b.trajectory.pose(t, kPelvis).q * s.trajectory.pose(t, kPelvis).q.conjugate()).angle());
+  }
+  EXPECT_GT(turned, 0.3);  // the frames did turn
+  // Frame 0 stays; forces turn with their frame.
+  EXPECT_LT((b.trajectory.pose(0, kHandL).p - s.trajectory.pose(0, kHandL).p).norm(), 1e-12);
+  const Eigen::Quaterniond R = b.trajectory.pose(T - 1, kPelvis).q * s.trajectory.pose(T - 1, kPelvis).q.conjugate();
+  for (int k = 0; k < contacts; ++k)
+    EXPECT_LT((b.contact_force[(T - 1) * contacts + k] - R * s.contact_force[(T - 1) * contacts + k]).norm(), 1e-9);
+}
+
+// The offset's yaw turns about the world origin; stride and heading are about the cycle. A
+// cycle standing metres from the origin must travel the stride asked for, half the turn off
+// its own direction, however far away it stands.
+TEST(Edit, EditedOffsetTurnsAboutTheCycleNotTheWorldOrigin) {
+  const RetargetResult& r = defaultRetarget();
+  EditBase base;
+  base.targets = window(r.reference, 10, 12);
+  for (int t = 0; t < base.targets.frames(); ++t)
+    for (int l = 0; l < kLinkCount; ++l) base.targets.pose(t, l).p += Eigen::Vector3d(3.0, 0.0, -2.0);
+  Eigen::Vector3d c = base.targets.pose(0, kPelvis).p;
+  c.y() = 0.0;
+  base.offset.yaw = 0.03;
+  base.offset.translation = c + Eigen::Vector3d(0.0, 0.0, 1.3) - base.offset.rotation() * c;
+  EXPECT_NEAR(baseParameters(base).stride_m, 1.3, 1e-9);
+
+  EditParameters p;
+  p.heading_deg = 90.0;
+  p.stride_m = 1.1;
+  const CyclicOffset o = editedOffset(base, p);
+  EXPECT_NEAR(o.yaw, 0.03 + M_PI / 2, 1e-12);
+  const Eigen::Vector3d chord = o.rotation() * c + o.translation - c;
+  EXPECT_NEAR(chord.y(), 0.0, 1e-12);
+  EXPECT_NEAR(chord.x(), 1.1 * std::sin(M_PI / 4), 1e-9);
+  EXPECT_NEAR(chord.z(), 1.1 * std::cos(M_PI / 4), 1e-9);
+  // No edit: the clip's own offset.
+  const CyclicOffset own = editedOffset(base, EditParameters{});
+  EXPECT_NEAR((own.translation - base.offset.translation).norm(), 0.0, 1e-12);
+}
+
 TEST(Edit, SlopeEditSatisfiesTheCheckWithRotatedGravity) {
   const Base& b = cleanedStandingCycle();
   ASSERT_TRUE(b.clean.solved()) << b.clean.message;

@@ -85,8 +85,11 @@ void validateEditParameters(const EditParameters& p);
 LinkTrajectory timeWarpCycle(const LinkTrajectory& cycle, const CyclicOffset& offset, int frames);
 // The same for a whole solution (forces interpolated, rotated across the cycle boundary).
 Solution timeWarpCycle(const Solution& cycle, const CyclicOffset& offset, int frames);
-// Bends a cycle from one offset to another: frame t is moved by t/T of the rigid change, so
-// frame T = new(frame 0) follows on from frame T-1.
+// Bends a cycle from one offset to another, so that frame T = new(frame 0) follows on from
+// frame T-1: the change of yaw is spread over the steps between frames, each turned about
+// the foot planted through it (none in double stance; about the COM in flight), and what
+// translation is left is spread over the flight steps. A planted foot so moves between two
+// frames exactly as it did unbent (no sliding for the penalty to charge).
 Solution bendCycle(const Rig& rig, const Solution& cycle, const CyclicOffset& from, const CyclicOffset& to);
 
 // From `start` (a solved cyclic motion of `base` at `start_params`: a cleanup or an earlier

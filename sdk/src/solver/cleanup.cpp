@@ -2,6 +2,7 @@
 // relaxation bounds down), each step warm-started from the last, and reports every step.
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "formulation/cleanup_problem.hpp"
@@ -53,6 +54,23 @@ bool continuationStepUsable(const IpoptResult& r, bool last) {
   return r.optimal || (!last && r.status_name == "Solved_To_Acceptable_Level");
 }
 
+bool continuationStepRetryable(const IpoptResult& r) {
+  if (r.cancelled || r.time_limit) return false;
+  for (const char* s : {"Restoration_Failed", "Error_In_Step_Computation", "Diverging_Iterates",
+                        "Infeasible_Problem_Detected", "Search_Direction_Becomes_Too_Small"})
+    if (r.status_name == s) return true;
+  return false;
+}
+
+bool insertContinuationRetry(std::vector<double>& plan, size_t step, int& retries) {
+  if (step == 0 || step >= plan.size() || retries >= kContinuationRetries) return false;
+  const double good = plan[step - 1], failed = plan[step];
+  if (!(good > 0.0) || !(failed > 0.0)) return false;
+  plan.insert(plan.begin() + static_cast<std::ptrdiff_t>(step), std::sqrt(good * failed));
+  ++retries;
+  return true;
+}
+
 void runContinuation(formulation::CleanupProblem& problem, const CleanupOptions& options,
                      const std::vector<double>& schedule, IpoptStart& start, bool warm_first,
                      const CleanupProgressFn& progress, CleanupResult& result) {
@@ -60,13 +78,16 @@ void runContinuation(formulation::CleanupProblem& problem, const CleanupOptions&
   const nlp::Problem& nlp = problem.nlp();
   const bool penalty = options.method == ComplementarityMethod::ExactPenalty;
   result.status = "solved";
-  std::string acceptable_steps;
-  for (size_t step = 0; step < schedule.size(); ++step) {
+  std::string acceptable_steps, retried;
+  // The schedule as run: a failed step may get smaller increases inserted before it.
+  std::vector<double> plan = schedule;
+  int retries = 0;
+  for (size_t step = 0; step < plan.size(); ++step) {
     if (penalty) {
-      problem.setPenalty(schedule[step]);
-      if (step > 0) problem.shiftPenaltyMultipliers(schedule[step] - schedule[step - 1], start.x, start.z_lower);
+      problem.setPenalty(plan[step]);
+      if (step > 0) problem.shiftPenaltyMultipliers(plan[step] - plan[step - 1], start.x, start.z_lower);
     } else {
-      problem.setRelaxation(schedule[step]);
+      problem.setRelaxation(plan[step]);
     }
     solver::IpoptSettings s;
     s.max_iterations = options.max_iterations;
@@ -82,7 +103,7 @@ void runContinuation(formulation::CleanupProblem& problem, const CleanupOptions&
       const double left = options.max_seconds - std::chrono::duration<double>(Clock::now() - t0).count();
       s.max_seconds = std::max(left, 1e-3);
     }
-    const int steps = static_cast<int>(schedule.size());
+    const int steps = static_cast<int>(plan.size());
     auto cb = [&](const solver::IterationInfo& it) {
       if (!progress) return true;
       CleanupProgress p;
@@ -96,7 +117,7 @@ void runContinuation(formulation::CleanupProblem& problem, const CleanupOptions&
     };
     solver::IpoptResult r = solver::solveWithIpopt(nlp, start, s, cb);
     SolverStep rec;
-    rec.param = schedule[step];
+    rec.param = plan[step];
     rec.iterations = r.iterations;
     rec.seconds = r.seconds;
     rec.objective = r.objective;
@@ -104,13 +125,28 @@ void runContinuation(formulation::CleanupProblem& problem, const CleanupOptions&
     rec.linear_solver_seconds = r.linear_solver_seconds;
     rec.ipopt_status = r.status_name;
     if (!r.solution.x.empty()) rec.complementarity_max = problem.complementarityMax(r.solution.x.data());
-    const bool usable = continuationStepUsable(r, step + 1 == schedule.size());
+    const bool usable = continuationStepUsable(r, step + 1 == plan.size());
     if (!r.optimal && usable) acceptable_steps += (acceptable_steps.empty() ? "" : ", ") + std::to_string(step + 1);
     // A failed later step keeps the last optimal point: its iterate may be far from feasible.
     const bool keep_previous = !usable && step > 0 && !start.x.empty();
     if (!r.solution.x.empty() && !keep_previous) start = r.solution;
     result.steps.push_back(rec);
     result.total_iterations += r.iterations;
+    if (usable) retries = 0;
+    if (!usable && keep_previous && continuationStepRetryable(r)) {
+      const double failed = plan[step];
+      if (insertContinuationRetry(plan, step, retries)) {
+        // Back to the last optimum's multipliers: the next pass shifts them for the new value.
+        if (penalty) problem.shiftPenaltyMultipliers(plan[step - 1] - failed, start.x, start.z_lower);
+        char buf[96];
+        std::snprintf(buf, sizeof buf, "%s%g (%s, retried via %g)", retried.empty() ? "" : "; ", failed,
+                      r.status_name.c_str(), plan[step]);
+        retried += buf;
+        result.steps.back().ipopt_status += " (retried with a smaller increase)";
+        --step;  // run the inserted value next
+        continue;
+      }
+    }
     if (!usable) {
       result.status = r.cancelled ? "cancelled" : r.time_limit ? "time_limit"
                     : r.status_name == "Maximum_Iterations_Exceeded" ? "max_iterations"
@@ -127,6 +163,7 @@ void runContinuation(formulation::CleanupProblem& problem, const CleanupOptions&
     result.message = acceptable_steps.empty() ? "every continuation step reached Ipopt's optimal status"
                      : "the last continuation step reached Ipopt's optimal status (step " + acceptable_steps +
                            " stopped at its acceptable level)";
+  if (!retried.empty()) result.message += "; failed and retried with a smaller increase: " + retried;
   const std::vector<double>& x = start.x.empty() ? nlp.initial() : start.x;
   result.solution = problem.solution(x.data());
   result.objective_terms.clear();

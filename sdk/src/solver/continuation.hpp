@@ -25,6 +25,17 @@ namespace solver {
 // 1e-15, in one run of three) goes on; the last step must be optimal.
 bool continuationStepUsable(const IpoptResult& result, bool last);
 
+// A later step that fails in a way a smaller increase may avoid (Ipopt's restoration phase
+// failed, the step computation failed, the iterates diverged or were declared infeasible) is
+// retried from the last optimum: kContinuationRetries times per gap of the schedule, each
+// time at the geometric mean of the last solved value and the one that failed, then on to the
+// failed value again. Cancellation, time and iteration limits are never retried.
+constexpr int kContinuationRetries = 2;
+bool continuationStepRetryable(const IpoptResult& result);
+// Inserts the retry value before plan[step] (step > 0) and returns true, or returns false
+// when this gap has had its retries (`retries` counts them; reset it after a solved step).
+bool insertContinuationRetry(std::vector<double>& plan, size_t step, int& retries);
+
 // Solves `problem` for each value of `schedule`, from `start` (from its multipliers too when
 // warm_first and it has them), appending to result.steps and setting status, message,
 // solution and objective_terms. `start` ends as the last accepted point with its multipliers.

@@ -21,10 +21,26 @@ Eigen::Quaterniond yawRotation(double yaw) {
   return Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitY()));
 }
 
+// The point the edited offsets are built about: the pelvis at the cycle's first frame, on
+// the ground. An offset's yaw turns about the world origin, so its translation alone says
+// nothing of the travel: a cycle 1 m from the origin turned by 10 degrees moves 0.17 m more.
+Eigen::Vector3d cycleCentre(const EditBase& base) {
+  Eigen::Vector3d c = base.targets.frames() > 0 ? base.targets.pose(0, kPelvis).p : Eigen::Vector3d::Zero();
+  c.y() = 0.0;
+  return c;
+}
+
+// Horizontal travel of the unedited clip per cycle, at that point.
+Eigen::Vector3d travelChord(const EditBase& base) {
+  const Eigen::Vector3d c = cycleCentre(base);
+  Eigen::Vector3d d = base.offset.rotation() * c + base.offset.translation - c;
+  d.y() = 0.0;
+  return d;
+}
+
 // Horizontal direction of travel of the unedited clip.
 Eigen::Vector3d travelDirection(const EditBase& base) {
-  Eigen::Vector3d d = base.offset.translation;
-  d.y() = 0.0;
+  const Eigen::Vector3d d = travelChord(base);
   if (d.norm() > 1e-3) return d.normalized();
   Eigen::Vector3d f = base.targets.pose(0, kPelvis).q * Eigen::Vector3d::UnitZ();
   f.y() = 0.0;
@@ -61,9 +77,7 @@ void validateEditParameters(const EditParameters& p) {
 
 EditParameters baseParameters(const EditBase& base) {
   EditParameters p;
-  Eigen::Vector3d d = base.offset.translation;
-  d.y() = 0.0;
-  p.stride_m = d.norm();
+  p.stride_m = travelChord(base).norm();
   p.frames = base.targets.frames();
   return p;
 }
@@ -75,8 +89,11 @@ CyclicOffset editedOffset(const EditBase& base, const EditParameters& p) {
   const double turn = p.heading_deg * kDeg;
   CyclicOffset o;
   o.yaw = base.offset.yaw + turn;
-  // The chord of a turning cycle points half the turn away from the start's travel.
-  o.translation = stride * (yawRotation(0.5 * turn) * travelDirection(base));
+  // The chord of a turning cycle points half the turn away from the start's travel; the
+  // translation is what takes the cycle's centre along that chord after the turn.
+  const Eigen::Vector3d c = cycleCentre(base);
+  const Eigen::Vector3d chord = stride * (yawRotation(0.5 * turn) * travelDirection(base));
+  o.translation = c + chord - o.rotation() * c;
   o.translation.y() = 0.0;
   return o;
 }
@@ -127,28 +144,94 @@ Solution timeWarpCycle(const Solution& cycle, const CyclicOffset& offset, int fr
   return out;
 }
 
+namespace {
+// Vertical load a foot bears in frame t (N), and the centre of its loaded corners.
+double footLoad(const Rig& rig, const Solution& s, int t, int foot, Eigen::Vector3d* centre) {
+  const int contacts = static_cast<int>(rig.contacts.size());
+  double load = 0.0;
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (int k = 0; k < contacts; ++k) {
+    if (rig.contacts[k].link != foot) continue;
+    const double f = std::max(0.0, s.contact_force[t * contacts + k].y());
+    const LinkPose& p = s.trajectory.pose(t, foot);
+    load += f;
+    c += f * (p.q * rig.contacts[k].body_point + p.p);
+  }
+  if (centre && load > 0.0) *centre = c / load;
+  return load;
+}
+}  // namespace
+
 Solution bendCycle(const Rig& rig, const Solution& cycle, const CyclicOffset& from, const CyclicOffset& to) {
   const int T = cycle.trajectory.frames();
   Solution out = cycle;
   if (T == 0) return out;
-  Eigen::Vector3d c0 = cycle.trajectory.com(rig, 0);
-  c0.y() = 0.0;
-  const double delta = to.yaw - from.yaw;
-  const Eigen::Vector3d dd = to.translation - c0 - yawRotation(delta) * (from.translation - c0);
   const int contacts = static_cast<int>(cycle.contact_force.size()) / T;
+  const bool forces = contacts == static_cast<int>(rig.contacts.size()) && contacts > 0;
+  const double planted = 0.05 * rig.total_mass * 9.81;  // a foot bearing 5 % of the weight
+  const double delta = to.yaw - from.yaw;
+
+  // Per step t -> t+1 (frame T is from(frame 0)): a pivot the added turn is made about, and
+  // weights for the turn (w) and for the translation left over (v). A foot planted in both
+  // frames is the pivot, so it does not slide; with both feet planted the step takes no turn;
+  // with none (flight, or no forces) it turns about the COM and takes the translation.
+  std::vector<Eigen::Vector3d> pivot(T);
+  std::vector<double> w(T, 0.0), v(T, 0.0);
   for (int t = 0; t < T; ++t) {
-    const double s = static_cast<double>(t) / T;
-    const Eigen::Quaterniond R = yawRotation(s * delta);
+    pivot[t] = cycle.trajectory.com(rig, t);
+    if (!forces) {
+      w[t] = v[t] = 1.0;
+      continue;
+    }
+    int feet = 0;
+    for (int foot : {kFootL, kFootR}) {
+      Eigen::Vector3d c;
+      const bool now = footLoad(rig, cycle, t, foot, &c) > planted;
+      const bool next = t + 1 < T ? footLoad(rig, cycle, t + 1, foot, nullptr) > planted
+                                  : footLoad(rig, cycle, 0, foot, nullptr) > planted;
+      if (now && next) {
+        ++feet;
+        pivot[t] = c;
+      }
+    }
+    w[t] = feet < 2 ? 1.0 : 0.0;
+    v[t] = feet == 0 ? 1.0 : 0.0;
+  }
+  double W = 0.0, V = 0.0;
+  for (int t = 0; t < T; ++t) W += w[t], V += v[t];
+  if (W <= 0.0) std::fill(w.begin(), w.end(), 1.0), W = T;
+  if (V <= 0.0) std::fill(v.begin(), v.end(), 1.0), V = T;
+
+  // Frame t is moved by M_t(x) = R_t x + b_t, M_0 = identity, M_t+1 = M_t o (turn by eps_t
+  // about pivot_t): the pivot of each step is where it would have been, unbent.
+  std::vector<Eigen::Quaterniond> R(T + 1);
+  std::vector<Eigen::Vector3d> b(T + 1);
+  R[0] = Eigen::Quaterniond::Identity();
+  b[0] = Eigen::Vector3d::Zero();
+  for (int t = 0; t < T; ++t) {
+    const Eigen::Quaterniond e = yawRotation(delta * w[t] / W);
+    Eigen::Vector3d P = pivot[t];
+    P.y() = 0.0;
+    b[t + 1] = R[t] * (P - e * P) + b[t];
+    R[t + 1] = (R[t] * e).normalized();
+  }
+  // M_T must take from(frame 0) to to(frame 0): M_T(y) = R_delta (y - d_from) + d_to.
+  Eigen::Vector3d rest = to.translation - yawRotation(delta) * from.translation - b[T];
+  rest.y() = 0.0;
+  double acc = 0.0;
+  for (int t = 0; t < T; ++t) {
+    const Eigen::Vector3d u = b[t] + (acc / V) * rest;
+    acc += v[t];
     for (int l = 0; l < kLinkCount; ++l) {
       LinkPose& p = out.trajectory.pose(t, l);
-      p.p = R * (p.p - c0) + c0 + s * dd;
-      p.q = (R * p.q).normalized();
+      p.p = R[t] * p.p + u;
+      p.q = (R[t] * p.q).normalized();
     }
     for (int j = 0; j < kJointCount; ++j) {
-      out.joint_force[t * kJointCount + j] = R * out.joint_force[t * kJointCount + j];
-      out.joint_torque[t * kJointCount + j] = R * out.joint_torque[t * kJointCount + j];
+      out.joint_force[t * kJointCount + j] = R[t] * out.joint_force[t * kJointCount + j];
+      out.joint_torque[t * kJointCount + j] = R[t] * out.joint_torque[t * kJointCount + j];
     }
-    for (int k = 0; k < contacts; ++k) out.contact_force[t * contacts + k] = R * out.contact_force[t * contacts + k];
+    for (int k = 0; k < contacts; ++k) out.contact_force[t * contacts + k] = R[t] * out.contact_force[t * contacts + k];
   }
   return out;
 }
