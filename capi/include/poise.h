@@ -462,7 +462,10 @@ POISE_API void poise_cleanup_def_default(poise_cleanup_def* def);
  * Blocks until done. Solves are serialized process-wide (Debian's MUMPS is not thread-safe):
  * a second thread's call waits. Returns POISE_OK when the last continuation step reached the
  * solver's optimal status and every earlier one its optimal or acceptable status (an earlier
- * step only starts the next); POISE_ERROR_SOLVER_FAILED when a step did not (iteration or time
+ * step only starts the next). A later step that fails in the solver (restoration failed,
+ * diverging iterates) is first retried from the last optimum with a smaller increase of the
+ * penalty, twice at most; the report's steps keep the failed attempt.
+ * POISE_ERROR_SOLVER_FAILED when a step did not (iteration or time
  * limit, solver failure) and POISE_ERROR_CANCELLED when the progress callback stopped it: in
  * both cases *out still receives a result holding the best point found and its residuals.
  * Owns: def is read during the call only; the result belongs to the clip's context (freed
