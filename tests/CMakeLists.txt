@@ -40,6 +40,11 @@ target_include_directories(poise_eval_alloc_tests PRIVATE ${CMAKE_CURRENT_SOURCE
 target_link_libraries(poise_eval_alloc_tests PRIVATE poise_importers poise_sdk GTest::gtest_main)
 target_compile_definitions(poise_eval_alloc_tests PRIVATE
   POISE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data" POISE_SHARED_DATA="${POISE_SHARED_DATA}")
+# GCC sees the replaced operator delete free() what `new` returned (through the replaced
+# operator new's malloc) and calls it a mismatch.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(poise_eval_alloc_tests PRIVATE -Wno-mismatched-new-delete)
+endif()
 gtest_discover_tests(poise_eval_alloc_tests DISCOVERY_TIMEOUT 60)
 
 # The C conformance test: compiled as C99, pedantic, warnings as errors, against the public
