@@ -171,29 +171,33 @@ Solution bendCycle(const Rig& rig, const Solution& cycle, const CyclicOffset& fr
   const double planted = 0.05 * rig.total_mass * 9.81;  // a foot bearing 5 % of the weight
   const double delta = to.yaw - from.yaw;
 
+  // Each foot's load and loaded-corner centre, once per frame.
+  struct Stance {
+    bool planted[2] = {false, false};
+    Eigen::Vector3d centre[2];
+  };
+  std::vector<Stance> stance(T);
+  if (forces)
+    for (int t = 0; t < T; ++t)
+      for (int f = 0; f < 2; ++f)
+        stance[t].planted[f] = footLoad(rig, cycle, t, f == 0 ? kFootL : kFootR, &stance[t].centre[f]) > planted;
+
   // Per step t -> t+1 (frame T is from(frame 0)): a pivot the added turn is made about, and
   // weights for the turn (w) and for the translation left over (v). A foot planted in both
   // frames is the pivot, so it does not slide; with both feet planted the step takes no turn;
   // with none (flight, or no forces) it turns about the COM and takes the translation.
   std::vector<Eigen::Vector3d> pivot(T);
-  std::vector<double> w(T, 0.0), v(T, 0.0);
+  std::vector<double> w(T), v(T);
   for (int t = 0; t < T; ++t) {
-    pivot[t] = cycle.trajectory.com(rig, t);
-    if (!forces) {
-      w[t] = v[t] = 1.0;
-      continue;
-    }
+    const Stance& now = stance[t];
+    const Stance& next = stance[t + 1 < T ? t + 1 : 0];
     int feet = 0;
-    for (int foot : {kFootL, kFootR}) {
-      Eigen::Vector3d c;
-      const bool now = footLoad(rig, cycle, t, foot, &c) > planted;
-      const bool next = t + 1 < T ? footLoad(rig, cycle, t + 1, foot, nullptr) > planted
-                                  : footLoad(rig, cycle, 0, foot, nullptr) > planted;
-      if (now && next) {
+    for (int f = 0; f < 2; ++f)
+      if (now.planted[f] && next.planted[f]) {
         ++feet;
-        pivot[t] = c;
+        pivot[t] = now.centre[f];
       }
-    }
+    if (feet == 0) pivot[t] = cycle.trajectory.com(rig, t);
     w[t] = feet < 2 ? 1.0 : 0.0;
     v[t] = feet == 0 ? 1.0 : 0.0;
   }
