@@ -690,8 +690,9 @@ POISE_API void poise_edit_def_default(poise_edit_def* def);
 
 /* Edits `start` (a cyclic cleanup result or an earlier edit, solved) into a new result of the
  * same clip: poise_result_get_info, _get_trajectory, _write_report and poise_clip_export_gltf
- * work on it as on a cleanup. Returns POISE_OK when every increment solved;
- * POISE_ERROR_INVALID_ARGUMENT for bad parameters (NaN, out of range) or a start that is not
+ * work on it as on a cleanup. Returns POISE_OK when every increment solved (an increment
+ * that failed in the solver is retried halfway from the last solved one, twice at most:
+ * poise_edit_increment.retried); POISE_ERROR_INVALID_ARGUMENT for bad parameters (NaN, out of range) or a start that is not
  * cyclic or not solved; POISE_ERROR_SOLVER_FAILED / POISE_ERROR_CANCELLED with a result
  * holding the best point as for poise_clip_clean. Threads: the start's context's; blocks. */
 POISE_API poise_status poise_result_edit(const poise_result* start, const poise_edit_def* def, poise_result** out);
@@ -759,7 +760,12 @@ typedef struct poise_edit_increment {
   uint32_t struct_size;
   int32_t frames;
   int32_t iterations;
-  int32_t reserved0;
+  int32_t retried;               /* 1: it failed in a way a smaller change may avoid (Ipopt's
+                                    restoration or step computation failed, the iterates
+                                    diverged or were declared infeasible) and was retried: the
+                                    next increment is halfway to it from the last solved one,
+                                    then it comes again; twice per gap at most (docs/editing.md).
+                                    This field was reserved0, always 0, in the first layout. */
   double slope_deg, heading_deg, stride_m;
   double seconds;
   double objective;

@@ -299,6 +299,7 @@ POISE_API poise_status poise_result_get_increment(const poise_result* handle, in
     f.struct_size = sizeof f;
     f.frames = i.params.frames;
     f.iterations = i.iterations;
+    f.retried = i.retried ? 1 : 0;
     f.slope_deg = i.params.slope_deg;
     f.heading_deg = i.params.heading_deg;
     f.stride_m = i.params.stride_m;

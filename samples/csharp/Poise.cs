@@ -221,7 +221,7 @@ public struct EditInfo {
 [StructLayout(LayoutKind.Sequential, CharSet = CharSet.Ansi)]
 public struct EditIncrement {
   public uint struct_size;
-  public int frames, iterations, reserved0;
+  public int frames, iterations, retried;
   public double slope_deg, heading_deg, stride_m, seconds, objective;
   [MarshalAs(UnmanagedType.ByValTStr, SizeConst = 32)] public string status;
 }

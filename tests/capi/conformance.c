@@ -135,6 +135,7 @@ static void test_abi_layout(void) {
   CHECK(offsetof(poise_edit_info, slope_deg) == 32);
   CHECK(sizeof(poise_edit_increment) == 88);
   CHECK(offsetof(poise_edit_increment, status) == 56);
+  CHECK(offsetof(poise_edit_increment, retried) == 12); /* was reserved0 */
 }
 
 static void test_context(void) {

@@ -13,6 +13,7 @@
 #include "poise/importers/retarget.hpp"
 #include "poise/validation.hpp"
 #include "sdk/default_retarget.hpp"
+#include "solver/continuation.hpp"
 #include "sdk/derivative_check.hpp"
 #include "test_paths.hpp"
 
@@ -407,6 +408,46 @@ TEST(Edit, RefusesBadParameters) {
   EditOptions zero;
   zero.slope_step_deg = 0.0;
   EXPECT_THROW(editCycle(rig, b.base, b.clean, EditParameters{}, zero), Error);
+}
+
+TEST(Edit, AFailedIncrementIsRetriedHalfwayFromTheLastSolvedOne) {
+  // Which failures: the continuation's rule, by the recorded step's Ipopt status.
+  for (const char* s : {"Restoration_Failed", "Error_In_Step_Computation", "Diverging_Iterates",
+                        "Infeasible_Problem_Detected", "Search_Direction_Becomes_Too_Small"})
+    EXPECT_TRUE(solver::retryableIpoptStatus(s)) << s;
+  for (const char* s : {"Maximum_Iterations_Exceeded", "User_Requested_Stop", "Solve_Succeeded", ""})
+    EXPECT_FALSE(solver::retryableIpoptStatus(s)) << s;
+
+  // Heading 0 -> 30 in three increments; the second (20) failed after 10 solved.
+  auto at = [](double heading, double stride, int frames) {
+    EditParameters p;
+    p.heading_deg = heading;
+    p.stride_m = stride;
+    p.frames = frames;
+    return p;
+  };
+  std::vector<EditParameters> plan{at(10, 1.2, 45), at(20, 1.3, 48), at(30, 1.4, 51)};
+  int retries = 0;
+  ASSERT_TRUE(solver::insertIncrementRetry(plan, 1, plan[0], retries));
+  ASSERT_EQ(plan.size(), 4u);
+  EXPECT_DOUBLE_EQ(plan[1].heading_deg, 15.0);
+  EXPECT_DOUBLE_EQ(plan[1].stride_m, 1.25);
+  EXPECT_EQ(plan[1].frames, 47);  // 46.5 rounded away from zero
+  EXPECT_DOUBLE_EQ(plan[2].heading_deg, 20.0);  // the failed value comes again after it
+  // The halfway value failed too: halve again, from the same solved increment.
+  ASSERT_TRUE(solver::insertIncrementRetry(plan, 1, plan[0], retries));
+  EXPECT_DOUBLE_EQ(plan[1].heading_deg, 12.5);
+  EXPECT_DOUBLE_EQ(plan[2].heading_deg, 15.0);
+  EXPECT_FALSE(solver::insertIncrementRetry(plan, 1, plan[0], retries));  // two per gap
+  EXPECT_EQ(plan.size(), 5u);
+  retries = 0;  // a solved increment resets the count
+  EXPECT_TRUE(solver::insertIncrementRetry(plan, 4, plan[3], retries));
+  // A one-frame change of the cycle length has no halfway value.
+  std::vector<EditParameters> frames{at(0, 1.2, 45), at(0, 1.2, 46)};
+  retries = 0;
+  EXPECT_FALSE(solver::insertIncrementRetry(frames, 1, frames[0], retries));
+  EXPECT_EQ(frames.size(), 2u);
+  EXPECT_FALSE(solver::insertIncrementRetry(frames, 2, frames[1], retries));  // past the end
 }
 
 TEST(Transition, SetupBlendsOverTheGapWithoutTargets) {

@@ -608,9 +608,9 @@ void printResult(const poise_result* result) {
       inc.struct_size = sizeof inc;
       if (poise_result_get_increment(result, i, &inc) == POISE_OK)
         std::printf("  increment %d: slope %.1f deg, heading %.1f deg, stride %.3f m, %d frames: %d iterations "
-                    "%.1f s, %s\n",
+                    "%.1f s, %s%s\n",
                     i + 1, inc.slope_deg, inc.heading_deg, inc.stride_m, inc.frames, inc.iterations, inc.seconds,
-                    inc.status);
+                    inc.status, inc.retried ? " (retried halfway, then again)" : "");
     }
     std::printf("feet: sliding %.2f mm per contact frame (max %.1f mm, %d corner-frames), clearance %.1f mm\n",
                 e.foot_sliding_mm, e.foot_sliding_max_mm, e.contact_frames, e.foot_clearance_mm);

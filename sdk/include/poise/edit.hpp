@@ -62,6 +62,9 @@ struct EditIncrement {
   double seconds = 0.0;
   double objective = 0.0;
   std::string status;  // as CleanupResult::status
+  // It failed in a way a smaller change may avoid and was retried: the next increment is
+  // halfway to it, then it comes again (docs/editing.md).
+  bool retried = false;
 };
 
 struct EditResult {

@@ -207,7 +207,8 @@ std::string cleanupReportJson(const CleanupReport& r) {
     for (const EditIncrement& i : e.increments) {
       w.beginObject().field("slope_deg", i.params.slope_deg).field("heading_deg", i.params.heading_deg)
           .field("stride_m", i.params.stride_m).field("frames", i.params.frames).field("iterations", i.iterations)
-          .field("seconds", i.seconds).field("objective", i.objective).field("status", i.status).endObject();
+          .field("seconds", i.seconds).field("objective", i.objective).field("status", i.status)
+          .field("retried", i.retried).endObject();
     }
     w.endArray().endObject();
   }

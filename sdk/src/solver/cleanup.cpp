@@ -54,12 +54,15 @@ bool continuationStepUsable(const IpoptResult& r, bool last) {
   return r.optimal || (!last && r.status_name == "Solved_To_Acceptable_Level");
 }
 
-bool continuationStepRetryable(const IpoptResult& r) {
-  if (r.cancelled || r.time_limit) return false;
+bool retryableIpoptStatus(const std::string& status_name) {
   for (const char* s : {"Restoration_Failed", "Error_In_Step_Computation", "Diverging_Iterates",
                         "Infeasible_Problem_Detected", "Search_Direction_Becomes_Too_Small"})
-    if (r.status_name == s) return true;
+    if (status_name == s) return true;
   return false;
+}
+
+bool continuationStepRetryable(const IpoptResult& r) {
+  return !r.cancelled && !r.time_limit && retryableIpoptStatus(r.status_name);
 }
 
 bool insertContinuationRetry(std::vector<double>& plan, size_t step, int& retries) {

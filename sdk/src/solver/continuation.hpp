@@ -5,6 +5,7 @@
 
 #include "formulation/cleanup_problem.hpp"
 #include "poise/cleanup.hpp"
+#include "poise/edit.hpp"
 #include "solver/ipopt_adapter.hpp"
 
 namespace poise {
@@ -35,6 +36,16 @@ bool continuationStepRetryable(const IpoptResult& result);
 // Inserts the retry value before plan[step] (step > 0) and returns true, or returns false
 // when this gap has had its retries (`retries` counts them; reset it after a solved step).
 bool insertContinuationRetry(std::vector<double>& plan, size_t step, int& retries);
+// The same rule by Ipopt's status name alone (a recorded step's).
+bool retryableIpoptStatus(const std::string& status_name);
+
+// An edit increment that failed that way is retried the same way, in parameter space: halfway
+// between the last solved parameters (`good`) and the failed ones (plan[i]), at most
+// kIncrementRetries times per gap. Inserts the halfway value before plan[i] and returns true,
+// or returns false when the gap has had its retries or halving changes nothing (a one-frame
+// step of the cycle length).
+constexpr int kIncrementRetries = 2;
+bool insertIncrementRetry(std::vector<EditParameters>& plan, size_t i, const EditParameters& good, int& retries);
 
 // Solves `problem` for each value of `schedule`, from `start` (from its multipliers too when
 // warm_first and it has them), appending to result.steps and setting status, message,

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "formulation/cleanup_problem.hpp"
 #include "poise/error.hpp"
@@ -240,6 +241,28 @@ Solution bendCycle(const Rig& rig, const Solution& cycle, const CyclicOffset& fr
   return out;
 }
 
+namespace solver {
+
+bool insertIncrementRetry(std::vector<EditParameters>& plan, size_t i, const EditParameters& good, int& retries) {
+  if (i >= plan.size() || retries >= kIncrementRetries) return false;
+  const EditParameters& failed = plan[i];
+  EditParameters half;
+  half.slope_deg = 0.5 * (good.slope_deg + failed.slope_deg);
+  half.heading_deg = 0.5 * (good.heading_deg + failed.heading_deg);
+  half.stride_m = 0.5 * (good.stride_m + failed.stride_m);
+  half.frames = static_cast<int>(std::lround(0.5 * (good.frames + failed.frames)));
+  auto same = [](const EditParameters& a, const EditParameters& b) {
+    return a.slope_deg == b.slope_deg && a.heading_deg == b.heading_deg && a.stride_m == b.stride_m &&
+           a.frames == b.frames;
+  };
+  if (same(half, failed) || same(half, good)) return false;
+  plan.insert(plan.begin() + static_cast<std::ptrdiff_t>(i), half);
+  ++retries;
+  return true;
+}
+
+}  // namespace solver
+
 EditResult editCycle(const Rig& rig, const EditBase& base, const CleanupResult& start,
                      const EditParameters& start_params, const EditOptions& options,
                      const CleanupProgressFn& progress) {
@@ -282,6 +305,8 @@ EditResult editCycle(const Rig& rig, const EditBase& base, const CleanupResult& 
   out.result = start;
   out.result.steps.clear();
   out.result.total_iterations = 0;
+  // The increments' absolute parameters; a failed one may get a halfway value inserted before it.
+  std::vector<EditParameters> plan;
   for (int i = 1; i <= n; ++i) {
     const double w = static_cast<double>(i) / n;
     EditParameters p;
@@ -289,6 +314,15 @@ EditResult editCycle(const Rig& rig, const EditBase& base, const CleanupResult& 
     p.heading_deg = from.heading_deg + w * (to.heading_deg - from.heading_deg);
     p.stride_m = from.stride_m + w * (to.stride_m - from.stride_m);
     p.frames = static_cast<int>(std::lround(from.frames + w * (to.frames - from.frames)));
+    plan.push_back(p);
+  }
+  EditParameters solved_at = from;  // absolute, the last increment that solved
+  int retries = 0;
+  std::string retried;
+  for (size_t k = 0; k < plan.size(); ++k) {
+    const EditParameters p = plan[k];
+    const int i = static_cast<int>(k) + 1;
+    n = static_cast<int>(plan.size());
 
     CleanupOptions opts = options.solve;
     opts.editing_objectives = true;
@@ -358,9 +392,24 @@ EditResult editCycle(const Rig& rig, const EditBase& base, const CleanupResult& 
     out.result.steps = steps;
     out.result.total_iterations = total;
     if (!r.solved()) {
+      // The last optimum (current, state) is untouched: retry from it with half the change.
+      const bool retryable = r.status != "cancelled" && r.status != "time_limit" && !r.steps.empty() &&
+                             solver::retryableIpoptStatus(r.steps.back().ipopt_status);
+      if (retryable && solver::insertIncrementRetry(plan, k, solved_at, retries)) {
+        out.increments.back().retried = true;
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "%sincrement %d (%s) retried via slope %g, heading %g, stride %g, %d frames",
+                      retried.empty() ? "" : "; ", i, r.steps.back().ipopt_status.c_str(), plan[k].slope_deg,
+                      plan[k].heading_deg, plan[k].stride_m, plan[k].frames);
+        retried += buf;
+        --k;  // solve the inserted value next
+        continue;
+      }
       out.result.message = "increment " + std::to_string(i) + " of " + std::to_string(n) + ": " + r.message;
       break;
     }
+    retries = 0;
+    solved_at = p;
     reached = p;
     current = r.solution;
     current_offset = opts.physics.offset;
@@ -373,6 +422,7 @@ EditResult editCycle(const Rig& rig, const EditBase& base, const CleanupResult& 
     out.result.message = std::to_string(n) + " increment" + (n == 1 ? "" : "s") +
                          ", every continuation step reached Ipopt's optimal status";
   }
+  if (!retried.empty()) out.result.message += "; failed and retried with a smaller change: " + retried;
   out.result.total_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   return out;
 }
