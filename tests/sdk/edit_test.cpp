@@ -374,6 +374,33 @@ TEST(Edit, HeadingEditChangesTheCyclicYawInIncrements) {
   EXPECT_GT(std::remainder(facing(T - 1) - facing(0), 2 * M_PI) * 180.0 / M_PI, 4.0);
 }
 
+TEST(Edit, CombinedSlopeAndHeadingEditMovesBothTogether) {
+  const Base& b = cleanedStandingCycle();
+  ASSERT_TRUE(b.clean.solved()) << b.clean.message;
+  const Rig& rig = defaultRetarget().rig;
+  // Slope 5 and heading 5 at once: the larger of 5/5 and 5/5 steps is one increment, both
+  // parameters moving in it.
+  EditOptions o;
+  o.target.slope_deg = 5.0;
+  o.target.heading_deg = 5.0;
+  o.heading_step_deg = 5.0;
+  const EditResult e = editCycle(rig, b.base, b.clean, EditParameters{}, o);
+  printIncrements(e);
+  EXPECT_EQ(e.result.status, "solved") << e.result.message;
+  ASSERT_EQ(e.increments.size(), 1u);
+  EXPECT_NEAR(e.increments[0].params.slope_deg, 5.0, 1e-9);
+  EXPECT_NEAR(e.increments[0].params.heading_deg, 5.0, 1e-9);
+  EXPECT_NEAR(e.params.slope_deg, 5.0, 1e-9);
+  EXPECT_NEAR(e.params.heading_deg, 5.0, 1e-9);
+  EXPECT_NEAR(std::acos(-e.result.physics.gravity.normalized().y()) * 180.0 / M_PI, 5.0, 1e-9);
+  EXPECT_NEAR((e.result.physics.offset.yaw - b.clean.physics.offset.yaw) * 180.0 / M_PI, 5.0, 1e-9);
+  expectValid(rig, e.result);
+  // Valid only under the gravity it was solved for.
+  PhysicsSettings flat = e.result.physics;
+  flat.gravity = Eigen::Vector3d(0, -9.81, 0);
+  EXPECT_GT(checkResiduals(rig, e.result.solution, flat).force_max_bw, 1e-2);
+}
+
 TEST(Edit, RefusesBadParameters) {
   // Parameters are checked before any solve: a start that was never solved will do.
   Base b;
