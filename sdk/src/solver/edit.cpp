@@ -338,8 +338,9 @@ EditResult editCycle(const Rig& rig, const EditBase& base, const CleanupResult& 
     const LinkTrajectory targets =
         p.frames == base.targets.frames() ? base.targets : timeWarpCycle(base.targets, base.offset, p.frames);
     const bool resized = current.trajectory.frames() != p.frames;
-    if (resized) current = timeWarpCycle(current, current_offset, p.frames);
-    const Solution init = bendCycle(rig, current, current_offset, opts.physics.offset);
+    // `current` stays the last optimum until this increment solves: a retry starts from it.
+    const Solution init = bendCycle(rig, resized ? timeWarpCycle(current, current_offset, p.frames) : current,
+                                    current_offset, opts.physics.offset);
 
     formulation::CleanupProblem problem(rig, targets, opts, units, opts.physics.offset,
                                         formulation::ProblemStart{&init, base.offset});
