@@ -331,22 +331,32 @@ TEST(Edit, EditedOffsetTurnsAboutTheCycleNotTheWorldOrigin) {
   EXPECT_NEAR((own.translation - base.offset.translation).norm(), 0.0, 1e-12);
 }
 
-TEST(Edit, SlopeEditSatisfiesTheCheckWithRotatedGravity) {
+// An edit of the cleaned standing cycle, solved (the caller checks its increments).
+EditResult editStandingCycle(const EditOptions& o) {
   const Base& b = cleanedStandingCycle();
-  ASSERT_TRUE(b.clean.solved()) << b.clean.message;
-  const Rig& rig = defaultRetarget().rig;
-  EditOptions o;
-  o.target.slope_deg = 5.0;
-  const EditResult e = editCycle(rig, b.base, b.clean, EditParameters{}, o);
+  EXPECT_TRUE(b.clean.solved()) << b.clean.message;
+  const EditResult e = editCycle(defaultRetarget().rig, b.base, b.clean, EditParameters{}, o);
   printIncrements(e);
   EXPECT_EQ(e.result.status, "solved") << e.result.message;
-  ASSERT_EQ(e.increments.size(), 1u);
-  EXPECT_NEAR(std::acos(-e.result.physics.gravity.normalized().y()) * 180.0 / M_PI, 5.0, 1e-9);
-  expectValid(rig, e.result);
-  // The same motion is not valid under the clip's own vertical gravity.
-  PhysicsSettings flat = e.result.physics;
+  return e;
+}
+
+// The edited motion is valid under the gravity it was solved for, not under the clip's own.
+void expectValidOnlyUnderItsGravity(const CleanupResult& res, double slope_deg) {
+  const Rig& rig = defaultRetarget().rig;
+  EXPECT_NEAR(std::acos(-res.physics.gravity.normalized().y()) * 180.0 / M_PI, slope_deg, 1e-9);
+  expectValid(rig, res);
+  PhysicsSettings flat = res.physics;
   flat.gravity = Eigen::Vector3d(0, -9.81, 0);
-  EXPECT_GT(checkResiduals(rig, e.result.solution, flat).force_max_bw, 1e-2);
+  EXPECT_GT(checkResiduals(rig, res.solution, flat).force_max_bw, 1e-2);
+}
+
+TEST(Edit, SlopeEditSatisfiesTheCheckWithRotatedGravity) {
+  EditOptions o;
+  o.target.slope_deg = 5.0;
+  const EditResult e = editStandingCycle(o);
+  ASSERT_EQ(e.increments.size(), 1u);
+  expectValidOnlyUnderItsGravity(e.result, 5.0);
 }
 
 TEST(Edit, HeadingEditChangesTheCyclicYawInIncrements) {
@@ -375,30 +385,20 @@ TEST(Edit, HeadingEditChangesTheCyclicYawInIncrements) {
 }
 
 TEST(Edit, CombinedSlopeAndHeadingEditMovesBothTogether) {
-  const Base& b = cleanedStandingCycle();
-  ASSERT_TRUE(b.clean.solved()) << b.clean.message;
-  const Rig& rig = defaultRetarget().rig;
-  // Slope 5 and heading 5 at once: the larger of 5/5 and 5/5 steps is one increment, both
+  // Slope 5 and heading 5 at once: the larger of 5/5 and 5/10 steps is one increment, both
   // parameters moving in it.
   EditOptions o;
   o.target.slope_deg = 5.0;
   o.target.heading_deg = 5.0;
-  o.heading_step_deg = 5.0;
-  const EditResult e = editCycle(rig, b.base, b.clean, EditParameters{}, o);
-  printIncrements(e);
-  EXPECT_EQ(e.result.status, "solved") << e.result.message;
+  const EditResult e = editStandingCycle(o);
   ASSERT_EQ(e.increments.size(), 1u);
   EXPECT_NEAR(e.increments[0].params.slope_deg, 5.0, 1e-9);
   EXPECT_NEAR(e.increments[0].params.heading_deg, 5.0, 1e-9);
   EXPECT_NEAR(e.params.slope_deg, 5.0, 1e-9);
   EXPECT_NEAR(e.params.heading_deg, 5.0, 1e-9);
-  EXPECT_NEAR(std::acos(-e.result.physics.gravity.normalized().y()) * 180.0 / M_PI, 5.0, 1e-9);
-  EXPECT_NEAR((e.result.physics.offset.yaw - b.clean.physics.offset.yaw) * 180.0 / M_PI, 5.0, 1e-9);
-  expectValid(rig, e.result);
-  // Valid only under the gravity it was solved for.
-  PhysicsSettings flat = e.result.physics;
-  flat.gravity = Eigen::Vector3d(0, -9.81, 0);
-  EXPECT_GT(checkResiduals(rig, e.result.solution, flat).force_max_bw, 1e-2);
+  const double own_yaw = cleanedStandingCycle().clean.physics.offset.yaw;
+  EXPECT_NEAR((e.result.physics.offset.yaw - own_yaw) * 180.0 / M_PI, 5.0, 1e-9);
+  expectValidOnlyUnderItsGravity(e.result, 5.0);
 }
 
 TEST(Edit, RefusesBadParameters) {
