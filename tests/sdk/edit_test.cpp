@@ -13,8 +13,8 @@
 #include "poise/importers/retarget.hpp"
 #include "poise/validation.hpp"
 #include "sdk/default_retarget.hpp"
-#include "solver/continuation.hpp"
 #include "sdk/derivative_check.hpp"
+#include "solver/continuation.hpp"
 #include "test_paths.hpp"
 
 using namespace poise;

@@ -65,6 +65,11 @@ bool continuationStepRetryable(const IpoptResult& r) {
   return !r.cancelled && !r.time_limit && retryableIpoptStatus(r.status_name);
 }
 
+bool cleanupRetryable(const CleanupResult& r) {
+  return !r.solved() && r.status != "cancelled" && r.status != "time_limit" && !r.steps.empty() &&
+         retryableIpoptStatus(r.steps.back().ipopt_status);
+}
+
 bool insertContinuationRetry(std::vector<double>& plan, size_t step, int& retries) {
   if (step == 0 || step >= plan.size() || retries >= kContinuationRetries) return false;
   const double good = plan[step - 1], failed = plan[step];

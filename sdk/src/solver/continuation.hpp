@@ -36,8 +36,10 @@ bool continuationStepRetryable(const IpoptResult& result);
 // Inserts the retry value before plan[step] (step > 0) and returns true, or returns false
 // when this gap has had its retries (`retries` counts them; reset it after a solved step).
 bool insertContinuationRetry(std::vector<double>& plan, size_t step, int& retries);
-// The same rule by Ipopt's status name alone (a recorded step's).
+// The same rule by Ipopt's status name alone (a recorded step's), and for a whole solve that
+// failed: not cancelled or out of time, its last step failed that way.
 bool retryableIpoptStatus(const std::string& status_name);
+bool cleanupRetryable(const CleanupResult& result);
 
 // An edit increment that failed that way is retried the same way, in parameter space: halfway
 // between the last solved parameters (`good`) and the failed ones (plan[i]), at most

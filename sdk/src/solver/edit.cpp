@@ -322,7 +322,7 @@ EditResult editCycle(const Rig& rig, const EditBase& base, const CleanupResult& 
   for (size_t k = 0; k < plan.size(); ++k) {
     const EditParameters p = plan[k];
     const int i = static_cast<int>(k) + 1;
-    n = static_cast<int>(plan.size());
+    const int count = static_cast<int>(plan.size());  // grows when a retry is inserted
 
     CleanupOptions opts = options.solve;
     opts.editing_objectives = true;
@@ -339,8 +339,8 @@ EditResult editCycle(const Rig& rig, const EditBase& base, const CleanupResult& 
         p.frames == base.targets.frames() ? base.targets : timeWarpCycle(base.targets, base.offset, p.frames);
     const bool resized = current.trajectory.frames() != p.frames;
     // `current` stays the last optimum until this increment solves: a retry starts from it.
-    const Solution init = bendCycle(rig, resized ? timeWarpCycle(current, current_offset, p.frames) : current,
-                                    current_offset, opts.physics.offset);
+    const Solution warped = resized ? timeWarpCycle(current, current_offset, p.frames) : Solution{};
+    const Solution init = bendCycle(rig, resized ? warped : current, current_offset, opts.physics.offset);
 
     formulation::CleanupProblem problem(rig, targets, opts, units, opts.physics.offset,
                                         formulation::ProblemStart{&init, base.offset});
@@ -368,8 +368,8 @@ EditResult editCycle(const Rig& rig, const EditBase& base, const CleanupResult& 
       if (!progress) return true;
       CleanupProgress q = pr;
       q.step = (i - 1);
-      q.steps = n;
-      q.fraction = ((i - 1) + pr.fraction) / n;
+      q.steps = count;
+      q.fraction = ((i - 1) + pr.fraction) / count;
       return progress(q);
     };
     const auto ti = Clock::now();
@@ -394,9 +394,7 @@ EditResult editCycle(const Rig& rig, const EditBase& base, const CleanupResult& 
     out.result.total_iterations = total;
     if (!r.solved()) {
       // The last optimum (current, state) is untouched: retry from it with half the change.
-      const bool retryable = r.status != "cancelled" && r.status != "time_limit" && !r.steps.empty() &&
-                             solver::retryableIpoptStatus(r.steps.back().ipopt_status);
-      if (retryable && solver::insertIncrementRetry(plan, k, solved_at, retries)) {
+      if (solver::cleanupRetryable(r) && solver::insertIncrementRetry(plan, k, solved_at, retries)) {
         out.increments.back().retried = true;
         char buf[160];
         std::snprintf(buf, sizeof buf, "%sincrement %d (%s) retried via slope %g, heading %g, stride %g, %d frames",
@@ -406,7 +404,7 @@ EditResult editCycle(const Rig& rig, const EditBase& base, const CleanupResult& 
         --k;  // solve the inserted value next
         continue;
       }
-      out.result.message = "increment " + std::to_string(i) + " of " + std::to_string(n) + ": " + r.message;
+      out.result.message = "increment " + std::to_string(i) + " of " + std::to_string(count) + ": " + r.message;
       break;
     }
     retries = 0;
@@ -420,7 +418,7 @@ EditResult editCycle(const Rig& rig, const EditBase& base, const CleanupResult& 
   out.params = reached;
   if (out.result.solved()) {
     out.params = options.target;
-    out.result.message = std::to_string(n) + " increment" + (n == 1 ? "" : "s") +
+    out.result.message = std::to_string(plan.size()) + " increment" + (plan.size() == 1 ? "" : "s") +
                          ", every continuation step reached Ipopt's optimal status";
   }
   if (!retried.empty()) out.result.message += "; failed and retried with a smaller change: " + retried;
