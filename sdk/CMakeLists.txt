@@ -9,6 +9,7 @@ add_library(poise_sdk STATIC
   src/motion/source_clip.cpp
   src/motion/cyclic_offset.cpp
   src/util/nnls.cpp
+  src/util/output_file.cpp
   src/validation/residual_check.cpp
   src/validation/hand_of_god.cpp
   src/validation/deviation.cpp

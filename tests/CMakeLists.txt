@@ -10,6 +10,7 @@ add_executable(poise_tests
   sdk/rig_test.cpp
   sdk/motion_test.cpp
   sdk/json_writer_test.cpp
+  sdk/output_file_test.cpp
   sdk/html_report_test.cpp
   sdk/formulation_test.cpp
   sdk/cleanup_test.cpp
@@ -103,6 +104,12 @@ add_test(NAME cli.clean_default_clip
   COMMAND ${CMAKE_COMMAND} -DPOISE=$<TARGET_FILE:poise_cli> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_out
           -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/clean_default.cmake)
+
+# No command writes over one of its inputs, by any name.
+add_test(NAME cli.never_overwrites_inputs
+  COMMAND ${CMAKE_COMMAND} -DPOISE=$<TARGET_FILE:poise_cli> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/never_overwrites
+          -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/never_overwrites.cmake)
 
 # `poise validate` and `clean --validate`: the Bullet ragdoll through the command line.
 add_test(NAME cli.validate

@@ -17,6 +17,15 @@
  *    struct larger than this library knows is refused with POISE_ERROR_STRUCT_SIZE. Always
  *    start from the *_default() function.
  *  Units. Metres, kilograms, seconds, radians; world Y up; the rig faces +Z.
+ *  Files written. Every call that writes a file (reports, HTML pages, glTF exports) writes
+ *    it atomically (a new temporary file beside it, then a rename: on failure whatever was at
+ *    the path is left untouched) and never over one of the job's inputs: the clip's file and
+ *    its bone map file, every clip a result was made from (both clips of a transition), and
+ *    for a result read by poise_result_load_report that report and the source it names. An
+ *    input is recognised through any path that reaches it (relative, `./`, `../`, a symlink,
+ *    a hard link), also after the clip was destroyed or the process changed directory; such
+ *    a call returns POISE_ERROR_IO naming the input and writes nothing.
+ *    poise_clip_check_output asks the same question before a long solve.
  *  Memory. Strings and arrays returned as pointers stay owned by the handle they came from
  *    and valid until it is destroyed; caller-owned buffers are used where a function says so.
  *  Threading. A context and everything created from it (clips, results) may be used from
@@ -300,9 +309,16 @@ POISE_API poise_status poise_clip_get_link_bones(const poise_clip* clip, int32_t
 POISE_API poise_status poise_clip_get_bone_map_json(const poise_clip* clip, const char** json);
 
 /* Writes the JSON report of the clip's current state (rig, reference, retarget quality) to
- * path, atomically: on failure the file that was there is left untouched.
+ * path, atomically: on failure the file that was there is left untouched. Never over the
+ * clip's file or bone map file ("Files written" above): POISE_ERROR_IO.
  * Threads: the clip's context's. */
 POISE_API poise_status poise_clip_write_report(const poise_clip* clip, const char* path);
+
+/* Since 0.1: POISE_OK when a file may be written at path for this clip (and the results made
+ * from it alone), POISE_ERROR_IO naming the input when path reaches the clip's file or its
+ * bone map file ("Files written" above). Nothing is written or created; for checking a
+ * command's outputs before a long solve. Threads: the clip's context's. */
+POISE_API poise_status poise_clip_check_output(const poise_clip* clip, const char* path);
 
 
 /* ---- Scenes: a file as read, before retargeting ----------------------------------- */
@@ -378,8 +394,9 @@ POISE_API void poise_export_def_default(poise_export_def* def);
 
 /* Writes the motion onto the clip's SOURCE skeleton as a .glb at path: mapped bones follow
  * the rig links, the root follows the pelvis, other bones keep their source animation; in
- * metres, Y up. Written to a temporary file and renamed when complete; never over the
- * input file (POISE_ERROR_IO). Errors: INVALID_ARGUMENT, INVALID_HANDLE, IO. */
+ * metres, Y up. Written to a temporary file and renamed when complete; never over an input
+ * of the clip or of def->result ("Files written" above: POISE_ERROR_IO). Errors:
+ * INVALID_ARGUMENT, INVALID_HANDLE, IO. */
 POISE_API poise_status poise_clip_export_gltf(const poise_clip* clip, const char* path, const poise_export_def* def);
 
 /* ---- Cleanup: the physically valid motion ----------------------------------------- */
@@ -543,7 +560,10 @@ POISE_API poise_status poise_result_get_contacts(const poise_result* result, dou
                                                  size_t* required);
 
 /* The JSON report of the cleanup (keys documented in docs/report.md), written atomically:
- * on failure the file that was there is left untouched. Threads: the result's context's. */
+ * on failure the file that was there is left untouched. Never over any input of the result
+ * ("Files written" above: its clips' files, or the report it was loaded from and the source
+ * that report names), whether or not its clip still lives: POISE_ERROR_IO.
+ * Threads: the result's context's. */
 POISE_API poise_status poise_result_write_report(const poise_result* result, const char* path);
 
 /* ---- Validation: the motion played on a Bullet ragdoll (docs/ragdoll.md) -------------------
@@ -638,7 +658,8 @@ POISE_API int32_t poise_html_report_available(void);
  * contact force arrows, the input's penetration and floating marked, plots of the contact gap
  * and normal force per foot corner, the hand of god of input and output, joint torques and
  * the solver's progress, and a table of the report's numbers (docs/report.md). Written
- * atomically; never over the clip's input file (POISE_ERROR_IO). def may be NULL. Errors:
+ * atomically; never over any input of the result, as poise_result_write_report
+ * (POISE_ERROR_IO). def may be NULL. Errors:
  * INVALID_ARGUMENT, INVALID_HANDLE, STRUCT_SIZE, IO, UNAVAILABLE (built without three.js).
  * Owns: path and def are read during the call only. Threads: the result's context's. */
 POISE_API poise_status poise_result_write_html(const poise_result* result, const char* path,

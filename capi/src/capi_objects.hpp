@@ -19,6 +19,7 @@
 #include "poise/importers/retarget.hpp"
 #include "poise/importers/source_scene.hpp"
 #include "poise/validation.hpp"
+#include "poise/output_file.hpp"
 #include "poise/source_clip.hpp"
 
 namespace poise::capi {
@@ -41,6 +42,7 @@ struct Clip {
   SourceClip source;
   RetargetResult retarget;
   std::string bone_map_json;  // built once, for poise_clip_get_bone_map_json
+  InputFiles inputs;          // its file and bone map file: no output may replace them
   std::optional<RagdollValidation> ragdoll;  // the input on the ragdoll, after poise_clip_validate
 };
 
@@ -80,6 +82,7 @@ struct Result {
   FootMetrics feet;
   int gap_frames = 0;
   std::string source_path, animation, bone_map, unit_name;  // for the reports of later edits
+  InputFiles inputs;  // every file the result was made from: no output may replace them
   double unit_scale = 1.0, ground_offset_m = 0.0, retarget_rms_mm = 0.0;
   std::optional<EditSection> edit_section;     // the report's "edit", kept for rebuilds
   std::optional<RagdollValidation> ragdoll;    // after poise_result_validate: "bullet"

@@ -84,6 +84,7 @@ LinkTrajectory cutRange(const LinkTrajectory& ref, double start, double end, con
 
 void setSource(Result& r, const Clip& clip) {
   r.source_path = clip.source.source_path;
+  r.inputs.add(clip.inputs);
   r.animation = clip.source.animation_name;
   r.bone_map = clip.retarget.map.name;
   r.unit_name = clip.source.unit_name;
@@ -367,7 +368,7 @@ POISE_API poise_status poise_result_write_report(const poise_result* handle, con
   return guarded(call.ctx.get(), "poise_result_write_report", [&]() -> poise_status {
     if (!path || !*path)
       return fail(call.ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_result_write_report: path is NULL or empty");
-    writeFileAtomically(path, call.result->report_json);
+    writeOutputFile(path, call.result->report_json, call.result->inputs, "the report");
     return POISE_OK;
   });
 }

@@ -282,18 +282,25 @@ POISE_API poise_status poise_clip_get_bone_map_json(const poise_clip* handle, co
   });
 }
 
+POISE_API poise_status poise_clip_check_output(const poise_clip* handle, const char* path) {
+  ClipCall call;
+  if (poise_status s = openClip(handle, "poise_clip_check_output", call)) return s;
+  return guarded(call.ctx.get(), "poise_clip_check_output", [&]() -> poise_status {
+    if (!path || !*path) return fail(call.ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_clip_check_output: path is NULL or empty");
+    call.clip->inputs.refuse(path, "an output");
+    return POISE_OK;
+  });
+}
+
 POISE_API poise_status poise_clip_write_report(const poise_clip* handle, const char* path) {
   ClipCall call;
   if (poise_status s = openClip(handle, "poise_clip_write_report", call)) return s;
   return guarded(call.ctx.get(), "poise_clip_write_report", [&]() -> poise_status {
     if (!path || !*path) return fail(call.ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_clip_write_report: path is NULL or empty");
     const Clip& c = *call.clip;
-    std::error_code ec;
-    if (std::filesystem::exists(path, ec) && std::filesystem::equivalent(path, c.source.source_path, ec))
-      return fail(call.ctx.get(), POISE_ERROR_IO, std::string("poise_clip_write_report: refusing to write '") + path +
-                                                      "': it is the input file");
-    writeFileAtomically(path, reportJson(headerOf(c), c.retarget.rig, c.retarget.reference, c.retarget.quality,
-                                         c.ragdoll ? &*c.ragdoll : nullptr));
+    writeOutputFile(path, reportJson(headerOf(c), c.retarget.rig, c.retarget.reference, c.retarget.quality,
+                                         c.ragdoll ? &*c.ragdoll : nullptr),
+                    c.inputs, "the report");
     return POISE_OK;
   });
 }

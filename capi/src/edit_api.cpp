@@ -133,6 +133,7 @@ POISE_API poise_status poise_result_edit(const poise_result* start_handle, const
     result->increments = start.increments;  // the whole path from the cleanup
     result->increments.insert(result->increments.end(), e.increments.begin(), e.increments.end());
     result->source_path = start.source_path;
+    result->inputs = start.inputs;
     result->animation = start.animation;
     result->bone_map = start.bone_map;
     result->unit_name = start.unit_name;
@@ -194,6 +195,7 @@ POISE_API poise_status poise_clip_transition(poise_clip* a_handle, const poise_c
     const LinkTrajectory frames_a = cutRange(a->retarget.reference, d.a_start, d.a_end, fn);
     LinkTrajectory frames_b;
     const Rig* rig_b = nullptr;
+    InputFiles inputs_b;
     if (d.b_result) {
       auto r = findHandle<Result>(d.b_result, HandleKind::Result);
       if (!r) return fail(ctx, POISE_ERROR_INVALID_HANDLE, std::string(fn) + ": def->b_result is not a live result");
@@ -201,12 +203,14 @@ POISE_API poise_status poise_clip_transition(poise_clip* a_handle, const poise_c
       // Back on the clip's ground, where A's frames are.
       frames_b.raise(-r->cleanup.ground_shift_m);
       rig_b = &r->rig;
+      inputs_b = r->inputs;
     } else {
       if (!b_handle) return fail(ctx, POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": clip B is NULL and no b_result");
       auto b = findHandle<Clip>(b_handle, HandleKind::Clip);
       if (!b) return fail(ctx, POISE_ERROR_INVALID_HANDLE, std::string(fn) + ": B is not a live clip handle");
       frames_b = cutRange(b->retarget.reference, d.b_start, d.b_end, fn);
       rig_b = &b->retarget.rig;
+      inputs_b = b->inputs;
     }
     // The transition is solved on A's rig. Two animations of one file share the skeleton's
     // rest pose but not quite the rig: each foot's sole is measured in its own animation's
@@ -239,6 +243,7 @@ POISE_API poise_status poise_clip_transition(poise_clip* a_handle, const poise_c
     result->first_frame = d.a_end > d.a_start ? static_cast<int>(std::lround(d.a_start / a->retarget.reference.dt())) : 0;
     result->gap_frames = o.gap_frames;
     setSource(*result, *a);
+    result->inputs.add(inputs_b);
     result->ground_offset_m = a->retarget.ground_offset + result->cleanup.ground_shift_m;
     EditSection section;
     section.kind = "transition";

@@ -33,6 +33,7 @@ POISE_API poise_status poise_clip_export_gltf(const poise_clip* handle, const ch
     const LinkTrajectory* motion = &clip->retarget.reference;
     int first = 0;
     double ground_shift = 0.0;
+    InputFiles inputs = clip->inputs;
     if (d.result) {
       auto result = findHandle<Result>(d.result, HandleKind::Result);
       if (!result) return fail(ctx.get(), POISE_ERROR_INVALID_HANDLE, "poise_clip_export_gltf: def->result is not a live result");
@@ -43,14 +44,15 @@ POISE_API poise_status poise_clip_export_gltf(const poise_clip* handle, const ch
       // The cleanup moved its range onto that range's own ground; the file goes back to the
       // source's coordinates.
       ground_shift = result->cleanup.ground_shift_m;
+      inputs.add(result->inputs);
     }
     GltfExportOptions o;
     o.include_meshes = d.include_meshes != 0;
     o.ground_shift = ground_shift;
     o.animation_name = d.animation_name && *d.animation_name ? d.animation_name
                        : clip->source.animation_name.empty() ? "poise" : clip->source.animation_name;
-    if (d.rig_skeleton) exportRigGltf(path, clip->source.source_path, clip->retarget.rig, *motion);
-    else exportGltf(path, clip->scene.get(), clip->source, clip->retarget, *motion, first, o);
+    if (d.rig_skeleton) exportRigGltf(path, inputs, clip->retarget.rig, *motion);
+    else exportGltf(path, clip->scene.get(), clip->source, clip->retarget, *motion, first, o, inputs);
     if (ctx) ctx->log(POISE_LOG_INFO, "wrote '" + std::string(path) + "'");
     return POISE_OK;
   });

@@ -60,10 +60,8 @@ POISE_API poise_status poise_result_write_html(const poise_result* handle, const
     in.output_hand_of_god = &r.output_hand_of_god;
     in.cyclic = c.physics.cyclic;
     in.progress = r.progress;
-    std::vector<std::string> inputs;
     if (r.source) {
       const Clip& clip = *r.source;
-      inputs.push_back(clip.source.source_path);
       in.title = std::filesystem::path(clip.source.source_path).filename().string();
       if (d.include_mesh && clip.scene && !clip.scene->meshes.empty()) {
         in.input_glb = characterGlb(clip, r, c.reference);
@@ -72,7 +70,7 @@ POISE_API poise_status poise_result_write_html(const poise_result* handle, const
     }
     if (d.title && *d.title) in.title = d.title;
     if (in.title.empty()) in.title = "poise";
-    writeHtmlReport(path, in, inputs);
+    writeHtmlReport(path, in, r.inputs);
     if (ctx) ctx->log(POISE_LOG_INFO, "wrote '" + std::string(path) + "'");
     return POISE_OK;
   });

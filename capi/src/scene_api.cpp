@@ -43,6 +43,8 @@ poise_status makeClip(const std::shared_ptr<Context>& ctx, std::shared_ptr<const
   ro.unit_scale = d.unit_scale;
   clip->retarget = retarget(clip->source, map, ro);
   clip->bone_map_json = boneMapToJson(map);
+  if (scene->source_path != kMemorySourcePath) clip->inputs.add(scene->source_path);
+  if (map_file) clip->inputs.add(d.bone_map_file);
   clip->scene = std::move(scene);
   clip->context = ctx->id;
   clip->id = HandleRegistry::instance().add(HandleKind::Clip, clip, ctx->id);

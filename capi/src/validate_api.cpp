@@ -163,6 +163,8 @@ POISE_API poise_status poise_result_load_report(poise_context* handle, const cha
     result->rig = std::move(loaded.rig);
     result->cleanup = std::move(loaded.result);
     result->source_path = loaded.header.source_path;
+    result->inputs.add(path);
+    result->inputs.add(loaded.header.source_path);
     result->animation = loaded.header.animation;
     result->bone_map = loaded.header.bone_map;
     result->unit_name = loaded.header.unit_name;

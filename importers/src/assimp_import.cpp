@@ -396,7 +396,7 @@ SourceScene readSceneFromMemory(const void* data, size_t size, const std::string
     throw Error(ErrorCode::ImportFailed, std::string("cannot read the buffer: ") + readError(importer));
   SourceScene out = fromScene(scene, format,
                               format == "gltf" ? std::string(static_cast<const char*>(data), size) : std::string());
-  out.source_path = "<memory>";
+  out.source_path = kMemorySourcePath;
   return out;
 }
 

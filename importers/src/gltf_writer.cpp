@@ -410,14 +410,15 @@ std::string gltfBinary(const SourceScene* scene, const SourceClip& clip, const s
 }
 
 void exportGltf(const std::string& path, const SourceScene* scene, const SourceClip& clip, const RetargetResult& rt,
-                const LinkTrajectory& motion, int first_clip_frame, const GltfExportOptions& options) {
+                const LinkTrajectory& motion, int first_clip_frame, const GltfExportOptions& options,
+                const InputFiles& inputs) {
   if (path.empty()) throw Error(ErrorCode::InvalidArgument, "gltf export: the output path is empty");
-  std::error_code ec;
-  const std::string& input = clip.source_path;
-  if (!input.empty() && std::filesystem::exists(path, ec) && std::filesystem::equivalent(path, input, ec))
-    throw Error(ErrorCode::IoFailed, "refusing to write '" + path + "': it is the input file");
+  InputFiles guarded = inputs;
+  guarded.add(clip.source_path);
+  guarded.refuse(path, "the glTF export");
   const std::vector<BoneTransform> locals = sourcePoseFromRig(clip, rt, motion, first_clip_frame, options.ground_shift);
-  writeFileAtomically(path, gltfBinary(scene, clip, locals, motion.frames(), motion.dt(), options));
+  writeOutputFile(path, gltfBinary(scene, clip, locals, motion.frames(), motion.dt(), options), guarded,
+                  "the glTF export");
 }
 
 }  // namespace poise

@@ -83,12 +83,10 @@ std::string rigGltfBinary(const Rig& rig, const LinkTrajectory& motion, const st
   return gltfBinary(&scene, clip, locals, clip.frames, motion.dt(), o);
 }
 
-void exportRigGltf(const std::string& path, const std::string& input_path, const Rig& rig, const LinkTrajectory& motion) {
+void exportRigGltf(const std::string& path, const InputFiles& inputs, const Rig& rig, const LinkTrajectory& motion) {
   if (path.empty()) throw Error(ErrorCode::InvalidArgument, "gltf export: the output path is empty");
-  std::error_code ec;
-  if (!input_path.empty() && std::filesystem::exists(path, ec) && std::filesystem::equivalent(path, input_path, ec))
-    throw Error(ErrorCode::IoFailed, "refusing to write '" + path + "': it is the input file");
-  writeFileAtomically(path, rigGltfBinary(rig, motion));
+  inputs.refuse(path, "the rig export");
+  writeOutputFile(path, rigGltfBinary(rig, motion), inputs, "the rig export");
 }
 
 }  // namespace poise

@@ -261,6 +261,8 @@ public static class Native {
   public static extern int poise_clip_get_unmapped_bone(IntPtr clip, int index, out IntPtr name);
   [DllImport(Lib, CallingConvention = C)]
   public static extern int poise_clip_write_report(IntPtr clip, [MarshalAs(UnmanagedType.LPStr)] string path);
+  [DllImport(Lib, CallingConvention = C)]
+  public static extern int poise_clip_check_output(IntPtr clip, [MarshalAs(UnmanagedType.LPStr)] string path);
 
   [DllImport(Lib, CallingConvention = C)] public static extern void poise_cleanup_def_default(ref CleanupDef def);
   [DllImport(Lib, CallingConvention = C)]

@@ -739,6 +739,95 @@ static int file_contains(const char* path, const char* needle) {
   return found;
 }
 
+static int write_file(const char* path, const unsigned char* data, size_t size) {
+  FILE* f = fopen(path, "wb");
+  size_t n;
+  if (!f) return 0;
+  n = fwrite(data, 1, size, f);
+  return fclose(f) == 0 && n == size;
+}
+
+/* Byte for byte what it was. */
+static int file_equals(const char* path, const unsigned char* data, size_t size) {
+  size_t n = 0;
+  unsigned char* now = read_file(path, &n);
+  int same = now && n == size && memcmp(now, data, size) == 0;
+  free(now);
+  return same;
+}
+
+/* No writer replaces an input of the job: the clip's file (alive or destroyed), the report a
+ * result was read from and the source that report names, by any path that reaches them. */
+static void test_writers_never_replace_inputs(poise_context* ctx) {
+  const char* take = POISE_TEST_OUT "/guard_take.bvh";
+  const char* aliases[3] = {POISE_TEST_OUT "/guard_take.bvh", POISE_TEST_OUT "/./guard_take.bvh",
+                            POISE_TEST_OUT "/../test_out/guard_take.bvh"};
+  const char* report = POISE_TEST_OUT "/guard_take.report.json";
+  unsigned char* original;
+  unsigned char* report_bytes;
+  size_t size = 0, report_size = 0;
+  poise_clip* clip = NULL;
+  poise_result* result = NULL;
+  poise_result* loaded = NULL;
+  poise_cleanup_def def;
+  poise_export_def ex;
+  int i;
+
+  original = read_file(default_clip(), &size);
+  CHECK(original != NULL && write_file(take, original, size));
+  CHECK_STATUS(poise_clip_load(ctx, take, NULL, &clip), POISE_OK);
+  if (!clip || !original) return;
+  for (i = 0; i < 3; ++i) {
+    CHECK_STATUS(poise_clip_check_output(clip, aliases[i]), POISE_ERROR_IO);
+    CHECK_MESSAGE(ctx, "it is the input file");
+    CHECK_STATUS(poise_clip_write_report(clip, aliases[i]), POISE_ERROR_IO);
+  }
+  CHECK_STATUS(poise_clip_check_output(clip, report), POISE_OK);
+  CHECK_STATUS(poise_clip_check_output(clip, NULL), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_STATUS(poise_clip_check_output(NULL, report), POISE_ERROR_INVALID_ARGUMENT);
+
+  poise_cleanup_def_default(&def);
+  def.range_end = 0.2;
+  def.max_iterations = 2; /* any result will do: the writers are under test */
+  poise_clip_clean(clip, &def, &result);
+  CHECK(result != NULL);
+  if (!result) {
+    poise_clip_destroy(clip);
+    free(original);
+    return;
+  }
+  poise_export_def_default(&ex);
+  ex.result = result;
+  for (i = 0; i < 3; ++i) {
+    CHECK_STATUS(poise_result_write_report(result, aliases[i]), POISE_ERROR_IO);
+    CHECK_MESSAGE(ctx, "poise_result_write_report");
+    CHECK_STATUS(poise_result_write_html(result, aliases[i], NULL), POISE_ERROR_IO);
+    CHECK_STATUS(poise_clip_export_gltf(clip, aliases[i], &ex), POISE_ERROR_IO);
+  }
+  CHECK_STATUS(poise_clip_destroy(clip), POISE_OK);
+  for (i = 0; i < 3; ++i) CHECK_STATUS(poise_result_write_report(result, aliases[i]), POISE_ERROR_IO);
+  CHECK_STATUS(poise_result_write_report(result, report), POISE_OK);
+  CHECK_STATUS(poise_result_destroy(result), POISE_OK);
+
+  report_bytes = read_file(report, &report_size);
+  CHECK_STATUS(poise_result_load_report(ctx, report, &loaded), POISE_OK);
+  if (loaded) {
+    for (i = 0; i < 3; ++i) {
+      CHECK_STATUS(poise_result_write_report(loaded, aliases[i]), POISE_ERROR_IO);
+      CHECK_STATUS(poise_result_write_html(loaded, aliases[i], NULL), POISE_ERROR_IO);
+    }
+    CHECK_STATUS(poise_result_write_report(loaded, report), POISE_ERROR_IO);
+    CHECK_MESSAGE(ctx, "guard_take.report.json");
+    CHECK_STATUS(poise_result_write_report(loaded, POISE_TEST_OUT "/./guard_take.report.json"), POISE_ERROR_IO);
+    CHECK_STATUS(poise_result_write_html(loaded, report, NULL), POISE_ERROR_IO);
+    CHECK_STATUS(poise_result_destroy(loaded), POISE_OK);
+  }
+  CHECK(file_equals(take, original, size));
+  CHECK(report_bytes != NULL && file_equals(report, report_bytes, report_size));
+  free(report_bytes);
+  free(original);
+}
+
 /* Bullet ragdoll validation: defaults, refusals, the three runs, the curve, and a result read
  * back from its report giving the same numbers. */
 static void test_validation(poise_context* ctx) {
@@ -1521,6 +1610,7 @@ int main(void) {
   test_cleanup_options_refused(ctx);
   test_result_calls(ctx);
   test_validation(ctx);
+  test_writers_never_replace_inputs(ctx);
   test_edit_and_transition(ctx);
   CHECK_STATUS(poise_context_destroy(ctx), POISE_OK);
   test_context_owns_clips();

@@ -136,7 +136,7 @@ TEST(Export, RigSkeletonForDebuggingIsValidAndFollowsTheLinks) {
   SourceClip clip = importClip(defaultClip());
   const RetargetResult r = retarget(clip, detectBoneMap(clip.skeleton));
   const std::string out = outDir() + "/rig_cmu_01_01_jump.glb";
-  exportRigGltf(out, clip.source_path, r.rig, r.reference);
+  exportRigGltf(out, InputFiles(clip.source_path), r.rig, r.reference);
   const SourceScene back = readScene(out);
   EXPECT_EQ(back.meshes.size(), static_cast<size_t>(kLinkCount)) << "a box per link";
   SourceClip rig_clip = sampleClip(back);

@@ -76,7 +76,7 @@ TEST(HtmlReport, RefusesAMissingInputAndTheUsersInputFile) {
   const std::string input = (dir / "clip.bvh").string();
   std::ofstream(input) << "HIERARCHY\n";
   try {
-    writeHtmlReport(input, f.in, {input});
+    writeHtmlReport(input, f.in, InputFiles(input));
     FAIL() << "wrote over the input";
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), ErrorCode::IoFailed);  // checked before the page is made

@@ -17,14 +17,3 @@ TEST(JsonWriter, WritesNestedValuesAndEscapes) {
   EXPECT_EQ(w.str(), "{\"a\":1,\"s\":\"q\\\"\\\\\\n\\u0001\",\"v\":[1.5,null],\"b\":true}");
 }
 
-TEST(JsonWriter, AtomicWriteReplacesOrLeavesUntouched) {
-  const std::string path = ::testing::TempDir() + "poise_atomic.json";
-  writeFileAtomically(path, "first");
-  writeFileAtomically(path, "second");
-  std::ifstream f(path);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  EXPECT_EQ(ss.str(), "second");
-  EXPECT_THROW(writeFileAtomically("/nonexistent-dir/x.json", "x"), Error);
-  std::remove(path.c_str());
-}

@@ -328,6 +328,19 @@ poise_clip* load(poise_context* ctx, const Args& a, int& rc) {
   return clip;
 }
 
+// Every output checked against the clips' inputs before any solve, so that a refusal costs
+// no solving time (the writers refuse too, whatever the command checked).
+bool outputsAllowed(poise_context* ctx, const std::vector<const poise_clip*>& clips,
+                    const std::vector<std::string>& outputs) {
+  for (const poise_clip* clip : clips)
+    for (const std::string& out : outputs)
+      if (!out.empty() && poise_clip_check_output(clip, out.c_str()) != POISE_OK) {
+        std::fprintf(stderr, "poise: %s\n", poise_last_error(ctx));
+        return false;
+      }
+  return true;
+}
+
 int exportTo(poise_context* ctx, const poise_clip* clip, const std::string& out, const poise_result* result,
              bool rig_skeleton) {
   poise_export_def def;
@@ -529,6 +542,10 @@ int runRetarget(poise_context* ctx, Args a) {
   int rc = 0;
   poise_clip* clip = load(ctx, a, rc);
   if (!clip) return rc;
+  if (!outputsAllowed(ctx, {clip}, {a.output, a.report})) {
+    poise_clip_destroy(clip);
+    return 1;
+  }
   printSummary(clip);
   if (!a.output.empty()) rc = exportTo(ctx, clip, a.output, nullptr, a.rig_skeleton);
   if (!a.report.empty()) {
@@ -649,6 +666,10 @@ int runClean(poise_context* ctx, Args a) {
   int rc = 0;
   poise_clip* clip = load(ctx, a, rc);
   if (!clip) return rc;
+  if (!outputsAllowed(ctx, {clip}, {a.report, a.output, a.html})) {
+    poise_clip_destroy(clip);
+    return 1;
+  }
   printSummary(clip);
   poise_cleanup_def def;
   fillCleanDef(a, def);
@@ -715,6 +736,14 @@ int runEdit(poise_context* ctx, Args a) {
   int rc = 0;
   poise_clip* clip = load(ctx, a, rc);
   if (!clip) return rc;
+  const std::vector<std::string> outputs =
+      a.sweep_param.empty() ? std::vector<std::string>{a.report.empty() ? out_stem + ".report.json" : a.report,
+                                                      out_stem + ".glb", a.html}
+                            : std::vector<std::string>{out_stem + ".sweep.md"};
+  if (!outputsAllowed(ctx, {clip}, outputs)) {
+    poise_clip_destroy(clip);
+    return 1;
+  }
   printSummary(clip);
   poise_cleanup_def cdef;
   fillCleanDef(a, cdef);
@@ -840,7 +869,9 @@ int runEdit(poise_context* ctx, Args a) {
   }
   std::printf("\n%s", table.c_str());
   const std::string md = out_stem + ".sweep.md";
-  if (std::FILE* f = std::fopen(md.c_str(), "w")) {
+  if (!outputsAllowed(ctx, {clip}, {md})) {
+    rc = 1;
+  } else if (std::FILE* f = std::fopen(md.c_str(), "w")) {
     std::fprintf(f, "# poise edit --sweep %s=%g:%g:%g %s\n\n%s", a.sweep_param.c_str(), a.sweep_from, a.sweep_to,
                  a.sweep_step, a.input.c_str(), table.c_str());
     std::fclose(f);
@@ -871,6 +902,12 @@ int runTransition(poise_context* ctx, Args a) {
   if (!cb) {
     poise_clip_destroy(ca);
     return rc;
+  }
+  const std::string out = a.output.empty() ? stem(aa.input) + ".transition.glb" : a.output;
+  if (!outputsAllowed(ctx, {ca, cb}, {a.report.empty() ? stem(out) + ".report.json" : a.report, out, a.html})) {
+    poise_clip_destroy(ca);
+    poise_clip_destroy(cb);
+    return 1;
   }
   printSummary(ca);
   printSummary(cb);
@@ -922,7 +959,6 @@ int runTransition(poise_context* ctx, Args a) {
     rc = failWith(ctx, s);
   } else {
     printResult(result);
-    const std::string out = a.output.empty() ? stem(aa.input) + ".transition.glb" : a.output;
     rc = writeOutputs(ctx, ca, result, a.report.empty() ? stem(out) + ".report.json" : a.report, out, a.rig_skeleton, a,
                       a.html);
     if (s != POISE_OK) rc = failWith(ctx, s);
@@ -943,6 +979,10 @@ int runValidate(poise_context* ctx, const Args& a) {
   int rc = 0;
   poise_clip* clip = load(ctx, a, rc);
   if (!clip) return rc;
+  if (!outputsAllowed(ctx, {clip}, {a.report})) {
+    poise_clip_destroy(clip);
+    return 1;
+  }
   printSummary(clip);
   const poise_validate_def def = a.ragdoll.def();
   poise_validation_info info;

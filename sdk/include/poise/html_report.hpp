@@ -6,6 +6,7 @@
 #include <vector>
 #include "poise/cleanup.hpp"
 #include "poise/motion.hpp"
+#include "poise/output_file.hpp"
 #include "poise/rig.hpp"
 #include "poise/validation.hpp"
 
@@ -32,9 +33,8 @@ bool htmlReportAvailable();
 // the rig or the input is missing or does not match.
 std::string htmlReport(const HtmlReportInput& input);
 
-// htmlReport written atomically to `path`. Throws Error(IoFailed) when `path` is one of
-// `protected_paths` (the user's input files) or cannot be written.
-void writeHtmlReport(const std::string& path, const HtmlReportInput& input,
-                     const std::vector<std::string>& protected_paths);
+// htmlReport written by writeOutputFile: Error(IoFailed) when `path` is one of `inputs` or
+// cannot be written.
+void writeHtmlReport(const std::string& path, const HtmlReportInput& input, const InputFiles& inputs);
 
 }  // namespace poise

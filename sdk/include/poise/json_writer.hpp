@@ -39,8 +39,4 @@ class JsonWriter {
   bool after_key_ = false;
 };
 
-// Writes `content` to `path` through a temporary file and a rename, so a failure never leaves
-// a half-written file and never destroys what was at `path` before. Throws Error(IoFailed).
-void writeFileAtomically(const std::string& path, const std::string& content);
-
 }  // namespace poise

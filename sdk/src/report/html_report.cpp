@@ -162,14 +162,10 @@ std::string htmlReport(const HtmlReportInput& in) {
   return out;
 }
 
-void writeHtmlReport(const std::string& path, const HtmlReportInput& input,
-                     const std::vector<std::string>& protected_paths) {
+void writeHtmlReport(const std::string& path, const HtmlReportInput& input, const InputFiles& inputs) {
   if (path.empty()) throw Error(ErrorCode::InvalidArgument, "HTML report: the path is empty");
-  std::error_code ec;
-  for (const std::string& p : protected_paths)
-    if (!p.empty() && std::filesystem::exists(path, ec) && std::filesystem::equivalent(path, p, ec))
-      throw Error(ErrorCode::IoFailed, "refusing to write the HTML report over the input file '" + p + "'");
-  writeFileAtomically(path, htmlReport(input));
+  inputs.refuse(path, "the HTML report");  // before the page is built: it takes a while
+  writeOutputFile(path, htmlReport(input), inputs, "the HTML report");
 }
 
 }  // namespace poise

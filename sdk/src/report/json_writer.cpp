@@ -112,22 +112,4 @@ JsonWriter& JsonWriter::value(const Eigen::Matrix3d& m) {
   return endArray();
 }
 
-void writeFileAtomically(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".poise-tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw Error(ErrorCode::IoFailed, "cannot write '" + path + "'");
-    f.write(content.data(), static_cast<std::streamsize>(content.size()));
-    f.flush();
-    if (!f) {
-      std::remove(tmp.c_str());
-      throw Error(ErrorCode::IoFailed, "writing '" + path + "' failed");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw Error(ErrorCode::IoFailed, "cannot replace '" + path + "'");
-  }
-}
-
 }  // namespace poise

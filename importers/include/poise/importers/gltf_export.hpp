@@ -11,6 +11,7 @@
 #include "poise/importers/retarget.hpp"
 #include "poise/importers/source_scene.hpp"
 #include "poise/motion.hpp"
+#include "poise/output_file.hpp"
 #include "poise/source_clip.hpp"
 
 namespace poise {
@@ -39,14 +40,14 @@ std::string gltfBinary(const SourceScene* scene, const SourceClip& clip, const s
 // The rig itself (a node and a box per link, at the link COMs) moving along `motion`, for
 // debugging a mapping.
 std::string rigGltfBinary(const Rig& rig, const LinkTrajectory& motion, const std::string& animation_name = "rig");
-// The same written atomically to `path`, which must not be `input_path`.
-void exportRigGltf(const std::string& path, const std::string& input_path, const Rig& rig, const LinkTrajectory& motion);
+// The same written to `path` by writeOutputFile, which refuses any of `inputs`.
+void exportRigGltf(const std::string& path, const InputFiles& inputs, const Rig& rig, const LinkTrajectory& motion);
 
-// gltfBinary of sourcePoseFromRig, written atomically to `path`. Throws Error(IoFailed)
-// when `path` is the clip's own source file or cannot be written, InvalidArgument on an
-// empty motion.
+// gltfBinary of sourcePoseFromRig, written to `path` by writeOutputFile. Throws
+// Error(IoFailed) when `path` is the clip's own source file or another of `inputs`, or cannot
+// be written; InvalidArgument on an empty motion.
 void exportGltf(const std::string& path, const SourceScene* scene, const SourceClip& clip,
                 const RetargetResult& retarget, const LinkTrajectory& motion, int first_clip_frame = 0,
-                const GltfExportOptions& options = {});
+                const GltfExportOptions& options = {}, const InputFiles& inputs = {});
 
 }  // namespace poise

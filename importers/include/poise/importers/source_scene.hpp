@@ -61,6 +61,9 @@ struct SourceTexture {
   std::vector<uint8_t> bytes;
 };
 
+// SourceScene::source_path of a scene read from a buffer: it names no file.
+inline constexpr const char* kMemorySourcePath = "<memory>";
+
 struct SourceScene {
   std::string source_path;
   std::string format;     // "bvh", "fbx", "gltf", "collada", ...
