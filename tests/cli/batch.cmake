@@ -117,6 +117,29 @@ file(TIMESTAMP ${OUT}/out/a.bvh.report.json stamp_a2 "%s")
 if(NOT stamp_a STREQUAL stamp_a2)
   message(FATAL_ERROR "rerun rewrote a skipped clip's report")
 endif()
+# --progress none draws nothing: no bar, no per-clip lines.
+if(err MATCHES "running" OR err MATCHES "\\[#" OR err MATCHES "poise batch: \\[")
+  message(FATAL_ERROR "--progress none still drew progress: ${err}")
+endif()
+
+# A clip interrupted between its report and its page is not done: the rerun runs it again and
+# completes its outputs, and leaves the complete clip alone.
+if(HTML)
+  file(REMOVE ${OUT}/out/a.bvh.report.html)
+  file(TIMESTAMP ${OUT}/out/b.bvh.report.json stamp_b "%s")
+  execute_process(COMMAND ${POISE} batch ${OUT}/in -o ${OUT}/out --progress none ${opts}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  file(READ ${OUT}/out/summary.json json)
+  string(JSON a_skipped GET "${json}" clips 0 skipped)
+  string(JSON a_status GET "${json}" clips 0 status)
+  string(JSON b_skipped GET "${json}" clips 1 skipped)
+  file(TIMESTAMP ${OUT}/out/b.bvh.report.json stamp_b2 "%s")
+  if(a_skipped OR NOT a_status STREQUAL "solved" OR NOT EXISTS ${OUT}/out/a.bvh.report.html OR NOT b_skipped
+     OR NOT stamp_b STREQUAL stamp_b2)
+    message(FATAL_ERROR "a clip without its page: skipped ${a_skipped}, status ${a_status}, page "
+                        "exists: see ${OUT}/out; b skipped ${b_skipped}: ${out} ${err}")
+  endif()
+endif()
 
 # --force redoes a done clip (one clip only, to keep the test short).
 file(MAKE_DIRECTORY ${OUT}/one)

@@ -181,6 +181,13 @@ bool readReport(Row& r) {
   return true;
 }
 
+// A clip is done when every output it gets is there: an interrupted clip (its report written,
+// its page not) is run again. The child writes its report last, so the report marks the rest.
+bool complete(Row& r, const BatchArgs& a) {
+  if (a.html && !exists(r.html)) return false;
+  return exists(r.report) && readReport(r);
+}
+
 // The child's error: `poise clean` prints it as a "poise: ..." line (stderr, unbuffered, so
 // it may come before the buffered stdout in the log). Else the last non-empty line.
 std::string errorLine(const std::string& path) {
@@ -288,7 +295,7 @@ class Progress {
     } else if (plain_) {
       std::fprintf(stderr, "poise batch: [%zu/%zu] %s: %s%s\n", done, total_, r.clip.c_str(), r.status.c_str(),
                    r.skipped ? " (skipped: report exists)" : "");
-    } else {
+    } else if (mode_ == ProgressMode::Bar) {
       bar(done, failed, running);
     }
     std::fflush(stderr);
@@ -483,7 +490,7 @@ int runBatch(int argc, char** argv, const CleanOptionsCheck& valid_clean_options
     // Launch up to -j children; skipped clips cost nothing.
     while (!g_interrupted && next < rows.size() && running < static_cast<size_t>(a.jobs)) {
       Row& r = rows[next++];
-      if (!a.force && exists(r.report) && readReport(r)) {
+      if (!a.force && complete(r, a)) {
         r.skipped = true;
         ++done;
         failed += r.ok ? 0 : 1;

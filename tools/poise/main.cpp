@@ -635,19 +635,20 @@ void printResult(const poise_result* result) {
 }
 
 // Plays the result on the ragdoll when asked (its report then has "bullet"), writes the
-// report, the glTF and the HTML page; 1 if any of them failed or the ragdoll fell.
+// glTF, the HTML page and the report; 1 if any of them failed or the ragdoll fell. The report
+// comes last: `poise batch` takes a clip whose report exists as done, so it must mark the rest.
 int writeOutputs(poise_context* ctx, const poise_clip* clip, poise_result* result, const std::string& report,
                  const std::string& output, bool rig_skeleton, const Args& a, const std::string& html) {
   int rc = 0;
   if (a.validate && poise_cli::validateResult(ctx, result, a.ragdoll)) rc = 1;
-  if (!report.empty()) {
-    if (poise_status w = poise_result_write_report(result, report.c_str())) rc = failWith(ctx, w);
-    else std::printf("report: %s\n", report.c_str());
-  }
   if (!output.empty() && exportTo(ctx, clip, output, result, rig_skeleton)) rc = 1;
   if (!html.empty()) {
     if (poise_status h = poise_result_write_html(result, html.c_str(), nullptr)) rc = failWith(ctx, h);
     else std::printf("html: %s\n", html.c_str());
+  }
+  if (!report.empty()) {
+    if (poise_status w = poise_result_write_report(result, report.c_str())) rc = failWith(ctx, w);
+    else std::printf("report: %s\n", report.c_str());
   }
   return rc;
 }
