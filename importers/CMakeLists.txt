@@ -4,6 +4,7 @@ add_library(poise_importers STATIC
   src/assimp_import.cpp
   src/gltf_channels.cpp
   src/gltf_guard.cpp
+  src/format_sniff.cpp
   src/json_value.cpp
   src/report_reader.cpp
   src/sample_clip.cpp

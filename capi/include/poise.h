@@ -5,9 +5,15 @@
  * versions:
  *
  *  Status codes. Every function returns poise_status (POISE_OK = 0, errors < 0) unless it
- *    is a pure query documented otherwise. The human-readable message of the last error is
- *    poise_last_error(ctx): per context, or per thread for calls that have no valid context.
- *    No C++ exception ever crosses this boundary.
+ *    is a pure query documented otherwise. No C++ exception ever crosses this boundary.
+ *  Error messages. A call that fails records its message (naming the function) on the
+ *    calling thread, read by poise_last_error(NULL), and also on the context the call
+ *    concerns when that context is alive, read by poise_last_error(ctx): the ctx argument,
+ *    or the context of the handle given, including a handle of that context that was
+ *    destroyed or is of the wrong kind (a value that never was a handle has no context: the
+ *    thread only). A call that succeeds clears the thread's message and its context's, so a
+ *    message always belongs to the most recent call. Calls that return no poise_status
+ *    (*_default, poise_version*, poise_status_name, poise_last_error itself) touch neither.
  *  Handles. Opaque and never reused: a destroyed or forged handle is detected and gets
  *    POISE_ERROR_INVALID_HANDLE, never a crash. Destroying NULL is a no-op returning POISE_OK.
  *  Structs. Blittable (fixed-width integers and doubles, fixed char arrays; no bool, no enums
@@ -150,10 +156,11 @@ POISE_API poise_status poise_context_create(const poise_context_def* def, poise_
  * use other contexts (including while they solve). */
 POISE_API poise_status poise_context_destroy(poise_context* ctx);
 
-/* The message of the last failed call on ctx (or, for ctx == NULL or an invalid ctx, on
- * this thread). Empty string when there was none. Messages start with the name of the
- * function that failed. Never NULL. Owns: the context (or the thread) owns the string;
- * valid until the next call on the same context (or thread), or until ctx is destroyed. */
+/* The message of the most recent call concerning ctx when it failed, "" when it succeeded
+ * (see "Error messages" above); for ctx == NULL or a ctx that is not a live context, the same
+ * for the most recent call on this thread. Messages start with the name of the function that
+ * failed. Never NULL. Owns: the context (or the thread) owns the string; valid until the next
+ * call on the same context (or thread), or until ctx is destroyed. */
 POISE_API const char* poise_last_error(const poise_context* ctx);
 
 /* ---- Clips: import and retarget ------------------------------------------------------ */
@@ -190,8 +197,11 @@ POISE_API void poise_import_def_default(poise_import_def* def);
 POISE_API poise_status poise_clip_load(poise_context* ctx, const char* path,
                                        const poise_import_def* def, poise_clip** out);
 
-/* The same from a buffer the caller owns (read during the call only). format_hint is the
- * file extension without the dot, e.g. "bvh". Owns, Threads: as poise_clip_load. */
+/* The same from a buffer the caller owns (read during the call only). format_hint is
+ * required: the file extension without the dot, any case, one of "bvh", "fbx", "glb",
+ * "gltf", "dae", "zae"; NULL or another value is POISE_ERROR_INVALID_ARGUMENT. Bytes that are
+ * clearly another format than the hint says ("glb" for BVH text) are POISE_ERROR_IMPORT_FAILED,
+ * naming what they are. Owns, Threads: as poise_clip_load. */
 POISE_API poise_status poise_clip_load_memory(poise_context* ctx, const void* data, size_t size,
                                               const char* format_hint, const poise_import_def* def,
                                               poise_clip** out);
@@ -274,7 +284,8 @@ POISE_API poise_status poise_clip_get_contact(const poise_clip* clip, int32_t co
 
 /* The reference trajectory, into a caller-owned buffer of 7 doubles per link per frame:
  * [frame][link] = px py pz qw qx qy qz. capacity is in doubles. With buffer == NULL,
- * *required is set to the needed capacity and POISE_OK returned. required may be NULL.
+ * *required is set to the needed capacity and POISE_OK returned. required may be NULL;
+ * when given it is set on every call. A capacity below the need: POISE_ERROR_BUFFER_TOO_SMALL, nothing written.
  * Owns: the caller's buffer. Threads: the clip's context's. */
 POISE_API poise_status poise_clip_get_reference(const poise_clip* clip, double* buffer,
                                                 size_t capacity, size_t* required);
@@ -330,6 +341,7 @@ typedef struct poise_scene poise_scene;
 /* Reads a file. Errors: FILE_NOT_FOUND, IMPORT_FAILED, INVALID_ARGUMENT. The scene belongs
  * to ctx. */
 POISE_API poise_status poise_scene_load(poise_context* ctx, const char* path, poise_scene** out);
+/* format_hint as poise_clip_load_memory's. */
 POISE_API poise_status poise_scene_load_memory(poise_context* ctx, const void* data, size_t size,
                                                const char* format_hint, poise_scene** out);
 POISE_API poise_status poise_scene_destroy(poise_scene* scene);
@@ -417,19 +429,29 @@ POISE_API poise_status poise_clip_export_gltf(const poise_clip* clip, const char
 #define POISE_WEIGHT_COUNT               7
 
 typedef struct poise_progress {
-  uint32_t struct_size;
-  int32_t step;           /* continuation step, 0-based */
+  uint32_t struct_size;   /* sizeof the struct this library fills; read only what you know */
+  int32_t step;           /* continuation step, 0-based (an edit: its increment) */
   int32_t step_count;
-  int32_t iteration;      /* solver iteration within the step */
+  int32_t iteration;      /* solver iteration within the step, from 1 */
   double objective;
   double infeasibility;   /* largest constraint violation, in the solver's scaled units */
-  double fraction;        /* rough overall fraction done, 0..1 */
+  double fraction;        /* estimate of the whole solve done: never decreases, below 1 until
+                             the last call, exactly 1 on it */
+  /* Since 0.1 (struct_size >= 48): */
+  int32_t done;           /* 1 on the last call, made when the solve ended, else 0 */
+  int32_t reserved;       /* 0 */
 } poise_progress;
 
-/* Called after every solver iteration on the thread that called poise_clip_clean. Return
- * nonzero to cancel: the solve stops at once (no further iteration, no further call; later
- * continuation steps do not run) and poise_clip_clean returns POISE_ERROR_CANCELLED with the
- * best point so far in its result. `progress` is valid during the call only. The callback
+/* Called on the thread that called the solve (poise_clip_clean, poise_result_edit,
+ * poise_clip_transition): once after every solver iteration (iteration 1, 2, ... of each
+ * continuation step; a step's starting point is not an iteration), so a solve that is not
+ * cancelled makes as many such calls as poise_result_info.total_iterations; then, when the
+ * solve ended without being cancelled (solved, failed, or stopped by a limit), one last call
+ * with done = 1 and fraction = 1 whose return value is ignored. Return nonzero to cancel: the
+ * solve stops at once (no further iteration, no further call, not even the last one; later
+ * continuation steps do not run) and the call returns POISE_ERROR_CANCELLED with the best
+ * point so far in its result, whose total_iterations counts the calls made (the cancelling
+ * one included). `progress` is valid during the call only. The callback
  * may use other contexts but must not start a solve (the process-wide solve lock is held:
  * it would wait forever) nor destroy the clip or its context. To cancel from another
  * thread or a signal handler, set a flag the callback reads. */

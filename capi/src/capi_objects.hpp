@@ -99,6 +99,25 @@ struct ClipCall {
   std::shared_ptr<Context> ctx;
 };
 
+// The caller's progress callback under poise.h's rules: one call per solver iteration (not
+// at a step's starting point), a fraction that never decreases, and one last call with
+// done = 1 and fraction 1 (finish) when the solve ended uncancelled. `history` (may be null)
+// gets every iteration the core reports, starting points included, for the HTML report.
+class ProgressRelay {
+ public:
+  ProgressRelay(poise_progress_fn fn, void* user, std::vector<CleanupProgress>* history = nullptr)
+      : fn_(fn), user_(user), history_(history) {}
+  CleanupProgressFn callback();
+  void finish(const CleanupResult& result);
+
+ private:
+  poise_progress_fn fn_;
+  void* user_;
+  std::vector<CleanupProgress>* history_;
+  poise_progress last_{};
+  bool cancelled_ = false;
+};
+
 // Handle checks shared by the calls: NULL and dead handles get a status, recorded on this thread.
 poise_status openResult(const poise_result* handle, const char* fn, ResultCall& call);
 poise_status openClip(const poise_clip* handle, const char* fn, ClipCall& call);
@@ -119,8 +138,13 @@ poise_status registerResult(const std::shared_ptr<Result>& result, Context* ctx,
 
 poise_status toStatus(ErrorCode code);
 
-// Records a failure on the context (or this thread when ctx is null) and returns status.
+// Where messages go (poise.h, "Errors"): a failure is recorded on this thread and, when the
+// call concerns a live context, on it too; a success clears both.
 poise_status fail(Context* ctx, poise_status status, const std::string& message);
+void succeeded(Context* ctx);
+// The live context a handle belongs or belonged to (destroyed handles too), or null: a stale
+// handle's failure is reported on its context.
+std::shared_ptr<Context> ownerContext(const void* handle);
 const char* threadLastError();
 
 // `message` prefixed with the name of the function that failed, unless it already is: the
@@ -131,7 +155,9 @@ std::string withFunction(const char* fn, const std::string& message);
 template <class F>
 poise_status guarded(Context* ctx, const char* fn, F&& f) noexcept {
   try {
-    return f();
+    const poise_status s = f();
+    if (s == POISE_OK) succeeded(ctx);
+    return s;
   } catch (const Error& e) {
     return fail(ctx, toStatus(e.code()), withFunction(fn, e.what()));
   } catch (const std::bad_alloc&) {
@@ -170,6 +196,6 @@ bool writeInfo(const T& filled, T* out, size_t min_size) {
 void copyString(char* dst, size_t capacity, const std::string& src);
 
 // The failure for a struct whose struct_size this library cannot take.
-poise_status structSizeError(Context* ctx, const std::string& where, uint32_t got, size_t expected);
+poise_status structSizeError(Context* ctx, const std::string& where, uint32_t got, size_t smallest, size_t largest);
 
 }  // namespace poise::capi

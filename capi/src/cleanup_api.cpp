@@ -193,30 +193,25 @@ POISE_API poise_status poise_clip_clean(poise_clip* handle, const poise_cleanup_
   if (out) *out = nullptr;
   if (!handle) return fail(nullptr, POISE_ERROR_INVALID_ARGUMENT, "poise_clip_clean: clip is NULL");
   auto clip = findHandle<Clip>(handle, HandleKind::Clip);
-  if (!clip) return fail(nullptr, POISE_ERROR_INVALID_HANDLE, "poise_clip_clean: not a live clip handle");
+  if (!clip) return fail(ownerContext(handle).get(), POISE_ERROR_INVALID_HANDLE, "poise_clip_clean: not a live clip handle");
   auto ctx = findHandle<Context>(reinterpret_cast<const void*>(clip->context), HandleKind::Context);
   return guarded(ctx.get(), "poise_clip_clean", [&]() -> poise_status {
     if (!out) return fail(ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_clip_clean: out is NULL");
     poise_cleanup_def d;
     poise_cleanup_def_default(&d);
     if (def && !readDef(def, d, kCleanupDefV1))
-      return structSizeError(ctx.get(), "poise_clip_clean: def", def->struct_size, sizeof d);
+      return structSizeError(ctx.get(), "poise_clip_clean: def", def->struct_size, kCleanupDefV1, sizeof d);
     const CleanupOptions options = optionsFrom(d);
     const Rig& rig = clip->retarget.rig;
     const LinkTrajectory reference = cutRange(clip->retarget.reference, d.range_start, d.range_end, "poise_clip_clean");
 
     // Every iteration is kept for the HTML report's solver plot, then handed to the caller.
     std::vector<CleanupProgress> history;
-    CleanupProgressFn progress = [&](const CleanupProgress& p) {
-      history.push_back(p);
-      if (!d.progress) return true;
-      poise_progress cp{sizeof(poise_progress), p.step, p.steps, p.iteration, p.objective, p.infeasibility,
-                        p.fraction};
-      return d.progress(d.progress_user_data, &cp) == 0;
-    };
+    ProgressRelay progress(d.progress, d.progress_user_data, &history);
     if (ctx) ctx->log(POISE_LOG_INFO, "cleanup of " + std::to_string(reference.frames()) + " frames started");
     auto result = std::make_shared<Result>();
-    result->cleanup = cleanup(rig, reference, options, progress);
+    result->cleanup = cleanup(rig, reference, options, progress.callback());
+    progress.finish(result->cleanup);
     result->options = options;
     result->rig = rig;
     result->context = clip->context;
@@ -242,9 +237,9 @@ POISE_API poise_status poise_clip_clean(poise_clip* handle, const poise_cleanup_
 
 POISE_API poise_status poise_result_destroy(poise_result* handle) {
   if (!handle) return POISE_OK;
-  return guarded(nullptr, "poise_result_destroy", [&]() -> poise_status {
+  return guarded(ownerContext(handle).get(), "poise_result_destroy", [&]() -> poise_status {
     if (!HandleRegistry::instance().remove(reinterpret_cast<uintptr_t>(handle), HandleKind::Result))
-      return fail(nullptr, POISE_ERROR_INVALID_HANDLE, "poise_result_destroy: not a live result handle");
+      return fail(ownerContext(handle).get(), POISE_ERROR_INVALID_HANDLE, "poise_result_destroy: not a live result handle");
     return POISE_OK;
   });
 }
@@ -291,7 +286,7 @@ POISE_API poise_status poise_result_get_info(const poise_result* handle, poise_r
     f.output_hand_of_god_mean_bw = r.output_hand_of_god.force_mean_bw;
     f.ground_shift_m = c.ground_shift_m;
     if (!writeInfo(f, info, kResultInfoV1))
-      return structSizeError(call.ctx.get(), "poise_result_get_info: info", info->struct_size, sizeof f);
+      return structSizeError(call.ctx.get(), "poise_result_get_info: info", info->struct_size, kResultInfoV1, sizeof f);
     return POISE_OK;
   });
 }
@@ -317,7 +312,7 @@ POISE_API poise_status poise_result_get_step(const poise_result* handle, int32_t
     f.linear_solver_seconds = s.linear_solver_seconds;
     copyString(f.solver_status, sizeof f.solver_status, s.ipopt_status);
     if (!writeInfo(f, info, kSolverStepV1))
-      return structSizeError(call.ctx.get(), "poise_result_get_step: info", info->struct_size, sizeof f);
+      return structSizeError(call.ctx.get(), "poise_result_get_step: info", info->struct_size, kSolverStepV1, sizeof f);
     return POISE_OK;
   });
 }

@@ -31,7 +31,7 @@ poise_status loadWith(poise_context* handle, const poise_import_def* def, poise_
   return guarded(ctx.get(), fn, [&]() -> poise_status {
     if (!out) return fail(ctx.get(), POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": out is NULL");
     if (def && (def->struct_size < kImportDefV1 || def->struct_size > sizeof(poise_import_def)))
-      return structSizeError(ctx.get(), std::string(fn) + ": def", def->struct_size, sizeof(poise_import_def));
+      return structSizeError(ctx.get(), std::string(fn) + ": def", def->struct_size, kImportDefV1, sizeof(poise_import_def));
     return makeClip(ctx, std::make_shared<const SourceScene>(read()), def, out, fn);
   });
 }
@@ -90,9 +90,9 @@ POISE_API poise_status poise_clip_load_memory(poise_context* ctx, const void* da
 
 POISE_API poise_status poise_clip_destroy(poise_clip* handle) {
   if (!handle) return POISE_OK;
-  return guarded(nullptr, "poise_clip_destroy", [&]() -> poise_status {
+  return guarded(ownerContext(handle).get(), "poise_clip_destroy", [&]() -> poise_status {
     if (!HandleRegistry::instance().remove(reinterpret_cast<uintptr_t>(handle), HandleKind::Clip))
-      return fail(nullptr, POISE_ERROR_INVALID_HANDLE, "poise_clip_destroy: not a live clip handle");
+      return fail(ownerContext(handle).get(), POISE_ERROR_INVALID_HANDLE, "poise_clip_destroy: not a live clip handle");
     return POISE_OK;
   });
 }
@@ -121,7 +121,7 @@ POISE_API poise_status poise_clip_get_info(const poise_clip* handle, poise_clip_
     f.animation_count = c.scene ? static_cast<int32_t>(c.scene->animations.size()) : 1;
     f.mesh_count = c.scene ? static_cast<int32_t>(c.scene->meshes.size()) : 0;
     if (!writeInfo(f, info, kClipInfoV1))
-      return structSizeError(call.ctx.get(), "poise_clip_get_info: info", info->struct_size, sizeof f);
+      return structSizeError(call.ctx.get(), "poise_clip_get_info: info", info->struct_size, kClipInfoV1, sizeof f);
     return POISE_OK;
   });
 }
@@ -142,7 +142,7 @@ POISE_API poise_status poise_clip_get_rig(const poise_clip* handle, poise_rig_in
     f.height = rig.height;
     put3(f.rest_com, rig.restCom());
     if (!writeInfo(f, info, kRigInfoV1))
-      return structSizeError(call.ctx.get(), "poise_clip_get_rig: info", info->struct_size, sizeof f);
+      return structSizeError(call.ctx.get(), "poise_clip_get_rig: info", info->struct_size, kRigInfoV1, sizeof f);
     return POISE_OK;
   });
 }
@@ -178,7 +178,7 @@ POISE_API poise_status poise_clip_get_link(const poise_clip* handle, int32_t lin
     }
     copyString(f.name, sizeof f.name, l.name);
     if (!writeInfo(f, info, kLinkInfoV1))
-      return structSizeError(call.ctx.get(), "poise_clip_get_link: info", info->struct_size, sizeof f);
+      return structSizeError(call.ctx.get(), "poise_clip_get_link: info", info->struct_size, kLinkInfoV1, sizeof f);
     return POISE_OK;
   });
 }
@@ -200,7 +200,7 @@ POISE_API poise_status poise_clip_get_contact(const poise_clip* handle, int32_t 
     put3(f.body_point, c.body_point);
     copyString(f.name, sizeof f.name, c.name);
     if (!writeInfo(f, info, kContactInfoV1))
-      return structSizeError(call.ctx.get(), "poise_clip_get_contact: info", info->struct_size, sizeof f);
+      return structSizeError(call.ctx.get(), "poise_clip_get_contact: info", info->struct_size, kContactInfoV1, sizeof f);
     return POISE_OK;
   });
 }
@@ -267,7 +267,7 @@ POISE_API poise_status poise_clip_get_link_bones(const poise_clip* handle, int32
     copyString(f.end, sizeof f.end, nameOf(r.end[link]));
     copyString(f.toward, sizeof f.toward, nameOf(r.toward[link]));
     if (!writeInfo(f, info, kLinkBonesV1))
-      return structSizeError(call.ctx.get(), "poise_clip_get_link_bones: info", info->struct_size, sizeof f);
+      return structSizeError(call.ctx.get(), "poise_clip_get_link_bones: info", info->struct_size, kLinkBonesV1, sizeof f);
     return POISE_OK;
   });
 }

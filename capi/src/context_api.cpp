@@ -24,7 +24,7 @@ POISE_API poise_status poise_context_create(const poise_context_def* def, poise_
     poise_context_def d;
     poise_context_def_default(&d);
     if (def && !readDef(def, d, kContextDefV1))
-      return structSizeError(nullptr, "poise_context_create: def", def->struct_size, sizeof d);
+      return structSizeError(nullptr, "poise_context_create: def", def->struct_size, kContextDefV1, sizeof d);
     if (d.log_level < POISE_LOG_ERROR || d.log_level > POISE_LOG_DEBUG)
       return fail(nullptr, POISE_ERROR_INVALID_ARGUMENT, "poise_context_create: log_level out of range");
     auto ctx = std::make_shared<Context>();

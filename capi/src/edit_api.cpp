@@ -49,14 +49,6 @@ std::vector<double> scheduleFrom(int32_t count, const double* values, const char
   return s;
 }
 
-CleanupProgressFn progressFrom(poise_progress_fn fn, void* user) {
-  if (!fn) return {};
-  return [fn, user](const CleanupProgress& p) {
-    poise_progress cp{sizeof(poise_progress), p.step, p.steps, p.iteration, p.objective, p.infeasibility, p.fraction};
-    return fn(user, &cp) == 0;
-  };
-}
-
 }  // namespace
 
 extern "C" {
@@ -89,7 +81,7 @@ POISE_API poise_status poise_result_edit(const poise_result* start_handle, const
     poise_edit_def d;
     poise_edit_def_default(&d);
     if (def && !readDef(def, d, offsetof(poise_edit_def, foot_load_spread)))
-      return structSizeError(ctx, std::string(fn) + ": def", def->struct_size, sizeof d);
+      return structSizeError(ctx, std::string(fn) + ": def", def->struct_size, offsetof(poise_edit_def, foot_load_spread), sizeof d);
     const Result& start = *call.result;
     EditOptions o;
     o.solve = start.options;
@@ -116,8 +108,9 @@ POISE_API poise_status poise_result_edit(const poise_result* start_handle, const
       return fail(ctx, POISE_ERROR_INVALID_ARGUMENT,
                   std::string(fn) + ": the start result is not solved (" + start.cleanup.status + ")");
     if (ctx) ctx->log(POISE_LOG_INFO, std::string(fn) + ": started");
-    EditResult e = editCycle(start.rig, *start.edit_base, start.cleanup, start.edit_params, o,
-                             progressFrom(d.progress, d.progress_user_data));
+    ProgressRelay progress(d.progress, d.progress_user_data);
+    EditResult e = editCycle(start.rig, *start.edit_base, start.cleanup, start.edit_params, o, progress.callback());
+    progress.finish(e.result);
 
     auto result = std::make_shared<Result>();
     result->kind = POISE_RESULT_EDIT;
@@ -176,7 +169,7 @@ POISE_API poise_status poise_clip_transition(poise_clip* a_handle, const poise_c
   if (out) *out = nullptr;
   if (!a_handle) return fail(nullptr, POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": clip A is NULL");
   auto a = findHandle<Clip>(a_handle, HandleKind::Clip);
-  if (!a) return fail(nullptr, POISE_ERROR_INVALID_HANDLE, std::string(fn) + ": A is not a live clip handle");
+  if (!a) return fail(ownerContext(a_handle).get(), POISE_ERROR_INVALID_HANDLE, std::string(fn) + ": A is not a live clip handle");
   auto ctx_ptr = findHandle<Context>(reinterpret_cast<const void*>(a->context), HandleKind::Context);
   Context* ctx = ctx_ptr.get();
   return guarded(ctx, fn, [&]() -> poise_status {
@@ -184,7 +177,7 @@ POISE_API poise_status poise_clip_transition(poise_clip* a_handle, const poise_c
     poise_transition_def d;
     poise_transition_def_default(&d);
     if (def && !readDef(def, d, offsetof(poise_transition_def, foot_load_spread)))
-      return structSizeError(ctx, std::string(fn) + ": def", def->struct_size, sizeof d);
+      return structSizeError(ctx, std::string(fn) + ": def", def->struct_size, offsetof(poise_transition_def, foot_load_spread), sizeof d);
     TransitionOptions o = transitionOptions();
     applyEditTerms(d, o.solve, fn);
     if (!nonNegative(d.gap_angular_velocity)) bad(fn, "gap_angular_velocity must be finite and >= 0");
@@ -235,7 +228,9 @@ POISE_API poise_status poise_clip_transition(poise_clip* a_handle, const poise_c
     if (ctx) ctx->log(POISE_LOG_INFO, std::string(fn) + ": started");
     auto result = std::make_shared<Result>();
     result->kind = POISE_RESULT_TRANSITION;
-    result->cleanup = transition(rig, frames_a, frames_b, o, progressFrom(d.progress, d.progress_user_data));
+    ProgressRelay progress(d.progress, d.progress_user_data);
+    result->cleanup = transition(rig, frames_a, frames_b, o, progress.callback());
+    progress.finish(result->cleanup);
     result->options = o.solve;
     result->rig = rig;
     result->context = a->context;
@@ -282,7 +277,7 @@ POISE_API poise_status poise_result_get_edit(const poise_result* handle, poise_e
     f.single_corner_frames = r.feet.single_corner_frames;
     f.max_corner_share_mean = r.feet.max_corner_share_mean;
     if (!writeInfo(f, info, offsetof(poise_edit_info, stance_foot_frames)))
-      return structSizeError(call.ctx.get(), std::string(fn) + ": info", info->struct_size, sizeof f);
+      return structSizeError(call.ctx.get(), std::string(fn) + ": info", info->struct_size, offsetof(poise_edit_info, stance_foot_frames), sizeof f);
     return POISE_OK;
   });
 }
@@ -312,7 +307,7 @@ POISE_API poise_status poise_result_get_increment(const poise_result* handle, in
     f.objective = i.objective;
     copyString(f.status, sizeof f.status, i.status);
     if (!writeInfo(f, info, sizeof f))
-      return structSizeError(call.ctx.get(), std::string(fn) + ": info", info->struct_size, sizeof f);
+      return structSizeError(call.ctx.get(), std::string(fn) + ": info", info->struct_size, sizeof f, sizeof f);
     return POISE_OK;
   });
 }

@@ -21,7 +21,7 @@ POISE_API void poise_export_def_default(poise_export_def* def) {
 POISE_API poise_status poise_clip_export_gltf(const poise_clip* handle, const char* path, const poise_export_def* def) {
   if (!handle) return fail(nullptr, POISE_ERROR_INVALID_ARGUMENT, "poise_clip_export_gltf: clip is NULL");
   auto clip = findHandle<Clip>(handle, HandleKind::Clip);
-  if (!clip) return fail(nullptr, POISE_ERROR_INVALID_HANDLE, "poise_clip_export_gltf: not a live clip handle");
+  if (!clip) return fail(ownerContext(handle).get(), POISE_ERROR_INVALID_HANDLE, "poise_clip_export_gltf: not a live clip handle");
   auto ctx = findHandle<Context>(reinterpret_cast<const void*>(clip->context), HandleKind::Context);
   return guarded(ctx.get(), "poise_clip_export_gltf", [&]() -> poise_status {
     if (!path || !*path)
@@ -29,7 +29,7 @@ POISE_API poise_status poise_clip_export_gltf(const poise_clip* handle, const ch
     poise_export_def d;
     poise_export_def_default(&d);
     if (def && !readDef(def, d, sizeof(poise_export_def)))
-      return structSizeError(ctx.get(), "poise_clip_export_gltf: def", def->struct_size, sizeof d);
+      return structSizeError(ctx.get(), "poise_clip_export_gltf: def", def->struct_size, sizeof(poise_export_def), sizeof d);
     const LinkTrajectory* motion = &clip->retarget.reference;
     int first = 0;
     double ground_shift = 0.0;

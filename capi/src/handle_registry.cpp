@@ -29,6 +29,7 @@ bool HandleRegistry::remove(uintptr_t id, HandleKind kind) {
     auto it = entries_.find(id);
     if (it == entries_.end() || it->second.kind != kind) return false;
     doomed = std::move(it->second.object);
+    if (it->second.owner) removed_owner_[id] = it->second.owner;
     entries_.erase(it);
   }
   return true;
@@ -46,7 +47,17 @@ void HandleRegistry::removeOwnedBy(uintptr_t owner) {
         ++it;
       }
     }
+    for (auto it = removed_owner_.begin(); it != removed_owner_.end();)
+      it = it->second == owner ? removed_owner_.erase(it) : std::next(it);
   }
+}
+
+uintptr_t HandleRegistry::ownerOf(uintptr_t id) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto live = entries_.find(id);
+  if (live != entries_.end()) return live->second.owner;
+  auto removed = removed_owner_.find(id);
+  return removed == removed_owner_.end() ? 0 : removed->second;
 }
 
 }  // namespace poise::capi

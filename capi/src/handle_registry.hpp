@@ -22,8 +22,11 @@ class HandleRegistry {
   std::shared_ptr<void> find(uintptr_t id, HandleKind kind) const;
   // Removes an id; returns false if it was not registered as `kind`.
   bool remove(uintptr_t id, HandleKind kind);
-  // Removes every object owned by a context.
+  // Removes every object owned by a context, and forgets the ids it owned.
   void removeOwnedBy(uintptr_t owner);
+  // The context an id belongs to, or belonged to before it was removed (while that context
+  // lives); 0 for contexts, unknown ids and ids of destroyed contexts.
+  uintptr_t ownerOf(uintptr_t id) const;
 
  private:
   struct Entry {
@@ -33,6 +36,7 @@ class HandleRegistry {
   };
   mutable std::mutex mutex_;
   std::unordered_map<uintptr_t, Entry> entries_;
+  std::unordered_map<uintptr_t, uintptr_t> removed_owner_;  // removed id -> its live context
   uintptr_t next_ = 0x5000;  // nonzero; stepped by 16 so values look like aligned pointers
 };
 

@@ -39,7 +39,7 @@ POISE_API int32_t poise_html_report_available(void) { return htmlReportAvailable
 POISE_API poise_status poise_result_write_html(const poise_result* handle, const char* path, const poise_html_def* def) {
   if (!handle) return fail(nullptr, POISE_ERROR_INVALID_ARGUMENT, "poise_result_write_html: result is NULL");
   auto result = findHandle<Result>(handle, HandleKind::Result);
-  if (!result) return fail(nullptr, POISE_ERROR_INVALID_HANDLE, "poise_result_write_html: not a live result handle");
+  if (!result) return fail(ownerContext(handle).get(), POISE_ERROR_INVALID_HANDLE, "poise_result_write_html: not a live result handle");
   auto ctx = findHandle<Context>(reinterpret_cast<const void*>(result->context), HandleKind::Context);
   return guarded(ctx.get(), "poise_result_write_html", [&]() -> poise_status {
     if (!path || !*path)
@@ -47,7 +47,7 @@ POISE_API poise_status poise_result_write_html(const poise_result* handle, const
     poise_html_def d;
     poise_html_def_default(&d);
     if (def && !readDef(def, d, sizeof(poise_html_def)))
-      return structSizeError(ctx.get(), "poise_result_write_html: def", def->struct_size, sizeof d);
+      return structSizeError(ctx.get(), "poise_result_write_html: def", def->struct_size, sizeof(poise_html_def), sizeof d);
     if (d.include_mesh != 0 && d.include_mesh != 1)
       return fail(ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_result_write_html: include_mesh must be 0 or 1");
     const Result& r = *result;

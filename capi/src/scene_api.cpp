@@ -18,7 +18,7 @@ poise_status makeClip(const std::shared_ptr<Context>& ctx, std::shared_ptr<const
   poise_import_def d;
   poise_import_def_default(&d);
   if (def && !readDef(def, d, offsetof(poise_import_def, bone_map_file)))
-    return structSizeError(ctx.get(), std::string(fn) + ": def", def->struct_size, sizeof d);
+    return structSizeError(ctx.get(), std::string(fn) + ": def", def->struct_size, offsetof(poise_import_def, bone_map_file), sizeof d);
   if (!(d.total_mass > 0.0) || !std::isfinite(d.total_mass) || d.total_mass > 1000.0)
     return fail(ctx.get(), POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": total_mass must be in (0, 1000] kg");
   if (!(d.unit_scale >= 0.0) || !std::isfinite(d.unit_scale))
@@ -71,7 +71,7 @@ struct SceneCall {
 poise_status openScene(const poise_scene* handle, const char* fn, SceneCall& call) {
   if (!handle) return fail(nullptr, POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": scene is NULL");
   call.scene = findHandle<Scene>(handle, HandleKind::Scene);
-  if (!call.scene) return fail(nullptr, POISE_ERROR_INVALID_HANDLE, std::string(fn) + ": not a live scene handle");
+  if (!call.scene) return fail(ownerContext(handle).get(), POISE_ERROR_INVALID_HANDLE, std::string(fn) + ": not a live scene handle");
   call.ctx = findHandle<Context>(reinterpret_cast<const void*>(call.scene->context), HandleKind::Context);
   return POISE_OK;
 }
@@ -121,9 +121,9 @@ POISE_API poise_status poise_scene_load_memory(poise_context* ctx, const void* d
 
 POISE_API poise_status poise_scene_destroy(poise_scene* handle) {
   if (!handle) return POISE_OK;
-  return guarded(nullptr, __func__, [&]() -> poise_status {
+  return guarded(ownerContext(handle).get(), __func__, [&]() -> poise_status {
     if (!HandleRegistry::instance().remove(reinterpret_cast<uintptr_t>(handle), HandleKind::Scene))
-      return fail(nullptr, POISE_ERROR_INVALID_HANDLE, "poise_scene_destroy: not a live scene handle");
+      return fail(ownerContext(handle).get(), POISE_ERROR_INVALID_HANDLE, "poise_scene_destroy: not a live scene handle");
     return POISE_OK;
   });
 }
@@ -147,7 +147,7 @@ POISE_API poise_status poise_scene_get_info(const poise_scene* handle, poise_sce
     copyString(f.bone_map, sizeof f.bone_map, sc.humanoid ? sc.map.name : std::string());
     copyString(f.not_humanoid, sizeof f.not_humanoid, sc.not_humanoid);
     if (!writeInfo(f, info, kSceneInfoV1))
-      return structSizeError(call.ctx.get(), "poise_scene_get_info: info", info->struct_size, sizeof f);
+      return structSizeError(call.ctx.get(), "poise_scene_get_info: info", info->struct_size, kSceneInfoV1, sizeof f);
     return POISE_OK;
   });
 }
@@ -169,7 +169,7 @@ POISE_API poise_status poise_scene_get_animation(const poise_scene* handle, int3
     f.channel_count = static_cast<int32_t>(anims[index].channels.size());
     copyString(f.name, sizeof f.name, anims[index].name);
     if (!writeInfo(f, info, kAnimationInfoV1))
-      return structSizeError(call.ctx.get(), "poise_scene_get_animation: info", info->struct_size, sizeof f);
+      return structSizeError(call.ctx.get(), "poise_scene_get_animation: info", info->struct_size, kAnimationInfoV1, sizeof f);
     return POISE_OK;
   });
 }
@@ -190,7 +190,7 @@ POISE_API poise_status poise_scene_get_bone(const poise_scene* handle, int32_t i
     f.is_joint = index < static_cast<int32_t>(s.is_joint.size()) && s.is_joint[index] ? 1 : 0;
     copyString(f.name, sizeof f.name, s.skeleton.bones[index].name);
     if (!writeInfo(f, info, kBoneInfoV1))
-      return structSizeError(call.ctx.get(), "poise_scene_get_bone: info", info->struct_size, sizeof f);
+      return structSizeError(call.ctx.get(), "poise_scene_get_bone: info", info->struct_size, kBoneInfoV1, sizeof f);
     return POISE_OK;
   });
 }

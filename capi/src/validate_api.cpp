@@ -19,11 +19,11 @@ constexpr size_t kValidationInfoV1 = sizeof(poise_validation_info);
 poise_status readOptions(Context* ctx, const char* fn, const poise_validate_def* def, const poise_validation_info* info,
                          RagdollOptions& o) {
   if (info && (info->struct_size < kValidationInfoV1 || info->struct_size > sizeof *info))
-    return structSizeError(ctx, std::string(fn) + ": info", info->struct_size, sizeof *info);
+    return structSizeError(ctx, std::string(fn) + ": info", info->struct_size, kValidationInfoV1, sizeof *info);
   poise_validate_def d;
   poise_validate_def_default(&d);
   if (def && !readDef(def, d, kValidateDefV1))
-    return structSizeError(ctx, std::string(fn) + ": def", def->struct_size, sizeof d);
+    return structSizeError(ctx, std::string(fn) + ": def", def->struct_size, kValidateDefV1, sizeof d);
   if (d.self_collision != 0 && d.self_collision != 1)
     throw Error(ErrorCode::InvalidArgument, std::string(fn) + ": self_collision must be 0 or 1");
   if (d.solver_iterations < 1 || d.solver_iterations > 10000)
@@ -60,7 +60,7 @@ poise_status fillInfo(Context* ctx, const char* fn, const RagdollValidation& v, 
   f.runs[POISE_RAGDOLL_CLEANED_PD] = runInfo(v.cleaned_pd, v.has_cleaned);
   f.runs[POISE_RAGDOLL_INPUT_PD] = runInfo(v.input_pd, true);
   if (!writeInfo(f, info, kValidationInfoV1))
-    return structSizeError(ctx, std::string(fn) + ": info", info->struct_size, sizeof f);
+    return structSizeError(ctx, std::string(fn) + ": info", info->struct_size, kValidationInfoV1, sizeof f);
   return POISE_OK;
 }
 

@@ -18,6 +18,7 @@
 #include <unordered_map>
 
 #include "gltf_channels.hpp"
+#include "format_sniff.hpp"
 #include "gltf_guard.hpp"
 #include "poise/error.hpp"
 #include "poise/importers/source_scene.hpp"
@@ -387,6 +388,7 @@ SourceScene readScene(const std::string& path) {
 
 SourceScene readSceneFromMemory(const void* data, size_t size, const std::string& hint) {
   if (!data || size == 0) throw Error(ErrorCode::InvalidArgument, "empty buffer");
+  checkFormatMatches(std::string_view(static_cast<const char*>(data), size), hint, "the buffer");
   const std::string format = formatOf(hint);
   if (format == "gltf") guardGltf(std::string(static_cast<const char*>(data), size));
   Assimp::Importer importer;

@@ -122,7 +122,8 @@ static class CleanClip {
       bool sizes = x.Length == info.frame_count * rig.link_count * 7 &&
                    w.Length == info.frame_count * rig.joint_count * 6 &&
                    c.Length == info.frame_count * rig.contact_count * 4;
-      if (!sizes || progressCalls != info.total_iterations + info.step_count) {
+      // One call per iteration, then the last one (done = 1) when the solve ends.
+      if (!sizes || progressCalls != info.total_iterations + 1) {
         Console.Error.WriteLine("unexpected result sizes or progress call count");
         return 1;
       }

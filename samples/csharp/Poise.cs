@@ -95,6 +95,7 @@ public struct Progress {
   public uint struct_size;
   public int step, step_count, iteration;
   public double objective, infeasibility, fraction;
+  public int done, reserved;
 }
 
 public static class Method { public const int Penalty = 0, Relaxation = 1; }

@@ -27,6 +27,7 @@ int main(void) {
   OFFSET(poise_contact_info, name);
   SIZE(poise_progress);
   OFFSET(poise_progress, fraction);
+  OFFSET(poise_progress, done);
   SIZE(poise_cleanup_def);
   OFFSET(poise_cleanup_def, weights);
   OFFSET(poise_cleanup_def, gravity);

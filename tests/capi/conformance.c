@@ -55,6 +55,8 @@ static long file_size(const char* path) {
   return n;
 }
 
+static unsigned char* read_file(const char* path, size_t* size);
+
 static int g_log_calls = 0;
 static void count_log(void* user, int32_t level, const char* message) {
   int* calls = (int*)user;
@@ -105,7 +107,7 @@ static void test_abi_layout(void) {
   CHECK(offsetof(poise_link_info, mass) == 16);
   CHECK(offsetof(poise_link_info, name) == 224);
   CHECK(sizeof(poise_contact_info) == 80);
-  CHECK(sizeof(poise_progress) == 40);
+  CHECK(sizeof(poise_progress) == 48 && offsetof(poise_progress, done) == 40);
   CHECK(sizeof(poise_cleanup_def) == 376);
   CHECK(offsetof(poise_cleanup_def, foot_load_spread) == 368); /* 368 = the first layout's size */
   CHECK(offsetof(poise_cleanup_def, schedule) == 24);
@@ -327,6 +329,148 @@ static int32_t cancel_at_first(void* user, const poise_progress* p) {
   return p->iteration >= 1; /* cancel */
 }
 
+/* What the progress callback saw, against poise.h's rules. */
+typedef struct progress_log {
+  int calls, done_calls, cancel_at_call;
+  int bad_iteration, fraction_went_back, fraction_reached_one_early, done_not_last;
+  int iterations_seen; /* calls with done == 0 */
+  double last_fraction;
+  int last_step, last_iteration, last_done;
+} progress_log;
+
+static int32_t record_progress(void* user, const poise_progress* p) {
+  progress_log* log = (progress_log*)user;
+  ++log->calls;
+  if (log->last_done) log->done_not_last = 1;
+  if (p->done) {
+    ++log->done_calls;
+    if (p->fraction != 1.0) log->fraction_reached_one_early = 1;
+  } else {
+    ++log->iterations_seen;
+    if (p->iteration < 1) log->bad_iteration = 1;
+    if (p->step == log->last_step && p->iteration != log->last_iteration + 1) log->bad_iteration = 1;
+    if (p->fraction >= 1.0) log->fraction_reached_one_early = 1;
+  }
+  if (p->fraction < log->last_fraction) log->fraction_went_back = 1;
+  log->last_fraction = p->fraction;
+  log->last_step = p->step;
+  log->last_iteration = p->iteration;
+  log->last_done = p->done;
+  return log->cancel_at_call > 0 && log->calls >= log->cancel_at_call;
+}
+
+/* Where a message goes and when it is cleared ("Error messages" in poise.h). */
+static void test_error_messages(poise_context* ctx) {
+  poise_clip* clip = NULL;
+  poise_clip* other = NULL;
+  poise_clip_info info;
+  poise_cleanup_def def;
+  poise_result* result = NULL;
+  unsigned char* bytes;
+  size_t size = 0;
+  char expected[160];
+
+  CHECK_STATUS(poise_clip_load(ctx, POISE_TEST_OUT "/no/such.bvh", NULL, &clip), POISE_ERROR_FILE_NOT_FOUND);
+  CHECK_MESSAGE(ctx, "poise_clip_load");
+  CHECK_MESSAGE(NULL, "poise_clip_load");
+  CHECK(strcmp(poise_last_error(ctx), poise_last_error(NULL)) == 0);
+  /* A success clears both. */
+  CHECK_STATUS(poise_clip_load(ctx, default_clip(), NULL, &clip), POISE_OK);
+  CHECK(strcmp(poise_last_error(ctx), "") == 0 && strcmp(poise_last_error(NULL), "") == 0);
+  if (!clip) return;
+  info.struct_size = sizeof info;
+  CHECK_STATUS(poise_clip_get_info(clip, &info), POISE_OK);
+  /* The smallest and largest sizes accepted are named. */
+  info.struct_size = 8;
+  CHECK_STATUS(poise_clip_get_info(clip, &info), POISE_ERROR_STRUCT_SIZE);
+  sprintf(expected, "takes %u (its first layout) to %u", (unsigned)offsetof(poise_clip_info, animation_index),
+          (unsigned)sizeof info);
+  CHECK_MESSAGE(ctx, expected);
+  poise_cleanup_def_default(&def);
+  def.struct_size = 8;
+  CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_STRUCT_SIZE);
+  sprintf(expected, "takes %u (its first layout) to %u", (unsigned)offsetof(poise_cleanup_def, foot_load_spread),
+          (unsigned)sizeof def);
+  CHECK_MESSAGE(ctx, expected);
+  /* A destroyed handle of a live context: its message reaches that context, not only the thread. */
+  CHECK_STATUS(poise_clip_load(ctx, default_clip(), NULL, &other), POISE_OK);
+  CHECK_STATUS(poise_clip_destroy(other), POISE_OK);
+  info.struct_size = sizeof info;
+  CHECK_STATUS(poise_clip_get_info(other, &info), POISE_ERROR_INVALID_HANDLE);
+  CHECK_MESSAGE(ctx, "poise_clip_get_info: not a live clip handle");
+  CHECK_MESSAGE(NULL, "poise_clip_get_info: not a live clip handle");
+  CHECK_STATUS(poise_clip_destroy(other), POISE_ERROR_INVALID_HANDLE);
+  CHECK_MESSAGE(ctx, "poise_clip_destroy");
+  /* A handle of the wrong kind belongs to its context too. */
+  CHECK_STATUS(poise_result_get_info((const poise_result*)(const void*)clip, NULL), POISE_ERROR_INVALID_HANDLE);
+  CHECK_MESSAGE(ctx, "poise_result_get_info");
+  /* A value that never was a handle has no context: the thread only, ctx keeps its own. */
+  CHECK_STATUS(poise_clip_get_info((poise_clip*)(size_t)0x9990u, &info), POISE_ERROR_INVALID_HANDLE);
+  CHECK_MESSAGE(NULL, "poise_clip_get_info");
+  CHECK_MESSAGE(ctx, "poise_result_get_info");
+  CHECK_STATUS(poise_clip_get_info(clip, &info), POISE_OK);
+  CHECK(strcmp(poise_last_error(ctx), "") == 0 && strcmp(poise_last_error(NULL), "") == 0);
+
+  /* format_hint: required, one of the formats read, and not contradicted by the bytes. */
+  bytes = read_file(default_clip(), &size);
+  CHECK(bytes != NULL);
+  if (bytes) {
+    CHECK_STATUS(poise_clip_load_memory(ctx, bytes, size, NULL, NULL, &other), POISE_ERROR_INVALID_ARGUMENT);
+    CHECK_MESSAGE(ctx, "format_hint");
+    CHECK_STATUS(poise_clip_load_memory(ctx, bytes, size, "xyz", NULL, &other), POISE_ERROR_INVALID_ARGUMENT);
+    CHECK_MESSAGE(ctx, "not one Poise reads");
+    CHECK_STATUS(poise_clip_load_memory(ctx, bytes, size, "glb", NULL, &other), POISE_ERROR_IMPORT_FAILED);
+    CHECK_MESSAGE(ctx, "holds BVH, not glTF binary");
+    CHECK_STATUS(poise_clip_load_memory(ctx, bytes, size, "fbx", NULL, &other), POISE_ERROR_IMPORT_FAILED);
+    CHECK(other == NULL);
+    CHECK_STATUS(poise_clip_load_memory(ctx, bytes, size, "BVH", NULL, &other), POISE_OK);
+    CHECK_STATUS(poise_clip_destroy(other), POISE_OK);
+    free(bytes);
+  }
+  CHECK_STATUS(poise_clip_destroy(clip), POISE_OK);
+}
+
+/* One call per iteration, fraction rising to exactly 1 on a last call when the solve ends,
+ * no last call after a cancel; total_iterations counts them. */
+static void test_progress_contract(poise_context* ctx) {
+  poise_clip* clip = NULL;
+  poise_result* result = NULL;
+  poise_cleanup_def def;
+  poise_result_info info;
+  progress_log log;
+  CHECK_STATUS(poise_clip_load(ctx, default_clip(), NULL, &clip), POISE_OK);
+  if (!clip) return;
+  poise_cleanup_def_default(&def);
+  def.range_end = 0.2;
+  def.schedule_count = 2;
+  def.schedule[0] = 1e3;
+  def.schedule[1] = 1e7;
+  def.max_iterations = 6; /* ends at a limit: the last call comes all the same */
+  def.progress = record_progress;
+  def.progress_user_data = &log;
+  memset(&log, 0, sizeof log);
+  log.last_step = -1;
+  CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_SOLVER_FAILED);
+  info.struct_size = sizeof info;
+  CHECK(result && poise_result_get_info(result, &info) == POISE_OK);
+  CHECK(log.iterations_seen == info.total_iterations && info.total_iterations > 0);
+  CHECK(log.done_calls == 1 && log.last_done == 1 && log.last_fraction == 1.0);
+  CHECK(!log.bad_iteration && !log.fraction_went_back && !log.fraction_reached_one_early && !log.done_not_last);
+  poise_result_destroy(result);
+  result = NULL;
+
+  /* Cancelled at the third call: three iterations ran, no last call. */
+  memset(&log, 0, sizeof log);
+  log.last_step = -1;
+  log.cancel_at_call = 3;
+  def.max_iterations = 50;
+  CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_CANCELLED);
+  CHECK(result && poise_result_get_info(result, &info) == POISE_OK);
+  CHECK(log.calls == 3 && log.done_calls == 0 && info.total_iterations == 3);
+  poise_result_destroy(result);
+  poise_clip_destroy(clip);
+}
+
 static void test_cleanup(poise_context* ctx) {
   poise_clip* clip = NULL;
   poise_result* result = (poise_result*)1;
@@ -395,7 +539,7 @@ static void test_cleanup(poise_context* ctx) {
   def.progress = cancel_at_first;
   def.progress_user_data = &calls;
   CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_CANCELLED);
-  CHECK(calls == 2); /* iterations 0 and 1 */
+  CHECK(calls == 1); /* iteration 1 asked to stop */
   CHECK(result != NULL);
   if (result) {
     info.struct_size = sizeof info;
@@ -407,7 +551,7 @@ static void test_cleanup(poise_context* ctx) {
     CHECK(info.variables > 0 && info.hessian_nonzeros > 0);
     step.struct_size = sizeof step;
     CHECK_STATUS(poise_result_get_step(result, 0, &step), POISE_OK);
-    CHECK(step.iterations <= 2);
+    CHECK(step.iterations == 1 && info.total_iterations == 1);
     CHECK_STATUS(poise_result_get_step(result, 1, &step), POISE_ERROR_OUT_OF_RANGE);
     CHECK_STATUS(poise_result_get_trajectory(result, NULL, 0, &need), POISE_OK);
     CHECK(need == (size_t)13 * 20 * 7);
@@ -1605,6 +1749,8 @@ int main(void) {
   test_bone_maps_and_export(ctx);
   test_bad_files(ctx);
   test_cleanup(ctx);
+  test_progress_contract(ctx);
+  test_error_messages(ctx);
   test_clip_load_more(ctx);
   test_clip_queries_refuse_bad_arguments(ctx);
   test_cleanup_options_refused(ctx);

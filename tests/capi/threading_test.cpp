@@ -171,7 +171,7 @@ TEST(CapiThreading, CancelFromTheCallbackStopsWithinOneIterationAndKeepsTheBestP
   EXPECT_TRUE(probe.cancelled);
   EXPECT_EQ(probe.calls_after_cancel, 0);       // no further iteration reported
   EXPECT_EQ(probe.last_iteration, probe.cancel_at);
-  EXPECT_EQ(probe.calls, probe.cancel_at + 1);  // iterations 0..cancel_at, then stop
+  EXPECT_EQ(probe.calls, probe.cancel_at);  // iterations 1..cancel_at, then stop, no last call
   ASSERT_NE(result, nullptr);
 
   poise_result_info info;
@@ -180,7 +180,7 @@ TEST(CapiThreading, CancelFromTheCallbackStopsWithinOneIterationAndKeepsTheBestP
   EXPECT_STREQ(info.status, "cancelled");
   EXPECT_EQ(info.solved, 0);
   EXPECT_EQ(info.step_count, 1);  // the continuation stopped too, not only its first step
-  EXPECT_LE(info.total_iterations, probe.cancel_at + 1);
+  EXPECT_EQ(info.total_iterations, probe.cancel_at);
   EXPECT_TRUE(std::isfinite(info.force_max_bw));
 
   // The best point is there: finite, unit quaternions, and moved away from the reference
