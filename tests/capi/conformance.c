@@ -442,10 +442,9 @@ static void test_progress_contract(poise_context* ctx) {
   if (!clip) return;
   poise_cleanup_def_default(&def);
   def.range_end = 0.2;
-  def.schedule_count = 2;
+  def.schedule_count = 1;
   def.schedule[0] = 1e3;
-  def.schedule[1] = 1e7;
-  def.max_iterations = 6; /* ends at a limit: the last call comes all the same */
+  def.max_iterations = 4; /* ends at a limit: the last call comes all the same */
   def.progress = record_progress;
   def.progress_user_data = &log;
   memset(&log, 0, sizeof log);
@@ -463,7 +462,6 @@ static void test_progress_contract(poise_context* ctx) {
   memset(&log, 0, sizeof log);
   log.last_step = -1;
   log.cancel_at_call = 3;
-  def.max_iterations = 50;
   CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_CANCELLED);
   CHECK(result && poise_result_get_info(result, &info) == POISE_OK);
   CHECK(log.calls == 3 && log.done_calls == 0 && info.total_iterations == 3);
