@@ -16,6 +16,7 @@ add_library(poise_importers STATIC
   src/rig_to_source.cpp
   src/gltf_writer.cpp
   src/rig_gltf.cpp
+  src/scene_wire.cpp
 )
 target_include_directories(poise_importers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(poise_importers PUBLIC poise_sdk PRIVATE assimp::assimp)

@@ -23,8 +23,10 @@ add_executable(poise_tests
   importers/export_test.cpp
   importers/bad_input_test.cpp
   importers/interpolation_test.cpp
+  importers/scene_wire_test.cpp
 )
-target_include_directories(poise_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/sdk/src)
+target_include_directories(poise_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/sdk/src
+                                               ${PROJECT_SOURCE_DIR}/importers/src)
 target_link_libraries(poise_tests PRIVATE poise_importers poise_sdk GTest::gtest_main)
 target_compile_definitions(poise_tests PRIVATE
   POISE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
