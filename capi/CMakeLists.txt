@@ -17,6 +17,9 @@ target_include_directories(poise_shared PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT
                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(poise_shared PRIVATE poise_importers poise_sdk)
 target_compile_definitions(poise_shared PRIVATE POISE_BUILDING_LIBRARY)
+# Files are read by poise-import-worker (importers/), found beside the library: building the
+# library builds it.
+add_dependencies(poise_shared poise_import_worker)
 set_target_properties(poise_shared PROPERTIES
   OUTPUT_NAME poise
   VERSION ${PROJECT_VERSION}
@@ -27,7 +30,8 @@ set_target_properties(poise_shared PROPERTIES
 target_link_options(poise_shared PRIVATE
   -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/libpoise.map -Wl,--no-undefined)
 
-# Installation: the header, the library (with its SONAME link), a CMake package
+# Installation: the header, the library (with its SONAME link), the import worker (a helper
+# program, in libexec/poise: the library finds it there from its own folder), a CMake package
 # (find_package(Poise) -> Poise::poise) and a pkg-config file (poise.pc).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -36,6 +40,7 @@ set_target_properties(poise_shared PROPERTIES EXPORT_NAME poise)
 install(TARGETS poise_shared EXPORT PoiseTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS poise_import_worker RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/poise)
 install(FILES include/poise.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 set(POISE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/Poise)
 install(EXPORT PoiseTargets NAMESPACE Poise:: DESTINATION ${POISE_CMAKE_DIR})

@@ -17,6 +17,27 @@ add_library(poise_importers STATIC
   src/gltf_writer.cpp
   src/rig_gltf.cpp
   src/scene_wire.cpp
+  src/isolated_import.cpp
 )
 target_include_directories(poise_importers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(poise_importers PUBLIC poise_sdk PRIVATE assimp::assimp)
+
+# Reading files in a child process (isolated_import.cpp): the worker's name and where it is
+# installed, relative to the library (so an installed tree can move) and absolute.
+include(GNUInstallDirs)
+file(RELATIVE_PATH _poise_worker_from_libdir ${CMAKE_INSTALL_FULL_LIBDIR} ${CMAKE_INSTALL_FULL_LIBEXECDIR}/poise)
+set_property(SOURCE src/isolated_import.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  POISE_WORKER_NAME="poise-import-worker"
+  POISE_WORKER_FROM_LIBDIR="${_poise_worker_from_libdir}"
+  POISE_WORKER_INSTALL_DIR="${CMAKE_INSTALL_FULL_LIBEXECDIR}/poise")
+target_link_libraries(poise_importers PRIVATE ${CMAKE_DL_LIBS})
+
+# poise-import-worker: one read per process. It lands beside libpoise.so (build/lib), where
+# the library looks first; capi/CMakeLists.txt installs it. --as-needed keeps the solver's
+# libraries, which poise_sdk brings to the link line, out of every start.
+add_executable(poise_import_worker worker/import_worker.cpp)
+target_include_directories(poise_import_worker PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(poise_import_worker PRIVATE poise_importers poise_sdk)
+target_link_options(poise_import_worker PRIVATE -Wl,--as-needed)
+set_target_properties(poise_import_worker PROPERTIES OUTPUT_NAME poise-import-worker
+  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
