@@ -93,7 +93,8 @@ typedef int32_t poise_status;
 #define POISE_ERROR_CANCELLED         -13
 #define POISE_ERROR_OUT_OF_MEMORY     -14
 #define POISE_ERROR_UNAVAILABLE       -15  /* this build lacks the feature (since 0.1: HTML
-                                              reports without three.js) */
+                                              reports without three.js; the import worker
+                                              not found or not started) */
 #define POISE_ERROR_INTERNAL         -100  /* a bug in Poise: please report it */
 
 /* Returns POISE_OK when a program compiled against header_version may use this library,
@@ -118,17 +119,41 @@ typedef struct poise_context poise_context;
  * with the text poise_last_error() then returns. */
 typedef void (*poise_log_fn)(void* user_data, int32_t level, const char* message);
 
+/* How a context reads animation files (poise_context_def.import_isolation).
+ * CHILD_PROCESS (the default): the file is read by a helper program, poise-import-worker,
+ *   started for each poise_clip_load*, poise_scene_load* call (posix_spawn; the reader is
+ *   assimp, third-party code that hostile or broken files have crashed). A reader that
+ *   crashes, aborts, hangs or runs out of memory ends that process only: the call returns
+ *   POISE_ERROR_IMPORT_FAILED with a message saying so ("the file reader crashed (signal 11,
+ *   Segmentation fault) ...; Poise's process was not affected", "... took longer than 120 s
+ *   and was stopped") and the context stays usable. The worker may use at most 8 GiB of
+ *   address space (half the physical memory when that is less) and 120 s per file (the
+ *   environment variable POISE_IMPORT_TIMEOUT_S, in seconds, sets another limit). It is
+ *   looked for beside libpoise.so, then in ../libexec/poise/ from it (where `cmake --install`
+ *   puts it; POISE_IMPORT_WORKER, a path, overrides both); when it cannot be found or started
+ *   the call returns POISE_ERROR_UNAVAILABLE naming where it looked. Cost: one process start
+ *   per load, about 10 ms more than IN_PROCESS for a small file, and the scene copied once
+ *   through a socket (docs/benchmarks.md). Results are identical to IN_PROCESS.
+ * IN_PROCESS: the reader runs inside the calling process (the only way before this field):
+ *   no process start, but a crash in the reader takes the host process with it. */
+#define POISE_IMPORT_CHILD_PROCESS 0
+#define POISE_IMPORT_IN_PROCESS    1
+
 typedef struct poise_context_def {
   uint32_t struct_size;  /* sizeof(poise_context_def) */
   int32_t log_level;     /* POISE_LOG_*; default POISE_LOG_WARNING */
   poise_log_fn log_callback;  /* may be NULL: no logging */
   void* log_user_data;
+  /* Appended after the first layout (which ended here; struct_size >= 28): */
+  int32_t import_isolation;  /* POISE_IMPORT_*; default POISE_IMPORT_CHILD_PROCESS */
+  int32_t reserved;          /* 0 */
 } poise_context_def;
 
 /* Fills *def with defaults (struct_size included). NULL is ignored. Threads: any thread. */
 POISE_API void poise_context_def_default(poise_context_def* def);
 
-/* Creates a context. def may be NULL (defaults); it is read during the call only. On failure
+/* Creates a context. def may be NULL (defaults); it is read during the call only. An
+ * import_isolation other than POISE_IMPORT_* is INVALID_ARGUMENT. On failure
  * *out is set to NULL and the message is poise_last_error(NULL) on this thread.
  * Owns: the caller owns the context until poise_context_destroy. Threads: any thread; the
  * new context may then be used from any one thread at a time. */
@@ -175,14 +200,17 @@ POISE_API void poise_import_def_default(poise_import_def* def);
  * shape), samples the chosen animation and retargets it onto a rig sized from the skeleton.
  * def may be NULL. The clip belongs to ctx; errors: FILE_NOT_FOUND, IMPORT_FAILED,
  * NO_ANIMATION, NOT_HUMANOID, INVALID_ARGUMENT. A file whose skeleton is not a humanoid gets
- * NOT_HUMANOID even when it also has no animation. The file is only read.
+ * NOT_HUMANOID even when it also has no animation. The file is only read, by default in a
+ * child process (POISE_IMPORT_CHILD_PROCESS above): a reader that crashes or exceeds its time
+ * or memory limit gives IMPORT_FAILED, a missing import worker UNAVAILABLE.
  * Owns: path and def are read during the call only; the clip belongs to ctx (freed by
  * poise_clip_destroy or with the context). Threads: ctx's. */
 POISE_API poise_status poise_clip_load(poise_context* ctx, const char* path,
                                        const poise_import_def* def, poise_clip** out);
 
 /* The same from a buffer the caller owns (read during the call only). format_hint is the
- * file extension without the dot, e.g. "bvh". Owns, Threads: as poise_clip_load. */
+ * file extension without the dot, e.g. "bvh". With POISE_IMPORT_CHILD_PROCESS the buffer is
+ * sent to the import worker over a socket (one copy). Owns, Threads: as poise_clip_load. */
 POISE_API poise_status poise_clip_load_memory(poise_context* ctx, const void* data, size_t size,
                                               const char* format_hint, const poise_import_def* def,
                                               poise_clip** out);
@@ -311,8 +339,10 @@ POISE_API poise_status poise_clip_write_report(const poise_clip* clip, const cha
  * skeleton maps onto the rig, without sampling or retargeting anything. */
 typedef struct poise_scene poise_scene;
 
-/* Reads a file. Errors: FILE_NOT_FOUND, IMPORT_FAILED, INVALID_ARGUMENT. The scene belongs
- * to ctx. */
+/* Reads a file (or a buffer, as poise_clip_load_memory), in a child process or not as the
+ * context's import_isolation says (POISE_IMPORT_CHILD_PROCESS above). Errors: FILE_NOT_FOUND,
+ * IMPORT_FAILED (also: the reader crashed or took too long), UNAVAILABLE (no import worker),
+ * INVALID_ARGUMENT. The scene belongs to ctx. */
 POISE_API poise_status poise_scene_load(poise_context* ctx, const char* path, poise_scene** out);
 POISE_API poise_status poise_scene_load_memory(poise_context* ctx, const void* data, size_t size,
                                                const char* format_hint, poise_scene** out);

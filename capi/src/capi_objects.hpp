@@ -16,6 +16,7 @@
 #include "poise/cleanup.hpp"
 #include "poise/edit.hpp"
 #include "poise/report.hpp"
+#include "poise/importers/isolated_import.hpp"
 #include "poise/importers/retarget.hpp"
 #include "poise/importers/source_scene.hpp"
 #include "poise/validation.hpp"
@@ -28,6 +29,7 @@ struct Context {
   int32_t log_level = POISE_LOG_WARNING;
   poise_log_fn log_callback = nullptr;
   void* log_user_data = nullptr;
+  ImportIsolation import_isolation = ImportIsolation::ChildProcess;  // how its files are read
   std::string last_error;
 
   void log(int32_t level, const std::string& message) const;

@@ -24,7 +24,7 @@ constexpr size_t kContactInfoV1 = sizeof(poise_contact_info);
 // Resolves a clip handle and the context its errors go to. Returns a status != OK (already
 // recorded) when the handle is bad.
 poise_status loadWith(poise_context* handle, const poise_import_def* def, poise_clip** out, const char* fn,
-                      const std::function<SourceScene()>& read) {
+                      const std::function<SourceScene(ImportIsolation)>& read) {
   if (out) *out = nullptr;
   std::shared_ptr<Context> ctx;
   if (poise_status s = openContext(handle, fn, ctx)) return s;
@@ -32,7 +32,7 @@ poise_status loadWith(poise_context* handle, const poise_import_def* def, poise_
     if (!out) return fail(ctx.get(), POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": out is NULL");
     if (def && (def->struct_size < kImportDefV1 || def->struct_size > sizeof(poise_import_def)))
       return structSizeError(ctx.get(), std::string(fn) + ": def", def->struct_size, sizeof(poise_import_def));
-    return makeClip(ctx, std::make_shared<const SourceScene>(read()), def, out, fn);
+    return makeClip(ctx, std::make_shared<const SourceScene>(read(ctx->import_isolation)), def, out, fn);
   });
 }
 
@@ -72,19 +72,19 @@ POISE_API void poise_import_def_default(poise_import_def* def) {
 
 POISE_API poise_status poise_clip_load(poise_context* ctx, const char* path, const poise_import_def* def,
                                        poise_clip** out) {
-  return loadWith(ctx, def, out, "poise_clip_load", [&] {
+  return loadWith(ctx, def, out, "poise_clip_load", [&](ImportIsolation isolation) {
     if (!path) throw Error(ErrorCode::InvalidArgument, "poise_clip_load: path is NULL");
-    return readScene(path);
+    return readScene(path, isolation);
   });
 }
 
 POISE_API poise_status poise_clip_load_memory(poise_context* ctx, const void* data, size_t size,
                                               const char* format_hint, const poise_import_def* def,
                                               poise_clip** out) {
-  return loadWith(ctx, def, out, "poise_clip_load_memory", [&] {
+  return loadWith(ctx, def, out, "poise_clip_load_memory", [&](ImportIsolation isolation) {
     if (!data || size == 0) throw Error(ErrorCode::InvalidArgument, "poise_clip_load_memory: data is NULL or empty");
     if (!format_hint) throw Error(ErrorCode::InvalidArgument, "poise_clip_load_memory: format_hint is NULL");
-    return readSceneFromMemory(data, size, format_hint);
+    return readSceneFromMemory(data, size, format_hint, isolation);
   });
 }
 

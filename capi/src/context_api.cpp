@@ -1,11 +1,13 @@
 // Contexts: creation, destruction, last error, logging.
+#include <cstddef>
+
 #include "capi_objects.hpp"
 #include "poise/cleanup.hpp"
 
 using namespace poise::capi;
 
 namespace {
-constexpr size_t kContextDefV1 = sizeof(poise_context_def);
+constexpr size_t kContextDefV1 = offsetof(poise_context_def, import_isolation);  // 0.1.0's first layout
 }
 
 extern "C" {
@@ -15,6 +17,7 @@ POISE_API void poise_context_def_default(poise_context_def* def) {
   std::memset(def, 0, sizeof *def);
   def->struct_size = sizeof *def;
   def->log_level = POISE_LOG_WARNING;
+  def->import_isolation = POISE_IMPORT_CHILD_PROCESS;
 }
 
 POISE_API poise_status poise_context_create(const poise_context_def* def, poise_context** out) {
@@ -27,10 +30,16 @@ POISE_API poise_status poise_context_create(const poise_context_def* def, poise_
       return structSizeError(nullptr, "poise_context_create: def", def->struct_size, sizeof d);
     if (d.log_level < POISE_LOG_ERROR || d.log_level > POISE_LOG_DEBUG)
       return fail(nullptr, POISE_ERROR_INVALID_ARGUMENT, "poise_context_create: log_level out of range");
+    if (d.import_isolation != POISE_IMPORT_CHILD_PROCESS && d.import_isolation != POISE_IMPORT_IN_PROCESS)
+      return fail(nullptr, POISE_ERROR_INVALID_ARGUMENT,
+                  "poise_context_create: import_isolation is " + std::to_string(d.import_isolation) +
+                      ", not POISE_IMPORT_CHILD_PROCESS (0) or POISE_IMPORT_IN_PROCESS (1)");
     auto ctx = std::make_shared<Context>();
     ctx->log_level = d.log_level;
     ctx->log_callback = d.log_callback;
     ctx->log_user_data = d.log_user_data;
+    ctx->import_isolation =
+        d.import_isolation == POISE_IMPORT_IN_PROCESS ? poise::ImportIsolation::InProcess : poise::ImportIsolation::ChildProcess;
     ctx->id = HandleRegistry::instance().add(HandleKind::Context, ctx, 0);
     *out = reinterpret_cast<poise_context*>(ctx->id);
     ctx->log(POISE_LOG_DEBUG, std::string("poise ") + poise_version_string() + ": context created");

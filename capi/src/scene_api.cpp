@@ -74,7 +74,8 @@ poise_status openScene(const poise_scene* handle, const char* fn, SceneCall& cal
   return POISE_OK;
 }
 
-poise_status sceneWith(poise_context* handle, poise_scene** out, const char* fn, const std::function<SourceScene()>& read) {
+poise_status sceneWith(poise_context* handle, poise_scene** out, const char* fn,
+                       const std::function<SourceScene(ImportIsolation)>& read) {
   if (out) *out = nullptr;
   if (!handle) return fail(nullptr, POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": ctx is NULL");
   auto ctx = findHandle<Context>(handle, HandleKind::Context);
@@ -82,7 +83,7 @@ poise_status sceneWith(poise_context* handle, poise_scene** out, const char* fn,
   return guarded(ctx.get(), fn, [&]() -> poise_status {
     if (!out) return fail(ctx.get(), POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": out is NULL");
     auto s = std::make_shared<Scene>();
-    s->scene = std::make_shared<const SourceScene>(read());
+    s->scene = std::make_shared<const SourceScene>(read(ctx->import_isolation));
     try {
       s->map = detectBoneMap(s->scene->skeleton, s->scene->is_joint);
       s->humanoid = true;
@@ -102,18 +103,18 @@ poise_status sceneWith(poise_context* handle, poise_scene** out, const char* fn,
 extern "C" {
 
 POISE_API poise_status poise_scene_load(poise_context* ctx, const char* path, poise_scene** out) {
-  return sceneWith(ctx, out, "poise_scene_load", [&] {
+  return sceneWith(ctx, out, "poise_scene_load", [&](ImportIsolation isolation) {
     if (!path) throw Error(ErrorCode::InvalidArgument, "poise_scene_load: path is NULL");
-    return readScene(path);
+    return readScene(path, isolation);
   });
 }
 
 POISE_API poise_status poise_scene_load_memory(poise_context* ctx, const void* data, size_t size,
                                                const char* format_hint, poise_scene** out) {
-  return sceneWith(ctx, out, "poise_scene_load_memory", [&] {
+  return sceneWith(ctx, out, "poise_scene_load_memory", [&](ImportIsolation isolation) {
     if (!data || size == 0) throw Error(ErrorCode::InvalidArgument, "poise_scene_load_memory: data is NULL or empty");
     if (!format_hint) throw Error(ErrorCode::InvalidArgument, "poise_scene_load_memory: format_hint is NULL");
-    return readSceneFromMemory(data, size, format_hint);
+    return readSceneFromMemory(data, size, format_hint, isolation);
   });
 }
 

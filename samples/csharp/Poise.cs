@@ -33,7 +33,12 @@ public struct ContextDef {
   public int log_level;
   public IntPtr log_callback;   // Marshal.GetFunctionPointerForDelegate(a LogFn kept alive)
   public IntPtr log_user_data;
+  public int import_isolation;  // ImportIsolation.*; default ChildProcess
+  public int reserved;
 }
+
+// POISE_IMPORT_*: where a context's files are read (poise.h).
+public static class ImportIsolation { public const int ChildProcess = 0, InProcess = 1; }
 
 [StructLayout(LayoutKind.Sequential)]
 public struct ImportDef {

@@ -11,6 +11,7 @@
 int main(void) {
   SIZE(poise_context_def);
   OFFSET(poise_context_def, log_user_data);
+  OFFSET(poise_context_def, import_isolation);
   SIZE(poise_import_def);
   OFFSET(poise_import_def, unit_scale);
   OFFSET(poise_import_def, bone_map_json);

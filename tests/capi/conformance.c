@@ -76,8 +76,9 @@ static void test_versions(void) {
 
 static void test_abi_layout(void) {
   /* Sizes and offsets of the published structs: a change here is an ABI break. */
-  CHECK(sizeof(poise_context_def) == 24);
+  CHECK(sizeof(poise_context_def) == 32);
   CHECK(offsetof(poise_context_def, log_callback) == 8);
+  CHECK(offsetof(poise_context_def, import_isolation) == 24); /* 24 = the first layout's size */
   CHECK(sizeof(poise_import_def) == 56);
   CHECK(offsetof(poise_import_def, animation_name) == 8);
   CHECK(offsetof(poise_import_def, unit_scale) == 32);
@@ -159,6 +160,19 @@ static void test_context(void) {
   poise_context_def_default(&def);
   def.log_level = 17;
   CHECK_STATUS(poise_context_create(&def, &ctx), POISE_ERROR_INVALID_ARGUMENT);
+  poise_context_def_default(&def);
+  CHECK(def.import_isolation == POISE_IMPORT_CHILD_PROCESS);
+  def.import_isolation = 2;
+  CHECK_STATUS(poise_context_create(&def, &ctx), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK(strstr(poise_last_error(NULL), "import_isolation") != NULL);
+  /* The first layout, without import_isolation: the default, whatever lies beyond it. */
+  def.struct_size = (uint32_t)offsetof(poise_context_def, import_isolation);
+  CHECK_STATUS(poise_context_create(&def, &ctx), POISE_OK);
+  CHECK_STATUS(poise_context_destroy(ctx), POISE_OK);
+  poise_context_def_default(&def);
+  def.import_isolation = POISE_IMPORT_IN_PROCESS;
+  CHECK_STATUS(poise_context_create(&def, &ctx), POISE_OK);
+  CHECK_STATUS(poise_context_destroy(ctx), POISE_OK);
 
   CHECK_STATUS(poise_context_create(NULL, &ctx), POISE_OK);
   CHECK(ctx != NULL);
@@ -668,7 +682,7 @@ static void test_context_more(void) {
 
   /* One byte short of the first published layout, and a negative level. */
   poise_context_def_default(&def);
-  def.struct_size = sizeof def - 1;
+  def.struct_size = (uint32_t)offsetof(poise_context_def, import_isolation) - 1;
   CHECK_STATUS(poise_context_create(&def, &ctx), POISE_ERROR_STRUCT_SIZE);
   CHECK_MESSAGE(NULL, "poise_context_create");
   poise_context_def_default(&def);
