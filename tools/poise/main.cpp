@@ -82,6 +82,10 @@ const char* kUsageTail =
     "--anim takes an animation's name or, when no animation has that name, its index.\n"
     "--map takes a bone map JSON file (docs/ARCHITECTURE.md, \"Bone map files\"), which\n"
     "overrides detection.\n"
+    "--import-in-process (any command, before or after it) reads input files inside this\n"
+    "process; by default each is read in a child process, poise-import-worker, so that a\n"
+    "file reader that crashes or hangs on a broken file fails that file only (reading it\n"
+    "costs a process start more; docs/ARCHITECTURE.md, \"Import in a child process\").\n"
     "\n"
     "exit codes:\n"
     "  0  done: every clip solved (clean, batch), or the command succeeded\n"
@@ -103,6 +107,7 @@ struct Args {
   double mass = 70.0;
   double range_start = 0.0, range_end = 0.0;
   bool cyclic = false, scaling = true, quiet = false, keep_ground = false, validate = false;
+  bool import_in_process = false;  // global: files are read in a child process otherwise
   poise_cli::RagdollFlags ragdoll;
   int method = POISE_METHOD_PENALTY;
   double friction = 0.0;  // 0: library default
@@ -193,6 +198,8 @@ bool parse(int argc, char** argv, Args& a) {
       a.ragdoll.no_self_collision = true;
     } else if (s == "--quiet") {
       a.quiet = true;
+    } else if (s == "--import-in-process") {
+      a.import_in_process = true;
     } else if (s == "--method") {
       if (!next(v) || (v != "penalty" && v != "relaxation")) return false;
       a.method = v == "penalty" ? POISE_METHOD_PENALTY : POISE_METHOD_RELAXATION;
@@ -976,6 +983,13 @@ bool validBatchCleanOptions(const std::vector<std::string>& options) {
 
 int main(int argc, char** argv) {
   poise_tools::useFastOpenBlasKernel(argv);
+  // --import-in-process is global: given before the command, it is moved among the command's
+  // options (batch passes it on to every clip's `poise clean` as a clean option).
+  std::vector<char*> args(argv, argv + argc);
+  if (args.size() > 2 && std::strcmp(args[1], "--import-in-process") == 0)
+    std::rotate(args.begin() + 1, args.begin() + 2, args.end());
+  args.push_back(nullptr);
+  argv = args.data();
   if (poise_check_version(POISE_HEADER_VERSION) != POISE_OK) {
     std::fprintf(stderr, "poise: library %s does not match this program's header\n", poise_version_string());
     return 1;
@@ -1004,6 +1018,7 @@ int main(int argc, char** argv) {
   poise_context_def_default(&def);
   def.log_callback = logToStderr;
   def.log_level = POISE_LOG_WARNING;
+  def.import_isolation = a.import_in_process ? POISE_IMPORT_IN_PROCESS : POISE_IMPORT_CHILD_PROCESS;
   poise_context* ctx = nullptr;
   if (poise_status s = poise_context_create(&def, &ctx)) return failWith(nullptr, s);
   const int rc = a.command == "info"         ? runInfo(ctx, a)
