@@ -87,6 +87,15 @@ set_target_properties(poise_capi_threading_tests PROPERTIES BUILD_RPATH "${CMAKE
 target_compile_definitions(poise_capi_threading_tests PRIVATE POISE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(poise_capi_threading_tests DISCOVERY_TIMEOUT 60)
 
+# Reading files in a child process: provoked reader crashes, hangs and garbage, through the
+# public C API only. Named capi.isolation.* so that `ctest -R capi` runs them.
+add_executable(poise_capi_isolation_tests capi/isolation_test.cpp)
+target_link_libraries(poise_capi_isolation_tests PRIVATE poise_shared GTest::gtest_main)
+set_target_properties(poise_capi_isolation_tests PROPERTIES BUILD_RPATH "${CMAKE_BINARY_DIR}/lib")
+target_compile_definitions(poise_capi_isolation_tests PRIVATE POISE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                           POISE_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/test_out")
+gtest_discover_tests(poise_capi_isolation_tests TEST_PREFIX capi.isolation. DISCOVERY_TIMEOUT 60)
+
 # The header must also compile as C++.
 add_executable(poise_capi_header_cxx capi/header_cxx.cpp)
 target_link_libraries(poise_capi_header_cxx PRIVATE poise_shared)
