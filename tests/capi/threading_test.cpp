@@ -1,11 +1,17 @@
 // The threading rules poise.h states, exercised through the public C API only: separate
-// contexts in separate threads at once, cancellation from the progress callback, and
-// destroying contexts while another thread solves.
+// contexts in separate threads at once, cancellation from the progress callback,
+// destroying contexts while another thread solves, and imports in child processes started
+// from several threads at once.
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
+#include <dirent.h>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
 #include <string>
 #include <thread>
 #include <vector>
@@ -228,6 +234,67 @@ TEST(CapiThreading, DestroyingIdleContextsWhileAnotherThreadSolvesIsSafe) {
   EXPECT_EQ(solo.trajectory.size(), size_t{7} * 20 * 7);
   // The solve itself was not disturbed: the same as a run alone.
   expectSame(solveInOwnContext(), solo);
+}
+
+// The reference poses of the default clip, read by ctx from the file or from a buffer.
+std::vector<double> referenceOf(poise_context* ctx, bool from_memory) {
+  poise_clip* clip = nullptr;
+  poise_status s;
+  if (from_memory) {
+    std::ifstream f(clipPath(), std::ios::binary);
+    std::stringstream ss;
+    ss << f.rdbuf();
+    const std::string bytes = ss.str();
+    s = poise_clip_load_memory(ctx, bytes.data(), bytes.size(), "bvh", nullptr, &clip);
+  } else {
+    s = poise_clip_load(ctx, clipPath(), nullptr, &clip);
+  }
+  if (s != POISE_OK) return {};
+  size_t n = 0;
+  std::vector<double> v;
+  if (poise_clip_get_reference(clip, nullptr, 0, &n) == POISE_OK) {
+    v.resize(n);
+    poise_clip_get_reference(clip, v.data(), n, nullptr);
+  }
+  poise_clip_destroy(clip);
+  return v;
+}
+
+int openFds() {
+  int n = 0;
+  DIR* d = opendir("/proc/self/fd");
+  while (d && readdir(d)) ++n;
+  if (d) closedir(d);
+  return n;
+}
+
+// Each thread's loads spawn their own worker while the other threads' run: the same poses
+// as a load in this process, and no fd or child left behind.
+TEST(CapiThreading, ImportsInChildProcessesFromFourThreadsMatchAnInProcessImport) {
+  poise_context_def def;
+  poise_context_def_default(&def);
+  def.import_isolation = POISE_IMPORT_IN_PROCESS;
+  poise_context* in_process = nullptr;
+  ASSERT_EQ(poise_context_create(&def, &in_process), POISE_OK);
+  const std::vector<double> expected = referenceOf(in_process, false);
+  poise_context_destroy(in_process);
+  ASSERT_EQ(expected.size(), size_t{108} * 20 * 7);
+  const int fds = openFds();
+  constexpr int kThreads = 4, kLoads = 6;
+  std::vector<int> same(kThreads, 0);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < kThreads; ++t)
+    threads.emplace_back([&, t] {
+      poise_context* ctx = nullptr;
+      if (poise_context_create(nullptr, &ctx) != POISE_OK) return;  // the default: child process
+      for (int k = 0; k < kLoads; ++k) same[t] += referenceOf(ctx, (k + t) % 2 == 1) == expected;
+      poise_context_destroy(ctx);
+    });
+  for (std::thread& th : threads) th.join();
+  for (int t = 0; t < kThreads; ++t) EXPECT_EQ(same[t], kLoads) << "thread " << t;
+  EXPECT_EQ(openFds(), fds);
+  int status = 0;
+  EXPECT_EQ(waitpid(-1, &status, WNOHANG), -1) << "a child is left";
 }
 
 }  // namespace
