@@ -1,6 +1,7 @@
 # `cmake --install` into a temporary prefix, then a separate C project built against it
 # twice: with find_package(Poise) (Poise::poise) and with pkg-config (poise.pc). Both
-# programs run and load the default clip through the installed library.
+# programs run and load the default clip through the installed library, which reads it
+# with the installed import worker (libexec/poise, found from the library's own folder).
 cmake_minimum_required(VERSION 3.20)
 file(REMOVE_RECURSE ${OUT})
 set(prefix ${OUT}/prefix)
@@ -15,7 +16,8 @@ endfunction()
 
 run("cmake --install" ${CMAKE_COMMAND} --install ${BUILD} --prefix ${prefix})
 foreach(f include/poise.h lib/libpoise.so lib/libpoise.so.0 lib/pkgconfig/poise.pc
-          lib/cmake/Poise/PoiseConfig.cmake lib/cmake/Poise/PoiseConfigVersion.cmake)
+          lib/cmake/Poise/PoiseConfig.cmake lib/cmake/Poise/PoiseConfigVersion.cmake
+          libexec/poise/poise-import-worker)
   if(NOT EXISTS ${prefix}/${f})
     message(FATAL_ERROR "not installed: ${f}")
   endif()
@@ -62,5 +64,13 @@ run("cc with pkg-config flags" ${CC} -std=c99 -pedantic -Werror ${SOURCE}/main.c
 run("run consumer (pkg-config)" ${CMAKE_COMMAND} -E env LD_LIBRARY_PATH=${prefix}/lib ${OUT}/consumer_pc ${CLIP})
 if(NOT last_out MATCHES "20 links")
   message(FATAL_ERROR "pkg-config consumer printed: ${last_out}")
+endif()
+# The worker the library found is the installed one: without it the load is UNAVAILABLE.
+file(RENAME ${prefix}/libexec/poise/poise-import-worker ${prefix}/libexec/poise/moved-away)
+execute_process(COMMAND ${CMAKE_COMMAND} -E env LD_LIBRARY_PATH=${prefix}/lib ${OUT}/consumer_pc ${CLIP}
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+file(RENAME ${prefix}/libexec/poise/moved-away ${prefix}/libexec/poise/poise-import-worker)
+if(rc EQUAL 0 OR NOT err MATCHES "libexec/poise/poise-import-worker")
+  message(FATAL_ERROR "without its installed worker the consumer gave ${rc}:\n${out}\n${err}")
 endif()
 message(STATUS "installed to ${prefix}; find_package and pkg-config consumers both run")
