@@ -19,3 +19,9 @@ if(POISE_DMUMPS_INCLUDE)
   target_link_libraries(poise_mumps_timer PRIVATE ${CMAKE_DL_LIBS})
   set_target_properties(poise_mumps_timer PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 endif()
+
+# Benchmark (not a test): poise_clip_load in a child process against in-process, C API only
+# (docs/benchmarks.md, "Import in a child process").
+add_executable(poise_import_isolation_bench bench/import_isolation_bench.cpp)
+target_link_libraries(poise_import_isolation_bench PRIVATE poise_shared)
+set_target_properties(poise_import_isolation_bench PROPERTIES BUILD_RPATH "${CMAKE_BINARY_DIR}/lib")

@@ -33,6 +33,22 @@ run(0 info ${CLIP})
 expect_in("${out}" "detected bone map: cmu_motionbuilder")
 expect_in("${out}" "upper_arm_l")
 
+# --import-in-process, before the command or among its options: the same info as the
+# default (the file read by poise-import-worker); a worker that crashes fails that file only.
+set(child_out "${out}")
+run(0 --import-in-process info ${CLIP})
+if(NOT out STREQUAL child_out)
+  message(FATAL_ERROR "info differs in process:\n${out}\nin the child process:\n${child_out}")
+endif()
+run(0 info ${CLIP} --import-in-process)
+execute_process(COMMAND ${CMAKE_COMMAND} -E env POISE_IMPORT_WORKER_FAULT=segv ${POISE} info ${CLIP}
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 1)
+  message(FATAL_ERROR "a crashing worker: exit ${rc}, expected 1\n${out}\n${err}")
+endif()
+expect_in("${err}" "POISE_ERROR_IMPORT_FAILED")
+expect_in("${err}" "Poise's process was not affected")
+
 # retarget -o: a .glb that poise reads back with the same map.
 run(0 retarget ${CLIP} -o ${OUT}/jump.glb)
 expect_in("${out}" "glTF: ${OUT}/jump.glb")
