@@ -195,7 +195,7 @@ Child spawnWorker(const std::string& exe, const std::vector<std::string>& args) 
   return c;
 }
 
-void pause(int& micros) {
+void nap(int& micros) {
   const timespec ts{0, micros * 1000L};
   ::nanosleep(&ts, nullptr);
   micros = std::min(micros * 2, 10000);
@@ -204,7 +204,7 @@ void pause(int& micros) {
 // Waits for the child until `deadline`, then kills it. The wait status, or -1 when it is not
 // ours to know: the host set SIGCHLD to SIG_IGN (children reap themselves) or another thread
 // of the host reaped it.
-int reap(Child& c, Clock::time_point deadline, bool* killed = nullptr) {
+int reap(Child& c, Clock::time_point deadline) {
   int micros = 100;
   for (;;) {
     int status = 0;
@@ -213,11 +213,10 @@ int reap(Child& c, Clock::time_point deadline, bool* killed = nullptr) {
     if (r < 0 && errno == EINTR) continue;
     if (r < 0) return -1;
     if (Clock::now() >= deadline) break;
-    pause(micros);
+    nap(micros);
   }
   // Still unreaped (waitpid said 0), so the pid is still this child's.
   ::kill(c.pid, SIGKILL);
-  if (killed) *killed = true;
   for (;;) {
     int status = 0;
     const pid_t r = ::waitpid(c.pid, &status, 0);
