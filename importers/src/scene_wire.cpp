@@ -2,6 +2,7 @@
 // strings and arrays as a u64 count then the items, fields in declaration order.
 #include "scene_wire.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstring>
 #include <type_traits>
@@ -31,11 +32,14 @@ uint64_t digest(std::string_view bytes) {
   return (h ^ bytes.size()) * 0x100000001b3ull;
 }
 
+// Writes a message in place: the header's room first, the payload after it, then the header
+// filled in. The buffer grows by doubling and each value is stored straight into it (a
+// scene is some hundred thousand small values).
 class Writer {
  public:
-  std::string out;
+  Writer() : buf_(kWireHeaderSize + 4096, '\0'), pos_(kWireHeaderSize) {}
 
-  void u8(uint8_t v) { out.push_back(static_cast<char>(v)); }
+  void u8(uint8_t v) { le(v, 1); }
   void u16(uint16_t v) { le(v, 2); }
   void u32(uint32_t v) { le(v, 4); }
   void u64(uint64_t v) { le(v, 8); }
@@ -50,17 +54,42 @@ class Writer {
     std::memcpy(&b, &v, 8);
     u64(b);
   }
+  void bytes(const void* data, size_t n) {
+    if (n) std::memcpy(room(n), data, n);
+  }
   void str(const std::string& s) {
     u64(s.size());
-    out.append(s);
+    bytes(s.data(), s.size());
+  }
+
+  std::string finish(uint32_t kind) {
+    const std::string_view payload(buf_.data() + kWireHeaderSize, pos_ - kWireHeaderSize);
+    const uint64_t size = payload.size(), sum = digest(payload);
+    const size_t end = pos_;
+    pos_ = 0;
+    bytes(kMagic, sizeof kMagic);
+    u32(kVersion);
+    u32(kind);
+    u64(size);
+    u64(sum);
+    buf_.resize(end);
+    return std::move(buf_);
   }
 
  private:
-  void le(uint64_t v, int n) {
-    char b[8];
-    for (int k = 0; k < n; ++k) b[k] = static_cast<char>(v >> (8 * k));
-    out.append(b, n);
+  char* room(size_t n) {
+    if (buf_.size() - pos_ < n) buf_.resize(std::max(2 * buf_.size(), pos_ + n));
+    char* p = &buf_[pos_];
+    pos_ += n;
+    return p;
   }
+  void le(uint64_t v, int n) {
+    char* p = room(static_cast<size_t>(n));
+    for (int k = 0; k < n; ++k) p[k] = static_cast<char>(v >> (8 * k));
+  }
+
+  std::string buf_;
+  size_t pos_;
 };
 
 class Reader {
@@ -223,21 +252,10 @@ void putScene(Writer& w, const SourceScene& s) {
   putAll(w, s.textures, [&](const SourceTexture& t) {
     w.str(t.mime_type);
     w.u64(t.bytes.size());
-    w.out.append(reinterpret_cast<const char*>(t.bytes.data()), t.bytes.size());
+    w.bytes(t.bytes.data(), t.bytes.size());
   });
   w.f64(s.declared_unit);
   w.str(s.declared_unit_name);
-}
-
-std::string message(uint32_t kind, const std::string& payload) {
-  Writer w;
-  w.out.append(kMagic, sizeof kMagic);
-  w.u32(kVersion);
-  w.u32(kind);
-  w.u64(payload.size());
-  w.u64(digest(payload));
-  w.out += payload;
-  return std::move(w.out);
 }
 
 // ---- reading -------------------------------------------------------------------------
@@ -422,14 +440,14 @@ void checkIndices(const SourceScene& s, Reader& r) {
 std::string encodeScene(const SourceScene& scene) {
   Writer w;
   putScene(w, scene);
-  return message(kKindScene, w.out);
+  return w.finish(kKindScene);
 }
 
 std::string encodeError(ErrorCode code, const std::string& text) {
   Writer w;
   w.u32(static_cast<uint32_t>(code));
   w.str(text.size() > kMaxMessage ? text.substr(0, kMaxMessage) : text);
-  return message(kKindError, w.out);
+  return w.finish(kKindError);
 }
 
 uint64_t wireMessageSize(std::string_view header) {
