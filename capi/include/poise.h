@@ -132,7 +132,7 @@ typedef void (*poise_log_fn)(void* user_data, int32_t level, const char* message
  *   looked for beside libpoise.so, then in ../libexec/poise/ from it (where `cmake --install`
  *   puts it; POISE_IMPORT_WORKER, a path, overrides both); when it cannot be found or started
  *   the call returns POISE_ERROR_UNAVAILABLE naming where it looked. Cost: a process start
- *   and the scene copied through a socket per load, measured at 15-35 ms more CPU time per
+ *   and the scene copied through a socket per load, measured at 18-38 ms more CPU time per
  *   file (docs/benchmarks.md). Results are identical to IN_PROCESS.
  * IN_PROCESS: the reader runs inside the calling process (the only way before this field):
  *   no process start, but a crash in the reader takes the host process with it. */
