@@ -14,6 +14,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <ostream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -117,6 +118,8 @@ struct Fault {
   const char* name;
   const char* expected;  // in the message
 };
+
+void PrintTo(const Fault& f, std::ostream* os) { *os << f.name; }  // the test's name in ctest
 
 class WorkerFault : public ::testing::TestWithParam<Fault> {};
 
