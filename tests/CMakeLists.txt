@@ -73,10 +73,10 @@ if(POISE_VALGRIND AND NOT POISE_SANITIZE)
     COMMAND ${POISE_VALGRIND} --error-exitcode=1 --leak-check=full
             --errors-for-leak-kinds=definite,indirect,possible --show-leak-kinds=definite,indirect,possible
             --suppressions=${CMAKE_CURRENT_SOURCE_DIR}/capi/valgrind.supp --num-callers=40
-            $<TARGET_FILE:poise_capi_conformance>)
+            $<TARGET_FILE:poise_capi_conformance> --memcheck)
   # One BLAS thread: valgrind serializes threads anyway, and the run stays reproducible.
   set_tests_properties(capi.conformance_valgrind PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1"
-                       TIMEOUT 2700 LABELS valgrind)
+                       TIMEOUT 1200 LABELS valgrind)
 elseif(NOT POISE_SANITIZE)
   message(WARNING "valgrind not found (tools/setup.sh installs it): capi.conformance_valgrind not registered")
 endif()

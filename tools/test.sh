@@ -8,10 +8,7 @@ bash "$root/tools/build.sh"
 cd "$root/build"
 # Two tests run at once on two cores: OpenBLAS's own threads would only spin against them.
 export OPENBLAS_NUM_THREADS="${OPENBLAS_NUM_THREADS:-1}"
-# The valgrind run of the conformance test (label valgrind) is left out here: after the import
-# and export checks joined it, it took over 16 minutes of CPU (more than the rest of the suite
-# together). Run it with `cd build && ctest -L valgrind`.
-ctest --output-on-failure -j2 --timeout 600 -LE valgrind
+ctest --output-on-failure -j2 --timeout 600
 
 [ "${POISE_SKIP_SANITIZERS:-0}" = 1 ] && exit 0
 bash "$root/tools/sanitize.sh"

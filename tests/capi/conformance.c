@@ -1749,8 +1749,26 @@ static void test_edit_and_transition(poise_context* ctx) {
   CHECK_STATUS(poise_clip_destroy(clip), POISE_OK);
 }
 
-int main(void) {
+/* The bad files again, read inside this process: assimp and the guards under memcheck too
+ * (the default reads in a child process, which valgrind does not follow). */
+static void test_bad_files_in_process(void) {
+  poise_context_def def;
+  poise_context* local = NULL;
+  poise_context_def_default(&def);
+  def.import_isolation = POISE_IMPORT_IN_PROCESS;
+  CHECK_STATUS(poise_context_create(&def, &local), POISE_OK);
+  if (!local) return;
+  test_bad_files(local);
+  CHECK_STATUS(poise_context_destroy(local), POISE_OK);
+}
+
+/* `--memcheck` (the valgrind run, tests/CMakeLists.txt) leaves out the three groups whose time
+ * is repeated solves and ragdoll playbacks, each of which costs minutes under memcheck: the
+ * progress contract, the ragdoll validation and the edits and transitions. They run in the
+ * normal and the sanitizer builds. */
+int main(int argc, char** argv) {
   poise_context* ctx = NULL;
+  const int memcheck = argc > 1 && strcmp(argv[1], "--memcheck") == 0;
   test_versions();
   test_abi_layout();
   test_context();
@@ -1760,16 +1778,17 @@ int main(void) {
   test_scene(ctx);
   test_bone_maps_and_export(ctx);
   test_bad_files(ctx);
+  test_bad_files_in_process();
   test_cleanup(ctx);
-  test_progress_contract(ctx);
+  if (!memcheck) test_progress_contract(ctx);
   test_error_messages(ctx);
   test_clip_load_more(ctx);
   test_clip_queries_refuse_bad_arguments(ctx);
   test_cleanup_options_refused(ctx);
   test_result_calls(ctx);
-  test_validation(ctx);
+  if (!memcheck) test_validation(ctx);
   test_writers_never_replace_inputs(ctx);
-  test_edit_and_transition(ctx);
+  if (!memcheck) test_edit_and_transition(ctx);
   CHECK_STATUS(poise_context_destroy(ctx), POISE_OK);
   test_context_owns_clips();
   test_context_more();
