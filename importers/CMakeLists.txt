@@ -2,6 +2,7 @@
 # glTF out (our own writer).
 add_library(poise_importers STATIC
   src/assimp_import.cpp
+  src/bvh_guard.cpp
   src/gltf_channels.cpp
   src/gltf_guard.cpp
   src/json_value.cpp

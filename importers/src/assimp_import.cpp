@@ -17,6 +17,7 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "bvh_guard.hpp"
 #include "gltf_channels.hpp"
 #include "gltf_guard.hpp"
 #include "poise/error.hpp"
@@ -360,6 +361,21 @@ std::string readBytes(const std::string& path) {
   return out;
 }
 
+// The guard for the reader assimp will pick: by extension, or, for an extension none of the
+// kept readers claims, by the signatures they look for in the first 200 bytes (lower-cased,
+// NULs dropped) in assimp's registry order: BVH, COLLADA, glTF.
+void guard(const std::string& format, const std::string& bytes) {
+  if (format == "gltf") return guardGltf(bytes);
+  if (format == "bvh") return guardBvh(bytes);
+  if (format == "collada" || format == "zae" || format == "xml") return;
+  std::string head;
+  for (size_t i = 0; i < bytes.size() && i < 200; ++i)
+    if (bytes[i]) head += static_cast<char>(std::tolower(static_cast<unsigned char>(bytes[i])));
+  if (head.find("hierarchy") != std::string::npos) return guardBvh(bytes);
+  if (head.find("<collada") != std::string::npos) return;
+  guardGltf(bytes);
+}
+
 }  // namespace
 
 SourceScene readScene(const std::string& path) {
@@ -367,20 +383,19 @@ SourceScene readScene(const std::string& path) {
   if (path.empty() || !std::filesystem::is_regular_file(path, ec))
     throw Error(ErrorCode::FileNotFound, "cannot open '" + path + "': no such file");
   const std::string format = formatOf(extensionOf(path));
-  const std::string gltf = format == "gltf" ? readBytes(path) : std::string();
-  if (format == "gltf") {
-    try {
-      guardGltf(gltf);
-    } catch (const Error& e) {
-      throw Error(e.code(), "cannot read '" + path + "': " + e.what());
-    }
+  std::string bytes = readBytes(path);
+  try {
+    guard(format, bytes);
+  } catch (const Error& e) {
+    throw Error(e.code(), "cannot read '" + path + "': " + e.what());
   }
+  if (format != "gltf") std::string().swap(bytes);  // only glTF's interpolation reads them again
   Assimp::Importer importer;
   configure(importer);
   const aiScene* scene = importer.ReadFile(path, kFlags);
   if (!scene)
     throw Error(ErrorCode::ImportFailed, "cannot read '" + path + "': " + readError(importer));
-  SourceScene out = fromScene(scene, format, gltf);
+  SourceScene out = fromScene(scene, format, bytes);
   out.source_path = path;
   return out;
 }
@@ -388,7 +403,11 @@ SourceScene readScene(const std::string& path) {
 SourceScene readSceneFromMemory(const void* data, size_t size, const std::string& hint) {
   if (!data || size == 0) throw Error(ErrorCode::InvalidArgument, "empty buffer");
   const std::string format = formatOf(hint);
-  if (format == "gltf") guardGltf(std::string(static_cast<const char*>(data), size));
+  try {
+    guard(format, std::string(static_cast<const char*>(data), size));
+  } catch (const Error& e) {
+    throw Error(e.code(), std::string("cannot read the buffer: ") + e.what());
+  }
   Assimp::Importer importer;
   configure(importer);
   const aiScene* scene = importer.ReadFileFromMemory(data, size, kFlags, hint.c_str());

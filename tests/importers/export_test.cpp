@@ -121,8 +121,8 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"shared", "RobotExpressive.glb", "Idle", true},
                       Case{"shared", "RobotExpressive.glb", "Walking", true},
                       Case{"shared", "RobotExpressive.glb", "Running", true},
-                      Case{"models", "BVH/01_01.bvh"}, Case{"models", "BVH/01_03.bvh"},
-                      Case{"models", "BVH/Boxing_Toes.bvh"}),
+                      // BVH/Boxing_Toes.bvh is refused: one motion line more than its Frames:.
+                      Case{"models", "BVH/01_01.bvh"}, Case{"models", "BVH/01_03.bvh"}),
     [](const ::testing::TestParamInfo<Case>& info) {
       std::string n = std::string(info.param.file) + "_" + info.param.animation;
       for (char& ch : n)

@@ -73,7 +73,8 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"shared", "RobotExpressive.glb", "blender_lr", "Running", 20.0, 3.0, 5.0},
                       Case{"models", "BVH/01_01.bvh", "cmu_motionbuilder"},
                       Case{"models", "BVH/01_03.bvh", "cmu_motionbuilder"},
-                      Case{"models", "BVH/Boxing_Toes.bvh", "topology"},
+                      // BVH/Boxing_Toes.bvh is refused (one motion line more than its Frames:);
+                      // HostileInput.AssimpsBoxingToesHasOneLineMoreThanItsFrames maps it mended.
                       // Refused: a spider, two bone chains, a branching chain, no skeleton at all.
                       Case{"models", "FBX/spider.fbx", nullptr},
                       Case{"models", "FBX/animation_with_skeleton.fbx", nullptr},
