@@ -3,6 +3,7 @@
 add_library(poise_importers STATIC
   src/assimp_import.cpp
   src/bvh_guard.cpp
+  src/fbx_guard.cpp
   src/gltf_channels.cpp
   src/gltf_guard.cpp
   src/json_value.cpp

@@ -18,6 +18,7 @@
 #include <unordered_map>
 
 #include "bvh_guard.hpp"
+#include "fbx_guard.hpp"
 #include "gltf_channels.hpp"
 #include "gltf_guard.hpp"
 #include "poise/error.hpp"
@@ -363,16 +364,18 @@ std::string readBytes(const std::string& path) {
 
 // The guard for the reader assimp will pick: by extension, or, for an extension none of the
 // kept readers claims, by the signatures they look for in the first 200 bytes (lower-cased,
-// NULs dropped) in assimp's registry order: BVH, COLLADA, glTF.
+// NULs dropped) in assimp's registry order: BVH, COLLADA, FBX, glTF.
 void guard(const std::string& format, const std::string& bytes) {
   if (format == "gltf") return guardGltf(bytes);
   if (format == "bvh") return guardBvh(bytes);
+  if (format == "fbx") return guardFbx(bytes);
   if (format == "collada" || format == "zae" || format == "xml") return;
   std::string head;
   for (size_t i = 0; i < bytes.size() && i < 200; ++i)
     if (bytes[i]) head += static_cast<char>(std::tolower(static_cast<unsigned char>(bytes[i])));
   if (head.find("hierarchy") != std::string::npos) return guardBvh(bytes);
   if (head.find("<collada") != std::string::npos) return;
+  if (head.find("fbx") != std::string::npos || head.find(" \n\r\n ") != std::string::npos) return guardFbx(bytes);
   guardGltf(bytes);
 }
 
