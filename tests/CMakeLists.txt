@@ -22,6 +22,7 @@ add_executable(poise_tests
   importers/formats_test.cpp
   importers/export_test.cpp
   importers/bad_input_test.cpp
+  importers/hostile_input_test.cpp
   importers/interpolation_test.cpp
 )
 target_include_directories(poise_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/sdk/src)
