@@ -2,10 +2,16 @@
 // detect a bone map, sample, retarget and write a .glb in memory. The first byte picks the
 // format hint, so one corpus exercises every reader. Only poise::Error may come out; any
 // crash, sanitizer report or other exception is a finding. Run by tools/fuzz.sh, not in CI.
+// BVH and binary FBX inputs are mostly mutated by structure (mutators.cpp), the rest by
+// libFuzzer's byte mutations.
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <exception>
+#include <random>
 #include <string>
+
+#include "mutators.hpp"
 
 #include "poise/error.hpp"
 #include "poise/importers/bone_map.hpp"
@@ -31,4 +37,20 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     // the documented way to refuse input
   }
   return 0;
+}
+
+extern "C" size_t LLVMFuzzerMutate(uint8_t* data, size_t size, size_t max_size);
+
+// The first byte stays the format selector: 0 bvh, 1 fbx (mod 5).
+extern "C" size_t LLVMFuzzerCustomMutator(uint8_t* data, size_t size, size_t max_size, unsigned seed) {
+  std::minstd_rand rng(seed);
+  if (size >= 2 && rng() % 4 != 0 && data[0] % 5 <= 1) {
+    const std::string body(reinterpret_cast<const char*>(data) + 1, size - 1);
+    const std::string out = data[0] % 5 == 0 ? poise::fuzz::mutateBvh(body, rng) : poise::fuzz::mutateFbx(body, rng);
+    if (!out.empty() && out.size() + 1 <= max_size) {
+      std::memcpy(data + 1, out.data(), out.size());
+      return out.size() + 1;
+    }
+  }
+  return LLVMFuzzerMutate(data, size, max_size);
 }
