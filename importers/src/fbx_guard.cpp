@@ -169,9 +169,45 @@ class Binary {
   std::vector<std::string_view> path_;
 };
 
+bool base64Char(char c) {
+  return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '+' || c == '/';
+}
+
+// The values of a `Content:` key from `i` on (an embedded texture, base64 in quoted strings),
+// up to the next key or brace. assimp 5.2 frees the decoded buffer twice when a string's
+// decoded size is not the one it computed from the length, and reads before a string's start
+// when a value is not quoted; so each must be whole base64: 4n characters, at most two '='
+// at the end. Returns where the values end.
+size_t content(const std::string& b, size_t i, size_t& line) {
+  for (;;) {
+    while (i < b.size() && (b[i] == ',' || b[i] == ' ' || b[i] == '\t' || b[i] == '\r' || b[i] == '\n')) line += b[i++] == '\n';
+    if (i >= b.size() || b[i] == '{' || b[i] == '}' || b[i] == ';') return i;
+    if (b[i] != '"') {
+      size_t k = i;
+      while (k < b.size() && !std::strchr(" \t\r\n,{}\":;", b[k])) ++k;
+      if (k < b.size() && b[k] == ':') return i;  // the next key
+      refuse("line " + std::to_string(line), "embedded Content holds '" + printable(std::string_view(b).substr(i, k - i)) +
+                                                 "', not a quoted base64 string");
+    }
+    const size_t open = i++;
+    while (i < b.size() && b[i] != '"') line += b[i++] == '\n';
+    const std::string_view text(b.data() + open + 1, i - open - 1);
+    const std::string where = "line " + std::to_string(line);
+    if (text.empty() || text.size() % 4 != 0)
+      refuse(where, "embedded Content of " + std::to_string(text.size()) + " characters, not whole base64 (4n characters)");
+    const size_t pad = text[text.size() - 1] != '=' ? 0 : text[text.size() - 2] != '=' ? 1 : 2;
+    for (size_t k = 0; k + pad < text.size(); ++k)
+      if (!base64Char(text[k]))
+        refuse(where, "embedded Content has '" + printable(text.substr(k, 1)) + "' at character " + std::to_string(k + 1) +
+                          ", not base64 (A-Z a-z 0-9 + /, at most two '=' at the end)");
+    if (i < b.size()) ++i;  // the closing quote
+  }
+}
+
 // ASCII FBX is a brace-nested text that assimp tokenizes whole before parsing: a size cap,
-// balanced braces at most kFbxMaxDepth deep (strings and ; comments skipped) and `*N` array
-// counts no larger than the file could hold (each element takes at least one byte).
+// balanced braces at most kFbxMaxDepth deep (strings and ; comments skipped), `*N` array
+// counts no larger than the file could hold (each element takes at least one byte) and
+// embedded Content in base64.
 void ascii(const std::string& b) {
   if (b.size() > kFbxMaxAsciiBytes)
     refuse("the file", "an ASCII FBX of " + mib(b.size()) + ", more than " + mib(kFbxMaxAsciiBytes));
@@ -190,6 +226,8 @@ void ascii(const std::string& b) {
       if (++depth > kFbxMaxDepth) refuse(at(), "braces nested more than " + std::to_string(kFbxMaxDepth) + " deep");
     } else if (c == '}') {
       if (--depth < 0) refuse(at(), "a '}' without its '{'");
+    } else if (c == 'C' && b.compare(i, 8, "Content:") == 0 && (i == 0 || std::strchr(" \t\r\n{},", b[i - 1]))) {
+      i = content(b, i + 8, line) - 1;
     } else if (c == '*' && i + 1 < b.size() && b[i + 1] >= '0' && b[i + 1] <= '9') {
       uint64_t n = 0;
       size_t k = i + 1;

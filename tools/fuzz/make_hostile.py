@@ -329,6 +329,18 @@ case("fbx_ascii_unclosed.fbx", ASCII + "Objects: {\n Model: 1, \"Model::a\", \"N
 case("fbx_ascii_braces_in_strings.fbx", ASCII + "; }}}\nObjects: {\n Model: 1, \"Model::}}\", \"Null\" {\n }\n", "fbx",
      "the file ends inside 1 open '{'")
 
+# Found by tools/fuzz.sh (minimized): assimp frees an embedded texture's buffer twice when
+# its base64 decodes to another size than it computed (an invalid character, or padding that
+# does not fit the length); an unquoted value makes it read before the string.
+VIDEO = (ASCII + "Objects:  {\n\tVideo: 1, \"Video::tex\", \"Clip\" {\n\t\tContent: ,\n %s\n\t}\n"
+         "\tTexture: 2, \"Texture::tex\", \"\" {\n\t}\n}\nConnections:  {\n\tC: \"OO\",1,2\n}\n")
+case("fbx_ascii_content_control.fbx", VIDEO % '"AAAAAAAA"', "fbx", "-", "OK")
+case("fbx_ascii_content_not_base64.fbx", VIDEO % '"AAAA&AAA"', "fbx",
+     "line 9: embedded Content has '&' at character 5, not base64")
+case("fbx_ascii_content_bad_padding.fbx", VIDEO % '"AAAA=="', "fbx", "embedded Content of 6 characters, not whole base64")
+case("fbx_ascii_content_padding_inside.fbx", VIDEO % '"AA=AAAAA"', "fbx", "has '=' at character 3")
+case("fbx_ascii_content_unquoted.fbx", VIDEO % '"AAAAAAAA", 5', "fbx", "embedded Content holds '5', not a quoted base64 string")
+
 # --- Written --------------------------------------------------------------------------------
 
 
