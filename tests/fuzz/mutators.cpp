@@ -334,8 +334,8 @@ void walkRecords(const std::string& b, size_t at, size_t limit, bool wide, int d
     for (size_t k = 0; k < 3; ++k) out.push_back({at + k * w, w, Field::Header});
     out.push_back({at + 3 * w, 1, Field::NameLength});
     size_t p = at + header + static_cast<uint8_t>(b[at + 3 * w]);
+    if (p > end || length > end - p) return;
     const size_t props_end = p + length;
-    if (props_end > end) return;
     for (uint64_t i = 0; i < count && p < props_end; ++i) {
       const char t = b[p];
       out.push_back({p, 1, Field::Type});
