@@ -146,7 +146,7 @@ TEST(HostileCorpus, EveryFileGetsItsError) {
   std::set<std::string> seen;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     const std::string name = entry.path().filename().string();
-    if (name == "expected.txt" || name == "README.md") continue;
+    if (name == "expected.txt" || name == "README.md" || name == ".gitattributes") continue;
     seen.insert(name);
     EXPECT_TRUE(expected.count(name)) << name << " is in tests/data/hostile but not in its expected.txt";
   }
