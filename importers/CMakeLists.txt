@@ -20,4 +20,6 @@ add_library(poise_importers STATIC
   src/rig_gltf.cpp
 )
 target_include_directories(poise_importers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(poise_importers PUBLIC poise_sdk PRIVATE assimp::assimp)
+# zlib: the FBX guard reads compressed skin-cluster indices (assimp links it too).
+find_package(ZLIB REQUIRED)
+target_link_libraries(poise_importers PUBLIC poise_sdk PRIVATE assimp::assimp ZLIB::ZLIB)

@@ -1,7 +1,11 @@
 #include "fbx_guard.hpp"
 
+#include <zlib.h>
+
+#include <algorithm>
 #include <cstring>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "poise/error.hpp"
@@ -49,6 +53,7 @@ class Binary {
       if (word(at) == 0) break;  // the footer follows
       at = record(at, b_.size(), 1);
     }
+    clusters();
   }
 
  private:
@@ -96,9 +101,14 @@ class Binary {
       refuse(where(at), std::to_string(count) + " properties cannot fit in " + std::to_string(length) + " bytes");
     uint64_t p = props;
     const uint64_t props_end = props + length;
-    for (uint64_t i = 0; i < count; ++i) p = property(p, props_end, i + 1 == count);
+    uint64_t first[3] = {};
+    for (uint64_t i = 0; i < count; ++i) {
+      if (i < 3) first[i] = p;
+      p = property(p, props_end, i + 1 == count);
+    }
     if (p != props_end)
       refuse(where(at), "the properties take " + std::to_string(p - props) + " bytes, the header says " + std::to_string(length));
+    note(depth, name, first, count);
     if (props_end < end) {
       if (end - props_end < header_)
         refuse(where(props_end), "no room for the null record that closes the nested list");
@@ -161,6 +171,103 @@ class Binary {
     }
     return p;
   }
+
+  // Skin clusters, for clusters(): the Geometry and Deformer objects by id, with their
+  // Vertices count and Indexes property, and the object-object connections.
+  struct Object {
+    std::string_view kind, cls;
+    uint64_t vertices = 0, indexes = 0;  // Indexes: the property's offset, 0 for none
+  };
+
+  char type(uint64_t at) const { return at ? b_[at] : '\0'; }
+  int64_t idAt(uint64_t at) const {
+    int64_t v;
+    std::memcpy(&v, b_.data() + at + 1, 8);
+    return v;
+  }
+  std::string_view stringAt(uint64_t at) const { return std::string_view(b_.data() + at + 5, u32(at + 1)); }
+
+  void note(int depth, std::string_view name, const uint64_t (&first)[3], uint64_t count) {
+    if (depth == 2 && path_[0] == "Objects") {
+      current_ = nullptr;
+      if ((name == "Geometry" || name == "Deformer") && count >= 3 && type(first[0]) == 'L' && type(first[2]) == 'S') {
+        current_ = &objects_[idAt(first[0])];
+        *current_ = Object{name, stringAt(first[2])};
+      }
+    } else if (depth == 2 && path_[0] == "Connections" && name == "C" && count >= 3 && type(first[0]) == 'S' &&
+               stringAt(first[0]) == "OO" && type(first[1]) == 'L' && type(first[2]) == 'L') {
+      parents_.emplace(idAt(first[1]), idAt(first[2]));
+    } else if (depth == 3 && current_ && path_[0] == "Objects" && count >= 1) {
+      if (current_->kind == "Geometry" && name == "Vertices" && (type(first[0]) == 'd' || type(first[0]) == 'f'))
+        current_->vertices = u32(first[0] + 1);
+      if (current_->kind == "Deformer" && name == "Indexes" && type(first[0]) == 'i') current_->indexes = first[0];
+    }
+  }
+
+  // assimp 5.2 asserts (and aborts the process) when a skin cluster names a vertex its
+  // geometry does not have, so every Indexes value of a Cluster connected to a Skin connected
+  // to a Mesh must be below that mesh's vertex count (Vertices / 3).
+  void clusters() const {
+    for (const auto& [id, cluster] : objects_) {
+      if (cluster.kind != "Deformer" || cluster.cls != "Cluster" || !cluster.indexes) continue;
+      for (auto [s, s_end] = parents_.equal_range(id); s != s_end; ++s) {
+        const auto skin = objects_.find(s->second);
+        if (skin == objects_.end() || skin->second.kind != "Deformer" || skin->second.cls != "Skin") continue;
+        for (auto [g, g_end] = parents_.equal_range(s->second); g != g_end; ++g) {
+          const auto mesh = objects_.find(g->second);
+          if (mesh == objects_.end() || mesh->second.kind != "Geometry" || mesh->second.cls != "Mesh") continue;
+          const uint64_t bound = mesh->second.vertices / 3;
+          const int64_t worst = largestIndex(cluster.indexes);
+          if (worst >= 0 && static_cast<uint64_t>(worst) >= bound)
+            refuse("byte " + std::to_string(cluster.indexes) + " (Objects/Deformer/Indexes)",
+                   "skin cluster " + std::to_string(id) + " names vertex " + std::to_string(worst) + ", and geometry " +
+                       std::to_string(g->second) + " has " + std::to_string(bound));
+        }
+      }
+    }
+  }
+
+  // The largest value of an 'i' array (raw or zlib; what a broken stream leaves unwritten
+  // assimp reads as 0), or -1 for none.
+  int64_t largestIndex(uint64_t at) const {
+    const uint32_t n = u32(at + 1), encoding = u32(at + 5), stored = u32(at + 9);
+    const unsigned char* data = reinterpret_cast<const unsigned char*>(b_.data()) + at + 13;
+    int64_t worst = -1;
+    uint64_t seen = 0;
+    auto take = [&](const unsigned char* p, size_t bytes) {
+      for (size_t k = 0; k + 4 <= bytes && seen < n; k += 4, ++seen) {
+        int32_t v;
+        std::memcpy(&v, p + k, 4);
+        worst = std::max<int64_t>(worst, v);
+      }
+    };
+    if (encoding == 0) {
+      take(data, stored);
+    } else {
+      z_stream z{};
+      if (inflateInit(&z) != Z_OK) return worst;
+      z.next_in = const_cast<unsigned char*>(data);
+      z.avail_in = stored;
+      unsigned char out[1 << 16];
+      size_t carry = 0;
+      for (int r = Z_OK; r == Z_OK && seen < n;) {
+        z.next_out = out + carry;
+        z.avail_out = static_cast<uInt>(sizeof out - carry);
+        r = inflate(&z, Z_NO_FLUSH);
+        const size_t have = sizeof out - z.avail_out;
+        if (have == carry) break;
+        take(out, have - have % 4);
+        carry = have % 4;
+        std::memmove(out, out + have - carry, carry);
+      }
+      inflateEnd(&z);
+    }
+    return seen < n ? std::max<int64_t>(worst, 0) : worst;
+  }
+
+  std::unordered_map<int64_t, Object> objects_;
+  std::unordered_multimap<int64_t, int64_t> parents_;  // child id, parent id
+  Object* current_ = nullptr;
 
   const std::string& b_;
   bool wide_ = false;

@@ -316,6 +316,34 @@ case("fbx7500_property_list_huge.fbx", patch(data, geo.children[0].at + 16, "<Q"
 data = fbx(recs, 7500)
 case("fbx7500_as_7400.fbx", patch(data, 23, "<I", 7400), "fbx", "a null record before the end of a list")
 
+# Found by tools/fuzz.sh (minimized): a skin cluster naming a vertex its mesh does not have
+# makes assimp's converter fail an ai_assert and abort the process.
+
+
+def skinned(indexes, encoding=None):
+    """The triangle skinned to one bone: Cluster -> Skin -> Geometry, bone Model -> Cluster."""
+    recs, geo, model = scene()
+    identity = array("d", [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1])
+    recs[1].children += [
+        Rec("Deformer", [L(300), S("Skin\0\x01Deformer"), S("Skin")], [Rec("Version", [I(101)])]),
+        Rec("Deformer", [L(400), S("Bone\0\x01SubDeformer"), S("Cluster")], [
+            Rec("Version", [I(100)]),
+            Rec("Indexes", [array("i", indexes, encoding=encoding)]),
+            Rec("Weights", [array("d", [1.0] * len(indexes), encoding=encoding)]),
+            Rec("Transform", [identity]), Rec("TransformLink", [identity])]),
+        Rec("Model", [L(500), S("Bone\0\x01Model"), S("LimbNode")], [Rec("Version", [I(232)])]),
+    ]
+    recs[2].children += [Rec("C", [S("OO"), L(300), L(100)]), Rec("C", [S("OO"), L(400), L(300)]),
+                         Rec("C", [S("OO"), L(500), L(400)]), Rec("C", [S("OO"), L(500), L(0)])]
+    return bytes(fbx(recs))
+
+
+case("fbx_skin_control.fbx", skinned([0, 1, 2]), "fbx", "-", "OK")
+case("fbx_skin_index_past_mesh.fbx", skinned([0, 1, 3]), "fbx",
+     "(Objects/Deformer/Indexes): skin cluster 400 names vertex 3, and geometry 100 has 3")
+case("fbx_skin_index_past_mesh_zlib.fbx", skinned([0, 1, 1073741878], encoding=1), "fbx",
+     "skin cluster 400 names vertex 1073741878, and geometry 100 has 3")
+
 # --- FBX ASCII ------------------------------------------------------------------------------
 ASCII = "; FBX 7.4.0 project file\nFBXHeaderExtension:  {\n\tFBXHeaderVersion: 1003\n\tFBXVersion: 7400\n}\n"
 case("fbx_ascii_control.fbx", ASCII + "Objects: {\n}\nConnections: {\n}\n", "fbx", "-", "OK")
