@@ -3,9 +3,11 @@
 // array's check wraps, and a zlib array is allocated and inflated into as large as it claims
 // (0x7FFFFFFF floats: 20 s and 4.2 GB before the file was accepted). Its tokenizer and parser
 // recurse once per nested list or brace, and the ASCII parser reserves whatever a `*N` count
-// says. The guard walks the whole node tree of a binary file (every length, offset, property
-// and array) and scans an ASCII one's braces and counts, and refuses anything out of bounds
-// with ImportFailed naming the byte (binary) or line (ASCII) and the record.
+// says; a skin cluster naming a missing vertex, or embedded base64 of the wrong length, aborts
+// the process. The guard walks the whole node tree of a binary file (every length, offset,
+// property and array, and the skin clusters' indices) and scans an ASCII one's braces, counts
+// and embedded content, and refuses anything out of bounds with ImportFailed naming the byte
+// (binary) or line (ASCII) and the record.
 #pragma once
 #include <cstdint>
 #include <string>

@@ -3,7 +3,8 @@
 binaries, each broken in one way, and expected.txt, the manifest HostileCorpus replays
 (file, format hint, ErrorCode, a fragment of the message). Run from anywhere:
 `python3 tools/fuzz/make_hostile.py`. The files are generated, not edited by hand; the
-fuzzer's minimized findings are added here as generated cases too (see `found`)."""
+fuzzer's findings are added here too, minimized by hand into cases of our own ("Found by
+tools/fuzz.sh")."""
 import os
 import struct
 import zlib
