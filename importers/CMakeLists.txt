@@ -2,6 +2,8 @@
 # glTF out (our own writer).
 add_library(poise_importers STATIC
   src/assimp_import.cpp
+  src/bvh_guard.cpp
+  src/fbx_guard.cpp
   src/gltf_channels.cpp
   src/gltf_guard.cpp
   src/format_sniff.cpp
@@ -21,7 +23,9 @@ add_library(poise_importers STATIC
   src/isolated_import.cpp
 )
 target_include_directories(poise_importers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(poise_importers PUBLIC poise_sdk PRIVATE assimp::assimp)
+# zlib: the FBX guard reads compressed skin-cluster indices (assimp links it too).
+find_package(ZLIB REQUIRED)
+target_link_libraries(poise_importers PUBLIC poise_sdk PRIVATE assimp::assimp ZLIB::ZLIB)
 
 # Reading files in a child process (isolated_import.cpp): the worker's name and where it is
 # installed, relative to the library (so an installed tree can move) and absolute.

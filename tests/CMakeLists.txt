@@ -23,6 +23,7 @@ add_executable(poise_tests
   importers/formats_test.cpp
   importers/export_test.cpp
   importers/bad_input_test.cpp
+  importers/hostile_input_test.cpp
   importers/interpolation_test.cpp
   importers/scene_wire_test.cpp
 )
