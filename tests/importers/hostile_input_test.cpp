@@ -166,6 +166,13 @@ TEST(HostileCorpus, EveryFileGetsItsError) {
           readScene(path);
       });
       const char* how = from_memory ? "from memory" : "from its path";
+      // A buffer's hint must name a format Poise reads; a file is guarded by its signature.
+      static const std::set<std::string> kHints = {"bvh", "fbx", "glb", "gltf", "dae", "zae"};
+      if (from_memory && !kHints.count(e.hint)) {
+        EXPECT_EQ(codeName(code), "InvalidArgument") << how << ": " << message;
+        EXPECT_NE(message.find("not one Poise reads"), std::string::npos) << message;
+        continue;
+      }
       if (e.code == "OK") {
         EXPECT_EQ(message, "no poise::Error thrown") << how;
         continue;
@@ -181,11 +188,26 @@ TEST(HostileCorpus, EveryFileGetsItsError) {
 TEST(HostileInput, TheCrasherIsRefusedUnderAnyName) {
   const std::string crasher = readFile(testData("hostile/bvh_crash_172_bytes.bvh"));
   ASSERT_EQ(crasher.size(), 172u);
-  // assimp takes the BVH reader by signature for a name no reader claims, or for no name.
-  for (const char* hint : {"bvh", "BVH", "txt", "", "mocap"}) {
+  for (const char* hint : {"bvh", "BVH"}) {
     const auto [code, message] = errorOf([&] { readSceneFromMemory(crasher.data(), crasher.size(), hint); });
     EXPECT_EQ(code, ErrorCode::ImportFailed) << hint;
     EXPECT_NE(message.find("line 4: joint 'Hips0' has no OFFSET"), std::string::npos) << hint << ": " << message;
+  }
+  // A buffer's hint must be a format Poise reads: the crasher under another hint is refused
+  // before any reader sees it.
+  for (const char* hint : {"txt", "", "mocap"})
+    EXPECT_EQ(errorOf([&] { readSceneFromMemory(crasher.data(), crasher.size(), hint); }).first,
+              ErrorCode::InvalidArgument) << hint;
+  // A file that no reader claims by its name: assimp takes the BVH reader by signature, and
+  // so does the guard.
+  const std::string dir = std::string(POISE_TEST_OUT) + "/hostile_names";
+  std::filesystem::create_directories(dir);
+  for (const char* name : {"crash.txt", "crash", "crash.mocap"}) {
+    const std::string path = dir + "/" + name;
+    { std::ofstream(path, std::ios::binary) << crasher; }
+    const auto [code, message] = errorOf([&] { readScene(path); });
+    EXPECT_EQ(code, ErrorCode::ImportFailed) << name;
+    EXPECT_NE(message.find("line 4: joint 'Hips0' has no OFFSET"), std::string::npos) << name << ": " << message;
   }
 }
 
