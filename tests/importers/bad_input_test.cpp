@@ -9,22 +9,12 @@
 #include "poise/importers/gltf_export.hpp"
 #include "poise/importers/import.hpp"
 #include "poise/importers/retarget.hpp"
+#include "error_of.hpp"
 #include "test_paths.hpp"
 
 using namespace poise;
 
 namespace {
-
-// The code and message of the poise::Error f throws.
-std::pair<ErrorCode, std::string> errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return {e.code(), e.what()};
-  }
-  ADD_FAILURE() << "no poise::Error thrown";
-  return {ErrorCode::Internal, ""};
-}
 
 // The default clip with its motion cut to `frames` frames and, optionally, one value replaced.
 std::string bvhWith(int frames, const std::string& first_value = "") {

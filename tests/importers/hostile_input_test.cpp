@@ -14,20 +14,13 @@
 #include "poise/importers/bone_map.hpp"
 #include "poise/importers/import.hpp"
 #include "poise/importers/retarget.hpp"
+#include "error_of.hpp"
 #include "test_paths.hpp"
 
 using namespace poise;
 
 namespace {
 
-std::pair<ErrorCode, std::string> errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return {e.code(), e.what()};
-  }
-  return {ErrorCode::Internal, "no poise::Error thrown"};
-}
 
 // What importing `text` as `hint` from memory says; "" when it imports.
 std::string refusal(const std::string& text, const std::string& hint = "bvh") {

@@ -11,6 +11,7 @@
 
 #include "poise/error.hpp"
 #include "poise/output_file.hpp"
+#include "error_of.hpp"
 #include "test_paths.hpp"
 
 using namespace poise;
@@ -39,14 +40,7 @@ size_t filesIn(const fs::path& d) {
   return n;
 }
 
-ErrorCode codeOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.code();
-  }
-  return ErrorCode::Internal;  // nothing thrown
-}
+ErrorCode codeOf(const std::function<void()>& f) { return errorOf(f).first; }
 
 }  // namespace
 
