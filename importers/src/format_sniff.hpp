@@ -1,6 +1,8 @@
-// What a file's first bytes say it is, so that a wrong extension or format hint is refused
-// with a message instead of being handed to the wrong reader (or to whichever reader assimp
-// then guesses).
+// What a file's first bytes say it is, so that a wrong format hint is refused with a message
+// instead of being handed to the wrong reader (or to whichever reader assimp then guesses).
+// Strict on purpose: it names a format only when the file starts like one, so that a real
+// file is never refused. Which guard runs for a name no reader claims is another question,
+// answered by assimp's own looser signatures (assimp_import.cpp, guard()).
 #pragma once
 #include <string>
 #include <string_view>
