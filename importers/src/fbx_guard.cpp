@@ -246,6 +246,10 @@ class Binary {
     } else {
       z_stream z{};
       if (inflateInit(&z) != Z_OK) return worst;
+      struct End {  // the stream is ended on every way out of this block
+        z_stream& z;
+        ~End() { inflateEnd(&z); }
+      } end{z};
       z.next_in = const_cast<unsigned char*>(data);
       z.avail_in = stored;
       unsigned char out[1 << 16];
@@ -260,7 +264,6 @@ class Binary {
         carry = have % 4;
         std::memmove(out, out + have - carry, carry);
       }
-      inflateEnd(&z);
     }
     return seen < n ? std::max<int64_t>(worst, 0) : worst;
   }
