@@ -54,7 +54,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(assimp 5 REQUIRED CONFIG)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
-# Bullet's own CMake config is broken on Debian (../shared/ENVIRONMENT.md); its double-precision
+# Bullet's own CMake config is broken on Debian (it lists BulletInverseDynamics, which only
+# libbullet-extras-dev has, so linking fails); its double-precision
 # build, whose pkg-config flags carry BT_USE_DOUBLE_PRECISION (docs/ragdoll.md).
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 
