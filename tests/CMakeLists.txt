@@ -2,9 +2,11 @@ find_package(GTest REQUIRED CONFIG)
 find_package(Threads REQUIRED)
 include(GoogleTest)
 
-# Where the real motion-capture files live (../shared/data beside the checkout). Tests that
-# need them skip with a message when the folder is absent.
-get_filename_component(POISE_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
+# The example motion files (tests/data/README.md, "Example motion files"): not redistributed;
+# tests that need them skip with a message when POISE_DATA_DIR does not hold them. The
+# default is the developers' folder beside the checkout.
+set(POISE_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "folder of the example motion files")
+get_filename_component(POISE_SHARED_DATA "${POISE_DATA_DIR}" ABSOLUTE)
 
 add_executable(poise_tests
   sdk/rig_test.cpp

@@ -10,7 +10,7 @@
 # (default 1; each is single-threaded, so 2 fits this machine's 2 cores).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-data="$root/../shared/data"
+data="${POISE_DATA:-$root/../shared/data}"  # the example motion files (tests/data/README.md)
 out="$root/build/bench"
 limit="${POISE_BENCH_SECONDS:-1800}"
 jobs="${POISE_BENCH_JOBS:-1}"
