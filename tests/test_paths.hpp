@@ -16,9 +16,9 @@ inline std::string readFile(const std::string& path) {
 }
 inline std::string defaultClip() { return testData("cmu_01_01_jump.bvh"); }
 
-// ../shared/data beside the checkout: present in CI and on developer machines, absent in a
-// user's fresh clone. Tests call this and skip with the reason when it is not there.
+// The example motion files (POISE_DATA_DIR, tests/data/README.md): present in CI and on
+// developer machines, absent in a user's fresh clone. Tests call this and skip with the reason when it is not there.
 #define POISE_REQUIRE_SHARED(name, var)                                                        \
   const std::string var = std::string(POISE_SHARED_DATA) + "/" + (name);                       \
   if (!std::filesystem::exists(var))                                                           \
-    GTEST_SKIP() << "needs " << var << " (../shared/data beside the checkout); not present here"
+    GTEST_SKIP() << "needs " << var << " (an example motion file: configure with -DPOISE_DATA_DIR=DIR); not present here"

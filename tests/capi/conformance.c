@@ -635,7 +635,7 @@ static void test_scene(poise_context* ctx) {
     /* A file with several animations: listed, then chosen by name or by index. */
     const char* robot = POISE_SHARED_DATA "/RobotExpressive.glb";
     if (file_size(robot) <= 0) {
-      printf("conformance: skipping the multi-animation checks: needs %s (../shared/data)\n", robot);
+      printf("conformance: skipping the multi-animation checks: needs %s (an example motion file: POISE_DATA_DIR)\n", robot);
     } else {
       poise_import_def def;
       poise_clip_info ci;
@@ -1720,7 +1720,7 @@ static void test_edit_and_transition(poise_context* ctx) {
      * are accepted; another character is refused. */
     const char* robot = POISE_SHARED_DATA "/RobotExpressive.glb";
     if (file_size(robot) <= 0) {
-      printf("conformance: skipping the two-animation transition: needs %s (../shared/data)\n", robot);
+      printf("conformance: skipping the two-animation transition: needs %s (an example motion file: POISE_DATA_DIR)\n", robot);
     } else {
       poise_import_def idef;
       poise_clip* idle = NULL;

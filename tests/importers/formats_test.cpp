@@ -16,7 +16,7 @@ using namespace poise;
 namespace {
 
 struct Case {
-  const char* where;  // "shared" (../shared/data) or "models" (/usr/share/assimp/models)
+  const char* where;  // "shared" (the example motion files, POISE_DATA_DIR) or "models" (/usr/share/assimp/models)
   const char* file;
   const char* preset;  // expected bone map; nullptr: refused as not a humanoid
   const char* animation = "";
