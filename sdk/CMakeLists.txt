@@ -26,8 +26,13 @@ add_library(poise_sdk STATIC
   src/formulation/scaling.cpp
   src/solver/ipopt_adapter.cpp
   src/solver/cleanup.cpp
-  src/solver/edit.cpp
+  src/editing/edit_parameters.cpp
+  src/editing/time_warp.cpp
+  src/editing/bend_cycle.cpp
+  src/editing/edit_cycle.cpp
+  src/editing/transition.cpp
   src/solver/blas_kernel.cpp
+  src/solver/solve_status.cpp
 )
 target_include_directories(poise_sdk
   PUBLIC  ${CMAKE_CURRENT_SOURCE_DIR}/include

@@ -15,6 +15,7 @@
 #include "poise/error.hpp"
 #include "poise/cleanup.hpp"
 #include "poise/edit.hpp"
+#include "poise/transition.hpp"
 #include "poise/report.hpp"
 #include "poise/importers/isolated_import.hpp"
 #include "poise/importers/retarget.hpp"

@@ -138,8 +138,8 @@ poise_status registerResult(const std::shared_ptr<Result>& result, Context* ctx,
   *out = reinterpret_cast<poise_result*>(result->id);
   const CleanupResult& res = result->cleanup;
   if (res.solved()) return POISE_OK;
-  const poise_status s = res.status == "cancelled" ? POISE_ERROR_CANCELLED : POISE_ERROR_SOLVER_FAILED;
-  return fail(ctx, s, std::string(fn) + ": " + res.status + ": " + res.message);
+  const poise_status s = res.status == SolveStatus::Cancelled ? POISE_ERROR_CANCELLED : POISE_ERROR_SOLVER_FAILED;
+  return fail(ctx, s, std::string(fn) + ": " + solveStatusName(res.status) + ": " + res.message);
 }
 
 }  // namespace poise::capi
@@ -280,7 +280,7 @@ POISE_API poise_status poise_result_get_info(const poise_result* handle, poise_r
     f.orientation_rms_deg = r.deviation.orientation_rms_deg;
     f.cyclic_yaw = c.physics.offset.yaw;
     put(f.cyclic_translation, c.physics.offset.translation);
-    copyString(f.status, sizeof f.status, c.status);
+    copyString(f.status, sizeof f.status, solveStatusName(c.status));
     copyString(f.message, sizeof f.message, c.message);
     f.input_hand_of_god_torque_max_bwm = r.input_hand_of_god.torque_max_bwm;
     f.output_hand_of_god_mean_bw = r.output_hand_of_god.force_mean_bw;

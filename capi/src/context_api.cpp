@@ -2,7 +2,7 @@
 #include <cstddef>
 
 #include "capi_objects.hpp"
-#include "poise/cleanup.hpp"
+#include "poise/blas_kernel.hpp"
 
 using namespace poise::capi;
 

@@ -106,7 +106,7 @@ POISE_API poise_status poise_result_edit(const poise_result* start_handle, const
                   std::string(fn) + ": the start result is not cyclic (clean the clip with cyclic = 1 first)");
     if (!start.cleanup.solved())
       return fail(ctx, POISE_ERROR_INVALID_ARGUMENT,
-                  std::string(fn) + ": the start result is not solved (" + start.cleanup.status + ")");
+                  std::string(fn) + ": the start result is not solved (" + solveStatusName(start.cleanup.status) + ")");
     if (ctx) ctx->log(POISE_LOG_INFO, std::string(fn) + ": started");
     ProgressRelay progress(d.progress, d.progress_user_data);
     EditResult e = editCycle(start.rig, *start.edit_base, start.cleanup, start.edit_params, o, progress.callback());
@@ -305,7 +305,7 @@ POISE_API poise_status poise_result_get_increment(const poise_result* handle, in
     f.stride_m = i.params.stride_m;
     f.seconds = i.seconds;
     f.objective = i.objective;
-    copyString(f.status, sizeof f.status, i.status);
+    copyString(f.status, sizeof f.status, solveStatusName(i.status));
     if (!writeInfo(f, info, sizeof f))
       return structSizeError(call.ctx.get(), std::string(fn) + ": info", info->struct_size, sizeof f, sizeof f);
     return POISE_OK;

@@ -159,7 +159,10 @@ LoadedCleanup readCleanupReport(const std::string& path) {
   out.rig = in.rig(in.need(doc, "rig"));
 
   CleanupResult& res = out.result;
-  res.status = in.need(doc, "status").string();
+  const std::string status = in.need(doc, "status").string();
+  const std::optional<SolveStatus> known = solveStatusFromName(status);
+  if (!known) bad(path, "unknown status \"" + status + "\"");
+  res.status = *known;
   res.message = doc["message"].string();
   res.ground_shift_m = in.optional(doc["ground_shift_m"], "ground_shift_m", 0.0);
   const JsonValue& physics = in.need(doc, "physics");

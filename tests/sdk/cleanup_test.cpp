@@ -108,7 +108,7 @@ TEST(Cleanup, ShortStandingWindowSolvesAndValidates) {
   for (const SolverStep& s : res.steps)
     std::printf("rho %g: %d iterations, %.2f s, objective %.4g, compl %.2g, %s\n", s.param, s.iterations, s.seconds,
                 s.objective, s.complementarity_max, s.ipopt_status.c_str());
-  EXPECT_EQ(res.status, "solved") << res.message;
+  EXPECT_EQ(res.status, SolveStatus::Solved) << res.message;
   const ResidualReport rr = checkResiduals(r.rig, res.solution, res.physics);
   std::printf("residuals: force %.3g bw, torque %.3g bwm, gap %.3g mm, penetration %.3g mm\n", rr.force_max_bw,
               rr.torque_max_bwm, rr.joint_gap_max_mm, rr.penetration_max_mm);
@@ -179,7 +179,7 @@ TEST(Cleanup, TimeLimitIsAResultNotACrash) {
   CleanupOptions o;
   o.max_seconds = 0.3;
   const CleanupResult res = cleanup(r.rig, ref, o);
-  EXPECT_EQ(res.status, "time_limit") << res.message;
+  EXPECT_EQ(res.status, SolveStatus::TimeLimit) << res.message;
   EXPECT_FALSE(res.solved());
   ASSERT_EQ(res.solution.trajectory.frames(), 10);
   ASSERT_EQ(res.steps.size(), 1u);
@@ -197,7 +197,7 @@ TEST(Cleanup, RelaxationMethodSolvesAShortWindow) {
   for (const SolverStep& s : res.steps)
     std::printf("alpha %g: %d iterations, %.2f s, objective %.4g, compl %.2g, %s\n", s.param, s.iterations, s.seconds,
                 s.objective, s.complementarity_max, s.ipopt_status.c_str());
-  EXPECT_EQ(res.status, "solved") << res.message;
+  EXPECT_EQ(res.status, SolveStatus::Solved) << res.message;
   ASSERT_EQ(res.steps.size(), 5u);
   // Each product is bounded by alpha; the last alpha is 1e-8 (reference units).
   EXPECT_LE(res.steps.back().complementarity_max, 1.01e-8);

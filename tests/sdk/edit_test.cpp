@@ -7,6 +7,7 @@
 
 #include "formulation/cleanup_problem.hpp"
 #include "poise/edit.hpp"
+#include "poise/transition.hpp"
 #include "poise/error.hpp"
 #include "poise/importers/bone_map.hpp"
 #include "poise/importers/import.hpp"
@@ -49,7 +50,7 @@ const Base& cleanedStandingCycle() {
 void printIncrements(const EditResult& e) {
   for (const EditIncrement& i : e.increments)
     std::printf("slope %.1f heading %.1f stride %.3f frames %d: %d iterations, %.2f s, %s\n", i.params.slope_deg,
-                i.params.heading_deg, i.params.stride_m, i.params.frames, i.iterations, i.seconds, i.status.c_str());
+                i.params.heading_deg, i.params.stride_m, i.params.frames, i.iterations, i.seconds, solveStatusName(i.status));
 }
 
 void expectValid(const Rig& rig, const CleanupResult& res) {
@@ -337,7 +338,7 @@ EditResult editStandingCycle(const EditOptions& o) {
   EXPECT_TRUE(b.clean.solved()) << b.clean.message;
   const EditResult e = editCycle(defaultRetarget().rig, b.base, b.clean, EditParameters{}, o);
   printIncrements(e);
-  EXPECT_EQ(e.result.status, "solved") << e.result.message;
+  EXPECT_EQ(e.result.status, SolveStatus::Solved) << e.result.message;
   return e;
 }
 
@@ -369,7 +370,7 @@ TEST(Edit, HeadingEditChangesTheCyclicYawInIncrements) {
   o.heading_step_deg = 5.0;
   const EditResult e = editCycle(rig, b.base, b.clean, EditParameters{}, o);
   printIncrements(e);
-  EXPECT_EQ(e.result.status, "solved") << e.result.message;
+  EXPECT_EQ(e.result.status, SolveStatus::Solved) << e.result.message;
   ASSERT_EQ(e.increments.size(), 2u);  // 5 degrees each
   EXPECT_NEAR(e.increments[0].params.heading_deg, 5.0, 1e-9);
   EXPECT_NEAR((e.result.physics.offset.yaw - b.clean.physics.offset.yaw) * 180.0 / M_PI, 10.0, 1e-9);
@@ -503,6 +504,6 @@ TEST(Transition, ShortTransitionSolvesAndValidates) {
   TransitionOptions o = transitionOptions();
   o.gap_frames = 4;
   const CleanupResult res = transition(r.rig, window(r.reference, 0, 3), window(r.reference, 4, 3), o);
-  EXPECT_EQ(res.status, "solved") << res.message;
+  EXPECT_EQ(res.status, SolveStatus::Solved) << res.message;
   expectValid(r.rig, res);
 }

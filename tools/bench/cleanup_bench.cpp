@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
     std::printf("| %g | %d | %.2f | %.4g | %.2g | %.3f | %.0f%% | %.0f%% | %s |\n", s.param, s.iterations, s.seconds,
                 s.objective, s.complementarity_max, s.seconds / std::max(1, s.iterations),
                 100 * s.eval_seconds / s.seconds, 100 * s.linear_solver_seconds / s.seconds, s.ipopt_status.c_str());
-  std::printf("status %s: %s; total %.2f s, %d iterations\n", res.status.c_str(), res.message.c_str(), res.total_seconds,
+  std::printf("status %s: %s; total %.2f s, %d iterations\n", solveStatusName(res.status), res.message.c_str(), res.total_seconds,
               res.total_iterations);
   for (const auto& [name, value] : res.objective_terms) std::printf("  objective %-20s %.6g\n", name.c_str(), value);
   const ResidualReport rr = checkResiduals(r.rig, res.solution, res.physics);

@@ -1,5 +1,5 @@
 // Physical cleanup of a reference motion by trajectory optimization with contacts
-// (DESIGN.md section 3; the chapter's sections 4.6.2-4.6.4).
+// (docs/method.md): the solve and what it returns.
 #pragma once
 #include <functional>
 #include <memory>
@@ -8,85 +8,12 @@
 
 #include "poise/motion.hpp"
 #include "poise/rig.hpp"
+#include "poise/scaling.hpp"
+#include "poise/settings.hpp"
 #include "poise/solution.hpp"
+#include "poise/solve_status.hpp"
 
 namespace poise {
-
-enum class ComplementarityMethod { ExactPenalty, Relaxation };
-
-// The chapter's Table 4.6.1, unscaled (SI) weights.
-struct ObjectiveWeights {
-  double link_position = 50.0;       // sum m_l |p - p_ref|^2          (kg m^2)
-  double com_position = 10.0;        // sum |c - c_ref|^2              (m^2)
-  double link_orientation = 10.0;    // sum m_l (1 - S(q q_ref*))      (kg)
-  double angular_velocity = 0.1;     // sum |w - w_ref|^2              (rad^2/s^2)
-  double torque = 1e-5;              // sum |tau|^2                    (N^2 m^2)
-  double contact_variability = 2e-5; // sum |f_t - f_t-1|^2            (N^2)
-  double torque_variability = 2e-6;  // sum |tau_t - tau_t-1|^2        (N^2 m^2)
-  // Editing and synthesis (chapter 4.6.3 end, 4.7.4; docs/editing.md). com_over_feet is used
-  // with editing_objectives only; the other two whenever they are positive.
-  double com_over_feet = 10.0;       // sum |P_g(c) - mid feet - target|^2, heading frame  (m^2)
-  double knee_direction = 0.0;       // sum phi^2 for a knee bending against the foot (1)
-  double foot_ground_velocity = 0.0; // sum (1 - y/H)^2 |v_xz|^2 per foot corner below H (s^2/m^2 . m^2/s^2)
-  // sum over frames and feet of sum_c (lambda_c - mean lambda)^2, the spread of a foot's load
-  // over its four corners (1/N^2). A foot standing on one corner is a valid support for the
-  // optimizer but an unstable one for a rigid box foot in Bullet (docs/ragdoll.md).
-  double foot_load_spread = 0.0;
-  // Over frame pairs without targets (a transition's gap): sum over joints of |w_rel -
-  // w_rel,start|^2, each link's angular velocity relative to its parent against the start's
-  // (the transition's blend) (rad^2/s^2). Without it the gap is free to swing light links at
-  // 60-100 rad/s, one radian a frame, where the finite-difference dynamics no longer match a
-  // simulator's (docs/editing.md).
-  double gap_angular_velocity = 0.0;
-};
-
-struct CleanupOptions {
-  ComplementarityMethod method = ComplementarityMethod::ExactPenalty;
-  // rho per step: the chapter's 1e5, 1e6, 1e7 after a first step at 1e3, which finds the
-  // contact schedule from a gentler start (cyclic walk: solved in 143 iterations, objective
-  // 72.8, against 302 iterations and 169 still in the first step with the chapter's; docs/solver.md).
-  std::vector<double> penalty_schedule = {1e3, 1e5, 1e6, 1e7};
-  std::vector<double> relaxation_schedule = {1e-4, 1e-5, 1e-6, 1e-7, 1e-8}; // alpha per step
-  ObjectiveWeights weights;
-  PhysicsSettings physics;             // gravity, friction, cyclic and its offset
-  bool offset_from_reference = true;   // cyclic: take the offset from the reference's ends
-  // Move the frames to optimize vertically so that their lowest foot corner touches the
-  // ground. Retargeting puts the ground under the whole clip's lowest corner, which can be a
-  // T-pose or a stumble far from the range cleaned (CMU 02_01 and 02_03: stance feet 40-90 mm
-  // up); the cleanup then starts from feet that float.
-  bool ground_from_frames = true;
-  bool scaling = true;                 // characteristic units (chapter 4.6.4)
-  // Characteristic mass, length and time to use instead of the fit (when scaling is on);
-  // zero = fit them.
-  double unit_mass_kg = 0.0, unit_length_m = 0.0, unit_time_s = 0.0;
-  double orientation_limit_deg = 10.0; // each joint within this of its initialization
-  double position_limit_m = 0.20;      // each link COM inside this half-side cube
-  int max_iterations = 3000;           // per continuation step
-  double max_seconds = 0.0;            // whole cleanup, wall clock; 0 = none
-  double tolerance = 1e-8;
-
-  // Motion editing and synthesis (docs/editing.md).
-  // Position terms relative to the whole-body COM in a frame turned by the COM velocity's
-  // heading, orientation and angular-velocity terms relative to each link's parent (the
-  // pelvis: to the heading frame), COM height, and the COM-over-feet term. Off: the world-space
-  // terms of physical processing.
-  bool editing_objectives = false;
-  // Frames that have target poses (transitions: none in the gap); empty = every frame. Frames
-  // without targets get the wider search limits below.
-  std::vector<char> target_frames;
-  double free_orientation_limit_deg = 60.0;
-  double free_position_limit_m = 0.6;
-  // Minimum distance between the two foot COMs and between each hand COM and the pelvis COM
-  // (constraints at every frame); 0 = off.
-  double min_foot_separation_m = 0.0;
-  double min_hand_hip_separation_m = 0.0;
-  double foot_velocity_height_m = 0.05;  // H of the foot-velocity term
-};
-
-struct Scaling {
-  bool enabled = true;
-  double mass_kg = 1.0, length_m = 1.0, time_s = 1.0;
-};
 
 struct SolverStep {
   double param = 0.0;                // rho or alpha
@@ -118,9 +45,9 @@ using CleanupProgressFn = std::function<bool(const CleanupProgress&)>;
 struct SolverState;
 
 struct CleanupResult {
-  // "solved": every step reached Ipopt's optimal status. Otherwise "max_iterations",
-  // "time_limit", "cancelled", "restoration_failed", "failed": the best point found is kept.
-  std::string status;
+  // Solved when every step reached the solver's optimal status; otherwise the best point
+  // found is kept.
+  SolveStatus status = SolveStatus::Failed;
   std::string message;
   Solution solution;
   std::vector<SolverStep> steps;
@@ -137,21 +64,8 @@ struct CleanupResult {
   std::vector<std::pair<std::string, double>> objective_terms;
   std::string blas_kernel;  // blasKernelName() during the solve
   std::shared_ptr<const SolverState> solver_state;
-  bool solved() const { return status == "solved"; }
+  bool solved() const { return status == SolveStatus::Solved; }
 };
-
-// Typical magnitudes of the problem's terms and the least-squares fit of characteristic
-// units to them (chapter eq. 4.14-4.15).
-Scaling fitScaling(const Rig& rig, const LinkTrajectory& reference, const PhysicsSettings& physics,
-                   const ObjectiveWeights& weights);
-
-// The cyclic offset that best maps the reference's first frame onto the frame after its last
-// (extrapolated by one step), as rotation about vertical + horizontal translation.
-CyclicOffset cyclicOffsetFromReference(const LinkTrajectory& reference);
-
-// The dense kernels in use, e.g. "OpenBLAS Haswell"; names the slow fallback of Debian's
-// OpenBLAS on processors it does not know, with the remedy.
-std::string blasKernelName();
 
 CleanupResult cleanup(const Rig& rig, const LinkTrajectory& reference, const CleanupOptions& options,
                       const CleanupProgressFn& progress = {});

@@ -1,17 +1,16 @@
-// Motion editing and transition synthesis (chapter 4.6.3 end and 4.7.4; docs/editing.md).
+// Motion editing (docs/editing.md).
 //
 // An edit changes a solved cyclic motion's slope (gravity rotated), heading change per cycle
 // (the cyclic rotation offset), stride (the cyclic translation) or cycle length (time
 // warping), by continuation: small increments, each a solve started from the previous
 // result, with the editing objectives (COM-relative, heading-frame, parent-relative) tracking
-// the unedited clip. A transition fills a gap between two motions: targets from the first
-// over its frames and from the second over its frames, none in between, started from a
-// sigmoid blend.
+// the unedited clip.
 #pragma once
 #include <string>
 #include <vector>
 
 #include "poise/cleanup.hpp"
+#include "poise/settings.hpp"
 
 namespace poise {
 
@@ -61,7 +60,7 @@ struct EditIncrement {
   int iterations = 0;
   double seconds = 0.0;
   double objective = 0.0;
-  std::string status;  // as CleanupResult::status
+  SolveStatus status = SolveStatus::Failed;
   // It failed in a way a smaller change may avoid and was retried: the next increment is
   // halfway to it, then it comes again (docs/editing.md).
   bool retried = false;
@@ -101,32 +100,5 @@ Solution bendCycle(const Rig& rig, const Solution& cycle, const CyclicOffset& fr
 EditResult editCycle(const Rig& rig, const EditBase& base, const CleanupResult& start,
                      const EditParameters& start_params, const EditOptions& options,
                      const CleanupProgressFn& progress = {});
-
-struct TransitionOptions {
-  // Non-cyclic; editing objectives, the knee-direction term and the separations are set by
-  // transitionOptions() below.
-  CleanupOptions solve;
-  int gap_frames = 30;          // frames without targets between the two motions
-  double blend_steepness = 10.0;  // sigmoid steepness of the initial blend over the gap
-};
-// The gap's relative angular velocities against the blend's, at the angular-velocity term's
-// weight (docs/editing.md).
-constexpr double kTransitionGapAngularVelocityWeight = 0.1;
-// The defaults for transitions: editing objectives on, knee direction 1000, foot velocity
-// near the ground 10, gap angular velocity 0.1, foot separation 0.12 m, hand-hip separation
-// 0.12 m.
-TransitionOptions transitionOptions();
-
-struct TransitionSetup {
-  LinkTrajectory frames;         // targets where target_frames is 1, the blend in the gap
-  std::vector<char> target_frames;
-};
-// Places `b` after `a` (b turned about vertical to face where a ends facing, moved to where a's
-// COM would arrive over the gap) and fills the gap with the sigmoid blend of a's last pose to
-// b's first in joint coordinates (the root's horizontal position moves at constant speed).
-TransitionSetup transitionSetup(const Rig& rig, const LinkTrajectory& a, const LinkTrajectory& b,
-                                const TransitionOptions& options);
-CleanupResult transition(const Rig& rig, const LinkTrajectory& a, const LinkTrajectory& b,
-                         const TransitionOptions& options, const CleanupProgressFn& progress = {});
 
 }  // namespace poise

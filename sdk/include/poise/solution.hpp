@@ -31,6 +31,10 @@ struct PhysicsSettings {
   CyclicOffset offset;        // used when cyclic
 };
 
+// The cyclic offset that best maps the reference's first frame onto the frame after its last
+// (extrapolated by one step), as rotation about vertical + horizontal translation.
+CyclicOffset cyclicOffsetFromReference(const LinkTrajectory& reference);
+
 struct Solution {
   LinkTrajectory trajectory;
   // frames x joints, world frame: force and torque that joint j applies to its child

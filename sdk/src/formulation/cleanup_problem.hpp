@@ -5,7 +5,8 @@
 
 #include "formulation/quat.hpp"
 #include "nlp/problem.hpp"
-#include "poise/cleanup.hpp"
+#include "poise/scaling.hpp"
+#include "poise/settings.hpp"
 
 namespace poise::formulation {
 

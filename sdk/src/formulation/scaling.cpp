@@ -6,7 +6,7 @@
 #include <cmath>
 #include <vector>
 
-#include "poise/cleanup.hpp"
+#include "poise/scaling.hpp"
 
 namespace poise {
 

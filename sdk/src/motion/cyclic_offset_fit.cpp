@@ -3,7 +3,7 @@
 // ground plane over the link COMs, equally weighted).
 #include <cmath>
 
-#include "poise/cleanup.hpp"
+#include "poise/solution.hpp"
 
 namespace poise {
 

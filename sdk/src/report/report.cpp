@@ -126,7 +126,7 @@ std::string cleanupReportJson(const CleanupReport& r) {
   const int contacts = static_cast<int>(rig.contacts.size());
   JsonWriter w;
   w.beginObject();
-  w.field("status", res.status).field("message", res.message);
+  w.field("status", solveStatusName(res.status)).field("message", res.message);
   w.field("frames", traj.frames()).field("cyclic", res.physics.cyclic);
   w.key("source").beginObject()
       .field("path", r.header.source_path).field("animation", r.header.animation)
@@ -207,7 +207,7 @@ std::string cleanupReportJson(const CleanupReport& r) {
     for (const EditIncrement& i : e.increments) {
       w.beginObject().field("slope_deg", i.params.slope_deg).field("heading_deg", i.params.heading_deg)
           .field("stride_m", i.params.stride_m).field("frames", i.params.frames).field("iterations", i.iterations)
-          .field("seconds", i.seconds).field("objective", i.objective).field("status", i.status)
+          .field("seconds", i.seconds).field("objective", i.objective).field("status", solveStatusName(i.status))
           .field("retried", i.retried).endObject();
     }
     w.endArray().endObject();

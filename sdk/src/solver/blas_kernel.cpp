@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "poise/cleanup.hpp"
+#include "poise/blas_kernel.hpp"
 
 namespace poise {
 

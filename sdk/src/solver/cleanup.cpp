@@ -6,6 +6,7 @@
 #include <string>
 
 #include "formulation/cleanup_problem.hpp"
+#include "poise/blas_kernel.hpp"
 #include "poise/cleanup.hpp"
 #include "poise/error.hpp"
 #include "solver/continuation.hpp"
@@ -66,7 +67,7 @@ bool continuationStepRetryable(const IpoptResult& r) {
 }
 
 bool cleanupRetryable(const CleanupResult& r) {
-  return !r.solved() && r.status != "cancelled" && r.status != "time_limit" && !r.steps.empty() &&
+  return !r.solved() && r.status != SolveStatus::Cancelled && r.status != SolveStatus::TimeLimit && !r.steps.empty() &&
          retryableIpoptStatus(r.steps.back().ipopt_status);
 }
 
@@ -85,7 +86,7 @@ void runContinuation(formulation::CleanupProblem& problem, const CleanupOptions&
   const auto t0 = Clock::now();
   const nlp::Problem& nlp = problem.nlp();
   const bool penalty = options.method == ComplementarityMethod::ExactPenalty;
-  result.status = "solved";
+  result.status = SolveStatus::Solved;
   std::string acceptable_steps, retried;
   // The schedule as run: a failed step may get smaller increases inserted before it.
   std::vector<double> plan = schedule;
@@ -156,10 +157,10 @@ void runContinuation(formulation::CleanupProblem& problem, const CleanupOptions&
       }
     }
     if (!usable) {
-      result.status = r.cancelled ? "cancelled" : r.time_limit ? "time_limit"
-                    : r.status_name == "Maximum_Iterations_Exceeded" ? "max_iterations"
-                    : r.status_name == "Solved_To_Acceptable_Level" ? "acceptable"
-                    : r.status_name == "Restoration_Failed" ? "restoration_failed" : "failed";
+      result.status = r.cancelled ? SolveStatus::Cancelled : r.time_limit ? SolveStatus::TimeLimit
+                    : r.status_name == "Maximum_Iterations_Exceeded" ? SolveStatus::MaxIterations
+                    : r.status_name == "Solved_To_Acceptable_Level" ? SolveStatus::Acceptable
+                    : r.status_name == "Restoration_Failed" ? SolveStatus::RestorationFailed : SolveStatus::Failed;
       result.message = "continuation step " + std::to_string(step + 1) + " of " + std::to_string(steps) +
                        " ended with Ipopt status " + r.status_name +
                        (keep_previous ? "; the result is the optimum of step " + std::to_string(step)
