@@ -7,8 +7,6 @@ add_library(poise_importers STATIC
   src/gltf_channels.cpp
   src/gltf_guard.cpp
   src/format_sniff.cpp
-  src/json_value.cpp
-  src/report_reader.cpp
   src/sample_clip.cpp
   src/bone_map.cpp
   src/bone_map_presets.cpp

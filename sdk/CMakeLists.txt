@@ -16,7 +16,9 @@ add_library(poise_sdk STATIC
   src/validation/bullet_ragdoll.cpp
   src/validation/ragdoll_playback.cpp
   src/validation/foot_metrics.cpp
-  src/report/json_writer.cpp
+  src/util/json_writer.cpp
+  src/util/json_value.cpp
+  src/report/report_reader.cpp
   src/report/report.cpp
   src/report/html_report.cpp
   src/report/base64.cpp

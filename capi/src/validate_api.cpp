@@ -3,7 +3,7 @@
 #include <filesystem>
 
 #include "capi_objects.hpp"
-#include "poise/importers/report_reader.hpp"
+#include "poise/report_reader.hpp"
 #include "poise/ragdoll.hpp"
 
 using namespace poise;

@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "json_value.hpp"
+#include "poise/json_value.hpp"
 #include "poise/error.hpp"
 #include "poise/importers/bone_map.hpp"
 #include "poise/json_writer.hpp"

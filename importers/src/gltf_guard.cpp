@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <cstring>
 
-#include "json_value.hpp"
+#include "poise/json_value.hpp"
 #include "poise/error.hpp"
 
 namespace poise {

@@ -1,5 +1,5 @@
-// The JSON report of a run. The keys named in the optimizer issue are fixed once written;
-// this first version covers what exists before the optimizer: the rig and the reference.
+// The JSON report of a run (docs/report.md): a retarget's (rig and reference) or a solve's.
+// Keys once published are kept; new ones are added.
 #pragma once
 #include <string>
 #include <vector>
@@ -9,18 +9,11 @@
 #include "poise/motion.hpp"
 #include "poise/ragdoll.hpp"
 #include "poise/validation.hpp"
+#include "poise/retarget_quality.hpp"
 #include "poise/rig.hpp"
+#include "poise/transition.hpp"
 
 namespace poise {
-
-// How closely the rig follows the source skeleton: distance between each rig joint and the
-// source joint it stands for.
-struct RetargetQuality {
-  std::vector<double> frame_max_mm;  // per frame, worst joint
-  std::vector<double> frame_rms_mm;  // per frame, RMS over joints
-  double max_mm = 0.0;
-  double rms_mm = 0.0;               // RMS over all frames and joints
-};
 
 struct ReportHeader {
   std::string status;    // "retargeted" until the optimizer runs; later "solved", ...

@@ -6,7 +6,7 @@
 
 #include "poise/importers/bone_map.hpp"
 #include "poise/motion.hpp"
-#include "poise/report.hpp"
+#include "poise/retarget_quality.hpp"
 #include "poise/rig.hpp"
 #include "poise/source_clip.hpp"
 

@@ -1,11 +1,11 @@
-#include "poise/importers/report_reader.hpp"
+#include "poise/report_reader.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
-#include "json_value.hpp"
+#include "poise/json_value.hpp"
 #include "poise/error.hpp"
 
 namespace poise {

@@ -1,4 +1,4 @@
-#include "json_value.hpp"
+#include "poise/json_value.hpp"
 
 #include <cstdlib>
 

@@ -1,4 +1,4 @@
-// A small JSON reader for bone-map files and glTF headers: the whole document becomes a tree
+// A small JSON reader (bone-map files, glTF headers, reports read back): the whole document becomes a tree
 // of JsonValue. Throws poise::Error(InvalidArgument) with the byte offset on malformed input;
 // nesting is bounded so hostile input cannot exhaust the stack.
 #pragma once
