@@ -14,6 +14,7 @@ add_library(poise_importers STATIC
   src/bone_map_json.cpp
   src/units.cpp
   src/retarget.cpp
+  src/retarget_report.cpp
   src/rig_to_source.cpp
   src/gltf_writer.cpp
   src/rig_gltf.cpp

@@ -35,6 +35,14 @@ add_library(poise_sdk STATIC
   src/editing/transition.cpp
   src/solver/blas_kernel.cpp
   src/solver/solve_status.cpp
+  src/pipeline/time_range.cpp
+  src/pipeline/run_checks.cpp
+  src/pipeline/run_report.cpp
+  src/pipeline/clean_job.cpp
+  src/pipeline/edit_job.cpp
+  src/pipeline/transition_job.cpp
+  src/pipeline/validate_job.cpp
+  src/pipeline/report_job.cpp
 )
 target_include_directories(poise_sdk
   PUBLIC  ${CMAKE_CURRENT_SOURCE_DIR}/include

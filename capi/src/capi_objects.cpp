@@ -92,11 +92,10 @@ poise_status structSizeError(Context* ctx, const std::string& where, uint32_t go
 }
 
 CleanupProgressFn ProgressRelay::callback() {
-  if (!fn_ && !history_) return {};
+  if (!fn_) return {};
   last_.struct_size = sizeof(poise_progress);
   return [this](const CleanupProgress& p) {
-    if (history_) history_->push_back(p);
-    if (!fn_ || p.iteration == 0) return true;  // a step's starting point: not an iteration
+    if (p.iteration == 0) return true;  // a step's starting point: not an iteration
     last_.step = p.step;
     last_.step_count = p.steps;
     last_.iteration = p.iteration;

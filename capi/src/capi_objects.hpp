@@ -13,10 +13,8 @@
 #include "poise/ragdoll.hpp"
 #include "poise/report.hpp"
 #include "poise/error.hpp"
-#include "poise/cleanup.hpp"
-#include "poise/edit.hpp"
-#include "poise/transition.hpp"
-#include "poise/report.hpp"
+#include "poise/pipeline.hpp"
+#include "poise/run.hpp"
 #include "poise/importers/isolated_import.hpp"
 #include "poise/importers/retarget.hpp"
 #include "poise/importers/source_scene.hpp"
@@ -59,36 +57,17 @@ struct Scene {
   std::string not_humanoid;   // why not, otherwise
 };
 
+// A result is the clip it was made from plus the SDK's complete run of the job.
 struct Result {
   uintptr_t id = 0;
-  // The clip it was cleaned from, kept alive with the result (the HTML report draws the
-  // source character and names the input file it must not overwrite).
-  std::shared_ptr<const Clip> source;
-  std::vector<CleanupProgress> progress;  // every solver iteration, for the HTML report
   uintptr_t context = 0;
-  uintptr_t clip = 0;          // the clip it was cleaned from
-  int first_frame = 0;         // the clip frame its first optimized frame stands for
-  std::string report_json;     // built once, when the result is made
-  CleanupResult cleanup;
-  ResidualReport residuals;
-  HandOfGod input_hand_of_god, output_hand_of_god;
-  Deviation deviation;
-  Rig rig;
-  int contacts = 0;
-  // Editing and synthesis (poise_result_edit, poise_clip_transition).
-  int32_t kind = POISE_RESULT_CLEANUP;
-  CleanupOptions options;                      // what the solve used (an edit continues with it)
-  std::shared_ptr<const EditBase> edit_base;   // cyclic results: the unedited cycle
-  EditParameters edit_params;                  // as reached (cleanup: all zero)
-  EditParameters edit_base_params;             // the clip's own stride and frames
-  std::vector<EditIncrement> increments;
-  FootMetrics feet;
-  int gap_frames = 0;
-  std::string source_path, animation, bone_map, unit_name;  // for the reports of later edits
-  InputFiles inputs;  // every file the result was made from: no output may replace them
-  double unit_scale = 1.0, ground_offset_m = 0.0, retarget_rms_mm = 0.0;
-  std::optional<EditSection> edit_section;     // the report's "edit", kept for rebuilds
-  std::optional<RagdollValidation> ragdoll;    // after poise_result_validate: "bullet"
+  uintptr_t clip = 0;  // the clip it was made from (0: read from a report)
+  // That clip, kept alive with the result: the HTML report draws its character and the
+  // export writes onto its skeleton.
+  std::shared_ptr<const Clip> source;
+  Run run;
+  InputFiles inputs;        // every file the result was made from: no output may replace them
+  std::string report_json;  // reportJson(run), rebuilt whenever the run changes
 };
 
 // A handle looked up for one call: the object and its context, kept alive for the call.
@@ -104,19 +83,16 @@ struct ClipCall {
 
 // The caller's progress callback under poise.h's rules: one call per solver iteration (not
 // at a step's starting point), a fraction that never decreases, and one last call with
-// done = 1 and fraction 1 (finish) when the solve ended uncancelled. `history` (may be null)
-// gets every iteration the core reports, starting points included, for the HTML report.
+// done = 1 and fraction 1 (finish) when the solve ended uncancelled.
 class ProgressRelay {
  public:
-  ProgressRelay(poise_progress_fn fn, void* user, std::vector<CleanupProgress>* history = nullptr)
-      : fn_(fn), user_(user), history_(history) {}
+  ProgressRelay(poise_progress_fn fn, void* user) : fn_(fn), user_(user) {}
   CleanupProgressFn callback();
   void finish(const CleanupResult& result);
 
  private:
   poise_progress_fn fn_;
   void* user_;
-  std::vector<CleanupProgress>* history_;
   poise_progress last_{};
   bool cancelled_ = false;
 };
@@ -126,18 +102,12 @@ poise_status openResult(const poise_result* handle, const char* fn, ResultCall& 
 poise_status openClip(const poise_clip* handle, const char* fn, ClipCall& call);
 poise_status openContext(poise_context* handle, const char* fn, std::shared_ptr<Context>& ctx);
 
-// Frames start..end s of a reference (end <= start: all of it); bad ranges throw naming fn.
-LinkTrajectory cutRange(const LinkTrajectory& ref, double start, double end, const char* fn);
-
-// Validation, foot metrics and the JSON report of a filled result (cleanup, edit or
-// transition); its header fields (source_path...) come from setSource.
-void setSource(Result& result, const Clip& clip);
-void completeResult(Result& result, const EditSection* edit);
-// Rebuilds result.report_json from its parts (completeResult's last step; again after a
-// validation adds the "bullet" section).
-void rebuildReport(Result& result);
-// Registers the result's handle into *out and returns the status its solve deserves.
+// The report header's fields of a clip (file, animation, bone map, units, ground).
+RunSource runSourceOf(const Clip& clip);
+// Registers a finished run as a result's handle into *out and returns the status its solve
+// deserves (a solve that did not reach its optimum is a failure with the result kept).
 poise_status registerResult(const std::shared_ptr<Result>& result, Context* ctx, const char* fn, poise_result** out);
+int32_t resultKind(RunKind kind);
 
 poise_status toStatus(ErrorCode code);
 

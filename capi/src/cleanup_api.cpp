@@ -66,77 +66,34 @@ void put(double* dst, const Eigen::Vector3d& v) {
 
 namespace poise::capi {
 
-LinkTrajectory cutRange(const LinkTrajectory& ref, double start, double end, const char* fn) {
-  if (!std::isfinite(start) || !std::isfinite(end))
-    throw Error(ErrorCode::InvalidArgument, std::string(fn) + ": range must be finite");
-  if (end <= start) return ref;
-  const double rate = 1.0 / ref.dt();
-  const int first = static_cast<int>(std::lround(start * rate));
-  const int last = std::min(ref.frames() - 1, static_cast<int>(std::lround(end * rate)));
-  if (first < 0 || first > last)
-    throw Error(ErrorCode::InvalidArgument, std::string(fn) + ": range " + std::to_string(start) + ":" +
-                                                std::to_string(end) + " s lies outside the clip (0:" +
-                                                std::to_string(ref.duration()) + " s)");
-  LinkTrajectory out(last - first + 1, ref.dt());
-  for (int t = first; t <= last; ++t) out.setFrame(t - first, ref.frame(t));
-  return out;
+RunSource runSourceOf(const Clip& clip) {
+  RunSource s;
+  s.path = clip.source.source_path;
+  s.animation = clip.source.animation_name;
+  s.bone_map = clip.retarget.map.name;
+  s.unit_name = clip.source.unit_name;
+  s.unit_scale = clip.source.unit_scale;
+  s.ground_offset_m = clip.retarget.ground_offset;
+  s.retarget_rms_mm = clip.retarget.quality.rms_mm;
+  return s;
 }
 
-void setSource(Result& r, const Clip& clip) {
-  r.source_path = clip.source.source_path;
-  r.inputs.add(clip.inputs);
-  r.animation = clip.source.animation_name;
-  r.bone_map = clip.retarget.map.name;
-  r.unit_name = clip.source.unit_name;
-  r.unit_scale = clip.source.unit_scale;
-  r.retarget_rms_mm = clip.retarget.quality.rms_mm;
-}
-
-void completeResult(Result& r, const EditSection* edit) {
-  const CleanupResult& res = r.cleanup;
-  const Rig& rig = r.rig;
-  // The optimized frames' reference (cyclic: without the next cycle's first frame), on the
-  // ground the cleanup calibrated; for edits, the (time-warped) unedited targets.
-  const LinkTrajectory& optimized_ref = res.reference;
-  r.residuals = checkResiduals(rig, res.solution, res.physics);
-  r.input_hand_of_god = handOfGod(rig, optimized_ref, res.physics);
-  r.output_hand_of_god = handOfGod(rig, res.solution.trajectory, res.physics);
-  r.deviation = deviationFrom(rig, res.solution.trajectory, optimized_ref);
-  r.feet = footMetrics(rig, res.solution, res.physics);
-  r.contacts = static_cast<int>(rig.contacts.size());
-
-  if (edit) r.edit_section = *edit;
-  else r.edit_section.reset();
-  rebuildReport(r);
-}
-
-void rebuildReport(Result& r) {
-  CleanupReport report;
-  report.header.source_path = r.source_path;
-  report.header.animation = r.animation;
-  report.header.bone_map = r.bone_map;
-  report.header.unit_name = r.unit_name;
-  report.header.unit_scale = r.unit_scale;
-  report.header.ground_offset_m = r.ground_offset_m;
-  report.header.method = r.options.method == ComplementarityMethod::ExactPenalty ? "penalty" : "relaxation";
-  report.rig = &r.rig;
-  report.reference = &r.cleanup.reference;
-  report.result = &r.cleanup;
-  report.residuals = r.residuals;
-  report.input_hand_of_god = r.input_hand_of_god;
-  report.output_hand_of_god = r.output_hand_of_god;
-  report.deviation = r.deviation;
-  report.quality.rms_mm = r.retarget_rms_mm;
-  report.feet = r.feet;
-  report.edit = r.edit_section ? &*r.edit_section : nullptr;
-  report.ragdoll = r.ragdoll ? &*r.ragdoll : nullptr;
-  r.report_json = cleanupReportJson(report);
+int32_t resultKind(RunKind kind) {
+  switch (kind) {
+    case RunKind::Edit: return POISE_RESULT_EDIT;
+    case RunKind::Transition: return POISE_RESULT_TRANSITION;
+    case RunKind::Cleanup: break;
+  }
+  return POISE_RESULT_CLEANUP;
 }
 
 poise_status registerResult(const std::shared_ptr<Result>& result, Context* ctx, const char* fn, poise_result** out) {
+  if (ctx)
+    for (const std::string& w : result->run.warnings) ctx->log(POISE_LOG_WARNING, std::string(fn) + ": " + w);
+  result->report_json = reportJson(result->run);
   result->id = HandleRegistry::instance().add(HandleKind::Result, result, result->context);
   *out = reinterpret_cast<poise_result*>(result->id);
-  const CleanupResult& res = result->cleanup;
+  const CleanupResult& res = result->run.solve;
   if (res.solved()) return POISE_OK;
   const poise_status s = res.status == SolveStatus::Cancelled ? POISE_ERROR_CANCELLED : POISE_ERROR_SOLVER_FAILED;
   return fail(ctx, s, std::string(fn) + ": " + solveStatusName(res.status) + ": " + res.message);
@@ -152,7 +109,7 @@ poise_status copyOut(const poise_result* handle, const char* fn, double* buffer,
   if (poise_status s = openResult(handle, fn, call)) return s;
   return guarded(call.ctx.get(), fn, [&]() -> poise_status {
     const Result& r = *call.result;
-    const int frames = r.cleanup.solution.trajectory.frames();
+    const int frames = r.run.solve.solution.trajectory.frames();
     const size_t need = static_cast<size_t>(frames) * per_frame;
     if (required) *required = need;
     if (!buffer) return POISE_OK;
@@ -202,35 +159,16 @@ POISE_API poise_status poise_clip_clean(poise_clip* handle, const poise_cleanup_
     if (def && !readDef(def, d, kCleanupDefV1))
       return structSizeError(ctx.get(), "poise_clip_clean: def", def->struct_size, kCleanupDefV1, sizeof d);
     const CleanupOptions options = optionsFrom(d);
-    const Rig& rig = clip->retarget.rig;
-    const LinkTrajectory reference = cutRange(clip->retarget.reference, d.range_start, d.range_end, "poise_clip_clean");
-
-    // Every iteration is kept for the HTML report's solver plot, then handed to the caller.
-    std::vector<CleanupProgress> history;
-    ProgressRelay progress(d.progress, d.progress_user_data, &history);
-    if (ctx) ctx->log(POISE_LOG_INFO, "cleanup of " + std::to_string(reference.frames()) + " frames started");
+    ProgressRelay progress(d.progress, d.progress_user_data);
+    if (ctx) ctx->log(POISE_LOG_INFO, "poise_clip_clean: started");
     auto result = std::make_shared<Result>();
-    result->cleanup = cleanup(rig, reference, options, progress.callback());
-    progress.finish(result->cleanup);
-    result->options = options;
-    result->rig = rig;
+    result->run = runCleanup(clip->retarget.rig, clip->retarget.reference, TimeRange{d.range_start, d.range_end},
+                             runSourceOf(*clip), options, progress.callback());
+    progress.finish(result->run.solve);
     result->context = clip->context;
     result->clip = clip->id;
     result->source = clip;
-    result->progress = std::move(history);
-    if (d.range_end > d.range_start)
-      result->first_frame = static_cast<int>(std::lround(d.range_start / clip->retarget.reference.dt()));
-    setSource(*result, *clip);
-    result->ground_offset_m = clip->retarget.ground_offset + result->cleanup.ground_shift_m;
-    if (result->cleanup.physics.cyclic) {
-      auto base = std::make_shared<EditBase>();
-      base->targets = result->cleanup.reference;
-      base->offset = result->cleanup.physics.offset;
-      base->gravity = result->cleanup.physics.gravity;
-      result->edit_base = base;
-      result->edit_base_params = baseParameters(*base);
-    }
-    completeResult(*result, nullptr);
+    result->inputs = clip->inputs;
     return registerResult(result, ctx.get(), "poise_clip_clean", out);
   });
 }
@@ -249,8 +187,8 @@ POISE_API poise_status poise_result_get_info(const poise_result* handle, poise_r
   if (poise_status s = openResult(handle, "poise_result_get_info", call)) return s;
   return guarded(call.ctx.get(), "poise_result_get_info", [&]() -> poise_status {
     if (!info) return fail(call.ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_result_get_info: info is NULL");
-    const Result& r = *call.result;
-    const CleanupResult& c = r.cleanup;
+    const Run& r = call.result->run;
+    const CleanupResult& c = r.solve;
     poise_result_info f{};
     f.struct_size = sizeof f;
     f.solved = c.solved() ? 1 : 0;
@@ -266,24 +204,24 @@ POISE_API poise_status poise_result_get_info(const poise_result* handle, poise_r
     f.scaling_mass = c.scaling.mass_kg;
     f.scaling_length = c.scaling.length_m;
     f.scaling_time = c.scaling.time_s;
-    f.force_max_bw = r.residuals.force_max_bw;
-    f.torque_max_bwm = r.residuals.torque_max_bwm;
-    f.joint_gap_max_mm = r.residuals.joint_gap_max_mm;
-    f.penetration_max_mm = r.residuals.penetration_max_mm;
-    f.complementarity_max = r.residuals.complementarity_max_reference;
-    f.friction_cone_max_n = r.residuals.friction_cone_max_n;
-    f.input_hand_of_god_max_bw = r.input_hand_of_god.force_max_bw;
-    f.input_hand_of_god_mean_bw = r.input_hand_of_god.force_mean_bw;
-    f.output_hand_of_god_max_bw = r.output_hand_of_god.force_max_bw;
-    f.link_position_rms_mm = r.deviation.link_position_rms_mm;
-    f.com_rms_mm = r.deviation.com_rms_mm;
-    f.orientation_rms_deg = r.deviation.orientation_rms_deg;
+    f.force_max_bw = r.checks.residuals.force_max_bw;
+    f.torque_max_bwm = r.checks.residuals.torque_max_bwm;
+    f.joint_gap_max_mm = r.checks.residuals.joint_gap_max_mm;
+    f.penetration_max_mm = r.checks.residuals.penetration_max_mm;
+    f.complementarity_max = r.checks.residuals.complementarity_max_reference;
+    f.friction_cone_max_n = r.checks.residuals.friction_cone_max_n;
+    f.input_hand_of_god_max_bw = r.checks.input_hand_of_god.force_max_bw;
+    f.input_hand_of_god_mean_bw = r.checks.input_hand_of_god.force_mean_bw;
+    f.output_hand_of_god_max_bw = r.checks.output_hand_of_god.force_max_bw;
+    f.link_position_rms_mm = r.checks.deviation.link_position_rms_mm;
+    f.com_rms_mm = r.checks.deviation.com_rms_mm;
+    f.orientation_rms_deg = r.checks.deviation.orientation_rms_deg;
     f.cyclic_yaw = c.physics.offset.yaw;
     put(f.cyclic_translation, c.physics.offset.translation);
     copyString(f.status, sizeof f.status, solveStatusName(c.status));
     copyString(f.message, sizeof f.message, c.message);
-    f.input_hand_of_god_torque_max_bwm = r.input_hand_of_god.torque_max_bwm;
-    f.output_hand_of_god_mean_bw = r.output_hand_of_god.force_mean_bw;
+    f.input_hand_of_god_torque_max_bwm = r.checks.input_hand_of_god.torque_max_bwm;
+    f.output_hand_of_god_mean_bw = r.checks.output_hand_of_god.force_mean_bw;
     f.ground_shift_m = c.ground_shift_m;
     if (!writeInfo(f, info, kResultInfoV1))
       return structSizeError(call.ctx.get(), "poise_result_get_info: info", info->struct_size, kResultInfoV1, sizeof f);
@@ -296,7 +234,7 @@ POISE_API poise_status poise_result_get_step(const poise_result* handle, int32_t
   if (poise_status s = openResult(handle, "poise_result_get_step", call)) return s;
   return guarded(call.ctx.get(), "poise_result_get_step", [&]() -> poise_status {
     if (!info) return fail(call.ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_result_get_step: info is NULL");
-    const auto& steps = call.result->cleanup.steps;
+    const auto& steps = call.result->run.solve.steps;
     if (step < 0 || step >= static_cast<int32_t>(steps.size()))
       return fail(call.ctx.get(), POISE_ERROR_OUT_OF_RANGE, "poise_result_get_step: step " + std::to_string(step) +
                                                                 " is not in [0, " + std::to_string(steps.size()) + ")");
@@ -323,7 +261,7 @@ POISE_API poise_status poise_result_get_trajectory(const poise_result* handle, d
   return copyOut(handle, "poise_result_get_trajectory", buffer, capacity, required, kLinkCount * 7,
                  [](const Result& r, int t, double* o) {
                    for (int l = 0; l < kLinkCount; ++l) {
-                     const LinkPose& p = r.cleanup.solution.trajectory.pose(t, l);
+                     const LinkPose& p = r.run.solve.solution.trajectory.pose(t, l);
                      const double v[7] = {p.p.x(), p.p.y(), p.p.z(), p.q.w(), p.q.x(), p.q.y(), p.q.z()};
                      std::memcpy(o + 7 * l, v, sizeof v);
                    }
@@ -335,8 +273,8 @@ POISE_API poise_status poise_result_get_joint_wrenches(const poise_result* handl
   return copyOut(handle, "poise_result_get_joint_wrenches", buffer, capacity, required, kJointCount * 6,
                  [](const Result& r, int t, double* o) {
                    for (int j = 0; j < kJointCount; ++j) {
-                     put(o + 6 * j, r.cleanup.solution.jointForce(t, j));
-                     put(o + 6 * j + 3, r.cleanup.solution.jointTorque(t, j));
+                     put(o + 6 * j, r.run.solve.solution.jointForce(t, j));
+                     put(o + 6 * j + 3, r.run.solve.solution.jointTorque(t, j));
                    }
                  });
 }
@@ -345,13 +283,13 @@ POISE_API poise_status poise_result_get_contacts(const poise_result* handle, dou
                                                  size_t* required) {
   ResultCall probe;
   if (poise_status s = openResult(handle, "poise_result_get_contacts", probe)) return s;
-  const size_t contacts = static_cast<size_t>(probe.result->contacts);
+  const size_t contacts = static_cast<size_t>(probe.result->run.rig.contacts.size());
   return copyOut(handle, "poise_result_get_contacts", buffer, capacity, required, contacts * 4,
                  [contacts](const Result& r, int t, double* o) {
                    for (size_t k = 0; k < contacts; ++k) {
-                     put(o + 4 * k, r.cleanup.solution.contactForce(t, static_cast<int>(k), static_cast<int>(contacts)));
-                     const ContactPoint& c = r.rig.contacts[k];
-                     const LinkPose& p = r.cleanup.solution.trajectory.pose(t, c.link);
+                     put(o + 4 * k, r.run.solve.solution.contactForce(t, static_cast<int>(k), static_cast<int>(contacts)));
+                     const ContactPoint& c = r.run.rig.contacts[k];
+                     const LinkPose& p = r.run.solve.solution.trajectory.pose(t, c.link);
                      o[4 * k + 3] = (p.p + p.q * c.body_point).y();
                    }
                  });

@@ -7,7 +7,7 @@
 #include "capi_objects.hpp"
 #include "poise/importers/import.hpp"
 #include "poise/json_writer.hpp"
-#include "poise/report.hpp"
+#include "poise/importers/retarget_report.hpp"
 
 using namespace poise;
 using namespace poise::capi;
@@ -34,19 +34,6 @@ poise_status loadWith(poise_context* handle, const poise_import_def* def, poise_
       return structSizeError(ctx.get(), std::string(fn) + ": def", def->struct_size, kImportDefV1, sizeof(poise_import_def));
     return makeClip(ctx, std::make_shared<const SourceScene>(read(ctx->import_isolation)), def, out, fn);
   });
-}
-
-ReportHeader headerOf(const Clip& c) {
-  ReportHeader h;
-  h.status = "retargeted";
-  h.message = "import and retarget only; poise_clip_clean (poise clean) makes the physically valid motion";
-  h.source_path = c.source.source_path;
-  h.animation = c.source.animation_name;
-  h.bone_map = c.retarget.map.name;
-  h.unit_name = c.source.unit_name;
-  h.unit_scale = c.source.unit_scale;
-  h.ground_offset_m = c.retarget.ground_offset;
-  return h;
 }
 
 void put3(double* dst, const Eigen::Vector3d& v) {
@@ -298,9 +285,8 @@ POISE_API poise_status poise_clip_write_report(const poise_clip* handle, const c
   return guarded(call.ctx.get(), "poise_clip_write_report", [&]() -> poise_status {
     if (!path || !*path) return fail(call.ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_clip_write_report: path is NULL or empty");
     const Clip& c = *call.clip;
-    writeOutputFile(path, reportJson(headerOf(c), c.retarget.rig, c.retarget.reference, c.retarget.quality,
-                                         c.ragdoll ? &*c.ragdoll : nullptr),
-                    c.inputs, "the report");
+    writeOutputFile(path, retargetReportJson(c.source, c.retarget, c.ragdoll ? &*c.ragdoll : nullptr), c.inputs,
+                    "the report");
     return POISE_OK;
   });
 }

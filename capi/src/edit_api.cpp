@@ -84,14 +84,13 @@ POISE_API poise_status poise_result_edit(const poise_result* start_handle, const
       return structSizeError(ctx, std::string(fn) + ": def", def->struct_size, offsetof(poise_edit_def, foot_load_spread), sizeof d);
     const Result& start = *call.result;
     EditOptions o;
-    o.solve = start.options;
+    o.solve = start.run.settings;
     o.solve.target_frames.clear();
     applyEditTerms(d, o.solve, fn);
     o.target.slope_deg = d.slope_deg;
     o.target.heading_deg = d.heading_deg;
     o.target.stride_m = d.stride_m;
     o.target.frames = d.frames;
-    validateEditParameters(o.target);  // throws InvalidArgument with the reason
     o.slope_step_deg = d.slope_step_deg;
     o.heading_step_deg = d.heading_step_deg;
     o.stride_step_m = d.stride_step_m;
@@ -100,47 +99,14 @@ POISE_API poise_status poise_result_edit(const poise_result* start_handle, const
       if (!(v > 0.0) || !std::isfinite(v)) bad(fn, "increment sizes must be positive");
     if (d.frames_step < 1) bad(fn, "frames_step must be at least 1");
     if (d.schedule_count > 0) o.increment_schedule = scheduleFrom(d.schedule_count, d.schedule, fn);
-    // The parameters are checked first, then the start.
-    if (!start.edit_base || !start.cleanup.physics.cyclic)
-      return fail(ctx, POISE_ERROR_INVALID_ARGUMENT,
-                  std::string(fn) + ": the start result is not cyclic (clean the clip with cyclic = 1 first)");
-    if (!start.cleanup.solved())
-      return fail(ctx, POISE_ERROR_INVALID_ARGUMENT,
-                  std::string(fn) + ": the start result is not solved (" + solveStatusName(start.cleanup.status) + ")");
     if (ctx) ctx->log(POISE_LOG_INFO, std::string(fn) + ": started");
     ProgressRelay progress(d.progress, d.progress_user_data);
-    EditResult e = editCycle(start.rig, *start.edit_base, start.cleanup, start.edit_params, o, progress.callback());
-    progress.finish(e.result);
-
     auto result = std::make_shared<Result>();
-    result->kind = POISE_RESULT_EDIT;
-    result->cleanup = std::move(e.result);
-    result->options = o.solve;
-    result->rig = start.rig;
+    result->run = runEdit(start.run, o, progress.callback());
+    progress.finish(result->run.solve);
     result->context = start.context;
-    result->clip = start.clip;
-    result->first_frame = start.first_frame;
-    result->edit_base = start.edit_base;
-    result->edit_params = e.params;
-    result->edit_base_params = e.base;
-    result->increments = start.increments;  // the whole path from the cleanup
-    result->increments.insert(result->increments.end(), e.increments.begin(), e.increments.end());
-    result->source_path = start.source_path;
+    result->clip = start.clip;  // no source: an edited cycle is re-timed, the page draws the rig
     result->inputs = start.inputs;
-    result->animation = start.animation;
-    result->bone_map = start.bone_map;
-    result->unit_name = start.unit_name;
-    result->unit_scale = start.unit_scale;
-    result->ground_offset_m = start.ground_offset_m;
-    result->retarget_rms_mm = start.retarget_rms_mm;
-    EditSection section;
-    section.kind = "edit";
-    section.params = e.params;
-    if (section.params.stride_m <= 0.0) section.params.stride_m = e.base.stride_m;
-    if (section.params.frames <= 0) section.params.frames = e.base.frames;
-    section.base = e.base;
-    section.increments = result->increments;
-    completeResult(*result, &section);
     return registerResult(result, ctx, fn, out);
   });
 }
@@ -185,67 +151,35 @@ POISE_API poise_status poise_clip_transition(poise_clip* a_handle, const poise_c
     o.gap_frames = d.gap_frames;
     o.blend_steepness = d.blend_steepness;
     if (d.schedule_count > 0) o.solve.penalty_schedule = scheduleFrom(d.schedule_count, d.schedule, fn);
-    const LinkTrajectory frames_a = cutRange(a->retarget.reference, d.a_start, d.a_end, fn);
-    LinkTrajectory frames_b;
-    const Rig* rig_b = nullptr;
+    TransitionPart part_a{&a->retarget.rig, framesInRange(a->retarget.reference, {d.a_start, d.a_end}, fn)};
+    TransitionPart part_b;
     InputFiles inputs_b;
     if (d.b_result) {
       auto r = findHandle<Result>(d.b_result, HandleKind::Result);
       if (!r) return fail(ctx, POISE_ERROR_INVALID_HANDLE, std::string(fn) + ": def->b_result is not a live result");
-      frames_b = r->cleanup.solution.trajectory;
+      part_b.rig = &r->run.rig;
+      part_b.frames = r->run.solve.solution.trajectory;
       // Back on the clip's ground, where A's frames are.
-      frames_b.raise(-r->cleanup.ground_shift_m);
-      rig_b = &r->rig;
+      part_b.frames.raise(-r->run.solve.ground_shift_m);
       inputs_b = r->inputs;
     } else {
       if (!b_handle) return fail(ctx, POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": clip B is NULL and no b_result");
       auto b = findHandle<Clip>(b_handle, HandleKind::Clip);
       if (!b) return fail(ctx, POISE_ERROR_INVALID_HANDLE, std::string(fn) + ": B is not a live clip handle");
-      frames_b = cutRange(b->retarget.reference, d.b_start, d.b_end, fn);
-      rig_b = &b->retarget.rig;
+      part_b.rig = &b->retarget.rig;
+      part_b.frames = framesInRange(b->retarget.reference, {d.b_start, d.b_end}, fn);
       inputs_b = b->inputs;
     }
-    // The transition is solved on A's rig. Two animations of one file share the skeleton's
-    // rest pose but not quite the rig: each foot's sole is measured in its own animation's
-    // stance (RobotExpressive's Idle and Walking differ so). B's link trajectories are world
-    // poses that fit A's rig as well, so small differences are accepted (and logged); other
-    // characters are refused.
-    const Rig& rig = a->retarget.rig;
-    bool same = std::abs(rig_b->total_mass - rig.total_mass) < 1e-6 && rig_b->links.size() == rig.links.size();
-    double max_com_shift = 0.0, max_mass_change = 0.0;
-    for (size_t l = 0; same && l < rig.links.size(); ++l) {
-      max_mass_change = std::max(max_mass_change, std::abs(rig_b->links[l].mass - rig.links[l].mass));
-      max_com_shift = std::max(max_com_shift, (rig_b->links[l].rest_com - rig.links[l].rest_com).norm());
-    }
-    same = same && max_mass_change <= 0.01 * rig.total_mass && max_com_shift <= 0.02 * rig.height;
-    if (!same)
-      return fail(ctx, POISE_ERROR_INVALID_ARGUMENT,
-                  std::string(fn) + ": A and B have different rigs (use two animations or ranges of one file)");
-    if (ctx && (max_mass_change > 1e-6 || max_com_shift > 1e-4))
-      ctx->log(POISE_LOG_WARNING, std::string(fn) + ": B's rig differs slightly from A's (link COM up to " +
-                                      std::to_string(max_com_shift * 1000.0) + " mm, mass up to " +
-                                      std::to_string(max_mass_change) + " kg); solving on A's rig");
     if (ctx) ctx->log(POISE_LOG_INFO, std::string(fn) + ": started");
-    auto result = std::make_shared<Result>();
-    result->kind = POISE_RESULT_TRANSITION;
     ProgressRelay progress(d.progress, d.progress_user_data);
-    result->cleanup = transition(rig, frames_a, frames_b, o, progress.callback());
-    progress.finish(result->cleanup);
-    result->options = o.solve;
-    result->rig = rig;
+    auto result = std::make_shared<Result>();
+    result->run = runTransition(part_a, part_b, firstFrameOf(a->retarget.reference, {d.a_start, d.a_end}),
+                                runSourceOf(*a), o, progress.callback());
+    progress.finish(result->run.solve);
     result->context = a->context;
-    result->clip = a->id;
-    result->first_frame = d.a_end > d.a_start ? static_cast<int>(std::lround(d.a_start / a->retarget.reference.dt())) : 0;
-    result->gap_frames = o.gap_frames;
-    setSource(*result, *a);
+    result->clip = a->id;  // no source: the page draws the rig through the gap
+    result->inputs = a->inputs;
     result->inputs.add(inputs_b);
-    result->ground_offset_m = a->retarget.ground_offset + result->cleanup.ground_shift_m;
-    EditSection section;
-    section.kind = "transition";
-    section.gap_frames = o.gap_frames;
-    section.frames_a = frames_a.frames();
-    section.frames_b = frames_b.frames();
-    completeResult(*result, &section);
     return registerResult(result, ctx, fn, out);
   });
 }
@@ -256,26 +190,26 @@ POISE_API poise_status poise_result_get_edit(const poise_result* handle, poise_e
   if (poise_status s = openResult(handle, fn, call)) return s;
   return guarded(call.ctx.get(), fn, [&]() -> poise_status {
     if (!info) return fail(call.ctx.get(), POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": info is NULL");
-    const Result& r = *call.result;
+    const Run& r = call.result->run;
     poise_edit_info f{};
     f.struct_size = sizeof f;
-    f.kind = r.kind;
-    f.frame_count = r.cleanup.solution.trajectory.frames();
+    f.kind = resultKind(r.kind);
+    f.frame_count = r.solve.solution.trajectory.frames();
     f.increment_count = static_cast<int32_t>(r.increments.size());
     f.base_frames = r.edit_base_params.frames;
     f.gap_frames = r.gap_frames;
-    f.contact_frames = r.feet.contact_frames;
+    f.contact_frames = r.checks.feet.contact_frames;
     f.slope_deg = r.edit_params.slope_deg;
     f.heading_deg = r.edit_params.heading_deg;
     f.stride_m = r.edit_params.stride_m > 0.0 ? r.edit_params.stride_m : r.edit_base_params.stride_m;
     f.base_stride_m = r.edit_base_params.stride_m;
-    f.foot_sliding_mm = r.feet.sliding_mm_per_contact_frame;
-    f.foot_sliding_max_mm = r.feet.sliding_max_mm;
-    f.foot_clearance_mm = r.feet.clearance_min_mm;
-    for (int i = 0; i < 3; ++i) f.gravity[i] = r.cleanup.physics.gravity[i];
-    f.stance_foot_frames = r.feet.stance_foot_frames;
-    f.single_corner_frames = r.feet.single_corner_frames;
-    f.max_corner_share_mean = r.feet.max_corner_share_mean;
+    f.foot_sliding_mm = r.checks.feet.sliding_mm_per_contact_frame;
+    f.foot_sliding_max_mm = r.checks.feet.sliding_max_mm;
+    f.foot_clearance_mm = r.checks.feet.clearance_min_mm;
+    for (int i = 0; i < 3; ++i) f.gravity[i] = r.solve.physics.gravity[i];
+    f.stance_foot_frames = r.checks.feet.stance_foot_frames;
+    f.single_corner_frames = r.checks.feet.single_corner_frames;
+    f.max_corner_share_mean = r.checks.feet.max_corner_share_mean;
     if (!writeInfo(f, info, offsetof(poise_edit_info, stance_foot_frames)))
       return structSizeError(call.ctx.get(), std::string(fn) + ": info", info->struct_size, offsetof(poise_edit_info, stance_foot_frames), sizeof f);
     return POISE_OK;
@@ -289,7 +223,7 @@ POISE_API poise_status poise_result_get_increment(const poise_result* handle, in
   if (poise_status s = openResult(handle, fn, call)) return s;
   return guarded(call.ctx.get(), fn, [&]() -> poise_status {
     if (!info) return fail(call.ctx.get(), POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": info is NULL");
-    const auto& incs = call.result->increments;
+    const auto& incs = call.result->run.increments;
     if (index < 0 || index >= static_cast<int32_t>(incs.size()))
       return fail(call.ctx.get(), POISE_ERROR_OUT_OF_RANGE,
                   std::string(fn) + ": increment " + std::to_string(index) + " is not in [0, " +

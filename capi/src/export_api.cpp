@@ -39,11 +39,11 @@ POISE_API poise_status poise_clip_export_gltf(const poise_clip* handle, const ch
       if (!result) return fail(ctx.get(), POISE_ERROR_INVALID_HANDLE, "poise_clip_export_gltf: def->result is not a live result");
       if (result->clip != clip->id)
         return fail(ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_clip_export_gltf: def->result was not cleaned from this clip");
-      motion = &result->cleanup.solution.trajectory;
-      first = result->first_frame;
+      motion = &result->run.solve.solution.trajectory;
+      first = result->run.first_frame;
       // The cleanup moved its range onto that range's own ground; the file goes back to the
       // source's coordinates.
-      ground_shift = result->cleanup.ground_shift_m;
+      ground_shift = result->run.solve.ground_shift_m;
       inputs.add(result->inputs);
     }
     GltfExportOptions o;

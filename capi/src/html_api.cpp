@@ -18,7 +18,7 @@ std::string characterGlb(const Clip& clip, const Result& r, const LinkTrajectory
   GltfExportOptions o;
   o.animation_name = "poise";
   o.ground_shift = -clip.retarget.ground_offset;
-  const auto locals = sourcePoseFromRig(clip.source, clip.retarget, motion, r.first_frame, o.ground_shift);
+  const auto locals = sourcePoseFromRig(clip.source, clip.retarget, motion, r.run.first_frame, o.ground_shift);
   return gltfBinary(clip.scene.get(), clip.source, locals, motion.frames(), motion.dt(), o);
 }
 
@@ -51,15 +51,8 @@ POISE_API poise_status poise_result_write_html(const poise_result* handle, const
     if (d.include_mesh != 0 && d.include_mesh != 1)
       return fail(ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_result_write_html: include_mesh must be 0 or 1");
     const Result& r = *result;
-    const CleanupResult& c = r.cleanup;
-    HtmlReportInput in;
-    in.report_json = r.report_json;
-    in.rig = &r.rig;
-    in.input = &c.reference;
-    in.input_hand_of_god = &r.input_hand_of_god;
-    in.output_hand_of_god = &r.output_hand_of_god;
-    in.cyclic = c.physics.cyclic;
-    in.progress = r.progress;
+    const CleanupResult& c = r.run.solve;
+    HtmlReportInput in = htmlReportInput(r.run, r.report_json);
     if (r.source) {
       const Clip& clip = *r.source;
       in.title = std::filesystem::path(clip.source.source_path).filename().string();

@@ -3,7 +3,6 @@
 #include <filesystem>
 
 #include "capi_objects.hpp"
-#include "poise/report_reader.hpp"
 #include "poise/ragdoll.hpp"
 
 using namespace poise;
@@ -88,21 +87,17 @@ POISE_API poise_status poise_result_validate(poise_result* handle, const poise_v
     RagdollOptions options;
     if (poise_status bad = readOptions(ctx, "poise_result_validate", def, info, options)) return bad;
     Result& r = *call.result;
-    RagdollValidation v =
-        validateOnRagdoll(r.rig, r.cleanup.solution, r.cleanup.reference, r.cleanup.physics, options);
+    // Both or neither: a report that cannot be rebuilt leaves the earlier validation.
+    Run validated = r.run;
+    validateRun(validated, options);
+    std::string report = reportJson(validated);
+    const RagdollValidation& v = *validated.ragdoll;
     if (ctx)
       ctx->log(POISE_LOG_INFO, "ragdoll: cleaned with feedforward " + std::to_string(v.cleaned_ff.tracking_rms_mm) +
                                    " mm RMS, input " + std::to_string(v.input_pd.tracking_rms_mm) + " mm RMS");
-    // Both or neither: a rebuild that throws leaves the earlier validation and report.
-    std::optional<RagdollValidation> previous = std::move(r.ragdoll);
-    r.ragdoll = std::move(v);
-    try {
-      rebuildReport(r);
-    } catch (...) {
-      r.ragdoll = std::move(previous);
-      throw;
-    }
-    return fillInfo(ctx, "poise_result_validate", *r.ragdoll, info);
+    r.run = std::move(validated);
+    r.report_json = std::move(report);
+    return fillInfo(ctx, "poise_result_validate", *r.run.ragdoll, info);
   });
 }
 
@@ -127,7 +122,7 @@ POISE_API poise_status poise_result_get_tracking_curve(const poise_result* handl
   if (poise_status s = openResult(handle, "poise_result_get_tracking_curve", call)) return s;
   Context* ctx = call.ctx.get();
   return guarded(ctx, "poise_result_get_tracking_curve", [&]() -> poise_status {
-    const Result& r = *call.result;
+    const Run& r = call.result->run;
     if (!r.ragdoll)
       return fail(ctx, POISE_ERROR_INVALID_ARGUMENT,
                   "poise_result_get_tracking_curve: the result was not validated (poise_result_validate)");
@@ -158,25 +153,11 @@ POISE_API poise_status poise_result_load_report(poise_context* handle, const cha
   return guarded(ctx.get(), "poise_result_load_report", [&]() -> poise_status {
     if (!out) return fail(ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_result_load_report: out is NULL");
     if (!path || !*path) return fail(ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_result_load_report: path is NULL or empty");
-    LoadedCleanup loaded = readCleanupReport(path);
     auto result = std::make_shared<Result>();
-    result->rig = std::move(loaded.rig);
-    result->cleanup = std::move(loaded.result);
-    result->source_path = loaded.header.source_path;
+    result->run = runFromReport(path);
     result->inputs.add(path);
-    result->inputs.add(loaded.header.source_path);
-    result->animation = loaded.header.animation;
-    result->bone_map = loaded.header.bone_map;
-    result->unit_name = loaded.header.unit_name;
-    result->unit_scale = loaded.header.unit_scale;
-    result->ground_offset_m = loaded.header.ground_offset_m;
-    result->retarget_rms_mm = loaded.retarget_rms_mm;
-    result->options.method =
-        loaded.header.method == "relaxation" ? ComplementarityMethod::Relaxation : ComplementarityMethod::ExactPenalty;
-    result->options.physics = result->cleanup.physics;
-    // The independent check, foot metrics and the report recomputed from what the file holds
-    // rather than trusted.
-    completeResult(*result, nullptr);
+    result->inputs.add(result->run.source.path);
+    result->report_json = reportJson(result->run);
     result->context = ctx->id;
     result->id = HandleRegistry::instance().add(HandleKind::Result, result, ctx->id);
     *out = reinterpret_cast<poise_result*>(result->id);

@@ -7,7 +7,7 @@
 #include <cstring>
 #include <string>
 
-#include "poise/cleanup.hpp"
+#include "poise/pipeline.hpp"
 #include "poise/importers/bone_map.hpp"
 #include "poise/importers/import.hpp"
 #include "poise/importers/retarget.hpp"
@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   CleanupOptions o;
-  double a = 0.0, b = 1e9;
+  double a = 0.0, b = 0.0;
   for (int i = 2; i < argc; ++i) {
     const std::string s = argv[i];
     if (s == "--range" && i + 1 < argc) std::sscanf(argv[++i], "%lf:%lf", &a, &b);
@@ -44,12 +44,10 @@ int main(int argc, char** argv) {
   }
   SourceClip clip = importClip(argv[1]);
   RetargetResult r = retarget(clip, detectBoneMap(clip.skeleton));
-  const int first = std::max(0, static_cast<int>(std::lround(a * clip.rate)));
-  const int last = std::min(r.reference.frames() - 1, static_cast<int>(std::lround(b * clip.rate)));
-  LinkTrajectory ref(last - first + 1, r.reference.dt());
-  for (int t = first; t <= last; ++t) ref.setFrame(t - first, r.reference.frame(t));
-  const CleanupResult res = cleanup(r.rig, ref, o);
-  std::printf("frames %d  variables %d  constraints %d  jacobian nnz %d  hessian nnz %d\n", ref.frames() - (o.physics.cyclic ? 1 : 0),
+  const Run run = runCleanup(r.rig, r.reference, TimeRange{a, b}, RunSource{}, o);
+  const CleanupResult& res = run.solve;
+  const LinkTrajectory& ref = res.reference;
+  std::printf("frames %d  variables %d  constraints %d  jacobian nnz %d  hessian nnz %d\n", ref.frames(),
               res.size.variables, res.size.constraints, res.size.jacobian_nonzeros, res.size.hessian_nonzeros);
   std::printf("ground shift of the range %.1f mm\n", 1000 * res.ground_shift_m);
   std::printf("scaling %s: %.3g kg %.3g m %.3g s\n", res.scaling.enabled ? "on" : "off", res.scaling.mass_kg,
@@ -62,7 +60,7 @@ int main(int argc, char** argv) {
   std::printf("status %s: %s; total %.2f s, %d iterations\n", solveStatusName(res.status), res.message.c_str(), res.total_seconds,
               res.total_iterations);
   for (const auto& [name, value] : res.objective_terms) std::printf("  objective %-20s %.6g\n", name.c_str(), value);
-  const ResidualReport rr = checkResiduals(r.rig, res.solution, res.physics);
+  const ResidualReport& rr = run.checks.residuals;
   std::printf("residuals: force %.3g bw, torque %.3g bwm, joint gap %.3g mm, penetration %.3g mm, cone %.3g N\n",
               rr.force_max_bw, rr.torque_max_bwm, rr.joint_gap_max_mm, rr.penetration_max_mm, rr.friction_cone_max_n);
   return res.solved() ? 0 : 1;

@@ -1,6 +1,7 @@
 // How a solve ended. Reports and the C API spell it with solveStatusName().
 #pragma once
 #include <optional>
+#include <ostream>
 #include <string>
 
 namespace poise {
@@ -19,5 +20,7 @@ enum class SolveStatus {
 const char* solveStatusName(SolveStatus status);
 // The status a name stands for (reports read back); nothing for an unknown name.
 std::optional<SolveStatus> solveStatusFromName(const std::string& name);
+
+inline std::ostream& operator<<(std::ostream& out, SolveStatus status) { return out << solveStatusName(status); }
 
 }  // namespace poise
