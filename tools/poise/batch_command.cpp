@@ -1,5 +1,5 @@
-#include "batch.hpp"
-
+// `poise batch`: cleans every motion file of a folder, one child `poise clean` process per
+// clip, so that a crash in one clip never takes the others down.
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/stat.h>
@@ -19,24 +19,15 @@
 #include <sstream>
 
 #include "batch_index.hpp"
+#include "clip_input.hpp"
+#include "command_table.hpp"
+#include "context.hpp"
 #include "json_read.hpp"
+#include "json_text.hpp"
 #include "poise.h"
+#include "solve_options.hpp"
 
 namespace poise_cli {
-
-const char* const kBatchUsage =
-    "  batch IN_DIR -o OUT_DIR [-j N] [--force] [--no-html] [--progress bar|json|none]\n"
-    "        [clean options]\n"
-    "        clean every .bvh/.fbx/.gltf/.glb file of IN_DIR (not recursive), one child\n"
-    "        `poise clean` process per clip, N at a time (default 1), so a crash in one clip\n"
-    "        never stops the others. Per clip OUT_DIR gets <file>.report.json, the HTML report\n"
-    "        <file>.report.html (unless --no-html) and <file>.log; at the end a table on\n"
-    "        stdout, OUT_DIR/summary.json and OUT_DIR/index.html (a sortable table linking\n"
-    "        every report). A clip whose report is\n"
-    "        already in OUT_DIR is skipped (its row comes from that report) unless --force.\n"
-    "        Progress goes to stderr: a bar on a terminal, one line per clip otherwise, JSON\n"
-    "        lines with --progress json. Clean options (e.g. --range, --method) apply to\n"
-    "        every clip. Inputs are only read; every output is written atomically.\n";
 
 namespace {
 
@@ -74,40 +65,57 @@ struct Row {
 volatile sig_atomic_t g_interrupted = 0;
 void onSignal(int) { g_interrupted = 1; }
 
-bool parseArgs(int argc, char** argv, BatchArgs& a) {
-  if (argc < 3 || argv[2][0] == '-') return false;
-  a.in_dir = argv[2];
-  for (int i = 3; i < argc; ++i) {
-    const std::string s = argv[i];
-    auto value = [&](std::string& v) {
-      if (i + 1 >= argc) return false;
-      v = argv[++i];
-      return true;
-    };
-    std::string v;
-    if (s == "-o" || s == "--output") {
-      if (!value(a.out_dir)) return false;
-    } else if (s == "-j" || s == "--jobs") {
-      char* end = nullptr;
-      if (!value(v)) return false;
-      const long n = std::strtol(v.c_str(), &end, 10);
-      if (!end || *end || n < 1 || n > 64) return false;
-      a.jobs = static_cast<int>(n);
-    } else if (s == "--force") {
-      a.force = true;
-    } else if (s == "--no-html") {
-      a.html = false;
-    } else if (s == "--progress") {
-      if (!value(v)) return false;
-      if (v == "json") a.progress = ProgressMode::Json;
-      else if (v == "bar") a.progress = ProgressMode::Bar;
-      else if (v == "none") a.progress = ProgressMode::None;
-      else return false;
-    } else {
-      a.clean_options.push_back(s);  // checked as a whole by the clean parser
-    }
+const OptionGroup kBatchOptions = {
+    "batch",
+    {{"--output", "-o", "OUT_DIR", "where the reports, pages, logs, summary.json and index.html go (required)"},
+     {"--jobs", "-j", "N", "clips cleaned at once (default 1)"},
+     {"--force", nullptr, nullptr, "clean again the clips whose reports are already in OUT_DIR"},
+     {"--no-html", nullptr, nullptr, "no HTML report per clip"},
+     {"--progress", nullptr, "bar|json|none", "progress on stderr (default: a bar on a terminal, else a line per clip)"}}};
+
+// The clean option groups batch passes on to every clip (not the outputs: batch names them).
+const std::vector<const OptionGroup*> kCleanGroups = {&kInputOptions,   &kRangeOption,    &kCleanupOptions,
+                                                      &kSolveOptions,   &kValidateOption, &kRagdollOptions};
+
+std::vector<const OptionGroup*> batchOptionGroups() {
+  std::vector<const OptionGroup*> groups = {&kBatchOptions};
+  groups.insert(groups.end(), kCleanGroups.begin(), kCleanGroups.end());
+  return groups;
+}
+
+bool isCleanOption(const OptionSpec* spec) {
+  for (const OptionGroup* group : kCleanGroups)
+    for (const OptionSpec& option : group->options)
+      if (&option == spec) return true;
+  return false;
+}
+
+bool readBatchArgs(const Invocation& inv, BatchArgs& a) {
+  if (inv.positionals.size() != 1) return badValue(inv, "one input folder, IN_DIR");
+  a.in_dir = inv.positionals[0];
+  if (!readString(inv, "--output", a.out_dir) || !readInteger(inv, "--jobs", 1, 64, a.jobs)) return false;
+  if (a.out_dir.empty()) return badValue(inv, "-o OUT_DIR is required");
+  a.force = inv.has("--force");
+  a.html = !inv.has("--no-html");
+  if (const std::string* progress = inv.last("--progress")) {
+    if (*progress == "json") a.progress = ProgressMode::Json;
+    else if (*progress == "bar") a.progress = ProgressMode::Bar;
+    else if (*progress == "none") a.progress = ProgressMode::None;
+    else return badValue(inv, "--progress takes bar, json or none, not '" + *progress + "'");
   }
-  return !a.out_dir.empty();
+  // The clean options' values are checked here, once, rather than failing in every clip.
+  InputSettings input;
+  SolveSettings solve;
+  RagdollSettings ragdoll;
+  if (!readInputSettings(inv, input) || !readSolveSettings(inv, solve) || !readRagdollSettings(inv, ragdoll))
+    return false;
+  for (const GivenOption& given : inv.options) {
+    if (!isCleanOption(given.spec)) continue;
+    a.clean_options.push_back(given.spec->name);
+    if (given.spec->value_name) a.clean_options.push_back(given.value);
+  }
+  if (inv.import_in_process) a.clean_options.push_back(kImportInProcess);
+  return true;
 }
 
 bool isMotionFile(const std::string& name) {
@@ -161,7 +169,7 @@ bool modifiedSince(const std::string& path, const struct timespec& since) {
 }
 
 // Fills the row's numbers from its report; false when there is no readable report.
-bool readReport(Row& r) {
+bool readReport(poise_context*, Row& r) {
   JsonValue j;
   if (!readJsonFile(r.report, j)) return false;
   r.have_report = true;
@@ -183,9 +191,9 @@ bool readReport(Row& r) {
 
 // A clip is done when every output it gets is there: an interrupted clip (its report written,
 // its page not) is run again. The child writes its report last, so the report marks the rest.
-bool complete(Row& r, const BatchArgs& a) {
+bool complete(poise_context* ctx, Row& r, const BatchArgs& a) {
   if (a.html && !exists(r.html)) return false;
-  return exists(r.report) && readReport(r);
+  return exists(r.report) && readReport(ctx, r);
 }
 
 // The child's error: `poise clean` prints it as a "poise: ..." line (stderr, unbuffered, so
@@ -199,23 +207,6 @@ std::string errorLine(const std::string& path) {
     if (line.rfind("poise:", 0) == 0) last_poise = line;
   }
   return last_poise.empty() ? last : last_poise;
-}
-
-std::string jsonString(const std::string& s) {
-  std::string o = "\"";
-  for (const unsigned char c : s) {
-    if (c == '"' || c == '\\') {
-      o += '\\';
-      o += static_cast<char>(c);
-    } else if (c < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      o += buf;
-    } else {
-      o += static_cast<char>(c);
-    }
-  }
-  return o + "\"";
 }
 
 std::string jsonNumber(double v) {
@@ -380,11 +371,11 @@ bool launch(const std::string& self, const BatchArgs& a, Row& r) {
   return true;
 }
 
-void collect(Row& r, int wstatus) {
+void collect(poise_context* ctx, Row& r, int wstatus) {
   r.pid = -1;
   r.wall_seconds = std::chrono::duration<double>(Clock::now() - r.started).count();
   std::rename((r.log + ".part").c_str(), r.log.c_str());
-  const bool fresh_report = modifiedSince(r.report, r.started_wall) && readReport(r);
+  const bool fresh_report = modifiedSince(r.report, r.started_wall) && readReport(ctx, r);
   if (WIFSIGNALED(wstatus)) {
     r.signal = WTERMSIG(wstatus);
     r.ok = false;
@@ -429,20 +420,9 @@ std::vector<IndexRow> indexRows(const std::vector<Row>& rows) {
 
 }  // namespace
 
-int runBatch(int argc, char** argv, const CleanOptionsCheck& valid_clean_options) {
+int runBatch(const Invocation& inv) {
   BatchArgs a;
-  if (!parseArgs(argc, argv, a)) {
-    std::fprintf(stderr, "usage: poise batch IN_DIR -o OUT_DIR [-j N] [--force] [--no-html] [--progress bar|json|none] "
-                         "[clean options]\n");
-    return 2;
-  }
-  if (!valid_clean_options(a.clean_options)) {
-    std::fprintf(stderr, "poise batch: these are not options `poise clean` takes for every clip (an input, "
-                         "--report and -o are set by batch):");
-    for (const std::string& s : a.clean_options) std::fprintf(stderr, " %s", s.c_str());
-    std::fprintf(stderr, "\n");
-    return 2;
-  }
+  if (!readBatchArgs(inv, a)) return 2;
   std::vector<std::string> names;
   if (!listClips(a.in_dir, names)) {
     std::fprintf(stderr, "poise batch: cannot read the folder '%s': %s\n", a.in_dir.c_str(), std::strerror(errno));
@@ -464,6 +444,9 @@ int runBatch(int argc, char** argv, const CleanOptionsCheck& valid_clean_options
                            "tools/setup.sh); index.html links the JSON reports\n");
     a.html = false;
   }
+  // The reports are read back in this process; its log stays quiet (stderr may carry JSON only).
+  ContextHandle ctx = openContext(inv, false);
+  if (!ctx) return 1;
   // Several clips at once on few cores: one BLAS thread per child unless the user chose.
   if (a.jobs > 1) setenv("OPENBLAS_NUM_THREADS", "1", 0);
 
@@ -490,7 +473,7 @@ int runBatch(int argc, char** argv, const CleanOptionsCheck& valid_clean_options
     // Launch up to -j children; skipped clips cost nothing.
     while (!g_interrupted && next < rows.size() && running < static_cast<size_t>(a.jobs)) {
       Row& r = rows[next++];
-      if (!a.force && complete(r, a)) {
+      if (!a.force && complete(ctx.get(), r, a)) {
         r.skipped = true;
         ++done;
         failed += r.ok ? 0 : 1;
@@ -527,7 +510,7 @@ int runBatch(int argc, char** argv, const CleanOptionsCheck& valid_clean_options
     if (pid < 0) break;  // no children left: cannot happen while running > 0
     for (Row& r : rows) {
       if (r.pid != pid) continue;
-      collect(r, wstatus);
+      collect(ctx.get(), r, wstatus);
       --running;
       ++done;
       failed += r.ok ? 0 : 1;
@@ -563,5 +546,21 @@ int runBatch(int argc, char** argv, const CleanOptionsCheck& valid_clean_options
   if (g_interrupted) return 130;
   return failed == 0 && wrote && wrote_index ? 0 : 1;
 }
+
+const Command kBatchCommand = {
+    "batch",
+    "clean every motion file of a folder, one child process per clip",
+    "batch IN_DIR -o OUT_DIR [options]",
+    "Clean every .bvh/.fbx/.gltf/.glb file of IN_DIR (not recursive), one child `poise clean`\n"
+    "process per clip, N at a time (default 1), so a crash in one clip never stops the others.\n"
+    "Per clip OUT_DIR gets <file>.report.json, the HTML report <file>.report.html (unless\n"
+    "--no-html) and <file>.log; at the end a table on stdout, OUT_DIR/summary.json and\n"
+    "OUT_DIR/index.html (a sortable table linking every report). A clip whose report is already\n"
+    "in OUT_DIR is skipped (its row comes from that report) unless --force. Progress goes to\n"
+    "stderr: a bar on a terminal, one line per clip otherwise, JSON lines with --progress json.\n"
+    "The clean options apply to every clip (an input, --report, -o and --html are set by batch).\n"
+    "Inputs are only read; every output is written atomically.\n",
+    batchOptionGroups(),
+    runBatch};
 
 }  // namespace poise_cli

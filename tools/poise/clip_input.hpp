@@ -1,0 +1,27 @@
+// Reading a motion file into a clip: the --anim, --map and --mass options and the import.
+#pragma once
+#include <string>
+
+#include "command_line.hpp"
+#include "handles.hpp"
+
+namespace poise_cli {
+
+extern const OptionGroup kInputOptions;  // --anim, --map, --mass
+
+struct InputSettings {
+  std::string anim;  // a name or, when no animation has that name, an index; empty: the first
+  std::string map;   // bone map file; empty: detected
+  double mass = 70.0;
+};
+
+// The options' values; false after a usage error.
+bool readInputSettings(const Invocation& inv, InputSettings& out);
+
+// The import def of the settings for this scene (anim must outlive the def: it may point into it).
+poise_import_def importDef(const poise_scene* scene, const InputSettings& settings);
+
+// Imports and retargets `path`; empty (the error printed) when that fails.
+ClipHandle loadClip(poise_context* ctx, const std::string& path, const InputSettings& settings);
+
+}  // namespace poise_cli

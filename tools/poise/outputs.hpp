@@ -1,0 +1,39 @@
+// The files a command writes: the options that name them, the check that none of them is an
+// input (before any solve), and the writing of a result's report, glTF and HTML page.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "command_line.hpp"
+#include "poise.h"
+#include "solve_options.hpp"
+
+namespace poise_cli {
+
+extern const OptionGroup kReportOption;  // --report
+extern const OptionGroup kGltfOptions;   // -o/--output, --rig-skeleton
+extern const OptionGroup kHtmlOption;    // --html
+
+struct OutputFiles {
+  std::string report, gltf, html;  // empty: not written
+  bool rig_skeleton = false;       // the glTF holds the rig, a box per link
+};
+
+bool readOutputFiles(const Invocation& inv, OutputFiles& out);
+
+// Every output checked against the clips' inputs before any solve, so that a refusal costs
+// no solving time (the writers refuse too, whatever the command checked).
+bool outputsAllowed(const poise_context* ctx, const std::vector<const poise_clip*>& clips,
+                    const std::vector<std::string>& outputs);
+
+// The clip as glTF binary, with the result's motion (or, without one, its retargeted reference).
+int exportGltf(poise_context* ctx, const poise_clip* clip, const std::string& path, const poise_result* result,
+               bool rig_skeleton);
+
+// Plays the result on the ragdoll when asked (its report then has "bullet"), writes the glTF,
+// the HTML page and the report; 1 if any of them failed or the ragdoll fell. The report comes
+// last: `poise batch` takes a clip whose report exists as done, so it must mark the rest.
+int writeOutputs(poise_context* ctx, const poise_clip* clip, poise_result* result, const OutputFiles& files,
+                 const RagdollSettings& ragdoll);
+
+}  // namespace poise_cli

@@ -1,0 +1,234 @@
+#include "solve_options.hpp"
+
+#include <cstdio>
+
+namespace poise_cli {
+
+const OptionGroup kRangeOption = {
+    "range",
+    {{"--range", nullptr, "START:END", "seconds of the clip to use (default: the whole clip)"}}};
+
+const OptionGroup kCleanupOptions = {
+    "cleanup",
+    {{"--cyclic", nullptr, nullptr,
+      "the motion repeats: the range's last frame is the first of the next cycle"},
+     {"--cyclic-offset", nullptr, "YAW_DEG,DX,DZ",
+      "the rotation about vertical and translation (m) between cycles (implies --cyclic); every frame is optimized"},
+     {"--method", nullptr, "penalty|relaxation", "complementarity method (default penalty)"},
+     {"--no-scaling", nullptr, nullptr, "solve in SI units instead of characteristic units"},
+     {"--keep-ground", nullptr, nullptr,
+      "keep the whole clip's ground (default: the range's lowest foot corner touches it)"},
+     {"--friction", nullptr, "MU", "Coulomb friction coefficient (default 1)"}}};
+
+const OptionGroup kSolveOptions = {
+    "solve",
+    {{"--schedule", nullptr, "P1,P2,...",
+      "rho (penalty, default 1e3,1e5,1e6,1e7) or alpha (relaxation, default 1e-4,...,1e-8) per step"},
+     {"--max-iterations", nullptr, "N", "per continuation step (default 3000)"},
+     {"--max-seconds", nullptr, "S", "wall clock limit of the whole solve (default none)"},
+     {"--load-spread", nullptr, "W",
+      "weighs how unevenly each foot's load falls on its corners (1/N^2, default 0; 1e-5 spreads it)"},
+     {"--quiet", nullptr, nullptr, "no solver progress on stderr"}}};
+
+const OptionGroup kEditWeightOptions = {
+    "edit weight",
+    {{"--knee", nullptr, "W", "knee direction weight (edits 0, transitions 1000)"},
+     {"--foot-velocity", nullptr, "W", "weight of foot velocity near the ground (default 10)"},
+     {"--min-foot-separation", nullptr, "M", "minimum distance between the feet (edits 0 = off, transitions 0.12)"},
+     {"--min-hand-hip-separation", nullptr, "M", "minimum hand-hip distance (edits 0 = off, transitions 0.12)"},
+     {"--increment-schedule", nullptr, "P1,...",
+      "rho per warm edit increment (default 1e7; --schedule is the start's cleanup)"}}};
+
+const OptionGroup kEditParameterOptions = {
+    "edit",
+    {{"--slope", nullptr, "DEG", "ground slope along the travel (gravity rotated), uphill > 0"},
+     {"--heading", nullptr, "DEG", "turn per cycle (the cyclic rotation)"},
+     {"--stride", nullptr, "M", "travel per cycle (the cyclic translation)"},
+     {"--frames", nullptr, "N", "frames per cycle (time warping)"}}};
+
+const OptionGroup kTransitionOptions = {
+    "transition",
+    {{"--gap", nullptr, "N", "frames without targets between A and B (default 30)"},
+     {"--blend", nullptr, "K", "steepness of the initial sigmoid blend (default 10)"},
+     {"--gap-angular-velocity", nullptr, "W",
+      "holds the gap's joint angular velocities to the blend's (default 0.1; 0: free)"},
+     {"--b-heading", nullptr, "DEG",
+      "first clean B's range as a cycle and edit its heading, and transition into that turning copy"}}};
+
+const OptionGroup kValidateOption = {
+    "validation",
+    {{"--validate", nullptr, nullptr,
+      "play the result on the Bullet ragdoll and add its \"bullet\" section to the report"}}};
+
+const OptionGroup kRagdollOptions = {
+    "ragdoll",
+    {{"--cycles", nullptr, "N", "cycles played (default: the library's)"},
+     {"--substeps", nullptr, "N", "physics substeps per frame (default: the library's)"},
+     {"--pd-hz", nullptr, "F", "joint motor PD frequency"},
+     {"--no-self-collision", nullptr, nullptr, "links do not collide with each other"}}};
+
+namespace {
+
+int32_t printProgress(void* user, const poise_progress* p) {
+  const SolveSettings* settings = static_cast<const SolveSettings*>(user);
+  if (!settings->quiet && p->iteration % 10 == 0)
+    std::fprintf(stderr, "\rstep %d/%d  iteration %4d  objective %-12.6g infeasibility %-9.2g", p->step + 1,
+                 p->step_count, p->iteration, p->objective, p->infeasibility);
+  return 0;
+}
+
+// A parsed schedule into a def's fixed array (parsing caps it at POISE_MAX_SCHEDULE); an empty
+// list leaves the library's default.
+template <class Def>
+void setSchedule(const std::vector<double>& list, Def& def) {
+  if (list.empty()) return;
+  def.schedule_count = static_cast<int32_t>(list.size());
+  for (size_t i = 0; i < list.size(); ++i) def.schedule[i] = list[i];
+}
+
+// The settings poise_edit_def and poise_transition_def share.
+template <class Def>
+void applyEditSettings(const SolveSettings& s, Def& def) {
+  if (s.knee >= 0.0) def.edit_weights[POISE_EDIT_WEIGHT_KNEE_DIRECTION] = s.knee;
+  if (s.foot_velocity >= 0.0) def.edit_weights[POISE_EDIT_WEIGHT_FOOT_GROUND_VELOCITY] = s.foot_velocity;
+  if (s.load_spread >= 0.0) def.foot_load_spread = s.load_spread;
+  if (s.min_foot_separation >= 0.0) def.min_foot_separation_m = s.min_foot_separation;
+  if (s.min_hand_hip_separation >= 0.0) def.min_hand_hip_separation_m = s.min_hand_hip_separation;
+  if (s.max_iterations > 0) def.max_iterations = s.max_iterations;
+  def.max_seconds = s.max_seconds;
+  def.progress = printProgress;
+  def.progress_user_data = const_cast<SolveSettings*>(&s);
+}
+
+bool readSchedule(const Invocation& inv, const char* name, std::vector<double>& out) {
+  const std::string* value = inv.last(name);
+  if (!value || parseNumberList(*value, POISE_MAX_SCHEDULE, out)) return true;
+  return badValue(inv, std::string(name) + " takes up to " + std::to_string(POISE_MAX_SCHEDULE) +
+                          " positive numbers separated by commas, not '" + *value + "'");
+}
+
+// "YAW_DEG,DX,DZ": three finite numbers.
+bool parseCyclicOffset(const std::string& text, double& yaw, double& dx, double& dz) {
+  const size_t first = text.find(',');
+  const size_t second = first == std::string::npos ? first : text.find(',', first + 1);
+  return second != std::string::npos && parseNumber(text.substr(0, first), yaw) &&
+         parseNumber(text.substr(first + 1, second - first - 1), dx) && parseNumber(text.substr(second + 1), dz);
+}
+
+}  // namespace
+
+bool parseTimeRange(const std::string& text, TimeRange& out) {
+  const size_t colon = text.find(':');
+  TimeRange r;
+  if (colon == std::string::npos || !parseNumber(text.substr(0, colon), r.start) ||
+      !parseNumber(text.substr(colon + 1), r.end) || r.end <= r.start)
+    return false;
+  out = r;
+  return true;
+}
+
+bool readSolveSettings(const Invocation& inv, SolveSettings& out) {
+  if (const std::string* range = inv.last("--range"))
+    if (!parseTimeRange(*range, out.range))
+      return badValue(inv, "--range takes START:END in seconds, END > START, not '" + *range + "'");
+  if (const std::string* method = inv.last("--method")) {
+    if (*method != "penalty" && *method != "relaxation")
+      return badValue(inv, "--method takes penalty or relaxation, not '" + *method + "'");
+    out.method = *method == "penalty" ? POISE_METHOD_PENALTY : POISE_METHOD_RELAXATION;
+  }
+  if (const std::string* offset = inv.last("--cyclic-offset")) {
+    if (!parseCyclicOffset(*offset, out.yaw_deg, out.dx, out.dz))
+      return badValue(inv, "--cyclic-offset takes YAW_DEG,DX,DZ, not '" + *offset + "'");
+    out.given_offset = out.cyclic = true;
+  }
+  if (inv.has("--cyclic")) out.cyclic = true;
+  if (inv.has("--no-scaling")) out.scaling = false;
+  if (inv.has("--keep-ground")) out.keep_ground = true;
+  if (inv.has("--quiet")) out.quiet = true;
+  return readNumber(inv, "--friction", out.friction) &&
+         readInteger(inv, "--max-iterations", 1, 1000000000, out.max_iterations) &&
+         readNumber(inv, "--max-seconds", out.max_seconds) && readSchedule(inv, "--schedule", out.schedule) &&
+         readSchedule(inv, "--increment-schedule", out.increment_schedule) &&
+         readNonNegative(inv, "--load-spread", out.load_spread) && readNonNegative(inv, "--knee", out.knee) &&
+         readNonNegative(inv, "--foot-velocity", out.foot_velocity) &&
+         readNonNegative(inv, "--min-foot-separation", out.min_foot_separation) &&
+         readNonNegative(inv, "--min-hand-hip-separation", out.min_hand_hip_separation);
+}
+
+bool readEditParameters(const Invocation& inv, EditParameters& out) {
+  return readNumber(inv, "--slope", out.slope_deg) && readNumber(inv, "--heading", out.heading_deg) &&
+         readNumber(inv, "--stride", out.stride_m) && readInteger(inv, "--frames", 1, 1000000000, out.frames);
+}
+
+bool readTransitionSettings(const Invocation& inv, TransitionSettings& out) {
+  out.given_b_heading = inv.has("--b-heading");
+  return readInteger(inv, "--gap", 1, 1000000000, out.gap_frames) && readNonNegative(inv, "--blend", out.blend) &&
+         readNonNegative(inv, "--gap-angular-velocity", out.gap_angular_velocity) &&
+         readNumber(inv, "--b-heading", out.b_heading_deg);
+}
+
+bool readRagdollSettings(const Invocation& inv, RagdollSettings& out) {
+  out.validate = inv.has("--validate");
+  out.no_self_collision = inv.has("--no-self-collision");
+  return readInteger(inv, "--cycles", 1, 1000, out.cycles) && readInteger(inv, "--substeps", 1, 1000, out.substeps) &&
+         readNonNegative(inv, "--pd-hz", out.pd_hz);
+}
+
+void fillCleanupDef(const SolveSettings& s, poise_cleanup_def& def) {
+  poise_cleanup_def_default(&def);
+  def.method = s.method;
+  def.cyclic = s.cyclic ? 1 : 0;
+  def.keep_ground = s.keep_ground ? 1 : 0;
+  if (s.given_offset) {
+    def.offset_from_reference = 0;
+    def.cyclic_yaw = s.yaw_deg * 3.14159265358979323846 / 180.0;
+    def.cyclic_translation[0] = s.dx;
+    def.cyclic_translation[2] = s.dz;
+  }
+  def.scaling = s.scaling ? 1 : 0;
+  def.range_start = s.range.start;
+  def.range_end = s.range.end;
+  if (s.friction > 0.0) def.friction = s.friction;
+  if (s.max_iterations > 0) def.max_iterations = s.max_iterations;
+  if (s.load_spread >= 0.0) def.foot_load_spread = s.load_spread;
+  setSchedule(s.schedule, def);
+  def.max_seconds = s.max_seconds;
+  def.progress = printProgress;
+  def.progress_user_data = const_cast<SolveSettings*>(&s);
+}
+
+void fillEditDef(const SolveSettings& s, const EditParameters& edit, poise_edit_def& def) {
+  poise_edit_def_default(&def);
+  def.slope_deg = edit.slope_deg;
+  def.heading_deg = edit.heading_deg;
+  def.stride_m = edit.stride_m;
+  def.frames = edit.frames;
+  setSchedule(s.increment_schedule, def);
+  applyEditSettings(s, def);
+}
+
+void fillTransitionDef(const SolveSettings& s, const TransitionSettings& t, const TimeRange& a, const TimeRange& b,
+                       poise_transition_def& def) {
+  poise_transition_def_default(&def);
+  def.a_start = a.start;
+  def.a_end = a.end;
+  def.b_start = b.start;
+  def.b_end = b.end;
+  if (t.gap_frames > 0) def.gap_frames = t.gap_frames;
+  if (t.blend > 0.0) def.blend_steepness = t.blend;
+  if (t.gap_angular_velocity >= 0.0) def.gap_angular_velocity = t.gap_angular_velocity;
+  applyEditSettings(s, def);
+  setSchedule(s.schedule, def);
+}
+
+poise_validate_def validateDef(const RagdollSettings& settings) {
+  poise_validate_def d;
+  poise_validate_def_default(&d);
+  if (settings.cycles > 0) d.cycles = settings.cycles;
+  if (settings.substeps > 0) d.substeps = settings.substeps;
+  if (settings.pd_hz >= 0.0) d.pd_frequency_hz = settings.pd_hz;
+  if (settings.no_self_collision) d.self_collision = 0;
+  return d;
+}
+
+}  // namespace poise_cli
