@@ -22,7 +22,6 @@
 #include "clip_input.hpp"
 #include "command_table.hpp"
 #include "context.hpp"
-#include "json_read.hpp"
 #include "json_text.hpp"
 #include "poise.h"
 #include "solve_options.hpp"
@@ -168,24 +167,28 @@ bool modifiedSince(const std::string& path, const struct timespec& since) {
          (st.st_mtim.tv_sec == since.tv_sec && st.st_mtim.tv_nsec >= since.tv_nsec);
 }
 
-// Fills the row's numbers from its report; false when there is no readable report.
-bool readReport(poise_context*, Row& r) {
-  JsonValue j;
-  if (!readJsonFile(r.report, j)) return false;
+// Fills the row's numbers from its report, read back through the C API; false when there is
+// no readable report. The solve's seconds and iterations are the sums over the report's steps.
+bool readReport(poise_context* ctx, Row& r) {
+  ResultHandle result;
+  if (poise_result_load_report(ctx, r.report.c_str(), receive(result)) != POISE_OK) return false;
+  poise_result_info info;
+  info.struct_size = sizeof info;
+  if (poise_result_get_info(result.get(), &info) != POISE_OK) return false;
   r.have_report = true;
-  r.status = j.stringAt("status", "unknown");
+  r.status = info.status;
   r.ok = r.status == "solved";
-  r.solve_seconds = j.numberAt("solver.total_seconds", NAN);
-  r.iterations = j.numberAt("solver.total_iterations", NAN);
-  r.input_hog_max = j.numberAt("input_residuals.hand_of_god_max_bw", NAN);
-  r.input_hog_mean = j.numberAt("input_residuals.hand_of_god_mean_bw", NAN);
-  r.force_max_bw = j.numberAt("residuals.force_max_bw", NAN);
-  r.torque_max_bwm = j.numberAt("residuals.torque_max_bwm", NAN);
-  r.output_hog_max = j.numberAt("residuals.hand_of_god_max_bw", NAN);
-  r.link_position_rms_mm = j.numberAt("deviation.link_position_rms_mm", NAN);
-  r.com_rms_mm = j.numberAt("deviation.com_rms_mm", NAN);
-  r.orientation_rms_deg = j.numberAt("deviation.orientation_rms_deg", NAN);
-  if (!r.ok) r.error = j.stringAt("message", "");
+  r.solve_seconds = info.total_seconds;
+  r.iterations = info.total_iterations;
+  r.input_hog_max = info.input_hand_of_god_max_bw;
+  r.input_hog_mean = info.input_hand_of_god_mean_bw;
+  r.force_max_bw = info.force_max_bw;
+  r.torque_max_bwm = info.torque_max_bwm;
+  r.output_hog_max = info.output_hand_of_god_max_bw;
+  r.link_position_rms_mm = info.link_position_rms_mm;
+  r.com_rms_mm = info.com_rms_mm;
+  r.orientation_rms_deg = info.orientation_rms_deg;
+  if (!r.ok) r.error = info.message;
   return true;
 }
 
