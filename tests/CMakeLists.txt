@@ -113,6 +113,12 @@ add_test(NAME capi.exported_symbols
           -DSONAME=libpoise.so.${POISE_ABI_MAJOR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/capi/check_symbols.cmake)
 
+# The command line without solving: help, version, unknown commands and options, bad numbers.
+add_test(NAME cli.usage
+  COMMAND ${CMAKE_COMMAND} -DPOISE=$<TARGET_FILE:poise_cli> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_usage
+          -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/usage.cmake)
+
 # The command-line tool end to end on the default clip.
 add_test(NAME cli.clean_default_clip
   COMMAND ${CMAKE_COMMAND} -DPOISE=$<TARGET_FILE:poise_cli> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_out
