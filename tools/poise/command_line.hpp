@@ -3,6 +3,7 @@
 // the values given.
 #pragma once
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace poise_cli {

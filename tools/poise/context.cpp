@@ -26,8 +26,13 @@ ContextHandle openContext(const Invocation& inv, bool log_warnings) {
   return ctx;
 }
 
-int failWith(const poise_context* ctx, poise_status status) {
-  std::fprintf(stderr, "poise: %s (%s)\n", poise_last_error(ctx), poise_status_name(status));
+int failWith(const poise_context* ctx, poise_status status) { return CallError(ctx, status).print(); }
+
+CallError::CallError(const poise_context* ctx, poise_status s)
+    : status(s), message(s == POISE_OK ? "" : poise_last_error(ctx)) {}
+
+int CallError::print() const {
+  std::fprintf(stderr, "poise: %s (%s)\n", message.c_str(), poise_status_name(status));
   return 1;
 }
 

@@ -112,11 +112,12 @@ int editOnce(const EditJob& job, const poise_result* base) {
   fillEditDef(job.solve, job.edit, def);
   ResultHandle edited;
   const poise_status s = poise_result_edit(base, &def, receive(edited));
+  const CallError edit_error(job.ctx, s);
   if (!job.solve.quiet) std::fprintf(stderr, "\n");
-  if (!edited) return failWith(job.ctx, s);
+  if (!edited) return edit_error.print();
   printResult(edited.get());
   int rc = writeOutputs(job.ctx, job.clip, edited.get(), job.out, job.ragdoll);
-  if (s != POISE_OK) rc = failWith(job.ctx, s);
+  if (s != POISE_OK) rc = edit_error.print();
   return rc;
 }
 
@@ -150,9 +151,10 @@ int editSweep(const EditJob& job, const Sweep& sweep, const poise_result* base) 
       ResultHandle edited;
       std::printf("\n%s = %g\n", sweep.param.c_str(), v);
       const poise_status es = poise_result_edit(from, &def, receive(edited));
+      const CallError edit_error(job.ctx, es);
       if (!job.solve.quiet) std::fprintf(stderr, "\n");
       if (!edited) {
-        failWith(job.ctx, es);
+        edit_error.print();
         rows.push_back(SweepRow{v, "error"});
         rc = 1;
         break;
@@ -168,7 +170,7 @@ int editSweep(const EditJob& job, const Sweep& sweep, const poise_result* base) 
       previous = std::move(edited);
       from = previous.get();
       if (es != POISE_OK) {
-        failWith(job.ctx, es);
+        edit_error.print();
         rc = 1;
         break;  // the next values would start from a failed point
       }
@@ -200,6 +202,8 @@ int runEdit(const Invocation& inv) {
   if (!readInputSettings(inv, in) || !readSolveSettings(inv, job.solve) || !readEditParameters(inv, job.edit) ||
       !readRagdollSettings(inv, job.ragdoll) || !readOutputFiles(inv, job.out) || !readSweep(inv, sweep))
     return 2;
+  if (!sweep.param.empty() && (!job.out.report.empty() || !job.out.html.empty()))
+    return usageError(inv, "--report and --html are for a single edit; a sweep names a report per value");
   job.solve.cyclic = true;
   // The library refuses these too, but only after the cleanup the edit starts from.
   const EditParameters& e = job.edit;
@@ -228,10 +232,11 @@ int runEdit(const Invocation& inv) {
   ResultHandle base;
   std::printf("cleaning the cycle (the start of every edit)\n");
   const poise_status s = poise_clip_clean(clip.get(), &cdef, receive(base));
+  const CallError clean_error(ctx.get(), s);
   if (!job.solve.quiet) std::fprintf(stderr, "\n");
-  if (!base) return failWith(ctx.get(), s);
+  if (!base) return clean_error.print();
   printResult(base.get());
-  if (s != POISE_OK) return failWith(ctx.get(), s);
+  if (s != POISE_OK) return clean_error.print();
   return sweep.param.empty() ? editOnce(job, base.get()) : editSweep(job, sweep, base.get());
 }
 

@@ -97,11 +97,12 @@ int runTransition(const Invocation& inv) {
   }
   ResultHandle result;
   const poise_status s = poise_clip_transition(a.get(), b.get(), &def, receive(result));
+  const CallError transition_error(ctx.get(), s);
   if (!solve.quiet) std::fprintf(stderr, "\n");
-  if (!result) return failWith(ctx.get(), s);
+  if (!result) return transition_error.print();
   printResult(result.get());
   int rc = writeOutputs(ctx.get(), a.get(), result.get(), out, ragdoll);
-  if (s != POISE_OK) rc = failWith(ctx.get(), s);
+  if (s != POISE_OK) rc = transition_error.print();
   return rc;
 }
 
