@@ -1,5 +1,5 @@
-#include "batch.hpp"
-
+// `poise batch`: cleans every motion file of a folder, one child `poise clean` process per
+// clip, so that a crash in one clip never takes the others down.
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/stat.h>
@@ -19,24 +19,14 @@
 #include <sstream>
 
 #include "batch_index.hpp"
-#include "json_read.hpp"
+#include "clip_input.hpp"
+#include "command_table.hpp"
+#include "context.hpp"
+#include "json_text.hpp"
 #include "poise.h"
+#include "solve_options.hpp"
 
 namespace poise_cli {
-
-const char* const kBatchUsage =
-    "  batch IN_DIR -o OUT_DIR [-j N] [--force] [--no-html] [--progress bar|json|none]\n"
-    "        [clean options]\n"
-    "        clean every .bvh/.fbx/.gltf/.glb file of IN_DIR (not recursive), one child\n"
-    "        `poise clean` process per clip, N at a time (default 1), so a crash in one clip\n"
-    "        never stops the others. Per clip OUT_DIR gets <file>.report.json, the HTML report\n"
-    "        <file>.report.html (unless --no-html) and <file>.log; at the end a table on\n"
-    "        stdout, OUT_DIR/summary.json and OUT_DIR/index.html (a sortable table linking\n"
-    "        every report). A clip whose report is\n"
-    "        already in OUT_DIR is skipped (its row comes from that report) unless --force.\n"
-    "        Progress goes to stderr: a bar on a terminal, one line per clip otherwise, JSON\n"
-    "        lines with --progress json. Clean options (e.g. --range, --method) apply to\n"
-    "        every clip. Inputs are only read; every output is written atomically.\n";
 
 namespace {
 
@@ -74,40 +64,57 @@ struct Row {
 volatile sig_atomic_t g_interrupted = 0;
 void onSignal(int) { g_interrupted = 1; }
 
-bool parseArgs(int argc, char** argv, BatchArgs& a) {
-  if (argc < 3 || argv[2][0] == '-') return false;
-  a.in_dir = argv[2];
-  for (int i = 3; i < argc; ++i) {
-    const std::string s = argv[i];
-    auto value = [&](std::string& v) {
-      if (i + 1 >= argc) return false;
-      v = argv[++i];
-      return true;
-    };
-    std::string v;
-    if (s == "-o" || s == "--output") {
-      if (!value(a.out_dir)) return false;
-    } else if (s == "-j" || s == "--jobs") {
-      char* end = nullptr;
-      if (!value(v)) return false;
-      const long n = std::strtol(v.c_str(), &end, 10);
-      if (!end || *end || n < 1 || n > 64) return false;
-      a.jobs = static_cast<int>(n);
-    } else if (s == "--force") {
-      a.force = true;
-    } else if (s == "--no-html") {
-      a.html = false;
-    } else if (s == "--progress") {
-      if (!value(v)) return false;
-      if (v == "json") a.progress = ProgressMode::Json;
-      else if (v == "bar") a.progress = ProgressMode::Bar;
-      else if (v == "none") a.progress = ProgressMode::None;
-      else return false;
-    } else {
-      a.clean_options.push_back(s);  // checked as a whole by the clean parser
-    }
+const OptionGroup kBatchOptions = {
+    "batch",
+    {{"--output", "-o", "OUT_DIR", "where the reports, pages, logs, summary.json and index.html go (required)"},
+     {"--jobs", "-j", "N", "clips cleaned at once (default 1)"},
+     {"--force", nullptr, nullptr, "clean again the clips whose reports are already in OUT_DIR"},
+     {"--no-html", nullptr, nullptr, "no HTML report per clip"},
+     {"--progress", nullptr, "bar|json|none", "progress on stderr (default: a bar on a terminal, else a line per clip)"}}};
+
+// The clean option groups batch passes on to every clip (not the outputs: batch names them).
+const std::vector<const OptionGroup*> kCleanGroups = {&kInputOptions,   &kRangeOption,    &kCleanupOptions,
+                                                      &kSolveOptions,   &kValidateOption, &kRagdollOptions};
+
+std::vector<const OptionGroup*> batchOptionGroups() {
+  std::vector<const OptionGroup*> groups = {&kBatchOptions};
+  groups.insert(groups.end(), kCleanGroups.begin(), kCleanGroups.end());
+  return groups;
+}
+
+bool isCleanOption(const OptionSpec* spec) {
+  for (const OptionGroup* group : kCleanGroups)
+    for (const OptionSpec& option : group->options)
+      if (&option == spec) return true;
+  return false;
+}
+
+bool readBatchArgs(const Invocation& inv, BatchArgs& a) {
+  if (inv.positionals.size() != 1) return badValue(inv, "one input folder, IN_DIR");
+  a.in_dir = inv.positionals[0];
+  if (!readString(inv, "--output", a.out_dir) || !readInteger(inv, "--jobs", 1, 64, a.jobs)) return false;
+  if (a.out_dir.empty()) return badValue(inv, "-o OUT_DIR is required");
+  a.force = inv.has("--force");
+  a.html = !inv.has("--no-html");
+  if (const std::string* progress = inv.last("--progress")) {
+    if (*progress == "json") a.progress = ProgressMode::Json;
+    else if (*progress == "bar") a.progress = ProgressMode::Bar;
+    else if (*progress == "none") a.progress = ProgressMode::None;
+    else return badValue(inv, "--progress takes bar, json or none, not '" + *progress + "'");
   }
-  return !a.out_dir.empty();
+  // The clean options' values are checked here, once, rather than failing in every clip.
+  InputSettings input;
+  SolveSettings solve;
+  RagdollSettings ragdoll;
+  if (!readInputSettings(inv, input) || !readSolveSettings(inv, solve) || !readRagdollSettings(inv, ragdoll))
+    return false;
+  for (const GivenOption& given : inv.options) {
+    if (!isCleanOption(given.spec)) continue;
+    a.clean_options.push_back(given.spec->name);
+    if (given.spec->value_name) a.clean_options.push_back(given.value);
+  }
+  if (inv.import_in_process) a.clean_options.push_back(kImportInProcess);
+  return true;
 }
 
 bool isMotionFile(const std::string& name) {
@@ -160,32 +167,36 @@ bool modifiedSince(const std::string& path, const struct timespec& since) {
          (st.st_mtim.tv_sec == since.tv_sec && st.st_mtim.tv_nsec >= since.tv_nsec);
 }
 
-// Fills the row's numbers from its report; false when there is no readable report.
-bool readReport(Row& r) {
-  JsonValue j;
-  if (!readJsonFile(r.report, j)) return false;
+// Fills the row's numbers from its report, read back through the C API; false when there is
+// no readable report. The solve's seconds and iterations are the sums over the report's steps.
+bool readReport(poise_context* ctx, Row& r) {
+  ResultHandle result;
+  if (poise_result_load_report(ctx, r.report.c_str(), receive(result)) != POISE_OK) return false;
+  poise_result_info info;
+  info.struct_size = sizeof info;
+  if (poise_result_get_info(result.get(), &info) != POISE_OK) return false;
   r.have_report = true;
-  r.status = j.stringAt("status", "unknown");
+  r.status = info.status;
   r.ok = r.status == "solved";
-  r.solve_seconds = j.numberAt("solver.total_seconds", NAN);
-  r.iterations = j.numberAt("solver.total_iterations", NAN);
-  r.input_hog_max = j.numberAt("input_residuals.hand_of_god_max_bw", NAN);
-  r.input_hog_mean = j.numberAt("input_residuals.hand_of_god_mean_bw", NAN);
-  r.force_max_bw = j.numberAt("residuals.force_max_bw", NAN);
-  r.torque_max_bwm = j.numberAt("residuals.torque_max_bwm", NAN);
-  r.output_hog_max = j.numberAt("residuals.hand_of_god_max_bw", NAN);
-  r.link_position_rms_mm = j.numberAt("deviation.link_position_rms_mm", NAN);
-  r.com_rms_mm = j.numberAt("deviation.com_rms_mm", NAN);
-  r.orientation_rms_deg = j.numberAt("deviation.orientation_rms_deg", NAN);
-  if (!r.ok) r.error = j.stringAt("message", "");
+  r.solve_seconds = info.total_seconds;
+  r.iterations = info.total_iterations;
+  r.input_hog_max = info.input_hand_of_god_max_bw;
+  r.input_hog_mean = info.input_hand_of_god_mean_bw;
+  r.force_max_bw = info.force_max_bw;
+  r.torque_max_bwm = info.torque_max_bwm;
+  r.output_hog_max = info.output_hand_of_god_max_bw;
+  r.link_position_rms_mm = info.link_position_rms_mm;
+  r.com_rms_mm = info.com_rms_mm;
+  r.orientation_rms_deg = info.orientation_rms_deg;
+  if (!r.ok) r.error = info.message;
   return true;
 }
 
 // A clip is done when every output it gets is there: an interrupted clip (its report written,
 // its page not) is run again. The child writes its report last, so the report marks the rest.
-bool complete(Row& r, const BatchArgs& a) {
+bool complete(poise_context* ctx, Row& r, const BatchArgs& a) {
   if (a.html && !exists(r.html)) return false;
-  return exists(r.report) && readReport(r);
+  return exists(r.report) && readReport(ctx, r);
 }
 
 // The child's error: `poise clean` prints it as a "poise: ..." line (stderr, unbuffered, so
@@ -199,23 +210,6 @@ std::string errorLine(const std::string& path) {
     if (line.rfind("poise:", 0) == 0) last_poise = line;
   }
   return last_poise.empty() ? last : last_poise;
-}
-
-std::string jsonString(const std::string& s) {
-  std::string o = "\"";
-  for (const unsigned char c : s) {
-    if (c == '"' || c == '\\') {
-      o += '\\';
-      o += static_cast<char>(c);
-    } else if (c < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      o += buf;
-    } else {
-      o += static_cast<char>(c);
-    }
-  }
-  return o + "\"";
 }
 
 std::string jsonNumber(double v) {
@@ -380,11 +374,11 @@ bool launch(const std::string& self, const BatchArgs& a, Row& r) {
   return true;
 }
 
-void collect(Row& r, int wstatus) {
+void collect(poise_context* ctx, Row& r, int wstatus) {
   r.pid = -1;
   r.wall_seconds = std::chrono::duration<double>(Clock::now() - r.started).count();
   std::rename((r.log + ".part").c_str(), r.log.c_str());
-  const bool fresh_report = modifiedSince(r.report, r.started_wall) && readReport(r);
+  const bool fresh_report = modifiedSince(r.report, r.started_wall) && readReport(ctx, r);
   if (WIFSIGNALED(wstatus)) {
     r.signal = WTERMSIG(wstatus);
     r.ok = false;
@@ -429,20 +423,9 @@ std::vector<IndexRow> indexRows(const std::vector<Row>& rows) {
 
 }  // namespace
 
-int runBatch(int argc, char** argv, const CleanOptionsCheck& valid_clean_options) {
+int runBatch(const Invocation& inv) {
   BatchArgs a;
-  if (!parseArgs(argc, argv, a)) {
-    std::fprintf(stderr, "usage: poise batch IN_DIR -o OUT_DIR [-j N] [--force] [--no-html] [--progress bar|json|none] "
-                         "[clean options]\n");
-    return 2;
-  }
-  if (!valid_clean_options(a.clean_options)) {
-    std::fprintf(stderr, "poise batch: these are not options `poise clean` takes for every clip (an input, "
-                         "--report and -o are set by batch):");
-    for (const std::string& s : a.clean_options) std::fprintf(stderr, " %s", s.c_str());
-    std::fprintf(stderr, "\n");
-    return 2;
-  }
+  if (!readBatchArgs(inv, a)) return 2;
   std::vector<std::string> names;
   if (!listClips(a.in_dir, names)) {
     std::fprintf(stderr, "poise batch: cannot read the folder '%s': %s\n", a.in_dir.c_str(), std::strerror(errno));
@@ -464,6 +447,9 @@ int runBatch(int argc, char** argv, const CleanOptionsCheck& valid_clean_options
                            "tools/setup.sh); index.html links the JSON reports\n");
     a.html = false;
   }
+  // The reports are read back in this process; its log stays quiet (stderr may carry JSON only).
+  ContextHandle ctx = openContext(inv, false);
+  if (!ctx) return 1;
   // Several clips at once on few cores: one BLAS thread per child unless the user chose.
   if (a.jobs > 1) setenv("OPENBLAS_NUM_THREADS", "1", 0);
 
@@ -490,7 +476,7 @@ int runBatch(int argc, char** argv, const CleanOptionsCheck& valid_clean_options
     // Launch up to -j children; skipped clips cost nothing.
     while (!g_interrupted && next < rows.size() && running < static_cast<size_t>(a.jobs)) {
       Row& r = rows[next++];
-      if (!a.force && complete(r, a)) {
+      if (!a.force && complete(ctx.get(), r, a)) {
         r.skipped = true;
         ++done;
         failed += r.ok ? 0 : 1;
@@ -527,7 +513,7 @@ int runBatch(int argc, char** argv, const CleanOptionsCheck& valid_clean_options
     if (pid < 0) break;  // no children left: cannot happen while running > 0
     for (Row& r : rows) {
       if (r.pid != pid) continue;
-      collect(r, wstatus);
+      collect(ctx.get(), r, wstatus);
       --running;
       ++done;
       failed += r.ok ? 0 : 1;
@@ -563,5 +549,21 @@ int runBatch(int argc, char** argv, const CleanOptionsCheck& valid_clean_options
   if (g_interrupted) return 130;
   return failed == 0 && wrote && wrote_index ? 0 : 1;
 }
+
+const Command kBatchCommand = {
+    "batch",
+    "clean every motion file of a folder, one child process per clip",
+    "batch IN_DIR -o OUT_DIR [options]",
+    "Clean every .bvh/.fbx/.gltf/.glb file of IN_DIR (not recursive), one child `poise clean`\n"
+    "process per clip, N at a time (default 1), so a crash in one clip never stops the others.\n"
+    "Per clip OUT_DIR gets <file>.report.json, the HTML report <file>.report.html (unless\n"
+    "--no-html) and <file>.log; at the end a table on stdout, OUT_DIR/summary.json and\n"
+    "OUT_DIR/index.html (a sortable table linking every report). A clip whose report is already\n"
+    "in OUT_DIR is skipped (its row comes from that report) unless --force. Progress goes to\n"
+    "stderr: a bar on a terminal, one line per clip otherwise, JSON lines with --progress json.\n"
+    "The clean options apply to every clip (an input, --report, -o and --html are set by batch).\n"
+    "Inputs are only read; every output is written atomically.\n",
+    batchOptionGroups(),
+    runBatch};
 
 }  // namespace poise_cli
