@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 
 #include "poise/error.hpp"
@@ -58,8 +59,13 @@ JsonWriter& JsonWriter::value(double v) {
     out_ += "null";
     return *this;
   }
+  // The shortest of 9, 15 or 17 digits that reads back as the same double: a report read
+  // again (poise_result_load_report) is checked on exactly the motion that was written.
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
+  for (int digits : {9, 15, 17}) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
   out_ += buf;
   return *this;
 }
