@@ -1,8 +1,13 @@
 cmake_minimum_required(VERSION 3.20)
-project(poise VERSION 0.1.0 LANGUAGES C CXX)
+project(poise VERSION 0.2.0 LANGUAGES C CXX)
 
 # The version lives in two places that must agree: project() here and the macros in poise.h.
-set(POISE_ABI_MAJOR ${PROJECT_VERSION_MAJOR})
+# The SONAME's version: the major, and before 1.0 the minor too (a 0.x minor changes the ABI).
+if(PROJECT_VERSION_MAJOR EQUAL 0)
+  set(POISE_ABI_MAJOR 0.${PROJECT_VERSION_MINOR})
+else()
+  set(POISE_ABI_MAJOR ${PROJECT_VERSION_MAJOR})
+endif()
 file(STRINGS ${PROJECT_SOURCE_DIR}/capi/include/poise.h _poise_version_lines
      REGEX "^#define POISE_VERSION_(MAJOR|MINOR|PATCH) ")
 string(REGEX REPLACE ".*MAJOR ([0-9]+).*MINOR ([0-9]+).*PATCH ([0-9]+).*" "\\1.\\2.\\3"

@@ -2,6 +2,7 @@
 # (hidden visibility plus a version script), SONAME libpoise.so.<major>.
 add_library(poise_shared SHARED
   src/version_api.cpp
+  src/settings_api.cpp
   src/context_api.cpp
   src/clip_api.cpp
   src/scene_api.cpp

@@ -104,8 +104,8 @@ int run(int argc, char** argv) {
   const double dt = 1.0 / clip_info.frame_rate;
   double total_mass = 0.0;
   for (double m : mass) total_mass += m;
-  const double weight = total_mass * std::sqrt(def.gravity[0] * def.gravity[0] + def.gravity[1] * def.gravity[1] +
-                                               def.gravity[2] * def.gravity[2]);
+  const double weight = total_mass * std::sqrt(def.settings.gravity[0] * def.settings.gravity[0] + def.settings.gravity[1] * def.settings.gravity[1] +
+                                               def.settings.gravity[2] * def.settings.gravity[2]);
   double worst_bw = 0.0, peak_ground_bw = 0.0;
   for (int t = 1; t + 1 < frames; ++t) {
     double r[3];
@@ -116,7 +116,7 @@ int run(int argc, char** argv) {
         ma += mass[l] * (p(t + 1) - 2.0 * p(t) + p(t - 1)) / (dt * dt);
       }
       for (int k = 0; k < corners; ++k) ground += c[(static_cast<size_t>(t) * corners + k) * 4 + i];
-      r[i] = ma - total_mass * def.gravity[i] - ground;
+      r[i] = ma - total_mass * def.settings.gravity[i] - ground;
       if (i == 1) peak_ground_bw = std::fmax(peak_ground_bw, ground / weight);
     }
     worst_bw = std::fmax(worst_bw, std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]) / weight);

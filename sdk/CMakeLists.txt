@@ -35,6 +35,7 @@ add_library(poise_sdk STATIC
   src/editing/transition.cpp
   src/solver/blas_kernel.cpp
   src/solver/solve_status.cpp
+  src/solver/solve_settings.cpp
   src/pipeline/time_range.cpp
   src/pipeline/run_checks.cpp
   src/pipeline/run_report.cpp

@@ -48,8 +48,9 @@
  *  Per call below: "Owns:" says who owns what the call returns, "Threads:" any rule beyond
  *    the one above.
  *  Versions. POISE_HEADER_VERSION is what you compiled against; poise_version() is the
- *    library you run with. poise_check_version(POISE_HEADER_VERSION) says whether they fit
- *    (same major, library minor >= header minor).
+ *    library you run with. poise_check_version(POISE_HEADER_VERSION) says whether they fit:
+ *    the same major and a library minor >= the header's; before 1.0 the same minor, because
+ *    a 0.x minor may change the ABI (CHANGES.md says what changed for a caller).
  */
 #ifndef POISE_H
 #define POISE_H
@@ -74,7 +75,7 @@ extern "C" {
 /* ---- Versions ---------------------------------------------------------------------- */
 
 #define POISE_VERSION_MAJOR 0
-#define POISE_VERSION_MINOR 1
+#define POISE_VERSION_MINOR 2
 #define POISE_VERSION_PATCH 0
 #define POISE_MAKE_VERSION(major, minor, patch) \
   ((((uint32_t)(major)) << 22) | (((uint32_t)(minor)) << 12) | ((uint32_t)(patch)))
@@ -448,15 +449,28 @@ POISE_API poise_status poise_clip_export_gltf(const poise_clip* clip, const char
 
 #define POISE_MAX_SCHEDULE 16
 
-/* Objective weights, in this order in poise_cleanup_def.weights (chapter Table 4.6.1). */
-#define POISE_WEIGHT_LINK_POSITION       0  /* 50 */
-#define POISE_WEIGHT_COM_POSITION        1  /* 10 */
-#define POISE_WEIGHT_LINK_ORIENTATION    2  /* 10 */
-#define POISE_WEIGHT_ANGULAR_VELOCITY    3  /* 0.1 */
-#define POISE_WEIGHT_TORQUE              4  /* 1e-5 */
-#define POISE_WEIGHT_CONTACT_VARIABILITY 5  /* 2e-5 */
-#define POISE_WEIGHT_TORQUE_VARIABILITY  6  /* 2e-6 */
-#define POISE_WEIGHT_COUNT               7
+/* Objective weights, in this order in poise_solve_settings.weights (docs/method.md gives each
+ * term). Every weight is >= 0; 0 switches its term off. poise_weight_name() gives each one's
+ * name, the same the `poise` command's --weight NAME=W takes. Defaults: cleanup / edit /
+ * transition. */
+#define POISE_WEIGHT_LINK_POSITION        0  /* 50 */
+#define POISE_WEIGHT_COM_POSITION         1  /* 10 */
+#define POISE_WEIGHT_LINK_ORIENTATION     2  /* 10 */
+#define POISE_WEIGHT_ANGULAR_VELOCITY     3  /* 0.1 */
+#define POISE_WEIGHT_TORQUE               4  /* 1e-5 */
+#define POISE_WEIGHT_CONTACT_VARIABILITY  5  /* 2e-5 */
+#define POISE_WEIGHT_TORQUE_VARIABILITY   6  /* 2e-6 */
+#define POISE_WEIGHT_FOOT_LOAD_SPREAD     7  /* 0: spread of each foot's load over its corners */
+#define POISE_WEIGHT_COM_OVER_FEET        8  /* 10: COM over the feet (editing terms only) */
+#define POISE_WEIGHT_KNEE_DIRECTION       9  /* 0 / 0 / 1000 */
+#define POISE_WEIGHT_FOOT_GROUND_VELOCITY 10 /* 0 / 10 / 10: foot velocity near the ground */
+#define POISE_WEIGHT_GAP_ANGULAR_VELOCITY 11 /* 0 / 0 / 0.1: a transition gap's joint angular
+                                                velocities against the initial blend's */
+#define POISE_WEIGHT_COUNT                12
+
+/* The name of weight `index` ("link_position", ... "gap_angular_velocity"), or NULL outside
+ * [0, POISE_WEIGHT_COUNT). Threads: any thread. Owns: the string is static. */
+POISE_API const char* poise_weight_name(int32_t index);
 
 typedef struct poise_progress {
   uint32_t struct_size;   /* sizeof the struct this library fills; read only what you know */
@@ -487,40 +501,53 @@ typedef struct poise_progress {
  * thread or a signal handler, set a flag the callback reads. */
 typedef int32_t (*poise_progress_fn)(void* user_data, const poise_progress* progress);
 
+/* The settings of a solve, one struct shared by cleanup, edit and transition (since 0.2). Each
+ * job's *_def_default() fills its own defaults; poise_solve_settings_default() gives the
+ * cleanup's. Every value is checked by the library: one out of range is refused with
+ * POISE_ERROR_INVALID_ARGUMENT naming the field. */
+typedef struct poise_solve_settings {
+  int32_t method;                /* POISE_METHOD_*; default PENALTY */
+  int32_t scaling;               /* 1 (default): characteristic units; 0: SI units */
+  int32_t schedule_count;        /* 0: the method's default schedule (edits: rho 1e7 per warm
+                                    increment; a cold one uses the start's) */
+  int32_t max_iterations;        /* per continuation step, >= 1; default 3000 */
+  double schedule[POISE_MAX_SCHEDULE]; /* rho (penalty) or alpha (relaxation) per step, > 0 */
+  double weights[POISE_WEIGHT_COUNT];  /* POISE_WEIGHT_* */
+  double friction;               /* Coulomb coefficient, > 0; default 1.0 */
+  double gravity[3];             /* m/s^2; default (0, -9.81, 0). Edits: the start's (slope_deg
+                                    rotates it); a different value is refused */
+  double orientation_limit_deg;  /* search limit per joint around the start, > 0; default 10 */
+  double position_limit_m;       /* search cube half-side per link, > 0; default 0.2 */
+  double max_seconds;            /* whole solve, wall clock, >= 0; 0 = no limit */
+  double tolerance;              /* solver tolerance, (0, 1]; default 1e-8 */
+  double unit_mass;              /* scaling: characteristic units to use instead of the fit, */
+  double unit_length;            /*   all three > 0 to take effect; default 0 (fit them) */
+  double unit_time;
+  double foot_velocity_height_m; /* H of the foot-ground-velocity term, > 0; default 0.05 */
+  double min_foot_separation_m;  /* constraint between the feet, [0, 1]; 0 = off (transitions 0.12) */
+  double min_hand_hip_separation_m; /* between each hand and the pelvis, [0, 1]; idem */
+  double reserved[8];            /* 0 */
+} poise_solve_settings;
+
+/* Fills *settings with the cleanup's defaults. NULL is ignored. Threads: any thread. */
+POISE_API void poise_solve_settings_default(poise_solve_settings* settings);
+
 typedef struct poise_cleanup_def {
   uint32_t struct_size;          /* sizeof(poise_cleanup_def) */
-  int32_t method;                /* POISE_METHOD_*; default PENALTY */
   int32_t cyclic;                /* 1: the motion repeats (all frames obey the dynamics) */
   int32_t offset_from_reference; /* cyclic: 1 (default) takes the offset between cycles from
                                     the range's last frame (the next cycle's first), which
                                     is then not optimized; 0 uses cyclic_yaw/translation */
-  int32_t scaling;               /* 1 (default): characteristic units (chapter 4.6.4) */
-  int32_t schedule_count;        /* 0: the method's default schedule */
-  double schedule[POISE_MAX_SCHEDULE]; /* rho (penalty) or alpha (relaxation) per step */
-  double weights[POISE_WEIGHT_COUNT];
-  double friction;               /* Coulomb coefficient; default 1.0 */
-  double gravity[3];             /* m/s^2; default (0, -9.81, 0) */
+  int32_t keep_ground;           /* 0 (default): move the range so its lowest foot corner
+                                    touches the ground (the clip's own ground can sit under a
+                                    T-pose far away); 1: keep the ground of the whole clip */
   double cyclic_yaw;             /* radians about +Y, when offset_from_reference = 0 */
   double cyclic_translation[3];  /* metres (horizontal), idem */
   double range_start;            /* seconds of the clip; range_end <= range_start = whole clip */
   double range_end;
-  double orientation_limit_deg;  /* search limit per joint; default 10 */
-  double position_limit_m;       /* search cube half-side per link; default 0.2 */
-  int32_t max_iterations;        /* per continuation step; default 3000 */
-  int32_t keep_ground;           /* 0 (default): move the range so its lowest foot corner
-                                    touches the ground (the clip's own ground can sit under a
-                                    T-pose far away); 1: keep the ground of the whole clip */
-  double max_seconds;            /* whole solve, wall clock; 0 = no limit */
-  double tolerance;              /* solver tolerance; default 1e-8 */
-  double unit_mass;              /* scaling: characteristic units to use instead of the fit, */
-  double unit_length;            /*   all three > 0 to take effect; default 0 (fit them) */
-  double unit_time;
+  poise_solve_settings settings;
   poise_progress_fn progress;    /* may be NULL */
   void* progress_user_data;
-  /* Appended after the first layout (which ended here): */
-  double foot_load_spread;       /* weight of sum (lambda_c - mean)^2 over each foot's four
-                                    corners and every frame, 1/N^2: spreads the load over the
-                                    sole instead of one corner (docs/ragdoll.md); default 0 */
 } poise_cleanup_def;
 
 /* Fills *def with defaults (the chapter's method, schedules and weights). NULL is ignored.
@@ -595,6 +622,11 @@ typedef struct poise_solver_step {
  * context's. */
 POISE_API poise_status poise_result_get_info(const poise_result* result, poise_result_info* info);
 POISE_API poise_status poise_result_get_step(const poise_result* result, int32_t step, poise_solver_step* info);
+
+/* The settings the result was solved with (a result read from a report: its method and
+ * physics, the rest the defaults), e.g. to edit it with the same ones. Errors:
+ * INVALID_ARGUMENT, INVALID_HANDLE. Threads: the result's context's. */
+POISE_API poise_status poise_result_get_settings(const poise_result* result, poise_solve_settings* settings);
 
 /* Optimized link poses, 7 doubles per link per frame (px py pz qw qx qy qz), caller-owned
  * buffer of `capacity` doubles; buffer == NULL: *required set, POISE_OK; a buffer smaller
@@ -718,12 +750,6 @@ POISE_API poise_status poise_result_write_html(const poise_result* result, const
                                                const poise_html_def* def);
 /* ---- Editing and transitions (docs/editing.md) ------------------------------------- */
 
-/* Extra objective weights of editing and synthesis, in this order in .edit_weights. */
-#define POISE_EDIT_WEIGHT_COM_OVER_FEET        0  /* 10: COM over the feet (editing terms) */
-#define POISE_EDIT_WEIGHT_KNEE_DIRECTION       1  /* edits 0, transitions 1000 */
-#define POISE_EDIT_WEIGHT_FOOT_GROUND_VELOCITY 2  /* 10: foot velocity near the ground (Wampler 2014) */
-#define POISE_EDIT_WEIGHT_COUNT                3
-
 /* Result kinds (poise_edit_info.kind). */
 #define POISE_RESULT_CLEANUP    0
 #define POISE_RESULT_EDIT       1
@@ -742,21 +768,13 @@ typedef struct poise_edit_def {
   double heading_step_deg;
   double stride_step_m;
   int32_t frames_step;
-  int32_t schedule_count;        /* 0: rho 1e7 per warm increment; a cold one (new cycle length)
-                                    uses the cleanup's schedule */
-  double schedule[POISE_MAX_SCHEDULE];
-  double edit_weights[POISE_EDIT_WEIGHT_COUNT];
-  double foot_velocity_height_m; /* H of the foot-velocity term; default 0.05 */
-  double min_foot_separation_m;  /* constraints; 0 (default) = off */
-  double min_hand_hip_separation_m;
-  double max_seconds;            /* whole edit, wall clock; 0 = no limit */
-  int32_t max_iterations;        /* per solve; 0 = the start's */
   int32_t reserved0;             /* 0 */
+  poise_solve_settings settings; /* each increment's; defaults: the cleanup's with foot ground
+                                    velocity 10. To continue with the start's own settings,
+                                    copy them in with poise_result_get_settings. The method
+                                    and gravity must be the start's */
   poise_progress_fn progress;    /* step = increment; may be NULL */
   void* progress_user_data;
-  int64_t reserved[4];           /* 0 */
-  /* Appended after the first layout (which ended here): */
-  double foot_load_spread;       /* as in poise_cleanup_def; default 0 */
 } poise_edit_def;
 
 POISE_API void poise_edit_def_default(poise_edit_def* def);
@@ -778,23 +796,11 @@ typedef struct poise_transition_def {
   const poise_result* b_result;  /* NULL (default): B's frames from clip B; else from this result's
                                     optimized frames (e.g. an edited copy), b_start/b_end ignored */
   double blend_steepness;        /* sigmoid of the initial blend; default 10 */
-  double edit_weights[POISE_EDIT_WEIGHT_COUNT];
-  double foot_velocity_height_m;
-  double min_foot_separation_m;  /* defaults 0.12 and 0.12 */
-  double min_hand_hip_separation_m;
-  int32_t schedule_count;        /* 0: the cleanup's default penalty schedule */
-  int32_t max_iterations;        /* per continuation step; default 3000 */
-  double schedule[POISE_MAX_SCHEDULE];
-  double max_seconds;            /* 0 = no limit */
+  poise_solve_settings settings; /* defaults: the cleanup's with knee direction 1000, foot
+                                    ground velocity 10, gap angular velocity 0.1 and both
+                                    separations 0.12 m */
   poise_progress_fn progress;
   void* progress_user_data;
-  int64_t reserved[4];           /* 0 */
-  /* Appended after the first layout (which ended here): */
-  double foot_load_spread;       /* as in poise_cleanup_def; default 0 */
-  /* Appended after the second layout (304 bytes, which ended here): */
-  double gap_angular_velocity;   /* weight of each link's angular velocity relative to its parent
-                                    against the initial blend's, over the gap (rad^2/s^2);
-                                    default 0.1, 0 = off (the gap free to swing light links) */
 } poise_transition_def;
 
 POISE_API void poise_transition_def_default(poise_transition_def* def);

@@ -4,7 +4,7 @@
 #include <cstddef>
 
 #include "capi_objects.hpp"
-#include "poise/json_writer.hpp"
+#include "solve_settings.hpp"
 #include "poise/report.hpp"
 
 using namespace poise;
@@ -12,49 +12,25 @@ using namespace poise::capi;
 
 namespace {
 
-// The first published layouts ended before the fields appended since.
-constexpr size_t kCleanupDefV1 = offsetof(poise_cleanup_def, foot_load_spread);
-// The first published layout ended at `message`; later fields are appended after it.
+// The first 0.2 layouts: struct sizes below these are refused.
+constexpr size_t kCleanupDefV1 = sizeof(poise_cleanup_def);
 constexpr size_t kResultInfoV1 = offsetof(poise_result_info, input_hand_of_god_torque_max_bwm);
 constexpr size_t kSolverStepV1 = sizeof(poise_solver_step);
 
-
-// Translates the C options into the core's, refusing what makes no sense.
+// The C def as the core's settings; the core checks the values.
 CleanupOptions optionsFrom(const poise_cleanup_def& d) {
   auto bad = [](const std::string& m) { throw Error(ErrorCode::InvalidArgument, "poise_clip_clean: " + m); };
   CleanupOptions o;
-  if (d.method != POISE_METHOD_PENALTY && d.method != POISE_METHOD_RELAXATION) bad("unknown method");
-  o.method = d.method == POISE_METHOD_PENALTY ? ComplementarityMethod::ExactPenalty : ComplementarityMethod::Relaxation;
-  if (d.schedule_count < 0 || d.schedule_count > POISE_MAX_SCHEDULE) bad("schedule_count out of range");
-  if (d.schedule_count > 0) {
-    std::vector<double> sched(d.schedule, d.schedule + d.schedule_count);
-    (o.method == ComplementarityMethod::ExactPenalty ? o.penalty_schedule : o.relaxation_schedule) = sched;
-  }
-  ObjectiveWeights& w = o.weights;
-  double* fields[POISE_WEIGHT_COUNT] = {&w.link_position, &w.com_position, &w.link_orientation, &w.angular_velocity,
-                                        &w.torque, &w.contact_variability, &w.torque_variability};
-  for (int i = 0; i < POISE_WEIGHT_COUNT; ++i) *fields[i] = d.weights[i];
-  w.foot_load_spread = d.foot_load_spread;
-  o.physics.friction = d.friction;
-  o.physics.gravity = Eigen::Vector3d(d.gravity[0], d.gravity[1], d.gravity[2]);
+  applySettings(d.settings, o);
+  if (d.cyclic != 0 && d.cyclic != 1) bad("cyclic must be 0 or 1");
+  if (d.offset_from_reference != 0 && d.offset_from_reference != 1) bad("offset_from_reference must be 0 or 1");
+  if (d.keep_ground != 0 && d.keep_ground != 1) bad("keep_ground must be 0 or 1");
   o.physics.cyclic = d.cyclic != 0;
   o.offset_from_reference = d.offset_from_reference != 0;
   o.ground_from_frames = d.keep_ground == 0;
   o.physics.offset.yaw = d.cyclic_yaw;
   o.physics.offset.translation = Eigen::Vector3d(d.cyclic_translation[0], 0.0, d.cyclic_translation[2]);
-  if (!std::isfinite(d.cyclic_yaw) || !o.physics.offset.translation.allFinite()) bad("cyclic offset must be finite");
-  o.scaling = d.scaling != 0;
-  o.unit_mass_kg = d.unit_mass;
-  o.unit_length_m = d.unit_length;
-  o.unit_time_s = d.unit_time;
-  o.orientation_limit_deg = d.orientation_limit_deg;
-  o.position_limit_m = d.position_limit_m;
-  o.max_iterations = d.max_iterations;
-  if (!(d.max_seconds >= 0.0) || !std::isfinite(d.max_seconds)) bad("max_seconds must be >= 0");
-  o.max_seconds = d.max_seconds;
-  if (!(d.tolerance > 0.0) || d.tolerance > 1.0) bad("tolerance must be in (0, 1]");
-  o.tolerance = d.tolerance;
-  if (d.keep_ground != 0 && d.keep_ground != 1) bad("keep_ground must be 0 or 1");
+  validateSettings(o);
   return o;
 }
 
@@ -127,23 +103,9 @@ extern "C" {
 POISE_API void poise_cleanup_def_default(poise_cleanup_def* def) {
   if (!def) return;
   std::memset(def, 0, sizeof *def);
-  const CleanupOptions o;
   def->struct_size = sizeof *def;
-  def->method = POISE_METHOD_PENALTY;
-  def->cyclic = 0;
   def->offset_from_reference = 1;
-  def->scaling = 1;
-  const double w[POISE_WEIGHT_COUNT] = {o.weights.link_position, o.weights.com_position, o.weights.link_orientation,
-                                        o.weights.angular_velocity, o.weights.torque, o.weights.contact_variability,
-                                        o.weights.torque_variability};
-  for (int i = 0; i < POISE_WEIGHT_COUNT; ++i) def->weights[i] = w[i];
-  def->foot_load_spread = o.weights.foot_load_spread;
-  def->friction = o.physics.friction;
-  put(def->gravity, o.physics.gravity);
-  def->orientation_limit_deg = o.orientation_limit_deg;
-  def->position_limit_m = o.position_limit_m;
-  def->max_iterations = o.max_iterations;
-  def->tolerance = o.tolerance;
+  poise_solve_settings_default(&def->settings);
 }
 
 POISE_API poise_status poise_clip_clean(poise_clip* handle, const poise_cleanup_def* def, poise_result** out) {

@@ -4,6 +4,7 @@
 #include <cstddef>
 
 #include "capi_objects.hpp"
+#include "solve_settings.hpp"
 
 using namespace poise;
 using namespace poise::capi;
@@ -15,39 +16,9 @@ namespace {
   throw Error(ErrorCode::InvalidArgument, std::string(fn) + ": " + m);
 }
 
-bool nonNegative(double v) { return v >= 0.0 && std::isfinite(v); }
-
-// The extra weights, separations and H shared by both defs.
-template <class Def>
-void applyEditTerms(const Def& d, CleanupOptions& o, const char* fn) {
-  for (double v : d.edit_weights)
-    if (!nonNegative(v)) bad(fn, "edit_weights must be finite and >= 0");
-  o.weights.com_over_feet = d.edit_weights[POISE_EDIT_WEIGHT_COM_OVER_FEET];
-  o.weights.knee_direction = d.edit_weights[POISE_EDIT_WEIGHT_KNEE_DIRECTION];
-  o.weights.foot_ground_velocity = d.edit_weights[POISE_EDIT_WEIGHT_FOOT_GROUND_VELOCITY];
-  if (!nonNegative(d.foot_load_spread)) bad(fn, "foot_load_spread must be finite and >= 0");
-  o.weights.foot_load_spread = d.foot_load_spread;
-  if (!(d.foot_velocity_height_m > 0.0) || !std::isfinite(d.foot_velocity_height_m))
-    bad(fn, "foot_velocity_height_m must be positive");
-  o.foot_velocity_height_m = d.foot_velocity_height_m;
-  if (!nonNegative(d.min_foot_separation_m) || !nonNegative(d.min_hand_hip_separation_m) ||
-      d.min_foot_separation_m > 1.0 || d.min_hand_hip_separation_m > 1.0)
-    bad(fn, "separations must be in [0, 1] m");
-  o.min_foot_separation_m = d.min_foot_separation_m;
-  o.min_hand_hip_separation_m = d.min_hand_hip_separation_m;
-  if (!nonNegative(d.max_seconds)) bad(fn, "max_seconds must be >= 0");
-  o.max_seconds = d.max_seconds;
-  if (d.max_iterations < 0) bad(fn, "max_iterations must be >= 0");
-  if (d.max_iterations > 0) o.max_iterations = d.max_iterations;
-}
-
-std::vector<double> scheduleFrom(int32_t count, const double* values, const char* fn) {
-  if (count < 0 || count > POISE_MAX_SCHEDULE) bad(fn, "schedule_count out of range");
-  std::vector<double> s(values, values + count);
-  for (double v : s)
-    if (!(v > 0.0) || !std::isfinite(v)) bad(fn, "schedule values must be positive");
-  return s;
-}
+// The first 0.2 layouts.
+constexpr size_t kEditDefV1 = sizeof(poise_edit_def);
+constexpr size_t kTransitionDefV1 = sizeof(poise_transition_def);
 
 }  // namespace
 
@@ -62,11 +33,7 @@ POISE_API void poise_edit_def_default(poise_edit_def* def) {
   def->heading_step_deg = o.heading_step_deg;
   def->stride_step_m = o.stride_step_m;
   def->frames_step = o.frames_step;
-  def->edit_weights[POISE_EDIT_WEIGHT_COM_OVER_FEET] = o.solve.weights.com_over_feet;
-  def->edit_weights[POISE_EDIT_WEIGHT_KNEE_DIRECTION] = o.solve.weights.knee_direction;
-  def->edit_weights[POISE_EDIT_WEIGHT_FOOT_GROUND_VELOCITY] = o.solve.weights.foot_ground_velocity;
-  def->foot_velocity_height_m = o.solve.foot_velocity_height_m;
-  def->foot_load_spread = o.solve.weights.foot_load_spread;
+  def->settings = settingsOf(o.solve);
 }
 
 POISE_API poise_status poise_result_edit(const poise_result* start_handle, const poise_edit_def* def,
@@ -80,13 +47,25 @@ POISE_API poise_status poise_result_edit(const poise_result* start_handle, const
     if (!out) return fail(ctx, POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": out is NULL");
     poise_edit_def d;
     poise_edit_def_default(&d);
-    if (def && !readDef(def, d, offsetof(poise_edit_def, foot_load_spread)))
-      return structSizeError(ctx, std::string(fn) + ": def", def->struct_size, offsetof(poise_edit_def, foot_load_spread), sizeof d);
+    if (def && !readDef(def, d, kEditDefV1))
+      return structSizeError(ctx, std::string(fn) + ": def", def->struct_size, kEditDefV1, sizeof d);
     const Result& start = *call.result;
     EditOptions o;
+    // A cold increment (a new cycle length) runs the start's whole schedule; the def's
+    // schedule is each warm increment's.
     o.solve = start.run.settings;
     o.solve.target_frames.clear();
-    applyEditTerms(d, o.solve, fn);
+    const CleanupOptions& was = start.run.settings;
+    applySettings(d.settings, o.solve);
+    o.solve.penalty_schedule = was.penalty_schedule;
+    o.solve.relaxation_schedule = was.relaxation_schedule;
+    if (o.solve.method != was.method) bad(fn, "settings.method must be the start's (an edit continues its solve)");
+    if (!(o.solve.physics.gravity - was.physics.gravity).isZero(1e-12))
+      bad(fn, "settings.gravity must be the start's (slope_deg turns it)");
+    o.solve.physics = was.physics;
+    const std::vector<double> increments = scheduleOf(d.settings);
+    if (!increments.empty()) o.increment_schedule = increments;
+    validateSettings(o.solve);
     o.target.slope_deg = d.slope_deg;
     o.target.heading_deg = d.heading_deg;
     o.target.stride_m = d.stride_m;
@@ -98,7 +77,6 @@ POISE_API poise_status poise_result_edit(const poise_result* start_handle, const
     for (double v : {d.slope_step_deg, d.heading_step_deg, d.stride_step_m})
       if (!(v > 0.0) || !std::isfinite(v)) bad(fn, "increment sizes must be positive");
     if (d.frames_step < 1) bad(fn, "frames_step must be at least 1");
-    if (d.schedule_count > 0) o.increment_schedule = scheduleFrom(d.schedule_count, d.schedule, fn);
     if (ctx) ctx->log(POISE_LOG_INFO, std::string(fn) + ": started");
     ProgressRelay progress(d.progress, d.progress_user_data);
     auto result = std::make_shared<Result>();
@@ -118,15 +96,7 @@ POISE_API void poise_transition_def_default(poise_transition_def* def) {
   def->struct_size = sizeof *def;
   def->gap_frames = o.gap_frames;
   def->blend_steepness = o.blend_steepness;
-  def->edit_weights[POISE_EDIT_WEIGHT_COM_OVER_FEET] = o.solve.weights.com_over_feet;
-  def->edit_weights[POISE_EDIT_WEIGHT_KNEE_DIRECTION] = o.solve.weights.knee_direction;
-  def->edit_weights[POISE_EDIT_WEIGHT_FOOT_GROUND_VELOCITY] = o.solve.weights.foot_ground_velocity;
-  def->foot_velocity_height_m = o.solve.foot_velocity_height_m;
-  def->min_foot_separation_m = o.solve.min_foot_separation_m;
-  def->min_hand_hip_separation_m = o.solve.min_hand_hip_separation_m;
-  def->max_iterations = o.solve.max_iterations;
-  def->foot_load_spread = o.solve.weights.foot_load_spread;
-  def->gap_angular_velocity = o.solve.weights.gap_angular_velocity;
+  def->settings = settingsOf(o.solve);
 }
 
 POISE_API poise_status poise_clip_transition(poise_clip* a_handle, const poise_clip* b_handle,
@@ -142,15 +112,13 @@ POISE_API poise_status poise_clip_transition(poise_clip* a_handle, const poise_c
     if (!out) return fail(ctx, POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": out is NULL");
     poise_transition_def d;
     poise_transition_def_default(&d);
-    if (def && !readDef(def, d, offsetof(poise_transition_def, foot_load_spread)))
-      return structSizeError(ctx, std::string(fn) + ": def", def->struct_size, offsetof(poise_transition_def, foot_load_spread), sizeof d);
+    if (def && !readDef(def, d, kTransitionDefV1))
+      return structSizeError(ctx, std::string(fn) + ": def", def->struct_size, kTransitionDefV1, sizeof d);
     TransitionOptions o = transitionOptions();
-    applyEditTerms(d, o.solve, fn);
-    if (!nonNegative(d.gap_angular_velocity)) bad(fn, "gap_angular_velocity must be finite and >= 0");
-    o.solve.weights.gap_angular_velocity = d.gap_angular_velocity;
+    applySettings(d.settings, o.solve);
+    validateSettings(o.solve);
     o.gap_frames = d.gap_frames;
     o.blend_steepness = d.blend_steepness;
-    if (d.schedule_count > 0) o.solve.penalty_schedule = scheduleFrom(d.schedule_count, d.schedule, fn);
     TransitionPart part_a{&a->retarget.rig, framesInRange(a->retarget.reference, {d.a_start, d.a_end}, fn)};
     TransitionPart part_b;
     InputFiles inputs_b;

@@ -15,6 +15,9 @@ POISE_API poise_status poise_check_version(uint32_t header_version) {
   const uint32_t lib = POISE_HEADER_VERSION;
   if (POISE_VERSION_GET_MAJOR(header_version) != POISE_VERSION_GET_MAJOR(lib)) return POISE_ERROR_VERSION_MISMATCH;
   if (POISE_VERSION_GET_MINOR(header_version) > POISE_VERSION_GET_MINOR(lib)) return POISE_ERROR_VERSION_MISMATCH;
+  // Before 1.0 a minor may change the ABI (0.2 nested the solve settings in every def).
+  if (POISE_VERSION_GET_MAJOR(lib) == 0 && POISE_VERSION_GET_MINOR(header_version) != POISE_VERSION_GET_MINOR(lib))
+    return POISE_ERROR_VERSION_MISMATCH;
   return POISE_OK;
 }
 

@@ -16,7 +16,8 @@ static class CleanClip {
     {"poise_context_def", typeof(ContextDef)}, {"poise_import_def", typeof(ImportDef)},
     {"poise_clip_info", typeof(ClipInfo)}, {"poise_rig_info", typeof(RigInfo)},
     {"poise_link_info", typeof(LinkInfo)}, {"poise_contact_info", typeof(ContactInfo)},
-    {"poise_progress", typeof(Progress)}, {"poise_cleanup_def", typeof(CleanupDef)},
+    {"poise_progress", typeof(Progress)}, {"poise_solve_settings", typeof(SolveSettings)},
+    {"poise_cleanup_def", typeof(CleanupDef)},
     {"poise_result_info", typeof(ResultInfo)}, {"poise_solver_step", typeof(SolverStep)},
     {"poise_validate_def", typeof(ValidateDef)}, {"poise_ragdoll_run", typeof(RagdollRun)},
     {"poise_validation_info", typeof(ValidationInfo)},
@@ -39,7 +40,18 @@ static class CleanClip {
         Console.Error.WriteLine("layout: " + w[0] + " is " + got + " in C#, " + want + " in C");
       }
     }
-    Console.WriteLine("layout: " + checks + " sizes and offsets checked, " + bad + " differ");
+    // The weights: the binding's names are the library's list, in its order.
+    for (int i = 0; i <= Weight.Count; ++i) {
+      IntPtr p = Native.poise_weight_name(i);
+      string got = p == IntPtr.Zero ? null : Marshal.PtrToStringAnsi(p);
+      string want = i < Weight.Count ? Weight.Names[i] : null;
+      ++checks;
+      if (got != want) {
+        ++bad;
+        Console.Error.WriteLine("weights: " + i + " is " + (got ?? "none") + " in the library, " + (want ?? "none") + " here");
+      }
+    }
+    Console.WriteLine("layout: " + checks + " sizes, offsets and weight names checked, " + bad + " differ");
     return checks > 0 && bad == 0 ? 0 : 3;
   }
 

@@ -17,7 +17,7 @@ public static class Status {
 }
 
 public static class Version {
-  public const uint Major = 0, Minor = 1, Patch = 0;
+  public const uint Major = 0, Minor = 2, Patch = 0;
   public const uint Header = (Major << 22) | (Minor << 12) | Patch;  // POISE_HEADER_VERSION
 }
 
@@ -105,22 +105,42 @@ public struct Progress {
 
 public static class Method { public const int Penalty = 0, Relaxation = 1; }
 
+// Objective weights, indices into SolveSettings.weights; Names in the same order as
+// poise_weight_name() gives them (CleanClip.cs checks that they agree).
+public static class Weight {
+  public const int LinkPosition = 0, ComPosition = 1, LinkOrientation = 2, AngularVelocity = 3, Torque = 4,
+                   ContactVariability = 5, TorqueVariability = 6, FootLoadSpread = 7, ComOverFeet = 8,
+                   KneeDirection = 9, FootGroundVelocity = 10, GapAngularVelocity = 11, Count = 12;
+  public static readonly string[] Names = {
+      "link_position", "com_position", "link_orientation", "angular_velocity", "torque", "contact_variability",
+      "torque_variability", "foot_load_spread", "com_over_feet", "knee_direction", "foot_ground_velocity",
+      "gap_angular_velocity"};
+}
+
+// The settings of every solve (cleanup, edit, transition), nested in each def (since 0.2).
+[StructLayout(LayoutKind.Sequential)]
+public struct SolveSettings {
+  public int method, scaling, schedule_count, max_iterations;
+  [MarshalAs(UnmanagedType.ByValArray, SizeConst = 16)] public double[] schedule;
+  [MarshalAs(UnmanagedType.ByValArray, SizeConst = 12)] public double[] weights;
+  public double friction;
+  [MarshalAs(UnmanagedType.ByValArray, SizeConst = 3)] public double[] gravity;
+  public double orientation_limit_deg, position_limit_m, max_seconds, tolerance;
+  public double unit_mass, unit_length, unit_time;
+  public double foot_velocity_height_m, min_foot_separation_m, min_hand_hip_separation_m;
+  [MarshalAs(UnmanagedType.ByValArray, SizeConst = 8)] public double[] reserved;
+}
+
 [StructLayout(LayoutKind.Sequential)]
 public struct CleanupDef {
   public uint struct_size;
-  public int method, cyclic, offset_from_reference, scaling, schedule_count;
-  [MarshalAs(UnmanagedType.ByValArray, SizeConst = 16)] public double[] schedule;
-  [MarshalAs(UnmanagedType.ByValArray, SizeConst = 7)] public double[] weights;
-  public double friction;
-  [MarshalAs(UnmanagedType.ByValArray, SizeConst = 3)] public double[] gravity;
+  public int cyclic, offset_from_reference, keep_ground;
   public double cyclic_yaw;
   [MarshalAs(UnmanagedType.ByValArray, SizeConst = 3)] public double[] cyclic_translation;
-  public double range_start, range_end, orientation_limit_deg, position_limit_m;
-  public int max_iterations, keep_ground;
-  public double max_seconds, tolerance, unit_mass, unit_length, unit_time;
+  public double range_start, range_end;
+  public SolveSettings settings;
   public IntPtr progress;            // Marshal.GetFunctionPointerForDelegate(a ProgressFn kept alive)
   public IntPtr progress_user_data;
-  public double foot_load_spread;    // since 0.1 (struct_size >= 376)
 }
 
 [StructLayout(LayoutKind.Sequential, CharSet = CharSet.Ansi)]
@@ -172,25 +192,16 @@ public struct ValidationInfo {
 }
 
 // Motion editing and transitions (docs/editing.md).
-public static class EditWeight {
-  public const int ComOverFeet = 0, KneeDirection = 1, FootGroundVelocity = 2, Count = 3;
-}
-
 [StructLayout(LayoutKind.Sequential)]
 public struct EditDef {
   public uint struct_size;
   public int frames;
   public double slope_deg, heading_deg, stride_m;
   public double slope_step_deg, heading_step_deg, stride_step_m;
-  public int frames_step, schedule_count;
-  [MarshalAs(UnmanagedType.ByValArray, SizeConst = 16)] public double[] schedule;
-  [MarshalAs(UnmanagedType.ByValArray, SizeConst = 3)] public double[] edit_weights;
-  public double foot_velocity_height_m, min_foot_separation_m, min_hand_hip_separation_m, max_seconds;
-  public int max_iterations, reserved0;
+  public int frames_step, reserved0;
+  public SolveSettings settings;
   public IntPtr progress;            // Marshal.GetFunctionPointerForDelegate(ProgressFn); keep it alive
   public IntPtr progress_user_data;
-  [MarshalAs(UnmanagedType.ByValArray, SizeConst = 4)] public long[] reserved;
-  public double foot_load_spread;    // since 0.1 (struct_size >= 312)
 }
 
 [StructLayout(LayoutKind.Sequential)]
@@ -200,16 +211,9 @@ public struct TransitionDef {
   public double a_start, a_end, b_start, b_end;
   public IntPtr b_result;            // IntPtr.Zero or a result (an edited copy of B)
   public double blend_steepness;
-  [MarshalAs(UnmanagedType.ByValArray, SizeConst = 3)] public double[] edit_weights;
-  public double foot_velocity_height_m, min_foot_separation_m, min_hand_hip_separation_m;
-  public int schedule_count, max_iterations;
-  [MarshalAs(UnmanagedType.ByValArray, SizeConst = 16)] public double[] schedule;
-  public double max_seconds;
+  public SolveSettings settings;
   public IntPtr progress;
   public IntPtr progress_user_data;
-  [MarshalAs(UnmanagedType.ByValArray, SizeConst = 4)] public long[] reserved;
-  public double foot_load_spread;    // since 0.1 (struct_size >= 304)
-  public double gap_angular_velocity; // since 0.1 (struct_size >= 312)
 }
 
 [StructLayout(LayoutKind.Sequential)]
@@ -240,6 +244,8 @@ public static class Native {
   [DllImport(Lib, CallingConvention = C)] public static extern IntPtr poise_version_string();
   [DllImport(Lib, CallingConvention = C)] public static extern int poise_check_version(uint header_version);
   [DllImport(Lib, CallingConvention = C)] public static extern IntPtr poise_status_name(int status);
+  [DllImport(Lib, CallingConvention = C)] public static extern IntPtr poise_weight_name(int index);
+  [DllImport(Lib, CallingConvention = C)] public static extern void poise_solve_settings_default(ref SolveSettings settings);
 
   [DllImport(Lib, CallingConvention = C)] public static extern void poise_context_def_default(ref ContextDef def);
   [DllImport(Lib, CallingConvention = C)] public static extern int poise_context_create(ref ContextDef def, out IntPtr ctx);

@@ -59,7 +59,7 @@ bool CleanImportedAnimation(const FString& SourceFile, const FString& ReportPath
   ProgressState progress{&task};
   poise_cleanup_def def;
   poise_cleanup_def_default(&def);
-  def.max_seconds = 600.0;  // an editor step must end; the best point is kept when it hits
+  def.settings.max_seconds = 600.0;  // an editor step must end; the best point is kept when it hits
   def.progress = OnProgress;
   def.progress_user_data = &progress;
   poise_result* result = nullptr;

@@ -109,10 +109,14 @@ static void test_abi_layout(void) {
   CHECK(offsetof(poise_link_info, name) == 224);
   CHECK(sizeof(poise_contact_info) == 80);
   CHECK(sizeof(poise_progress) == 48 && offsetof(poise_progress, done) == 40);
-  CHECK(sizeof(poise_cleanup_def) == 376);
-  CHECK(offsetof(poise_cleanup_def, foot_load_spread) == 368); /* 368 = the first layout's size */
-  CHECK(offsetof(poise_cleanup_def, schedule) == 24);
-  CHECK(offsetof(poise_cleanup_def, progress) == 352);
+  CHECK(sizeof(poise_solve_settings) == 416);
+  CHECK(offsetof(poise_solve_settings, schedule) == 16);
+  CHECK(offsetof(poise_solve_settings, weights) == 144);
+  CHECK(offsetof(poise_solve_settings, friction) == 240);
+  CHECK(offsetof(poise_solve_settings, reserved) == 352);
+  CHECK(sizeof(poise_cleanup_def) == 496);
+  CHECK(offsetof(poise_cleanup_def, settings) == 64);
+  CHECK(offsetof(poise_cleanup_def, progress) == 480);
   CHECK(sizeof(poise_result_info) == 480);
   CHECK(offsetof(poise_result_info, status) == 200);
   CHECK(offsetof(poise_result_info, input_hand_of_god_torque_max_bwm) == 456); /* added in 0.1.x */
@@ -125,14 +129,13 @@ static void test_abi_layout(void) {
   CHECK(sizeof(poise_validation_info) == 8 + 3 * 48);
   CHECK(sizeof(poise_html_def) == 16);
   CHECK(offsetof(poise_html_def, title) == 8);
-  CHECK(sizeof(poise_edit_def) == 312);
-  CHECK(offsetof(poise_edit_def, foot_load_spread) == 304); /* 304 = the first layout's size */
-  CHECK(offsetof(poise_edit_def, progress) == 256);
-  CHECK(sizeof(poise_transition_def) == 312);
-  CHECK(offsetof(poise_transition_def, foot_load_spread) == 296); /* the first layout's size */
-  CHECK(offsetof(poise_transition_def, gap_angular_velocity) == 304); /* the second's */
+  CHECK(sizeof(poise_edit_def) == 496);
+  CHECK(offsetof(poise_edit_def, settings) == 64);
+  CHECK(offsetof(poise_edit_def, progress) == 480);
+  CHECK(sizeof(poise_transition_def) == 488);
   CHECK(offsetof(poise_transition_def, b_result) == 40);
-  CHECK(offsetof(poise_transition_def, progress) == 248);
+  CHECK(offsetof(poise_transition_def, settings) == 56);
+  CHECK(offsetof(poise_transition_def, progress) == 472);
   CHECK(sizeof(poise_edit_info) == 144);
   CHECK(offsetof(poise_edit_info, stance_foot_frames) == 128); /* the first layout's size */
   CHECK(offsetof(poise_edit_info, slope_deg) == 32);
@@ -403,8 +406,7 @@ static void test_error_messages(poise_context* ctx) {
   poise_cleanup_def_default(&def);
   def.struct_size = 8;
   CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_STRUCT_SIZE);
-  sprintf(expected, "takes %u (its first layout) to %u", (unsigned)offsetof(poise_cleanup_def, foot_load_spread),
-          (unsigned)sizeof def);
+  sprintf(expected, "takes %u (its first layout) to %u", (unsigned)sizeof def, (unsigned)sizeof def);
   CHECK_MESSAGE(ctx, expected);
   /* A destroyed handle of a live context: its message reaches that context, not only the thread. */
   CHECK_STATUS(poise_clip_load(ctx, default_clip(), NULL, &other), POISE_OK);
@@ -456,9 +458,9 @@ static void test_progress_contract(poise_context* ctx) {
   if (!clip) return;
   poise_cleanup_def_default(&def);
   def.range_end = 0.2;
-  def.schedule_count = 1;
-  def.schedule[0] = 1e3;
-  def.max_iterations = 4; /* ends at a limit: the last call comes all the same */
+  def.settings.schedule_count = 1;
+  def.settings.schedule[0] = 1e3;
+  def.settings.max_iterations = 4; /* ends at a limit: the last call comes all the same */
   def.progress = record_progress;
   def.progress_user_data = &log;
   memset(&log, 0, sizeof log);
@@ -497,10 +499,10 @@ static void test_cleanup(poise_context* ctx) {
   if (!clip) return;
   poise_cleanup_def_default(NULL);
   poise_cleanup_def_default(&def);
-  CHECK(def.struct_size == sizeof def && def.method == POISE_METHOD_PENALTY && def.scaling == 1);
-  CHECK(def.weights[POISE_WEIGHT_LINK_POSITION] == 50.0 && def.weights[POISE_WEIGHT_TORQUE] == 1e-5);
-  CHECK(def.friction == 1.0 && def.gravity[1] == -9.81);
-  CHECK(def.foot_load_spread == 0.0); /* cleanups keep the chapter's objective */
+  CHECK(def.struct_size == sizeof def && def.settings.method == POISE_METHOD_PENALTY && def.settings.scaling == 1);
+  CHECK(def.settings.weights[POISE_WEIGHT_LINK_POSITION] == 50.0 && def.settings.weights[POISE_WEIGHT_TORQUE] == 1e-5);
+  CHECK(def.settings.friction == 1.0 && def.settings.gravity[1] == -9.81);
+  CHECK(def.settings.weights[POISE_WEIGHT_FOOT_LOAD_SPREAD] == 0.0); /* cleanups keep the chapter's objective */
 
   CHECK_STATUS(poise_clip_clean(NULL, &def, &result), POISE_ERROR_INVALID_ARGUMENT);
   CHECK(result == NULL);
@@ -508,20 +510,16 @@ static void test_cleanup(poise_context* ctx) {
   CHECK_STATUS(poise_clip_clean((poise_clip*)(size_t)0x9990u, &def, &result), POISE_ERROR_INVALID_HANDLE);
   def.struct_size = 8;
   CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_STRUCT_SIZE);
-  /* The first layout (368 bytes, before foot_load_spread) is read: its bad method is seen. */
+  /* 0.2's first layout is the smallest read: a 0.1 caller's smaller def is refused. */
   poise_cleanup_def_default(&def);
-  def.struct_size = 368;
-  def.method = 7;
-  CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_INVALID_ARGUMENT);
-  CHECK(strstr(poise_last_error(ctx), "method") != NULL);
-  def.struct_size = 367;
+  def.struct_size = (uint32_t)sizeof def - 8;
   CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_STRUCT_SIZE);
   poise_cleanup_def_default(&def);
-  def.method = 7;
+  def.settings.method = 7;
   CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_INVALID_ARGUMENT);
   CHECK(strstr(poise_last_error(ctx), "method") != NULL);
   poise_cleanup_def_default(&def);
-  def.friction = -1.0;
+  def.settings.friction = -1.0;
   CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_INVALID_ARGUMENT);
   poise_cleanup_def_default(&def);
   def.range_start = 50.0;
@@ -534,13 +532,13 @@ static void test_cleanup(poise_context* ctx) {
   CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_INVALID_ARGUMENT);
   CHECK(strstr(poise_last_error(ctx), "at least") != NULL);
   poise_cleanup_def_default(&def);
-  def.schedule_count = POISE_MAX_SCHEDULE + 1;
+  def.settings.schedule_count = POISE_MAX_SCHEDULE + 1;
   CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_INVALID_ARGUMENT);
   poise_cleanup_def_default(&def);
-  def.foot_load_spread = -1.0;
+  def.settings.weights[POISE_WEIGHT_FOOT_LOAD_SPREAD] = -1.0;
   CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_INVALID_ARGUMENT);
   CHECK(strstr(poise_last_error(ctx), "foot_load_spread") != NULL);
-  def.foot_load_spread = strtod("nan", NULL);
+  def.settings.weights[POISE_WEIGHT_FOOT_LOAD_SPREAD] = strtod("nan", NULL);
   CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_INVALID_ARGUMENT);
   CHECK(result == NULL);
 
@@ -944,7 +942,7 @@ static void test_writers_never_replace_inputs(poise_context* ctx) {
 
   poise_cleanup_def_default(&def);
   def.range_end = 0.2;
-  def.max_iterations = 2; /* any result will do: the writers are under test */
+  def.settings.max_iterations = 2; /* any result will do: the writers are under test */
   poise_clip_clean(clip, &def, &result);
   CHECK(result != NULL);
   if (!result) {
@@ -1009,7 +1007,7 @@ static void test_validation(poise_context* ctx) {
 
   poise_cleanup_def_default(&def);
   def.range_end = 0.2; /* 13 frames, a few iterations: a motion with torques to play */
-  def.max_iterations = 5;
+  def.settings.max_iterations = 5;
   CHECK(poise_clip_clean(clip, &def, &result) == POISE_ERROR_SOLVER_FAILED);
   if (!result) return;
   vi.struct_size = sizeof vi;
@@ -1302,26 +1300,26 @@ static void test_cleanup_options_refused(poise_context* ctx) {
     CHECK_MESSAGE(ctx, text);                                                    \
   } while (0)
 
-  REFUSE(def.method = -1, "method");
-  REFUSE(def.schedule_count = -1, "schedule_count");
-  REFUSE((def.schedule_count = 2, def.schedule[0] = 1e5, def.schedule[1] = -1.0), "schedule");
-  REFUSE(def.weights[POISE_WEIGHT_TORQUE] = -1.0, "weights");
-  REFUSE(def.weights[POISE_WEIGHT_COM_POSITION] = nan, "weights");
-  REFUSE(def.friction = nan, "friction");
-  REFUSE(def.friction = 0.0, "friction");
-  REFUSE(def.gravity[1] = nan, "gravity");
+  REFUSE(def.settings.method = -1, "method");
+  REFUSE(def.settings.schedule_count = -1, "schedule_count");
+  REFUSE((def.settings.schedule_count = 2, def.settings.schedule[0] = 1e5, def.settings.schedule[1] = -1.0), "schedule");
+  REFUSE(def.settings.weights[POISE_WEIGHT_TORQUE] = -1.0, "weights");
+  REFUSE(def.settings.weights[POISE_WEIGHT_COM_POSITION] = nan, "weights");
+  REFUSE(def.settings.friction = nan, "friction");
+  REFUSE(def.settings.friction = 0.0, "friction");
+  REFUSE(def.settings.gravity[1] = nan, "gravity");
   REFUSE((def.cyclic = 1, def.offset_from_reference = 0, def.cyclic_yaw = nan), "cyclic offset");
   REFUSE(def.range_start = nan, "range");
   REFUSE((def.range_start = -1.0, def.range_end = 0.5), "outside the clip");
-  REFUSE(def.orientation_limit_deg = 0.0, "search limits");
-  REFUSE(def.position_limit_m = -0.1, "search limits");
-  REFUSE(def.max_iterations = 0, "max_iterations");
-  REFUSE(def.max_seconds = -1.0, "max_seconds");
-  REFUSE(def.max_seconds = nan, "max_seconds");
-  REFUSE(def.tolerance = 0.0, "tolerance");
-  REFUSE(def.tolerance = 2.0, "tolerance");
+  REFUSE(def.settings.orientation_limit_deg = 0.0, "search limits");
+  REFUSE(def.settings.position_limit_m = -0.1, "search limits");
+  REFUSE(def.settings.max_iterations = 0, "max_iterations");
+  REFUSE(def.settings.max_seconds = -1.0, "max_seconds");
+  REFUSE(def.settings.max_seconds = nan, "max_seconds");
+  REFUSE(def.settings.tolerance = 0.0, "tolerance");
+  REFUSE(def.settings.tolerance = 2.0, "tolerance");
   REFUSE(def.keep_ground = 2, "keep_ground");
-  REFUSE(def.unit_mass = -8.0, "characteristic units");
+  REFUSE(def.settings.unit_mass = -8.0, "characteristic units");
 #undef REFUSE
 
   poise_cleanup_def_default(&def);
@@ -1336,6 +1334,84 @@ static void test_cleanup_options_refused(poise_context* ctx) {
 /* A tiny solve, read through every result call; then the result's handle rules. */
 /* The HTML report of a result whose clip is already destroyed: its options refused, never
  * over the input file, and the page itself (or, in a build without three.js, UNAVAILABLE). */
+/* One settings struct for every job, checked by the library: every weight of the list
+ * (poise_weight_name) and every range is refused with a message naming the field, before
+ * any solve, by cleanup, edit and transition alike. */
+static void test_solve_settings(poise_context* ctx) {
+  poise_clip* clip = NULL;
+  poise_result* result = NULL;
+  poise_cleanup_def def;
+  poise_transition_def tdef;
+  poise_solve_settings plain;
+  char field[96];
+  int i;
+  CHECK(poise_weight_name(-1) == NULL && poise_weight_name(POISE_WEIGHT_COUNT) == NULL);
+  CHECK(strcmp(poise_weight_name(POISE_WEIGHT_LINK_POSITION), "link_position") == 0);
+  CHECK(strcmp(poise_weight_name(POISE_WEIGHT_GAP_ANGULAR_VELOCITY), "gap_angular_velocity") == 0);
+  poise_solve_settings_default(NULL);
+  poise_solve_settings_default(&plain);
+  poise_cleanup_def_default(&def);
+  CHECK(memcmp(&plain, &def.settings, sizeof plain) == 0); /* the cleanup's defaults */
+  poise_transition_def_default(&tdef);
+  CHECK(tdef.settings.weights[POISE_WEIGHT_KNEE_DIRECTION] == 1000.0);
+  CHECK(tdef.settings.weights[POISE_WEIGHT_GAP_ANGULAR_VELOCITY] == 0.1);
+  CHECK(tdef.settings.min_foot_separation_m == 0.12);
+  CHECK_STATUS(poise_clip_load(ctx, default_clip(), NULL, &clip), POISE_OK);
+  if (!clip) return;
+  for (i = 0; i < POISE_WEIGHT_COUNT; ++i) {
+    const char* name = poise_weight_name(i);
+    CHECK(name != NULL && plain.weights[i] >= 0.0);
+    if (!name) continue;
+    snprintf(field, sizeof field, "settings.weights.%s", name);
+    poise_cleanup_def_default(&def);
+    def.settings.weights[i] = -1.0;
+    CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_INVALID_ARGUMENT);
+    CHECK(result == NULL);
+    CHECK_MESSAGE(ctx, field);
+    poise_transition_def_default(&tdef);
+    tdef.settings.weights[i] = NAN;
+    CHECK_STATUS(poise_clip_transition(clip, clip, &tdef, &result), POISE_ERROR_INVALID_ARGUMENT);
+    CHECK_MESSAGE(ctx, field);
+  }
+  {
+    struct {
+      const char* name;
+      double* value;
+      double bad;
+    } ranges[] = {{"settings.friction", &def.settings.friction, 0.0},
+                  {"settings.tolerance", &def.settings.tolerance, 2.0},
+                  {"settings.max_seconds", &def.settings.max_seconds, -1.0},
+                  {"settings.orientation_limit_deg", &def.settings.orientation_limit_deg, 0.0},
+                  {"settings.position_limit_m", &def.settings.position_limit_m, -0.2},
+                  {"settings.foot_velocity_height_m", &def.settings.foot_velocity_height_m, 0.0},
+                  {"settings.min_foot_separation_m", &def.settings.min_foot_separation_m, 1.5},
+                  {"settings.unit_mass", &def.settings.unit_mass, -1.0},
+                  {"settings.schedule", &def.settings.schedule[0], -1e3}};
+    for (i = 0; i < (int)(sizeof ranges / sizeof ranges[0]); ++i) {
+      poise_cleanup_def_default(&def);
+      def.settings.schedule_count = 1;
+      def.settings.schedule[0] = 1e7;
+      *ranges[i].value = ranges[i].bad;
+      CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_INVALID_ARGUMENT);
+      CHECK_MESSAGE(ctx, ranges[i].name);
+    }
+  }
+  /* Transitions take friction and gravity now: a bad one is refused there too. */
+  poise_transition_def_default(&tdef);
+  tdef.settings.friction = -1.0;
+  CHECK_STATUS(poise_clip_transition(clip, clip, &tdef, &result), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_MESSAGE(ctx, "settings.friction");
+  poise_cleanup_def_default(&def);
+  def.settings.max_iterations = 0;
+  CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_MESSAGE(ctx, "settings.max_iterations");
+  def.settings.max_iterations = 3000;
+  def.settings.schedule_count = POISE_MAX_SCHEDULE + 1;
+  CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_MESSAGE(ctx, "settings.schedule_count");
+  poise_clip_destroy(clip);
+}
+
 static void test_result_html(const poise_result* result, poise_context* ctx) {
   poise_html_def def;
   char head[16] = {0};
@@ -1395,7 +1471,7 @@ static void test_result_calls(poise_context* ctx) {
   if (!clip) return;
   poise_cleanup_def_default(&def);
   def.range_end = 0.034; /* three frames: the smallest window with dynamics */
-  def.max_iterations = 3;
+  def.settings.max_iterations = 3;
   CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_SOLVER_FAILED);
   CHECK_MESSAGE(ctx, "poise_clip_clean: max_iterations");
   CHECK(result != NULL);
@@ -1515,7 +1591,7 @@ static void test_context_owns_results(void) {
   CHECK_STATUS(poise_clip_load(ctx, default_clip(), NULL, &clip), POISE_OK);
   poise_cleanup_def_default(&def);
   def.range_end = 0.034;
-  def.max_iterations = 1;
+  def.settings.max_iterations = 1;
   CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_SOLVER_FAILED);
   CHECK(result != NULL);
   CHECK_STATUS(poise_context_destroy(ctx), POISE_OK);
@@ -1557,16 +1633,16 @@ static void test_edit_and_transition(poise_context* ctx) {
   CHECK(def.struct_size == sizeof def && def.slope_step_deg == 5.0 && def.heading_step_deg == 10.0);
   CHECK(def.stride_step_m == 0.05 && def.frames_step == 3 && def.frames == 0 && def.stride_m == 0.0);
   /* Edits and transitions weigh foot velocity near the ground by default (docs/editing.md). */
-  CHECK(def.edit_weights[POISE_EDIT_WEIGHT_FOOT_GROUND_VELOCITY] == 10.0 && def.foot_velocity_height_m == 0.05);
+  CHECK(def.settings.weights[POISE_WEIGHT_FOOT_GROUND_VELOCITY] == 10.0 && def.settings.foot_velocity_height_m == 0.05);
   poise_transition_def_default(NULL);
   poise_transition_def_default(&tdef);
   CHECK(tdef.struct_size == sizeof tdef && tdef.gap_frames == 30);
-  CHECK(tdef.edit_weights[POISE_EDIT_WEIGHT_KNEE_DIRECTION] > 0.0 && tdef.min_foot_separation_m > 0.0);
-  CHECK(tdef.edit_weights[POISE_EDIT_WEIGHT_FOOT_GROUND_VELOCITY] == 10.0);
+  CHECK(tdef.settings.weights[POISE_WEIGHT_KNEE_DIRECTION] > 0.0 && tdef.settings.min_foot_separation_m > 0.0);
+  CHECK(tdef.settings.weights[POISE_WEIGHT_FOOT_GROUND_VELOCITY] == 10.0);
   /* The load-spread term is off by default (docs/ragdoll.md: it did not stop the falls). */
-  CHECK(def.foot_load_spread == 0.0 && tdef.foot_load_spread == 0.0);
+  CHECK(def.settings.weights[POISE_WEIGHT_FOOT_LOAD_SPREAD] == 0.0 && tdef.settings.weights[POISE_WEIGHT_FOOT_LOAD_SPREAD] == 0.0);
   /* The gap's relative angular velocities are held to the blend's (docs/editing.md). */
-  CHECK(tdef.gap_angular_velocity == 0.1);
+  CHECK(tdef.settings.weights[POISE_WEIGHT_GAP_ANGULAR_VELOCITY] == 0.1);
 
   /* A non-cyclic, unsolved start (cancelled at once). */
   poise_cleanup_def_default(&cdef);
@@ -1606,14 +1682,14 @@ static void test_edit_and_transition(poise_context* ctx) {
   def.heading_step_deg = 0.0;
   CHECK_STATUS(poise_result_edit(open_result, &def, &out), POISE_ERROR_INVALID_ARGUMENT);
   poise_edit_def_default(&def);
-  def.edit_weights[POISE_EDIT_WEIGHT_FOOT_GROUND_VELOCITY] = -1.0;
+  def.settings.weights[POISE_WEIGHT_FOOT_GROUND_VELOCITY] = -1.0;
   CHECK_STATUS(poise_result_edit(open_result, &def, &out), POISE_ERROR_INVALID_ARGUMENT);
   poise_edit_def_default(&def);
-  def.schedule_count = POISE_MAX_SCHEDULE + 1;
+  def.settings.schedule_count = POISE_MAX_SCHEDULE + 1;
   CHECK_STATUS(poise_result_edit(open_result, &def, &out), POISE_ERROR_INVALID_ARGUMENT);
   CHECK(out == NULL);
   poise_edit_def_default(&def);
-  def.foot_load_spread = -1.0;
+  def.settings.weights[POISE_WEIGHT_FOOT_LOAD_SPREAD] = -1.0;
   CHECK_STATUS(poise_result_edit(open_result, &def, &out), POISE_ERROR_INVALID_ARGUMENT);
   CHECK_MESSAGE(ctx, "foot_load_spread");
   /* A caller built against the first layout (304 bytes, before foot_load_spread) gets past
@@ -1667,13 +1743,13 @@ static void test_edit_and_transition(poise_context* ctx) {
   tdef.blend_steepness = strtod("nan", NULL);
   CHECK_STATUS(poise_clip_transition(clip, clip, &tdef, &out), POISE_ERROR_INVALID_ARGUMENT);
   poise_transition_def_default(&tdef);
-  tdef.min_foot_separation_m = -0.1;
+  tdef.settings.min_foot_separation_m = -0.1;
   CHECK_STATUS(poise_clip_transition(clip, clip, &tdef, &out), POISE_ERROR_INVALID_ARGUMENT);
   poise_transition_def_default(&tdef);
-  tdef.gap_angular_velocity = -1.0;
+  tdef.settings.weights[POISE_WEIGHT_GAP_ANGULAR_VELOCITY] = -1.0;
   CHECK_STATUS(poise_clip_transition(clip, clip, &tdef, &out), POISE_ERROR_INVALID_ARGUMENT);
   CHECK_MESSAGE(ctx, "gap_angular_velocity");
-  tdef.gap_angular_velocity = strtod("nan", NULL);
+  tdef.settings.weights[POISE_WEIGHT_GAP_ANGULAR_VELOCITY] = strtod("nan", NULL);
   CHECK_STATUS(poise_clip_transition(clip, clip, &tdef, &out), POISE_ERROR_INVALID_ARGUMENT);
   CHECK_MESSAGE(ctx, "gap_angular_velocity");
   /* A caller built against the second layout (304 bytes, before gap_angular_velocity) gets
@@ -1785,6 +1861,7 @@ int main(int argc, char** argv) {
   test_clip_load_more(ctx);
   test_clip_queries_refuse_bad_arguments(ctx);
   test_cleanup_options_refused(ctx);
+  test_solve_settings(ctx);
   test_result_calls(ctx);
   if (!memcheck) test_validation(ctx);
   test_writers_never_replace_inputs(ctx);

@@ -52,7 +52,7 @@ poise_cleanup_def tinyDef() {
   poise_cleanup_def_default(&def);
   def.range_start = 0.0;
   def.range_end = 0.1;
-  def.max_iterations = 8;
+  def.settings.max_iterations = 8;
   return def;
 }
 

@@ -15,7 +15,7 @@ function(run what)
 endfunction()
 
 run("cmake --install" ${CMAKE_COMMAND} --install ${BUILD} --prefix ${prefix})
-foreach(f include/poise.h lib/libpoise.so lib/libpoise.so.0 lib/pkgconfig/poise.pc
+foreach(f include/poise.h lib/libpoise.so lib/libpoise.so.0.2 lib/pkgconfig/poise.pc
           lib/cmake/Poise/PoiseConfig.cmake lib/cmake/Poise/PoiseConfigVersion.cmake
           libexec/poise/poise-import-worker)
   if(NOT EXISTS ${prefix}/${f})

@@ -17,17 +17,19 @@ const OptionGroup kCleanupOptions = {
      {"--method", nullptr, "penalty|relaxation", "complementarity method (default penalty)"},
      {"--no-scaling", nullptr, nullptr, "solve in SI units instead of characteristic units"},
      {"--keep-ground", nullptr, nullptr,
-      "keep the whole clip's ground (default: the range's lowest foot corner touches it)"},
-     {"--friction", nullptr, "MU", "Coulomb friction coefficient (default 1)"}}};
+      "keep the whole clip's ground (default: the range's lowest foot corner touches it)"}}};
 
 const OptionGroup kSolveOptions = {
     "solve",
-    {{"--schedule", nullptr, "P1,P2,...",
+    {{"--friction", nullptr, "MU", "Coulomb friction coefficient, > 0 (default 1)"},
+     {"--schedule", nullptr, "P1,P2,...",
       "rho (penalty, default 1e3,1e5,1e6,1e7) or alpha (relaxation, default 1e-4,...,1e-8) per step"},
      {"--max-iterations", nullptr, "N", "per continuation step (default 3000)"},
      {"--max-seconds", nullptr, "S", "wall clock limit of the whole solve (default none)"},
      {"--load-spread", nullptr, "W",
       "weighs how unevenly each foot's load falls on its corners (1/N^2, default 0; 1e-5 spreads it)"},
+     {"--weight", nullptr, "NAME=W",
+      "an objective weight by its name, as poise_weight_name() gives them (link_position, torque, ...); repeatable"},
      {"--quiet", nullptr, nullptr, "no solver progress on stderr"}}};
 
 const OptionGroup kEditWeightOptions = {
@@ -77,27 +79,62 @@ int32_t printProgress(void* user, const poise_progress* p) {
   return 0;
 }
 
-// A parsed schedule into a def's fixed array (parsing caps it at POISE_MAX_SCHEDULE); an empty
-// list leaves the library's default.
-template <class Def>
-void setSchedule(const std::vector<double>& list, Def& def) {
-  if (list.empty()) return;
-  def.schedule_count = static_cast<int32_t>(list.size());
-  for (size_t i = 0; i < list.size(); ++i) def.schedule[i] = list[i];
+// The settings every def shares, over the def's own defaults.
+void applySolveSettings(const SolveSettings& s, poise_solve_settings& out, bool edit_weights = true) {
+  for (const GivenWeight& w : s.weights)
+    if (edit_weights || !w.edit_only) out.weights[w.index] = w.value;
+  if (s.given_friction) out.friction = s.friction;
+  if (s.min_foot_separation >= 0.0) out.min_foot_separation_m = s.min_foot_separation;
+  if (s.min_hand_hip_separation >= 0.0) out.min_hand_hip_separation_m = s.min_hand_hip_separation;
+  if (s.max_iterations > 0) out.max_iterations = s.max_iterations;
+  out.max_seconds = s.max_seconds;
 }
 
-// The settings poise_edit_def and poise_transition_def share.
-template <class Def>
-void applyEditSettings(const SolveSettings& s, Def& def) {
-  if (s.knee >= 0.0) def.edit_weights[POISE_EDIT_WEIGHT_KNEE_DIRECTION] = s.knee;
-  if (s.foot_velocity >= 0.0) def.edit_weights[POISE_EDIT_WEIGHT_FOOT_GROUND_VELOCITY] = s.foot_velocity;
-  if (s.load_spread >= 0.0) def.foot_load_spread = s.load_spread;
-  if (s.min_foot_separation >= 0.0) def.min_foot_separation_m = s.min_foot_separation;
-  if (s.min_hand_hip_separation >= 0.0) def.min_hand_hip_separation_m = s.min_hand_hip_separation;
-  if (s.max_iterations > 0) def.max_iterations = s.max_iterations;
-  def.max_seconds = s.max_seconds;
-  def.progress = printProgress;
-  def.progress_user_data = const_cast<SolveSettings*>(&s);
+void setSchedule(const std::vector<double>& list, poise_solve_settings& out) {
+  if (list.empty()) return;
+  out.schedule_count = static_cast<int32_t>(list.size());
+  for (size_t i = 0; i < list.size(); ++i) out.schedule[i] = list[i];
+}
+
+// The index of a weight's name in the library's list, or -1.
+int weightIndex(const std::string& name) {
+  for (int i = 0; i < POISE_WEIGHT_COUNT; ++i)
+    if (name == poise_weight_name(i)) return i;
+  return -1;
+}
+
+// A weight given by its own flag or by --weight NAME=W; the last one given wins.
+bool readWeights(const Invocation& inv, std::vector<GivenWeight>& out) {
+  static const struct {
+    const char* flag;
+    int index;
+    bool edit_only;  // an edit's or transition's term: not given to the cleanup an edit starts from
+  } kFlags[] = {{"--load-spread", POISE_WEIGHT_FOOT_LOAD_SPREAD, false},
+                {"--knee", POISE_WEIGHT_KNEE_DIRECTION, true},
+                {"--foot-velocity", POISE_WEIGHT_FOOT_GROUND_VELOCITY, true},
+                {"--gap-angular-velocity", POISE_WEIGHT_GAP_ANGULAR_VELOCITY, true}};
+  for (const GivenOption& given : inv.options) {
+    const std::string name = given.spec->name;
+    double value = 0.0;
+    if (name == "--weight") {
+      const size_t eq = given.value.find('=');
+      const int index = eq == std::string::npos ? -1 : weightIndex(given.value.substr(0, eq));
+      if (index < 0)
+        return badValue(inv, "--weight takes NAME=W with NAME one of the library's weights (link_position, torque, "
+                             "...), not '" + given.value + "'");
+      if (!parseNumber(given.value.substr(eq + 1), value))
+        return badValue(inv, "--weight " + given.value.substr(0, eq) + " takes a number, not '" +
+                                 given.value.substr(eq + 1) + "'");
+      out.push_back({index, value, false});
+      continue;
+    }
+    for (const auto& f : kFlags)
+      if (name == f.flag) {
+        if (!parseNumber(given.value, value)) return badValue(inv, name + " takes a number, not '" + given.value + "'");
+        out.push_back({f.index, value, f.edit_only});
+      }
+  }
+  return true;
 }
 
 bool readSchedule(const Invocation& inv, const char* name, std::vector<double>& out) {
@@ -145,13 +182,12 @@ bool readSolveSettings(const Invocation& inv, SolveSettings& out) {
   if (inv.has("--no-scaling")) out.scaling = false;
   if (inv.has("--keep-ground")) out.keep_ground = true;
   if (inv.has("--quiet")) out.quiet = true;
+  out.given_friction = inv.has("--friction");
   return readNumber(inv, "--friction", out.friction) &&
          readInteger(inv, "--max-iterations", 1, 1000000000, out.max_iterations) &&
          readNumber(inv, "--max-seconds", out.max_seconds) && readSchedule(inv, "--schedule", out.schedule) &&
          readSchedule(inv, "--increment-schedule", out.increment_schedule) &&
-         readNonNegative(inv, "--load-spread", out.load_spread) && readNonNegative(inv, "--knee", out.knee) &&
-         readNonNegative(inv, "--foot-velocity", out.foot_velocity) &&
-         readNonNegative(inv, "--min-foot-separation", out.min_foot_separation) &&
+         readWeights(inv, out.weights) && readNonNegative(inv, "--min-foot-separation", out.min_foot_separation) &&
          readNonNegative(inv, "--min-hand-hip-separation", out.min_hand_hip_separation);
 }
 
@@ -163,7 +199,6 @@ bool readEditParameters(const Invocation& inv, EditParameters& out) {
 bool readTransitionSettings(const Invocation& inv, TransitionSettings& out) {
   out.given_b_heading = inv.has("--b-heading");
   return readInteger(inv, "--gap", 1, 1000000000, out.gap_frames) && readNonNegative(inv, "--blend", out.blend) &&
-         readNonNegative(inv, "--gap-angular-velocity", out.gap_angular_velocity) &&
          readNumber(inv, "--b-heading", out.b_heading_deg);
 }
 
@@ -176,7 +211,8 @@ bool readRagdollSettings(const Invocation& inv, RagdollSettings& out) {
 
 void fillCleanupDef(const SolveSettings& s, poise_cleanup_def& def) {
   poise_cleanup_def_default(&def);
-  def.method = s.method;
+  def.settings.method = s.method;
+  def.settings.scaling = s.scaling ? 1 : 0;
   def.cyclic = s.cyclic ? 1 : 0;
   def.keep_ground = s.keep_ground ? 1 : 0;
   if (s.given_offset) {
@@ -185,14 +221,10 @@ void fillCleanupDef(const SolveSettings& s, poise_cleanup_def& def) {
     def.cyclic_translation[0] = s.dx;
     def.cyclic_translation[2] = s.dz;
   }
-  def.scaling = s.scaling ? 1 : 0;
   def.range_start = s.range.start;
   def.range_end = s.range.end;
-  if (s.friction > 0.0) def.friction = s.friction;
-  if (s.max_iterations > 0) def.max_iterations = s.max_iterations;
-  if (s.load_spread >= 0.0) def.foot_load_spread = s.load_spread;
-  setSchedule(s.schedule, def);
-  def.max_seconds = s.max_seconds;
+  applySolveSettings(s, def.settings, false);
+  setSchedule(s.schedule, def.settings);
   def.progress = printProgress;
   def.progress_user_data = const_cast<SolveSettings*>(&s);
 }
@@ -203,8 +235,13 @@ void fillEditDef(const SolveSettings& s, const EditParameters& edit, poise_edit_
   def.heading_deg = edit.heading_deg;
   def.stride_m = edit.stride_m;
   def.frames = edit.frames;
-  setSchedule(s.increment_schedule, def);
-  applyEditSettings(s, def);
+  // The edit continues the start's solve, which these options made.
+  def.settings.method = s.method;
+  def.settings.scaling = s.scaling ? 1 : 0;
+  applySolveSettings(s, def.settings);
+  setSchedule(s.increment_schedule, def.settings);
+  def.progress = printProgress;
+  def.progress_user_data = const_cast<SolveSettings*>(&s);
 }
 
 void fillTransitionDef(const SolveSettings& s, const TransitionSettings& t, const TimeRange& a, const TimeRange& b,
@@ -216,9 +253,10 @@ void fillTransitionDef(const SolveSettings& s, const TransitionSettings& t, cons
   def.b_end = b.end;
   if (t.gap_frames > 0) def.gap_frames = t.gap_frames;
   if (t.blend > 0.0) def.blend_steepness = t.blend;
-  if (t.gap_angular_velocity >= 0.0) def.gap_angular_velocity = t.gap_angular_velocity;
-  applyEditSettings(s, def);
-  setSchedule(s.schedule, def);
+  applySolveSettings(s, def.settings);
+  setSchedule(s.schedule, def.settings);
+  def.progress = printProgress;
+  def.progress_user_data = const_cast<SolveSettings*>(&s);
 }
 
 poise_validate_def validateDef(const RagdollSettings& settings) {

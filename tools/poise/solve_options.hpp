@@ -12,8 +12,8 @@ namespace poise_cli {
 
 // Option groups, each listed by the commands that take it.
 extern const OptionGroup kRangeOption;           // --range
-extern const OptionGroup kCleanupOptions;        // --cyclic, --method, --friction, ... (poise_cleanup_def only)
-extern const OptionGroup kSolveOptions;          // --schedule, --max-iterations, --load-spread, --quiet, ...
+extern const OptionGroup kCleanupOptions;        // --cyclic, --method, --keep-ground, ... (poise_cleanup_def only)
+extern const OptionGroup kSolveOptions;          // --friction, --schedule, --max-iterations, --weight, --quiet, ...
 extern const OptionGroup kEditWeightOptions;     // --knee, --foot-velocity, separations, --increment-schedule
 extern const OptionGroup kEditParameterOptions;  // --slope, --heading, --stride, --frames
 extern const OptionGroup kTransitionOptions;     // --gap, --blend, --gap-angular-velocity, --b-heading
@@ -24,20 +24,29 @@ struct TimeRange {
   double start = 0.0, end = 0.0;  // seconds; end <= start: the whole clip
 };
 
+struct GivenWeight {
+  int index;       // POISE_WEIGHT_*
+  double value;
+  bool edit_only;  // --knee, --foot-velocity, --gap-angular-velocity: not the start's cleanup
+};
+
 struct SolveSettings {
   TimeRange range;
   int method = POISE_METHOD_PENALTY;
   bool cyclic = false, scaling = true, keep_ground = false;
   bool given_offset = false;
   double yaw_deg = 0.0, dx = 0.0, dz = 0.0;
-  double friction = 0.0;  // <= 0: the library's default
+  bool given_friction = false;
+  double friction = 0.0;
   int max_iterations = 0;  // 0: the library's default
   double max_seconds = 0.0;
   std::vector<double> schedule;            // empty: the method's default
   std::vector<double> increment_schedule;  // edits: per warm increment; empty: the library's (1e7)
+  // Weights given by --weight NAME=W or their own flags (--load-spread, --knee, ...), by
+  // POISE_WEIGHT_* index; the others keep the job's defaults.
+  std::vector<GivenWeight> weights;
   // < 0: the def's default
-  double load_spread = -1.0, knee = -1.0, foot_velocity = -1.0, min_foot_separation = -1.0,
-         min_hand_hip_separation = -1.0;
+  double min_foot_separation = -1.0, min_hand_hip_separation = -1.0;
   bool quiet = false;  // no solver progress on stderr
 };
 
@@ -49,7 +58,6 @@ struct EditParameters {
 struct TransitionSettings {
   int gap_frames = 0;           // 0: the default
   double blend = 0.0;           // <= 0: the default
-  double gap_angular_velocity = -1.0;  // < 0: the default
   bool given_b_heading = false;
   double b_heading_deg = 0.0;
 };

@@ -1,6 +1,7 @@
 // The settings of a solve, shared by cleanup, edit and transition: method and continuation,
 // objective weights, physics, search limits and stopping rules (docs/method.md).
 #pragma once
+#include <string>
 #include <vector>
 
 #include "poise/solution.hpp"
@@ -34,6 +35,13 @@ struct ObjectiveWeights {
   // simulator's (docs/editing.md).
   double gap_angular_velocity = 0.0;
 };
+
+// The weights as one list, in the C API's POISE_WEIGHT_* order: the C API, the `poise`
+// command and the tests all read it, so a new weight is added here once.
+constexpr int kWeightCount = 12;
+const char* weightName(int index);                        // "link_position", ...; null outside
+double& weightAt(ObjectiveWeights& weights, int index);   // index in [0, kWeightCount)
+double weightAt(const ObjectiveWeights& weights, int index);
 
 struct CleanupOptions {
   ComplementarityMethod method = ComplementarityMethod::ExactPenalty;
@@ -77,5 +85,9 @@ struct CleanupOptions {
   double min_hand_hip_separation_m = 0.0;
   double foot_velocity_height_m = 0.05;  // H of the foot-velocity term
 };
+
+// Throws Error(InvalidArgument) naming the first setting out of range. Every job checks its
+// settings here, before any work.
+void validateSettings(const CleanupOptions& settings);
 
 }  // namespace poise

@@ -24,29 +24,7 @@ void validateCleanupOptions(const Rig& rig, const LinkTrajectory& ref, const Cle
     for (int l = 0; l < kLinkCount; ++l)
       if (!ref.pose(t, l).p.allFinite() || !ref.pose(t, l).q.coeffs().allFinite())
         bad("the reference has non-finite values at frame " + std::to_string(t));
-  const auto& sched = o.method == ComplementarityMethod::ExactPenalty ? o.penalty_schedule : o.relaxation_schedule;
-  if (sched.empty()) bad("the continuation schedule is empty");
-  for (double v : sched)
-    if (!(v > 0.0) || !std::isfinite(v)) bad("schedule values must be positive");
-  if (!(o.physics.friction > 0.0) || !std::isfinite(o.physics.friction)) bad("friction must be positive");
-  if (!o.physics.gravity.allFinite()) bad("gravity must be finite");
-  if (!(o.orientation_limit_deg > 0.0) || !(o.position_limit_m > 0.0)) bad("search limits must be positive");
-  if (o.max_iterations < 1) bad("max_iterations must be at least 1");
-  for (double u : {o.unit_mass_kg, o.unit_length_m, o.unit_time_s})
-    if (!(u >= 0.0) || !std::isfinite(u)) bad("characteristic units must be finite and >= 0");
-  const ObjectiveWeights& w = o.weights;
-  for (double v : {w.link_position, w.com_position, w.link_orientation, w.angular_velocity, w.torque,
-                   w.contact_variability, w.torque_variability})
-    if (!(v >= 0.0) || !std::isfinite(v)) bad("objective weights must be >= 0");
-  for (double v : {w.com_over_feet, w.knee_direction, w.foot_ground_velocity, w.gap_angular_velocity,
-                   o.min_foot_separation_m, o.min_hand_hip_separation_m})
-    if (!(v >= 0.0) || !std::isfinite(v)) bad("editing weights and separations must be >= 0");
-  if (!(w.foot_load_spread >= 0.0) || !std::isfinite(w.foot_load_spread)) bad("foot_load_spread must be >= 0");
-  if (!(o.foot_velocity_height_m > 0.0) || !std::isfinite(o.foot_velocity_height_m))
-    bad("foot_velocity_height_m must be positive");
-  if (!(o.free_orientation_limit_deg > 0.0) || !(o.free_position_limit_m > 0.0) ||
-      !std::isfinite(o.free_orientation_limit_deg) || !std::isfinite(o.free_position_limit_m))
-    bad("search limits must be positive");
+  validateSettings(o);
 }
 
 namespace solver {
