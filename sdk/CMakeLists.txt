@@ -22,6 +22,17 @@ add_library(poise_sdk STATIC
   src/report/base64.cpp
   src/motion/cyclic_offset_fit.cpp
   src/nlp/problem.cpp
+  src/formulation/problem_layout.cpp
+  src/formulation/problem_data.cpp
+  src/formulation/variables.cpp
+  src/formulation/kinematic_rows.cpp
+  src/formulation/dynamics_rows.cpp
+  src/formulation/contact_rows.cpp
+  src/formulation/heading_frames.cpp
+  src/formulation/objective.cpp
+  src/formulation/tracking_objective.cpp
+  src/formulation/editing_objective.cpp
+  src/formulation/synthesis_terms.cpp
   src/formulation/cleanup_problem.cpp
   src/formulation/scaling.cpp
   src/solver/ipopt_adapter.cpp

@@ -9,6 +9,10 @@
 
 namespace poise::formulation {
 
+// Tangent directions of the friction pyramid, in the order of the beta variables.
+inline const Eigen::Vector3d kTangent[4] = {Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitX(),
+                                            Eigen::Vector3d::UnitZ(), -Eigen::Vector3d::UnitZ()};
+
 // Velocity (x_t - map(x_prev)) / dt of a body point b, from p_t, q_t, p_prev, q_prev (x[0..13]);
 // `now` receives x_t.
 template <class T>

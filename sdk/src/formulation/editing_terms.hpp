@@ -1,8 +1,7 @@
-// Terms for motion editing and synthesis (chapter 4.6.3 end, 4.7.4): angular terms relative to
-// the parent link or to a heading frame, the knee-direction term, the foot-velocity-near-ground
-// term (after Wampler et al. 2014) and the minimum-separation constraints. The COM-relative
-// position and COM-over-feet terms are linear least squares and are built directly in
-// cleanup_problem.cpp.
+// Terms for motion editing and synthesis: angular terms relative to the parent link or to a
+// heading frame, the knee-direction term, the foot-velocity-near-ground term (after Wampler et
+// al. 2014) and the minimum-separation constraints. The COM-relative position and
+// COM-over-feet terms are linear least squares, built in editing_objective.cpp.
 #pragma once
 #include "formulation/contact_terms.hpp"
 #include "formulation/quat.hpp"

@@ -1,5 +1,5 @@
-// The nonlinear objective term (chapter eq. 4.11); the others are linear or linear least
-// squares and are built directly in cleanup_problem.cpp.
+// The nonlinear term of the tracking objective, angular velocity against the target's; the
+// others are linear or linear least squares, built in tracking_objective.cpp.
 #pragma once
 #include "formulation/quat.hpp"
 
