@@ -15,6 +15,7 @@ add_executable(poise_tests
   sdk/output_file_test.cpp
   sdk/html_report_test.cpp
   sdk/formulation_test.cpp
+  sdk/problem_layout_test.cpp
   sdk/cleanup_test.cpp
   sdk/edit_test.cpp
   sdk/validation_test.cpp
