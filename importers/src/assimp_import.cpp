@@ -332,7 +332,7 @@ void keepAnimationReaders(Assimp::Importer& importer) {
 
 void configure(Assimp::Importer& importer) {
   keepAnimationReaders(importer);
-  // Removes most of assimp's $AssimpFbx$ pivot helper nodes (ENVIRONMENT.md); the rest are
+  // Removes most of assimp's $AssimpFbx$ pivot helper nodes (docs/ARCHITECTURE.md); the rest are
   // folded into their real node by Builder::collect.
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
 }

@@ -145,7 +145,7 @@ SourceClip sampleClip(const SourceScene& scene, const ImportOptions& o) {
         if (!std::isfinite(t)) bad("time", t);
   }
 
-  // Blender's glTF exports may start at the first frame's time rather than 0 (ENVIRONMENT.md).
+  // Blender's glTF exports may start at the first frame's time rather than 0.
   const double start = std::max(0.0, firstKey(anim));
   const double duration = anim.duration - start;
   if (!std::isfinite(duration) || duration < 0.0 || duration > 3600.0)

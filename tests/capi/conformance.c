@@ -2,6 +2,7 @@
  * library only. Every check prints what failed; the last line is the plain "N passed, N failed". */
 #include <stdio.h>
 #include <stdlib.h>
+#include <math.h>
 #include <string.h>
 
 #include "poise.h"
@@ -67,7 +68,7 @@ static void count_log(void* user, int32_t level, const char* message) {
 
 static void test_versions(void) {
   CHECK(poise_version() == POISE_HEADER_VERSION);
-  CHECK(strcmp(poise_version_string(), "0.1.0") == 0);
+  CHECK(strcmp(poise_version_string(), "0.2.0") == 0);
   CHECK_STATUS(poise_check_version(POISE_HEADER_VERSION), POISE_OK);
   CHECK_STATUS(poise_check_version(POISE_MAKE_VERSION(POISE_VERSION_MAJOR + 1, 0, 0)), POISE_ERROR_VERSION_MISMATCH);
   CHECK_STATUS(poise_check_version(POISE_MAKE_VERSION(POISE_VERSION_MAJOR, POISE_VERSION_MINOR + 1, 0)),
@@ -406,7 +407,7 @@ static void test_error_messages(poise_context* ctx) {
   poise_cleanup_def_default(&def);
   def.struct_size = 8;
   CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_STRUCT_SIZE);
-  sprintf(expected, "takes %u (its first layout) to %u", (unsigned)sizeof def, (unsigned)sizeof def);
+  sprintf(expected, "this library takes %u (set it", (unsigned)sizeof def);
   CHECK_MESSAGE(ctx, expected);
   /* A destroyed handle of a live context: its message reaches that context, not only the thread. */
   CHECK_STATUS(poise_clip_load(ctx, default_clip(), NULL, &other), POISE_OK);
@@ -815,7 +816,9 @@ static void test_context_more(void) {
   poise_context_def def;
   poise_clip* clip = NULL;
 
-  CHECK_STATUS(poise_check_version(POISE_MAKE_VERSION(POISE_VERSION_MAJOR, 0, 0)), POISE_OK);
+  /* Before 1.0 another minor is another ABI (CHANGES.md): only this minor fits. */
+  CHECK_STATUS(poise_check_version(POISE_MAKE_VERSION(POISE_VERSION_MAJOR, POISE_VERSION_MINOR, 7)), POISE_OK);
+  CHECK_STATUS(poise_check_version(POISE_MAKE_VERSION(0, 1, 0)), POISE_ERROR_VERSION_MISMATCH);
   CHECK(poise_version_string() != NULL);
   CHECK(strcmp(poise_status_name(POISE_OK), "POISE_OK") == 0);
   CHECK(strcmp(poise_status_name(-99999), "POISE_ERROR_UNKNOWN") == 0);
@@ -1311,15 +1314,15 @@ static void test_cleanup_options_refused(poise_context* ctx) {
   REFUSE((def.cyclic = 1, def.offset_from_reference = 0, def.cyclic_yaw = nan), "cyclic offset");
   REFUSE(def.range_start = nan, "range");
   REFUSE((def.range_start = -1.0, def.range_end = 0.5), "outside the clip");
-  REFUSE(def.settings.orientation_limit_deg = 0.0, "search limits");
-  REFUSE(def.settings.position_limit_m = -0.1, "search limits");
+  REFUSE(def.settings.orientation_limit_deg = 0.0, "settings.orientation_limit_deg");
+  REFUSE(def.settings.position_limit_m = -0.1, "settings.position_limit_m");
   REFUSE(def.settings.max_iterations = 0, "max_iterations");
   REFUSE(def.settings.max_seconds = -1.0, "max_seconds");
   REFUSE(def.settings.max_seconds = nan, "max_seconds");
   REFUSE(def.settings.tolerance = 0.0, "tolerance");
   REFUSE(def.settings.tolerance = 2.0, "tolerance");
   REFUSE(def.keep_ground = 2, "keep_ground");
-  REFUSE(def.settings.unit_mass = -8.0, "characteristic units");
+  REFUSE(def.settings.unit_mass = -8.0, "settings.unit_mass");
 #undef REFUSE
 
   poise_cleanup_def_default(&def);
@@ -1692,13 +1695,11 @@ static void test_edit_and_transition(poise_context* ctx) {
   def.settings.weights[POISE_WEIGHT_FOOT_LOAD_SPREAD] = -1.0;
   CHECK_STATUS(poise_result_edit(open_result, &def, &out), POISE_ERROR_INVALID_ARGUMENT);
   CHECK_MESSAGE(ctx, "foot_load_spread");
-  /* A caller built against the first layout (304 bytes, before foot_load_spread) gets past
-   * the size check to the start's. */
+  /* A 0.1 caller's smaller def is refused by its size, before anything else. */
   poise_edit_def_default(&def);
-  def.struct_size = 304;
   CHECK_STATUS(poise_result_edit(open_result, &def, &out), POISE_ERROR_INVALID_ARGUMENT);
   CHECK_MESSAGE(ctx, "not cyclic");
-  def.struct_size = 303;
+  def.struct_size = 312; /* 0.1's edit def */
   CHECK_STATUS(poise_result_edit(open_result, &def, &out), POISE_ERROR_STRUCT_SIZE);
 
   /* Every result answers get_edit; a cleanup is kind CLEANUP without increments. */
@@ -1752,13 +1753,9 @@ static void test_edit_and_transition(poise_context* ctx) {
   tdef.settings.weights[POISE_WEIGHT_GAP_ANGULAR_VELOCITY] = strtod("nan", NULL);
   CHECK_STATUS(poise_clip_transition(clip, clip, &tdef, &out), POISE_ERROR_INVALID_ARGUMENT);
   CHECK_MESSAGE(ctx, "gap_angular_velocity");
-  /* A caller built against the second layout (304 bytes, before gap_angular_velocity) gets
-   * its default: its bad weight beyond the struct is not read, so the next check is reached. */
-  tdef.struct_size = 304;
-  tdef.a_start = 50.0;
-  tdef.a_end = 60.0;
-  CHECK_STATUS(poise_clip_transition(clip, clip, &tdef, &out), POISE_ERROR_INVALID_ARGUMENT);
-  CHECK(strstr(poise_last_error(ctx), "gap_angular_velocity") == NULL);
+  /* 0.1's transition def (312 bytes) is refused by its size. */
+  tdef.struct_size = 312;
+  CHECK_STATUS(poise_clip_transition(clip, clip, &tdef, &out), POISE_ERROR_STRUCT_SIZE);
   poise_transition_def_default(&tdef);
   tdef.a_start = 50.0;
   tdef.a_end = 60.0;
@@ -1780,13 +1777,6 @@ static void test_edit_and_transition(poise_context* ctx) {
     CHECK_STATUS(poise_result_write_report(out, POISE_TEST_OUT "/conformance_transition.json"), POISE_OK);
     CHECK_STATUS(poise_result_destroy(out), POISE_OK);
   }
-  /* The same from a caller built against the first layout (296 bytes). */
-  tiny_cancelled_transition(&tdef, &calls, 0.3, 0.35);
-  tdef.struct_size = 296;
-  out = NULL;
-  CHECK_STATUS(poise_clip_transition(clip, clip, &tdef, &out), POISE_ERROR_CANCELLED);
-  CHECK(out != NULL);
-  if (out) CHECK_STATUS(poise_result_destroy(out), POISE_OK);
   tdef.struct_size = 295;
   out = NULL;
   CHECK_STATUS(poise_clip_transition(clip, clip, &tdef, &out), POISE_ERROR_STRUCT_SIZE);

@@ -57,8 +57,9 @@ expect_match("${out}" "--max-iterations N" "clean --help")
 expect_match("${out}" "--friction MU" "clean --help")
 run(0 transition --help)
 expect_match("${out}" "--gap N" "transition --help")
-if(out MATCHES "--friction")
-  message(FATAL_ERROR "transition --help offers --friction, which transition has no use for:\n${out}")
+expect_match("${out}" "--friction MU" "transition --help (transitions take friction since 0.2)")
+if(out MATCHES "--cyclic")
+  message(FATAL_ERROR "transition --help offers --cyclic, which a transition cannot be:\n${out}")
 endif()
 
 # The version, from the library.
@@ -76,9 +77,11 @@ expect_match("${err}" "poise: unknown command: frobnicate" "unknown command")
 expect_match("${err}" "poise --help" "unknown command's hint")
 
 # An option the command's table does not have is refused, even one another command takes.
-run(2 transition ${CLIP} ${CLIP} --friction 0.5)
-expect_match("${err}" "poise: transition: unknown option --friction \\(see poise transition --help\\)"
-             "transition --friction")
+run(2 transition ${CLIP} ${CLIP} --cyclic)
+expect_match("${err}" "poise: transition: unknown option --cyclic \\(see poise transition --help\\)"
+             "transition --cyclic")
+run(2 clean ${CLIP} --weight nonsense=1)
+expect_match("${err}" "--weight takes NAME=W" "clean --weight with an unknown name")
 run(2 info ${CLIP} --validate)
 expect_match("${err}" "poise: info: unknown option --validate" "info --validate")
 run(2 retarget ${CLIP} --html page.html)

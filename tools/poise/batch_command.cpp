@@ -168,7 +168,7 @@ bool modifiedSince(const std::string& path, const struct timespec& since) {
 }
 
 // Fills the row's numbers from its report, read back through the C API; false when there is
-// no readable report. The solve's seconds and iterations are the sums over the report's steps.
+// no readable report.
 bool readReport(poise_context* ctx, Row& r) {
   ResultHandle result;
   if (poise_result_load_report(ctx, r.report.c_str(), receive(result)) != POISE_OK) return false;
@@ -177,7 +177,7 @@ bool readReport(poise_context* ctx, Row& r) {
   if (poise_result_get_info(result.get(), &info) != POISE_OK) return false;
   r.have_report = true;
   r.status = info.status;
-  r.ok = r.status == "solved";
+  r.ok = info.solved == 1;
   r.solve_seconds = info.total_seconds;
   r.iterations = info.total_iterations;
   r.input_hog_max = info.input_hand_of_god_max_bw;

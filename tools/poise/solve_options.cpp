@@ -125,12 +125,15 @@ bool readWeights(const Invocation& inv, std::vector<GivenWeight>& out) {
       if (!parseNumber(given.value.substr(eq + 1), value))
         return badValue(inv, "--weight " + given.value.substr(0, eq) + " takes a number, not '" +
                                  given.value.substr(eq + 1) + "'");
+      if (value < 0.0) return badValue(inv, "--weight " + given.value.substr(0, eq) + " must be >= 0");
       out.push_back({index, value, false});
       continue;
     }
     for (const auto& f : kFlags)
       if (name == f.flag) {
         if (!parseNumber(given.value, value)) return badValue(inv, name + " takes a number, not '" + given.value + "'");
+        // A usage error, like every bad value of a flag; the library checks the same again.
+        if (value < 0.0) return badValue(inv, name + " must be >= 0");
         out.push_back({f.index, value, f.edit_only});
       }
   }

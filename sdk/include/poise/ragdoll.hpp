@@ -1,6 +1,6 @@
 // In-engine check: the motion played on a Bullet ragdoll (btMultiBody) the way an engine would,
 // with joint motors and no force or torque on the root. Answers "will this play on my ragdoll
-// without a hand of god?" (DESIGN.md section 4; docs/ragdoll.md).
+// without a hand of god?" (docs/ragdoll.md).
 #pragma once
 #include <string>
 #include <vector>

@@ -1,4 +1,4 @@
-// The 20-link physics rig of DESIGN.md section 2: a floating pelvis and 19 ball joints.
+// The 20-link physics rig (docs/method.md): a floating pelvis and 19 ball joints.
 //
 // Conventions: metres, kilograms, seconds; world Y up; the character faces +Z, so its left is
 // +X. Each link's body frame has its origin at the link's centre of mass and is aligned with

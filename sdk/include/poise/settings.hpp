@@ -10,7 +10,7 @@ namespace poise {
 
 enum class ComplementarityMethod { ExactPenalty, Relaxation };
 
-// The chapter's Table 4.6.1, unscaled (SI) weights.
+// Objective weights, unscaled (SI); the first seven are the chapter's Table 4.6.1 (docs/method.md).
 struct ObjectiveWeights {
   double link_position = 50.0;       // sum m_l |p - p_ref|^2          (kg m^2)
   double com_position = 10.0;        // sum |c - c_ref|^2              (m^2)
@@ -46,8 +46,7 @@ double weightAt(const ObjectiveWeights& weights, int index);
 struct CleanupOptions {
   ComplementarityMethod method = ComplementarityMethod::ExactPenalty;
   // rho per step: the chapter's 1e5, 1e6, 1e7 after a first step at 1e3, which finds the
-  // contact schedule from a gentler start (cyclic walk: solved in 143 iterations, objective
-  // 72.8, against 302 iterations and 169 still in the first step with the chapter's; docs/solver.md).
+  // contact schedule from a gentler start (docs/solver.md).
   std::vector<double> penalty_schedule = {1e3, 1e5, 1e6, 1e7};
   std::vector<double> relaxation_schedule = {1e-4, 1e-5, 1e-6, 1e-7, 1e-8}; // alpha per step
   ObjectiveWeights weights;

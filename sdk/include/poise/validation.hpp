@@ -38,7 +38,7 @@ ResidualReport checkResiduals(const Rig& rig, const Solution& solution, const Ph
 // external wrench at the pelvis that the whole body needs beyond what the foot corners
 // within `contact_distance` of the ground can supply with forces inside the friction cone.
 // "Smallest" is in the least-squares sense over the 6-vector (force in N, moment about the
-// whole-body COM in N m); the cone is the 4-sided pyramid of DESIGN.md section 3a.
+// whole-body COM in N m); the cone is the 4-sided pyramid of docs/method.md.
 struct HandOfGod {
   std::vector<double> force_bw;   // per frame (dynamics frames only), |residual force| / body weight
   std::vector<double> torque_bwm; // per frame, |residual moment about the COM| / (body weight * 1 m)

@@ -4,7 +4,7 @@
 #include "formulation/problem_layout.hpp"
 #include "formulation/quat.hpp"
 #include "formulation/units.hpp"
-#include "poise/cleanup.hpp"
+#include "poise/settings.hpp"
 
 namespace poise::formulation {
 

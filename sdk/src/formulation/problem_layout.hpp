@@ -5,7 +5,7 @@
 #pragma once
 #include <vector>
 
-#include "poise/cleanup.hpp"
+#include "poise/settings.hpp"
 
 namespace poise::formulation {
 

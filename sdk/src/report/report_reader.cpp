@@ -190,6 +190,8 @@ LoadedCleanup readCleanupReport(const std::string& path) {
   }
 
   const JsonValue& solver = doc["solver"];
+  // The wall clock of the whole solve, which is more than its steps' (the checks, the set-up).
+  res.total_seconds = in.optional(solver["total_seconds"], "solver.total_seconds", res.total_seconds);
   if (solver.has("scaling")) {
     const JsonValue& sc = solver["scaling"];
     res.scaling.enabled = sc["enabled"].boolean(true);

@@ -22,7 +22,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-// Debian's MUMPS keeps global state: one solve at a time per process (ENVIRONMENT.md).
+// Debian's MUMPS keeps global state: one solve at a time per process (docs/solver.md).
 std::mutex& solveMutex() {
   static std::mutex m;
   return m;
@@ -205,7 +205,7 @@ IpoptResult solveWithIpopt(const nlp::Problem& problem, const IpoptStart& start,
   const auto t0 = Clock::now();
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   Ipopt::OptionsList& o = *app->Options();
-  // Only MUMPS exists in Debian's build; other linear solvers fail or abort (ENVIRONMENT.md),
+  // Only MUMPS exists in Debian's build; other linear solvers fail or abort (docs/solver.md),
   // so the choice is not exposed.
   o.SetStringValue("linear_solver", "mumps");
   o.SetStringValue("hessian_approximation", "exact");

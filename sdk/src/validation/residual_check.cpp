@@ -1,5 +1,5 @@
 // Newton-Euler, joint, ground-contact and complementarity residuals of a Solution, recomputed
-// from its trajectory and forces with the discretization of DESIGN.md section 3a. Nothing here
+// from its trajectory and forces with the discretization of docs/method.md. Nothing here
 // is shared with the optimizer's formulation, so a bug there cannot cancel out here.
 #include <algorithm>
 #include <array>
@@ -148,7 +148,7 @@ ResidualReport checkResiduals(const Rig& rig, const Solution& solution,
       const double height = kUp.dot(x);
       const Eigen::Vector3d& f = solution.contactForce(t, k, contacts);
       const double normal = kUp.dot(f);
-      // The friction model is the pyramid of DESIGN.md 3a (directions +-X, +-Z): its bound is
+      // The friction model is the pyramid of docs/method.md (directions +-X, +-Z): its bound is
       // on |f_x| + |f_z|, which a sliding corner's force reaches; the round cone's |f_t| does not
       // when it slides off the axes.
       const double tangential = std::abs(f.x()) + std::abs(f.z());
