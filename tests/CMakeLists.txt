@@ -39,7 +39,10 @@ target_compile_definitions(poise_tests PRIVATE
   POISE_TESTMODELS="/usr/share/assimp/models"
   POISE_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/test_out"
   POISE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(poise_tests DISCOVERY_TIMEOUT 60)
+# One OpenBLAS thread: the dense kernels then sum in one order, so a solve takes the same
+# iterations every run (with threads, a loaded machine can tip an edit increment from
+# "solved" to "acceptable"), and two tests at once do not oversubscribe the two cores.
+gtest_discover_tests(poise_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
 
 # Evaluation without allocation: its own binary, as it replaces the global operator new.
 add_executable(poise_eval_alloc_tests sdk/evaluation_alloc_test.cpp)

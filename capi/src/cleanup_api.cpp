@@ -18,9 +18,9 @@ constexpr size_t kResultInfoV1 = offsetof(poise_result_info, input_hand_of_god_t
 constexpr size_t kSolverStepV1 = sizeof(poise_solver_step);
 
 // The C def as the core's settings; the core checks the values.
-CleanupOptions optionsFrom(const poise_cleanup_def& d) {
+SolveSettings optionsFrom(const poise_cleanup_def& d) {
   auto bad = [](const std::string& m) { throw Error(ErrorCode::InvalidArgument, "poise_clip_clean: " + m); };
-  CleanupOptions o;
+  SolveSettings o;
   applySettings(d.settings, o);
   if (d.cyclic != 0 && d.cyclic != 1) bad("cyclic must be 0 or 1");
   if (d.offset_from_reference != 0 && d.offset_from_reference != 1) bad("offset_from_reference must be 0 or 1");
@@ -120,7 +120,7 @@ POISE_API poise_status poise_clip_clean(poise_clip* handle, const poise_cleanup_
     poise_cleanup_def_default(&d);
     if (def && !readDef(def, d, kCleanupDefV1))
       return structSizeError(ctx.get(), "poise_clip_clean: def", def->struct_size, kCleanupDefV1, sizeof d);
-    const CleanupOptions options = optionsFrom(d);
+    const SolveSettings options = optionsFrom(d);
     ProgressRelay progress(d.progress, d.progress_user_data);
     if (ctx) ctx->log(POISE_LOG_INFO, "poise_clip_clean: started");
     auto result = std::make_shared<Result>();

@@ -6,7 +6,6 @@
 
 #include "capi_objects.hpp"
 #include "poise/importers/import.hpp"
-#include "poise/json_writer.hpp"
 #include "poise/importers/retarget_report.hpp"
 
 using namespace poise;

@@ -55,7 +55,7 @@ POISE_API poise_status poise_result_edit(const poise_result* start_handle, const
     // schedule is each warm increment's.
     o.solve = start.run.settings;
     o.solve.target_frames.clear();
-    const CleanupOptions& was = start.run.settings;
+    const SolveSettings& was = start.run.settings;
     applySettings(d.settings, o.solve);
     o.solve.penalty_schedule = was.penalty_schedule;
     o.solve.relaxation_schedule = was.relaxation_schedule;

@@ -10,7 +10,7 @@ static_assert(POISE_WEIGHT_COUNT == kWeightCount, "poise.h's weights are the cor
 
 namespace poise::capi {
 
-poise_solve_settings settingsOf(const CleanupOptions& o) {
+poise_solve_settings settingsOf(const SolveSettings& o) {
   poise_solve_settings s{};
   s.method = o.method == ComplementarityMethod::ExactPenalty ? POISE_METHOD_PENALTY : POISE_METHOD_RELAXATION;
   s.scaling = o.scaling ? 1 : 0;
@@ -38,7 +38,7 @@ std::vector<double> scheduleOf(const poise_solve_settings& s) {
   return std::vector<double>(s.schedule, s.schedule + s.schedule_count);
 }
 
-void applySettings(const poise_solve_settings& s, CleanupOptions& o) {
+void applySettings(const poise_solve_settings& s, SolveSettings& o) {
   if (s.method != POISE_METHOD_PENALTY && s.method != POISE_METHOD_RELAXATION)
     throw Error(ErrorCode::InvalidArgument, "settings.method is not a POISE_METHOD_*");
   if (s.scaling != 0 && s.scaling != 1) throw Error(ErrorCode::InvalidArgument, "settings.scaling must be 0 or 1");
@@ -68,7 +68,7 @@ void applySettings(const poise_solve_settings& s, CleanupOptions& o) {
 extern "C" {
 
 POISE_API void poise_solve_settings_default(poise_solve_settings* settings) {
-  if (settings) *settings = settingsOf(CleanupOptions{});
+  if (settings) *settings = settingsOf(SolveSettings{});
 }
 
 POISE_API const char* poise_weight_name(int32_t index) { return weightName(index); }
@@ -79,7 +79,7 @@ POISE_API poise_status poise_result_get_settings(const poise_result* handle, poi
   return guarded(call.ctx.get(), "poise_result_get_settings", [&]() -> poise_status {
     if (!settings)
       return fail(call.ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_result_get_settings: settings is NULL");
-    const CleanupOptions& o = call.result->run.settings;
+    const SolveSettings& o = call.result->run.settings;
     *settings = settingsOf(o);
     const auto& schedule = o.method == ComplementarityMethod::ExactPenalty ? o.penalty_schedule : o.relaxation_schedule;
     settings->schedule_count = static_cast<int32_t>(std::min<size_t>(schedule.size(), POISE_MAX_SCHEDULE));

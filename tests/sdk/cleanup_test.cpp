@@ -24,7 +24,7 @@ namespace {
 using poise::test_clips::defaultRetarget;
 using poise::test_clips::window;
 
-void checkWholeProblem(const CleanupOptions& o) {
+void checkWholeProblem(const SolveSettings& o) {
   const RetargetResult& r = defaultRetarget();
   const LinkTrajectory ref = window(r.reference, 10, 5);
   formulation::Units units{8.0, 0.5, 0.025};
@@ -42,12 +42,12 @@ void checkWholeProblem(const CleanupOptions& o) {
 }  // namespace
 
 TEST(CleanupProblem, WholeProblemDerivativesPenaltyOpen) {
-  CleanupOptions o;
+  SolveSettings o;
   checkWholeProblem(o);
 }
 
 TEST(CleanupProblem, WholeProblemDerivativesRelaxationCyclic) {
-  CleanupOptions o;
+  SolveSettings o;
   o.method = ComplementarityMethod::Relaxation;
   o.physics.cyclic = true;
   checkWholeProblem(o);
@@ -59,7 +59,7 @@ TEST(CleanupProblem, WholeProblemDerivativesRelaxationCyclic) {
 TEST(CleanupProblem, PenaltyMultiplierShiftMatchesTheGradientChange) {
   const RetargetResult& r = defaultRetarget();
   const LinkTrajectory ref = window(r.reference, 10, 4);
-  CleanupOptions o;
+  SolveSettings o;
   formulation::CleanupProblem cp(r.rig, ref, o, formulation::Units{8.0, 0.5, 0.025}, CyclicOffset{});
   const nlp::Problem& p = cp.nlp();
   const int n = p.variableCount();
@@ -103,7 +103,7 @@ TEST(CleanupProblem, ScalingFitGivesCharacteristicUnitsOfTheBody) {
 TEST(Cleanup, ShortStandingWindowSolvesAndValidates) {
   const RetargetResult& r = defaultRetarget();
   const LinkTrajectory ref = window(r.reference, 0, 12);
-  CleanupOptions o;
+  SolveSettings o;
   const CleanupResult res = cleanup(r.rig, ref, o);
   for (const SolverStep& s : res.steps)
     std::printf("rho %g: %d iterations, %.2f s, objective %.4g, compl %.2g, %s\n", s.param, s.iterations, s.seconds,
@@ -176,7 +176,7 @@ TEST(Cleanup, ContinuationRetriesAFailedStepWithASmallerIncrease) {
 TEST(Cleanup, TimeLimitIsAResultNotACrash) {
   const RetargetResult& r = defaultRetarget();
   const LinkTrajectory ref = window(r.reference, 0, 10);
-  CleanupOptions o;
+  SolveSettings o;
   o.max_seconds = 0.3;
   const CleanupResult res = cleanup(r.rig, ref, o);
   EXPECT_EQ(res.status, SolveStatus::TimeLimit) << res.message;
@@ -191,7 +191,7 @@ TEST(Cleanup, TimeLimitIsAResultNotACrash) {
 TEST(Cleanup, RelaxationMethodSolvesAShortWindow) {
   const RetargetResult& r = defaultRetarget();
   const LinkTrajectory ref = window(r.reference, 0, 10);
-  CleanupOptions o;
+  SolveSettings o;
   o.method = ComplementarityMethod::Relaxation;
   const CleanupResult res = cleanup(r.rig, ref, o);
   for (const SolverStep& s : res.steps)
@@ -209,17 +209,17 @@ TEST(Cleanup, RelaxationMethodSolvesAShortWindow) {
 TEST(Cleanup, RefusesBadOptions) {
   const RetargetResult& r = defaultRetarget();
   const LinkTrajectory ref = window(r.reference, 0, 10);
-  CleanupOptions o;
+  SolveSettings o;
   o.penalty_schedule.clear();
   EXPECT_THROW(cleanup(r.rig, ref, o), Error);
-  o = CleanupOptions{};
+  o = SolveSettings{};
   o.physics.friction = std::nan("");
   EXPECT_THROW(cleanup(r.rig, ref, o), Error);
-  o = CleanupOptions{};
+  o = SolveSettings{};
   o.weights.torque = -1.0;
   EXPECT_THROW(cleanup(r.rig, ref, o), Error);
   LinkTrajectory bad = ref;
   bad.pose(3, kHandL).p.x() = std::nan("");
-  EXPECT_THROW(cleanup(r.rig, bad, CleanupOptions{}), Error);
-  EXPECT_THROW(cleanup(r.rig, window(r.reference, 0, 2), CleanupOptions{}), Error) << "too short";
+  EXPECT_THROW(cleanup(r.rig, bad, SolveSettings{}), Error);
+  EXPECT_THROW(cleanup(r.rig, window(r.reference, 0, 2), SolveSettings{}), Error) << "too short";
 }

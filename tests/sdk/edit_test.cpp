@@ -35,7 +35,7 @@ struct Base {
 const Base& cleanedStandingCycle() {
   static const Base b = [] {
     const RetargetResult& r = defaultRetarget();
-    CleanupOptions o;
+    SolveSettings o;
     o.physics.cyclic = true;
     o.offset_from_reference = false;
     Base out;
@@ -72,7 +72,7 @@ void expectValid(const Rig& rig, const CleanupResult& res) {
 TEST(EditProblem, WholeProblemDerivativesWithEditingTerms) {
   const RetargetResult& r = defaultRetarget();
   const LinkTrajectory ref = window(r.reference, 10, 5);
-  CleanupOptions o;
+  SolveSettings o;
   o.physics.cyclic = true;
   o.editing_objectives = true;
   o.weights.knee_direction = 1000.0;
@@ -111,7 +111,7 @@ TEST(EditProblem, WholeProblemDerivativesWithEditingTerms) {
 TEST(EditProblem, FootLoadSpreadWeighsHowUnevenlyAFootBears) {
   const RetargetResult& r = defaultRetarget();
   const LinkTrajectory ref = window(r.reference, 10, 4);
-  CleanupOptions o;
+  SolveSettings o;
   o.physics.cyclic = true;
   o.weights.foot_load_spread = 1e-5;
   const formulation::Units units{8.0, 0.5, 0.025};
@@ -148,7 +148,7 @@ TEST(EditProblem, FootLoadSpreadWeighsHowUnevenlyAFootBears) {
 TEST(EditProblem, RelativeTargetsVanishAtTheUneditedMotion) {
   const RetargetResult& r = defaultRetarget();
   const LinkTrajectory ref = window(r.reference, 10, 6);
-  CleanupOptions o;
+  SolveSettings o;
   o.physics.cyclic = true;
   o.editing_objectives = true;
   const CyclicOffset off = cyclicOffsetFromReference(ref);
@@ -170,7 +170,7 @@ TEST(EditProblem, RelativeTargetsVanishAtTheUneditedMotion) {
 TEST(EditProblem, AnchorHoldsTheMotionWithTheWeightOfEveryTargetFrame) {
   const RetargetResult& r = defaultRetarget();
   const LinkTrajectory ref = window(r.reference, 10, 6);
-  CleanupOptions o;
+  SolveSettings o;
   o.physics.cyclic = true;
   o.editing_objectives = true;
   o.target_frames = {1, 1, 0, 1, 1, 1};  // 5 target frames, the gap in the middle
@@ -205,7 +205,7 @@ TEST(EditProblem, GapAngularVelocityHoldsTheGapToTheStartsMotion) {
   LinkTrajectory ref = window(r.reference, 10, 6);
   for (int t = 1; t < ref.frames(); ++t)
     for (int l = 0; l < kLinkCount; ++l) ref.pose(t, l) = ref.pose(0, l);  // one pose, held
-  CleanupOptions o;
+  SolveSettings o;
   o.editing_objectives = true;
   o.weights.gap_angular_velocity = 0.1;
   o.target_frames = {1, 1, 0, 0, 1, 1};  // gap pairs (1,2), (2,3), (3,4)

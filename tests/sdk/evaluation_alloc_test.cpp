@@ -33,7 +33,7 @@ using namespace poise;
 namespace {
 formulation::CleanupProblem makeProblem(bool cyclic) {
   const RetargetResult& r = test_clips::defaultRetarget();
-  CleanupOptions o;
+  SolveSettings o;
   o.physics.cyclic = cyclic;
   o.editing_objectives = cyclic;  // the editing terms on one, the world terms on the other
   // The problem keeps a reference to its targets: they must outlive it.

@@ -21,7 +21,7 @@ using poise::test_clips::window;
 const Units kUnits{7.3, 0.61, 0.031};
 
 // Every option that adds rows or terms, on top of `o`.
-CleanupOptions everything(CleanupOptions o) {
+SolveSettings everything(SolveSettings o) {
   o.editing_objectives = true;
   o.weights.knee_direction = 1000.0;
   o.weights.foot_ground_velocity = 10.0;
@@ -57,14 +57,14 @@ TEST(ProblemLayout, RowBlocksAreTheRowsTheFamiliesFill) {
   const RetargetResult& r = defaultRetarget();
   const LinkTrajectory ref = window(r.reference, 10, 6);
   {
-    CleanupOptions o;
+    SolveSettings o;
     expectRowsTiled(CleanupProblem(r.rig, ref, o, kUnits, CyclicOffset{}), false);
   }
   {
-    CleanupOptions o;
+    SolveSettings o;
     o.method = ComplementarityMethod::Relaxation;
     o.physics.cyclic = true;
-    const CleanupOptions all = everything(o);
+    const SolveSettings all = everything(o);
     const CyclicOffset off = cyclicOffsetFromReference(ref);
     CleanupProblem cp(r.rig, ref, all, kUnits, off, ProblemStart{nullptr, off});
     expectRowsTiled(cp, true);
@@ -73,7 +73,7 @@ TEST(ProblemLayout, RowBlocksAreTheRowsTheFamiliesFill) {
     EXPECT_DOUBLE_EQ(cp.nlp().rowLower()[cp.layout().separationRow(1, 3)], 0.01 / (kUnits.length * kUnits.length));
   }
   {
-    CleanupOptions o = everything(CleanupOptions{});
+    SolveSettings o = everything(SolveSettings{});
     o.editing_objectives = false;
     expectRowsTiled(CleanupProblem(r.rig, ref, o, kUnits, CyclicOffset{}), false);
   }
@@ -88,7 +88,7 @@ TEST(ObjectiveTable, GroupsAreThePresentTermsInTableOrder) {
   std::set<std::string> names;
   for (const WeightedTerm& term : table) EXPECT_TRUE(names.insert(term.name).second) << term.name;
 
-  auto expectGroups = [&](const CleanupOptions& o, const CleanupProblem& cp, size_t expected_terms) {
+  auto expectGroups = [&](const SolveSettings& o, const CleanupProblem& cp, size_t expected_terms) {
     const nlp::Problem& p = cp.nlp();
     ASSERT_EQ(p.groupCount(), static_cast<int>(expected_terms) + 1);
     EXPECT_EQ(p.groupName(0), "complementarity");
@@ -102,12 +102,12 @@ TEST(ObjectiveTable, GroupsAreThePresentTermsInTableOrder) {
     EXPECT_EQ(g, p.groupCount()) << "a group that is not in the table, or out of its order";
   };
   {
-    CleanupOptions o;
+    SolveSettings o;
     CleanupProblem cp(r.rig, ref, o, kUnits, CyclicOffset{});
     expectGroups(o, cp, 7);  // the tracking objective
   }
   {
-    CleanupOptions o = everything(CleanupOptions{});
+    SolveSettings o = everything(SolveSettings{});
     o.physics.cyclic = true;
     const CyclicOffset off = cyclicOffsetFromReference(ref);
     CleanupProblem cp(r.rig, ref, o, kUnits, off, ProblemStart{nullptr, off});
@@ -119,7 +119,7 @@ TEST(ObjectiveTable, GroupsAreThePresentTermsInTableOrder) {
 TEST(ObjectiveTable, GroupObjectivesSumToTheObjective) {
   const RetargetResult& r = defaultRetarget();
   const LinkTrajectory ref = window(r.reference, 10, 6);
-  CleanupOptions o = everything(CleanupOptions{});
+  SolveSettings o = everything(SolveSettings{});
   o.physics.cyclic = true;
   const CyclicOffset off = cyclicOffsetFromReference(ref);
   CleanupProblem cp(r.rig, ref, o, kUnits, off, ProblemStart{nullptr, off});

@@ -223,7 +223,7 @@ TEST(Ragdoll, CleanedWindowWithFeedforwardTracksBetterThanTheInput) {
   // input with PD alone, and better than itself without the feedforward.
   const RetargetResult& r = defaultRetarget();
   const LinkTrajectory ref = window(r.reference, 0, 12);
-  const CleanupResult res = cleanup(r.rig, ref, CleanupOptions{});
+  const CleanupResult res = cleanup(r.rig, ref, SolveSettings{});
   ASSERT_TRUE(res.solved()) << res.message;
   const RagdollValidation v = validateOnRagdoll(r.rig, res.solution, res.reference, res.physics, RagdollOptions{});
   for (const RagdollRun* run : {&v.cleaned_ff, &v.cleaned_pd, &v.input_pd})

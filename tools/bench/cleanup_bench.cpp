@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: %s FILE [--range A:B] [--cyclic] [--method penalty|relaxation] [--no-scaling] [--max-iter N]\n", argv[0]);
     return 2;
   }
-  CleanupOptions o;
+  SolveSettings o;
   double a = 0.0, b = 0.0;
   for (int i = 2; i < argc; ++i) {
     const std::string s = argv[i];

@@ -104,9 +104,9 @@ bool readBatchArgs(const Invocation& inv, BatchArgs& a) {
   }
   // The clean options' values are checked here, once, rather than failing in every clip.
   InputSettings input;
-  SolveSettings solve;
+  SolveOptions solve;
   RagdollSettings ragdoll;
-  if (!readInputSettings(inv, input) || !readSolveSettings(inv, solve) || !readRagdollSettings(inv, ragdoll))
+  if (!readInputSettings(inv, input) || !readSolveOptions(inv, solve) || !readRagdollSettings(inv, ragdoll))
     return false;
   for (const GivenOption& given : inv.options) {
     if (!isCleanOption(given.spec)) continue;

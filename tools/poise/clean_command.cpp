@@ -16,10 +16,10 @@ int runClean(const Invocation& inv) {
   if (inv.positionals.size() > 1) return usageError(inv, "one input file at most");
   const std::string input = inv.positionals.empty() ? POISE_DEFAULT_CLIP : inv.positionals[0];
   InputSettings in;
-  SolveSettings solve;
+  SolveOptions solve;
   RagdollSettings ragdoll;
   OutputFiles out;
-  if (!readInputSettings(inv, in) || !readSolveSettings(inv, solve) || !readRagdollSettings(inv, ragdoll) ||
+  if (!readInputSettings(inv, in) || !readSolveOptions(inv, solve) || !readRagdollSettings(inv, ragdoll) ||
       !readOutputFiles(inv, out))
     return 2;
   if (out.report.empty()) out.report = stem(input) + ".report.json";

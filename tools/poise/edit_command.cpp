@@ -101,7 +101,7 @@ struct EditJob {
   poise_context* ctx;
   const poise_clip* clip;
   std::string input, out_stem;
-  SolveSettings solve;
+  SolveOptions solve;
   EditParameters edit;
   RagdollSettings ragdoll;
   OutputFiles out;
@@ -199,7 +199,7 @@ int runEdit(const Invocation& inv) {
   job.input = inv.positionals[0];
   InputSettings in;
   Sweep sweep;
-  if (!readInputSettings(inv, in) || !readSolveSettings(inv, job.solve) || !readEditParameters(inv, job.edit) ||
+  if (!readInputSettings(inv, in) || !readSolveOptions(inv, job.solve) || !readEditParameters(inv, job.edit) ||
       !readRagdollSettings(inv, job.ragdoll) || !readOutputFiles(inv, job.out) || !readSweep(inv, sweep))
     return 2;
   if (!sweep.param.empty() && (!job.out.report.empty() || !job.out.html.empty()))

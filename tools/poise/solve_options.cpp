@@ -72,7 +72,7 @@ const OptionGroup kRagdollOptions = {
 namespace {
 
 int32_t printProgress(void* user, const poise_progress* p) {
-  const SolveSettings* settings = static_cast<const SolveSettings*>(user);
+  const SolveOptions* settings = static_cast<const SolveOptions*>(user);
   if (!settings->quiet && p->iteration % 10 == 0)
     std::fprintf(stderr, "\rstep %d/%d  iteration %4d  objective %-12.6g infeasibility %-9.2g", p->step + 1,
                  p->step_count, p->iteration, p->objective, p->infeasibility);
@@ -80,7 +80,7 @@ int32_t printProgress(void* user, const poise_progress* p) {
 }
 
 // The settings every def shares, over the def's own defaults.
-void applySolveSettings(const SolveSettings& s, poise_solve_settings& out, bool edit_weights = true) {
+void applySolveSettings(const SolveOptions& s, poise_solve_settings& out, bool edit_weights = true) {
   for (const GivenWeight& w : s.weights)
     if (edit_weights || !w.edit_only) out.weights[w.index] = w.value;
   if (s.given_friction) out.friction = s.friction;
@@ -167,7 +167,7 @@ bool parseTimeRange(const std::string& text, TimeRange& out) {
   return true;
 }
 
-bool readSolveSettings(const Invocation& inv, SolveSettings& out) {
+bool readSolveOptions(const Invocation& inv, SolveOptions& out) {
   if (const std::string* range = inv.last("--range"))
     if (!parseTimeRange(*range, out.range))
       return badValue(inv, "--range takes START:END in seconds, END > START, not '" + *range + "'");
@@ -212,7 +212,7 @@ bool readRagdollSettings(const Invocation& inv, RagdollSettings& out) {
          readNonNegative(inv, "--pd-hz", out.pd_hz);
 }
 
-void fillCleanupDef(const SolveSettings& s, poise_cleanup_def& def) {
+void fillCleanupDef(const SolveOptions& s, poise_cleanup_def& def) {
   poise_cleanup_def_default(&def);
   def.settings.method = s.method;
   def.settings.scaling = s.scaling ? 1 : 0;
@@ -229,10 +229,10 @@ void fillCleanupDef(const SolveSettings& s, poise_cleanup_def& def) {
   applySolveSettings(s, def.settings, false);
   setSchedule(s.schedule, def.settings);
   def.progress = printProgress;
-  def.progress_user_data = const_cast<SolveSettings*>(&s);
+  def.progress_user_data = const_cast<SolveOptions*>(&s);
 }
 
-void fillEditDef(const SolveSettings& s, const EditParameters& edit, poise_edit_def& def) {
+void fillEditDef(const SolveOptions& s, const EditParameters& edit, poise_edit_def& def) {
   poise_edit_def_default(&def);
   def.slope_deg = edit.slope_deg;
   def.heading_deg = edit.heading_deg;
@@ -244,10 +244,10 @@ void fillEditDef(const SolveSettings& s, const EditParameters& edit, poise_edit_
   applySolveSettings(s, def.settings);
   setSchedule(s.increment_schedule, def.settings);
   def.progress = printProgress;
-  def.progress_user_data = const_cast<SolveSettings*>(&s);
+  def.progress_user_data = const_cast<SolveOptions*>(&s);
 }
 
-void fillTransitionDef(const SolveSettings& s, const TransitionSettings& t, const TimeRange& a, const TimeRange& b,
+void fillTransitionDef(const SolveOptions& s, const TransitionSettings& t, const TimeRange& a, const TimeRange& b,
                        poise_transition_def& def) {
   poise_transition_def_default(&def);
   def.a_start = a.start;
@@ -259,7 +259,7 @@ void fillTransitionDef(const SolveSettings& s, const TransitionSettings& t, cons
   applySolveSettings(s, def.settings);
   setSchedule(s.schedule, def.settings);
   def.progress = printProgress;
-  def.progress_user_data = const_cast<SolveSettings*>(&s);
+  def.progress_user_data = const_cast<SolveOptions*>(&s);
 }
 
 poise_validate_def validateDef(const RagdollSettings& settings) {

@@ -30,7 +30,7 @@ struct GivenWeight {
   bool edit_only;  // --knee, --foot-velocity, --gap-angular-velocity: not the start's cleanup
 };
 
-struct SolveSettings {
+struct SolveOptions {
   TimeRange range;
   int method = POISE_METHOD_PENALTY;
   bool cyclic = false, scaling = true, keep_ground = false;
@@ -73,16 +73,16 @@ struct RagdollSettings {
 bool parseTimeRange(const std::string& text, TimeRange& out);
 
 // Each reads the options of its groups that were given; false after a usage error.
-bool readSolveSettings(const Invocation& inv, SolveSettings& out);
+bool readSolveOptions(const Invocation& inv, SolveOptions& out);
 bool readEditParameters(const Invocation& inv, EditParameters& out);
 bool readTransitionSettings(const Invocation& inv, TransitionSettings& out);
 bool readRagdollSettings(const Invocation& inv, RagdollSettings& out);
 
 // The defs, from their defaults. The solve progress goes to stderr unless settings.quiet; the
 // def keeps a pointer to settings for it, so settings must outlive the solve.
-void fillCleanupDef(const SolveSettings& settings, poise_cleanup_def& def);
-void fillEditDef(const SolveSettings& settings, const EditParameters& edit, poise_edit_def& def);
-void fillTransitionDef(const SolveSettings& settings, const TransitionSettings& transition, const TimeRange& a,
+void fillCleanupDef(const SolveOptions& settings, poise_cleanup_def& def);
+void fillEditDef(const SolveOptions& settings, const EditParameters& edit, poise_edit_def& def);
+void fillTransitionDef(const SolveOptions& settings, const TransitionSettings& transition, const TimeRange& a,
                        const TimeRange& b, poise_transition_def& def);
 poise_validate_def validateDef(const RagdollSettings& settings);
 

@@ -36,9 +36,9 @@ bool readTransitionInputs(const Invocation& inv, const InputSettings& shared, Tr
 }
 
 // A turning copy of B: B's range cleaned as a cycle, its heading edited.
-ResultHandle turnB(poise_context* ctx, poise_clip* b, const TimeRange& range, const SolveSettings& solve,
+ResultHandle turnB(poise_context* ctx, poise_clip* b, const TimeRange& range, const SolveOptions& solve,
                    double heading_deg, int& rc) {
-  SolveSettings cycle = solve;
+  SolveOptions cycle = solve;
   cycle.cyclic = true;
   cycle.range = range;
   poise_cleanup_def cdef;
@@ -66,12 +66,12 @@ int runTransition(const Invocation& inv) {
   if (inv.positionals.size() != 2) return usageError(inv, "two inputs, A and B");
   InputSettings shared;
   TransitionInput inputs[2];
-  SolveSettings solve;
+  SolveOptions solve;
   TransitionSettings transition;
   RagdollSettings ragdoll;
   OutputFiles out;
   if (!readInputSettings(inv, shared) || !readTransitionInputs(inv, shared, inputs) ||
-      !readSolveSettings(inv, solve) || !readTransitionSettings(inv, transition) ||
+      !readSolveOptions(inv, solve) || !readTransitionSettings(inv, transition) ||
       !readRagdollSettings(inv, ragdoll) || !readOutputFiles(inv, out))
     return 2;
   if (out.gltf.empty()) out.gltf = stem(inputs[0].path) + ".transition.glb";

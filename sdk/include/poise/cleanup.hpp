@@ -67,7 +67,7 @@ struct CleanupResult {
   bool solved() const { return status == SolveStatus::Solved; }
 };
 
-CleanupResult cleanup(const Rig& rig, const LinkTrajectory& reference, const CleanupOptions& options,
+CleanupResult cleanup(const Rig& rig, const LinkTrajectory& reference, const SolveSettings& options,
                       const CleanupProgressFn& progress = {});
 
 }  // namespace poise

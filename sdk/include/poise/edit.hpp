@@ -33,8 +33,8 @@ struct EditBase {
 // benchmark walk edited with the editing terms it cut sliding from 5.41 to 0.02 mm per
 // contact frame (docs/editing.md).
 constexpr double kEditFootGroundVelocityWeight = 10.0;
-inline CleanupOptions editSolveDefaults() {
-  CleanupOptions o;
+inline SolveSettings editSolveDefaults() {
+  SolveSettings o;
   o.weights.foot_ground_velocity = kEditFootGroundVelocityWeight;
   return o;
 }
@@ -42,7 +42,7 @@ inline CleanupOptions editSolveDefaults() {
 struct EditOptions {
   // Weights, limits, method, friction, tolerance and iteration limit of every solve; the
   // editing objectives are switched on, cyclic forced, gravity and offset set per increment.
-  CleanupOptions solve = editSolveDefaults();
+  SolveSettings solve = editSolveDefaults();
   EditParameters target;
   // Largest change per increment (the chapter's 5 deg, 10 deg, 5 cm, 3 frames).
   double slope_step_deg = 5.0;

@@ -27,7 +27,7 @@ int firstFrameOf(const LinkTrajectory& clip, const TimeRange& range);
 
 // Cleanup of `range` of a retargeted clip.
 Run runCleanup(const Rig& rig, const LinkTrajectory& clip, const TimeRange& range, const RunSource& source,
-               const CleanupOptions& settings, const CleanupProgressFn& progress = {});
+               const SolveSettings& settings, const CleanupProgressFn& progress = {});
 
 // An edit of a solved cyclic run (a cleanup or an earlier edit) towards options.target.
 // Throws Error(InvalidArgument) for bad parameters, then for a start that is not cyclic or

@@ -39,7 +39,7 @@ struct Run {
   RunKind kind = RunKind::Cleanup;
   RunSource source;
   Rig rig;
-  CleanupOptions settings;       // what the solve used (an edit continues with it)
+  SolveSettings settings;       // what the solve used (an edit continues with it)
   CleanupResult solve;
   RunChecks checks;
   std::vector<CleanupProgress> progress;  // every solver iteration, for the HTML report's plot

@@ -43,7 +43,9 @@ const char* weightName(int index);                        // "link_position", ..
 double& weightAt(ObjectiveWeights& weights, int index);   // index in [0, kWeightCount)
 double weightAt(const ObjectiveWeights& weights, int index);
 
-struct CleanupOptions {
+// The settings of one solve: a cleanup, each edit increment and a transition all take this
+// struct (the C API mirrors it as poise_solve_settings).
+struct SolveSettings {
   ComplementarityMethod method = ComplementarityMethod::ExactPenalty;
   // rho per step: the chapter's 1e5, 1e6, 1e7 after a first step at 1e3, which finds the
   // contact schedule from a gentler start (docs/solver.md).
@@ -87,6 +89,6 @@ struct CleanupOptions {
 
 // Throws Error(InvalidArgument) naming the first setting out of range. Every job checks its
 // settings here, before any work.
-void validateSettings(const CleanupOptions& settings);
+void validateSettings(const SolveSettings& settings);
 
 }  // namespace poise

@@ -14,7 +14,7 @@ namespace poise {
 struct TransitionOptions {
   // Non-cyclic; editing objectives, the knee-direction term and the separations are set by
   // transitionOptions() below.
-  CleanupOptions solve;
+  SolveSettings solve;
   int gap_frames = 30;          // frames without targets between the two motions
   double blend_steepness = 10.0;  // sigmoid steepness of the initial blend over the gap
 };

@@ -101,7 +101,7 @@ EditResult editCycle(const Rig& rig, const EditBase& base, const CleanupResult& 
     const int i = static_cast<int>(k) + 1;
     const int count = static_cast<int>(plan.size());  // grows when a retry is inserted
 
-    CleanupOptions opts = options.solve;
+    SolveSettings opts = options.solve;
     opts.editing_objectives = true;
     opts.physics.cyclic = true;
     opts.offset_from_reference = false;

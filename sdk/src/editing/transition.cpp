@@ -91,7 +91,7 @@ TransitionSetup transitionSetup(const Rig& rig, const LinkTrajectory& a, const L
 CleanupResult transition(const Rig& rig, const LinkTrajectory& a, const LinkTrajectory& b,
                          const TransitionOptions& options, const CleanupProgressFn& progress) {
   const TransitionSetup s = transitionSetup(rig, a, b, options);
-  CleanupOptions o = options.solve;
+  SolveSettings o = options.solve;
   o.physics.cyclic = false;
   o.target_frames = s.target_frames;
   return cleanup(rig, s.frames, o, progress);

@@ -12,7 +12,7 @@ namespace poise::formulation {
 
 // The families add their terms in this order, which fixes the Jacobian's and the Hessian's
 // sparsity order; the rows' places are the layout's whatever the order.
-CleanupProblem::CleanupProblem(const Rig& rig, const LinkTrajectory& reference, const CleanupOptions& options,
+CleanupProblem::CleanupProblem(const Rig& rig, const LinkTrajectory& reference, const SolveSettings& options,
                                const Units& units, const CyclicOffset& offset, const ProblemStart& start)
     : data_(rig, reference, options, units, offset, start) {
   addVariables(data_, nlp_);

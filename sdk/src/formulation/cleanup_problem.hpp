@@ -19,7 +19,7 @@ class CleanupProblem {
  public:
   // `reference` holds exactly the frames to optimize (the targets); `offset` is used when
   // physics.cyclic.
-  CleanupProblem(const Rig& rig, const LinkTrajectory& reference, const CleanupOptions& options, const Units& units,
+  CleanupProblem(const Rig& rig, const LinkTrajectory& reference, const SolveSettings& options, const Units& units,
                  const CyclicOffset& offset, const ProblemStart& start = {});
 
   nlp::Problem& nlp() { return nlp_; }

@@ -43,7 +43,7 @@ const std::vector<WeightedTerm>& weightedTerms() {
 }
 
 namespace {
-bool present(const WeightedTerm& term, const CleanupOptions& o) {
+bool present(const WeightedTerm& term, const SolveSettings& o) {
   switch (term.presence) {
     case Presence::Always: return true;
     case Presence::EditingObjectives: return o.editing_objectives;

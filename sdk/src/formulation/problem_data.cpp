@@ -8,7 +8,7 @@ namespace poise::formulation {
 
 namespace {
 // The frame count, once the targets, the start and the options agree on it.
-int checkedFrames(const LinkTrajectory& reference, const LinkTrajectory& init, const CleanupOptions& options) {
+int checkedFrames(const LinkTrajectory& reference, const LinkTrajectory& init, const SolveSettings& options) {
   const int frames = reference.frames();
   if (!options.target_frames.empty() && options.target_frames.size() != static_cast<size_t>(frames))
     throw Error(ErrorCode::InvalidArgument, "cleanup: target_frames must have one entry per frame");
@@ -32,7 +32,7 @@ const Solution* startForces(const Solution* s, const Rig& rig) {
 }
 }  // namespace
 
-ProblemData::ProblemData(const Rig& rig, const LinkTrajectory& reference, const CleanupOptions& options,
+ProblemData::ProblemData(const Rig& rig, const LinkTrajectory& reference, const SolveSettings& options,
                          const Units& units, const CyclicOffset& offset, const ProblemStart& start)
     : rig(rig),
       ref(reference),

@@ -18,7 +18,7 @@ struct ProblemStart {
 
 struct ProblemData {
   // Checks that the targets, the start and the options fit together.
-  ProblemData(const Rig& rig, const LinkTrajectory& reference, const CleanupOptions& options, const Units& units,
+  ProblemData(const Rig& rig, const LinkTrajectory& reference, const SolveSettings& options, const Units& units,
               const CyclicOffset& offset, const ProblemStart& start);
 
   const Rig& rig;
@@ -26,7 +26,7 @@ struct ProblemData {
   LinkTrajectory init;        // the start: the reference, or ProblemStart's motion
   const Solution* start;      // the start's forces; null when it has none
   CyclicOffset target_offset;
-  CleanupOptions options;
+  SolveSettings options;
   Units units;
   CyclicOffset offset;  // between cycles (physics.cyclic)
   ProblemLayout layout;

@@ -2,7 +2,7 @@
 
 namespace poise::formulation {
 
-std::vector<MinimumSeparation> minimumSeparations(const CleanupOptions& options) {
+std::vector<MinimumSeparation> minimumSeparations(const SolveSettings& options) {
   std::vector<MinimumSeparation> out;
   if (options.min_foot_separation_m > 0.0) out.push_back({kFootL, kFootR, options.min_foot_separation_m});
   if (options.min_hand_hip_separation_m > 0.0) {
@@ -12,7 +12,7 @@ std::vector<MinimumSeparation> minimumSeparations(const CleanupOptions& options)
   return out;
 }
 
-ProblemLayout::ProblemLayout(const Rig& rig, int frames, const CleanupOptions& options)
+ProblemLayout::ProblemLayout(const Rig& rig, int frames, const SolveSettings& options)
     : frames_(frames), contacts_(static_cast<int>(rig.contacts.size())), cyclic_(options.physics.cyclic) {
   vars_per_frame_ = 7 * kLinkCount + 6 * kJointCount + kContactVars * contacts_;
   const bool relaxation = options.method == ComplementarityMethod::Relaxation;

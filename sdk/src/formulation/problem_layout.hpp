@@ -22,11 +22,11 @@ struct MinimumSeparation {
   double distance_m;
 };
 // The separations the options ask for, in the order of their row blocks.
-std::vector<MinimumSeparation> minimumSeparations(const CleanupOptions& options);
+std::vector<MinimumSeparation> minimumSeparations(const SolveSettings& options);
 
 class ProblemLayout {
  public:
-  ProblemLayout(const Rig& rig, int frames, const CleanupOptions& options);
+  ProblemLayout(const Rig& rig, int frames, const SolveSettings& options);
 
   int frames() const { return frames_; }
   int contacts() const { return contacts_; }

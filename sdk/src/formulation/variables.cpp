@@ -12,7 +12,7 @@ constexpr double kMaxSlipSpeed = 20.0;  // m/s
 
 void addVariables(const ProblemData& d, nlp::Problem& nlp) {
   const ProblemLayout& at = d.layout;
-  const CleanupOptions& o = d.options;
+  const SolveSettings& o = d.options;
   const double L = d.units.length;
   const int frames = d.frames(), contacts = d.contacts();
   nlp.addVariables(at.variableCount(), 0.0);

@@ -4,7 +4,7 @@
 namespace poise {
 
 Run runCleanup(const Rig& rig, const LinkTrajectory& clip, const TimeRange& range, const RunSource& source,
-               const CleanupOptions& settings, const CleanupProgressFn& progress) {
+               const SolveSettings& settings, const CleanupProgressFn& progress) {
   const LinkTrajectory reference = framesInRange(clip, range, "cleanup");
   Run run;
   run.kind = RunKind::Cleanup;

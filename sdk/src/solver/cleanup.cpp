@@ -17,7 +17,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 }  // namespace
 
-void validateCleanupOptions(const Rig& rig, const LinkTrajectory& ref, const CleanupOptions& o) {
+void validateCleanupOptions(const Rig& rig, const LinkTrajectory& ref, const SolveSettings& o) {
   auto bad = [](const std::string& m) { throw Error(ErrorCode::InvalidArgument, "cleanup: " + m); };
   if (rig.links.size() != static_cast<size_t>(kLinkCount)) bad("the rig is not the 20-link rig");
   for (int t = 0; t < ref.frames(); ++t)
@@ -58,7 +58,7 @@ bool insertContinuationRetry(std::vector<double>& plan, size_t step, int& retrie
   return true;
 }
 
-void runContinuation(formulation::CleanupProblem& problem, const CleanupOptions& options,
+void runContinuation(formulation::CleanupProblem& problem, const SolveSettings& options,
                      const std::vector<double>& schedule, IpoptStart& start, bool warm_first,
                      const CleanupProgressFn& progress, CleanupResult& result) {
   const auto t0 = Clock::now();
@@ -160,7 +160,7 @@ void runContinuation(formulation::CleanupProblem& problem, const CleanupOptions&
 
 }  // namespace solver
 
-CleanupResult cleanup(const Rig& rig, const LinkTrajectory& reference, const CleanupOptions& options,
+CleanupResult cleanup(const Rig& rig, const LinkTrajectory& reference, const SolveSettings& options,
                       const CleanupProgressFn& progress) {
   validateCleanupOptions(rig, reference, options);
   const auto t0 = Clock::now();
@@ -186,7 +186,7 @@ CleanupResult cleanup(const Rig& rig, const LinkTrajectory& reference, const Cle
   if (options.scaling && options.unit_mass_kg > 0.0 && options.unit_length_m > 0.0 && options.unit_time_s > 0.0)
     result.scaling = Scaling{true, options.unit_mass_kg, options.unit_length_m, options.unit_time_s};
   formulation::Units units{result.scaling.mass_kg, result.scaling.length_m, result.scaling.time_s};
-  CleanupOptions opts = options;
+  SolveSettings opts = options;
   opts.physics = result.physics;
   formulation::CleanupProblem problem(rig, frames, opts, units, result.physics.offset);
   const nlp::Problem& nlp = problem.nlp();

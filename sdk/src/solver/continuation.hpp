@@ -17,7 +17,7 @@ struct SolverState {
 };
 
 // Throws Error(InvalidArgument) naming what is wrong.
-void validateCleanupOptions(const Rig& rig, const LinkTrajectory& reference, const CleanupOptions& options);
+void validateCleanupOptions(const Rig& rig, const LinkTrajectory& reference, const SolveSettings& options);
 
 namespace solver {
 // Whether the continuation goes on from a step's result. A step before the last only starts
@@ -52,7 +52,7 @@ bool insertIncrementRetry(std::vector<EditParameters>& plan, size_t i, const Edi
 // Solves `problem` for each value of `schedule`, from `start` (from its multipliers too when
 // warm_first and it has them), appending to result.steps and setting status, message,
 // solution and objective_terms. `start` ends as the last accepted point with its multipliers.
-void runContinuation(formulation::CleanupProblem& problem, const CleanupOptions& options,
+void runContinuation(formulation::CleanupProblem& problem, const SolveSettings& options,
                      const std::vector<double>& schedule, IpoptStart& start, bool warm_first,
                      const CleanupProgressFn& progress, CleanupResult& result);
 }  // namespace solver

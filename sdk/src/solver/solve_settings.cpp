@@ -50,7 +50,7 @@ const char* weightName(int index) { return index >= 0 && index < kWeightCount ? 
 double& weightAt(ObjectiveWeights& weights, int index) { return weights.*kWeights[index].field; }
 double weightAt(const ObjectiveWeights& weights, int index) { return weights.*kWeights[index].field; }
 
-void validateSettings(const CleanupOptions& o) {
+void validateSettings(const SolveSettings& o) {
   const bool penalty = o.method == ComplementarityMethod::ExactPenalty;
   const auto& sched = penalty ? o.penalty_schedule : o.relaxation_schedule;
   if (sched.empty()) throw Error(ErrorCode::InvalidArgument, "settings.schedule is empty");
