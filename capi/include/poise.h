@@ -452,7 +452,8 @@ POISE_API poise_status poise_clip_export_gltf(const poise_clip* clip, const char
 /* Objective weights, in this order in poise_solve_settings.weights (docs/method.md gives each
  * term). Every weight is >= 0; 0 switches its term off. poise_weight_name() gives each one's
  * name, the same the `poise` command's --weight NAME=W takes. Defaults: cleanup / edit /
- * transition. */
+ * transition. The array has room for POISE_MAX_WEIGHTS: a later version adds weights at the
+ * end without changing the struct; the entries past POISE_WEIGHT_COUNT must be 0. */
 #define POISE_WEIGHT_LINK_POSITION        0  /* 50 */
 #define POISE_WEIGHT_COM_POSITION         1  /* 10 */
 #define POISE_WEIGHT_LINK_ORIENTATION     2  /* 10 */
@@ -466,7 +467,8 @@ POISE_API poise_status poise_clip_export_gltf(const poise_clip* clip, const char
 #define POISE_WEIGHT_FOOT_GROUND_VELOCITY 10 /* 0 / 10 / 10: foot velocity near the ground */
 #define POISE_WEIGHT_GAP_ANGULAR_VELOCITY 11 /* 0 / 0 / 0.1: a transition gap's joint angular
                                                 velocities against the initial blend's */
-#define POISE_WEIGHT_COUNT                12
+#define POISE_WEIGHT_COUNT                12 /* the weights this version has */
+#define POISE_MAX_WEIGHTS                 32 /* the array's size */
 
 /* The name of weight `index` ("link_position", ... "gap_angular_velocity"), or NULL outside
  * [0, POISE_WEIGHT_COUNT). Threads: any thread. Owns: the string is static. */
@@ -512,7 +514,7 @@ typedef struct poise_solve_settings {
                                     increment; a cold one uses the start's) */
   int32_t max_iterations;        /* per continuation step, >= 1; default 3000 */
   double schedule[POISE_MAX_SCHEDULE]; /* rho (penalty) or alpha (relaxation) per step, > 0 */
-  double weights[POISE_WEIGHT_COUNT];  /* POISE_WEIGHT_* */
+  double weights[POISE_MAX_WEIGHTS];   /* POISE_WEIGHT_*; the rest 0 */
   double friction;               /* Coulomb coefficient, > 0; default 1.0 */
   double gravity[3];             /* m/s^2; default (0, -9.81, 0). Edits: the start's (slope_deg
                                     rotates it); a different value is refused */

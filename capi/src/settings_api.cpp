@@ -7,6 +7,7 @@ using namespace poise;
 using namespace poise::capi;
 
 static_assert(POISE_WEIGHT_COUNT == kWeightCount, "poise.h's weights are the core's list");
+static_assert(POISE_WEIGHT_COUNT <= POISE_MAX_WEIGHTS, "the weights fit poise_solve_settings.weights");
 
 namespace poise::capi {
 
@@ -49,6 +50,12 @@ void applySettings(const poise_solve_settings& s, SolveSettings& o) {
   o.scaling = s.scaling != 0;
   o.max_iterations = s.max_iterations;
   for (int i = 0; i < POISE_WEIGHT_COUNT; ++i) weightAt(o.weights, i) = s.weights[i];
+  // A weight this version does not know would be silently dropped: refused instead.
+  for (int i = POISE_WEIGHT_COUNT; i < POISE_MAX_WEIGHTS; ++i)
+    if (s.weights[i] != 0.0)
+      throw Error(ErrorCode::InvalidArgument, "settings.weights[" + std::to_string(i) +
+                                                  "] is not a weight of this version (POISE_WEIGHT_COUNT is " +
+                                                  std::to_string(POISE_WEIGHT_COUNT) + "); leave it 0");
   o.physics.friction = s.friction;
   o.physics.gravity = Eigen::Vector3d(s.gravity[0], s.gravity[1], s.gravity[2]);
   o.orientation_limit_deg = s.orientation_limit_deg;

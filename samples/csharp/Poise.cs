@@ -110,7 +110,8 @@ public static class Method { public const int Penalty = 0, Relaxation = 1; }
 public static class Weight {
   public const int LinkPosition = 0, ComPosition = 1, LinkOrientation = 2, AngularVelocity = 3, Torque = 4,
                    ContactVariability = 5, TorqueVariability = 6, FootLoadSpread = 7, ComOverFeet = 8,
-                   KneeDirection = 9, FootGroundVelocity = 10, GapAngularVelocity = 11, Count = 12;
+                   KneeDirection = 9, FootGroundVelocity = 10, GapAngularVelocity = 11, Count = 12,
+                   Max = 32;  // the array's size
   public static readonly string[] Names = {
       "link_position", "com_position", "link_orientation", "angular_velocity", "torque", "contact_variability",
       "torque_variability", "foot_load_spread", "com_over_feet", "knee_direction", "foot_ground_velocity",
@@ -122,7 +123,7 @@ public static class Weight {
 public struct SolveSettings {
   public int method, scaling, schedule_count, max_iterations;
   [MarshalAs(UnmanagedType.ByValArray, SizeConst = 16)] public double[] schedule;
-  [MarshalAs(UnmanagedType.ByValArray, SizeConst = 12)] public double[] weights;
+  [MarshalAs(UnmanagedType.ByValArray, SizeConst = 32)] public double[] weights;  // POISE_MAX_WEIGHTS
   public double friction;
   [MarshalAs(UnmanagedType.ByValArray, SizeConst = 3)] public double[] gravity;
   public double orientation_limit_deg, position_limit_m, max_seconds, tolerance;

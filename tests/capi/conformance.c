@@ -110,14 +110,14 @@ static void test_abi_layout(void) {
   CHECK(offsetof(poise_link_info, name) == 224);
   CHECK(sizeof(poise_contact_info) == 80);
   CHECK(sizeof(poise_progress) == 48 && offsetof(poise_progress, done) == 40);
-  CHECK(sizeof(poise_solve_settings) == 416);
+  CHECK(sizeof(poise_solve_settings) == 576);
   CHECK(offsetof(poise_solve_settings, schedule) == 16);
   CHECK(offsetof(poise_solve_settings, weights) == 144);
-  CHECK(offsetof(poise_solve_settings, friction) == 240);
-  CHECK(offsetof(poise_solve_settings, reserved) == 352);
-  CHECK(sizeof(poise_cleanup_def) == 496);
+  CHECK(offsetof(poise_solve_settings, friction) == 400);
+  CHECK(offsetof(poise_solve_settings, reserved) == 512);
+  CHECK(sizeof(poise_cleanup_def) == 656);
   CHECK(offsetof(poise_cleanup_def, settings) == 64);
-  CHECK(offsetof(poise_cleanup_def, progress) == 480);
+  CHECK(offsetof(poise_cleanup_def, progress) == 640);
   CHECK(sizeof(poise_result_info) == 480);
   CHECK(offsetof(poise_result_info, status) == 200);
   CHECK(offsetof(poise_result_info, input_hand_of_god_torque_max_bwm) == 456); /* added in 0.1.x */
@@ -130,13 +130,13 @@ static void test_abi_layout(void) {
   CHECK(sizeof(poise_validation_info) == 8 + 3 * 48);
   CHECK(sizeof(poise_html_def) == 16);
   CHECK(offsetof(poise_html_def, title) == 8);
-  CHECK(sizeof(poise_edit_def) == 496);
+  CHECK(sizeof(poise_edit_def) == 656);
   CHECK(offsetof(poise_edit_def, settings) == 64);
-  CHECK(offsetof(poise_edit_def, progress) == 480);
-  CHECK(sizeof(poise_transition_def) == 488);
+  CHECK(offsetof(poise_edit_def, progress) == 640);
+  CHECK(sizeof(poise_transition_def) == 648);
   CHECK(offsetof(poise_transition_def, b_result) == 40);
   CHECK(offsetof(poise_transition_def, settings) == 56);
-  CHECK(offsetof(poise_transition_def, progress) == 472);
+  CHECK(offsetof(poise_transition_def, progress) == 632);
   CHECK(sizeof(poise_edit_info) == 144);
   CHECK(offsetof(poise_edit_info, stance_foot_frames) == 128); /* the first layout's size */
   CHECK(offsetof(poise_edit_info, slope_deg) == 32);
@@ -1399,6 +1399,12 @@ static void test_solve_settings(poise_context* ctx) {
       CHECK_MESSAGE(ctx, ranges[i].name);
     }
   }
+  /* Past POISE_WEIGHT_COUNT the array is room for later versions' weights: not silently ignored. */
+  poise_cleanup_def_default(&def);
+  for (i = POISE_WEIGHT_COUNT; i < POISE_MAX_WEIGHTS; ++i) CHECK(def.settings.weights[i] == 0.0);
+  def.settings.weights[POISE_WEIGHT_COUNT] = 1.0;
+  CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_MESSAGE(ctx, "is not a weight of this version");
   /* Transitions take friction and gravity now: a bad one is refused there too. */
   poise_transition_def_default(&tdef);
   tdef.settings.friction = -1.0;
