@@ -168,7 +168,7 @@ add_test(NAME cli.load_spread
 # The command-line tool on import, bone maps, export and bad input.
 add_test(NAME cli.edit_errors
   COMMAND ${CMAKE_COMMAND} -DPOISE=$<TARGET_FILE:poise_cli> -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/edit_errors.cmake)
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_edit_errors -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/edit_errors.cmake)
 
 add_test(NAME cli.importers_and_export
   COMMAND ${CMAKE_COMMAND} -DPOISE=$<TARGET_FILE:poise_cli> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_importers

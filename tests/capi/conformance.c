@@ -1485,6 +1485,24 @@ static void test_result_calls(poise_context* ctx) {
   CHECK_MESSAGE(ctx, "poise_clip_clean: max_iterations");
   CHECK(result != NULL);
   if (!result) return;
+  /* The settings it was solved with come back as given (schedule: the method's default). */
+  {
+    poise_solve_settings got;
+    poise_cleanup_def plain;
+    poise_cleanup_def_default(&plain);
+    memset(&got, 0x5a, sizeof got);
+    CHECK_STATUS(poise_result_get_settings(result, &got), POISE_OK);
+    CHECK(got.max_iterations == 3 && got.friction == def.settings.friction && got.method == POISE_METHOD_PENALTY);
+    CHECK(memcmp(got.weights, def.settings.weights, sizeof got.weights) == 0);
+    CHECK(got.schedule_count == 4 && got.schedule[0] == 1e3 && got.schedule[3] == 1e7);
+    got.schedule_count = 0;
+    got.max_iterations = plain.settings.max_iterations;
+    memset(got.schedule, 0, sizeof got.schedule);
+    CHECK(memcmp(&got, &plain.settings, sizeof got) == 0); /* everything else is the default */
+    CHECK_STATUS(poise_result_get_settings(result, NULL), POISE_ERROR_INVALID_ARGUMENT);
+    CHECK_STATUS(poise_result_get_settings(NULL, &got), POISE_ERROR_INVALID_ARGUMENT);
+    CHECK_STATUS(poise_result_get_settings((const poise_result*)(size_t)0xfed0u, &got), POISE_ERROR_INVALID_HANDLE);
+  }
 
   bad[0] = NULL;
   bad[1] = (const poise_result*)(size_t)0xfed0u;
@@ -1701,6 +1719,15 @@ static void test_edit_and_transition(poise_context* ctx) {
   def.settings.weights[POISE_WEIGHT_FOOT_LOAD_SPREAD] = -1.0;
   CHECK_STATUS(poise_result_edit(open_result, &def, &out), POISE_ERROR_INVALID_ARGUMENT);
   CHECK_MESSAGE(ctx, "foot_load_spread");
+  /* An edit continues its start's solve: another method or gravity is refused, not ignored. */
+  poise_edit_def_default(&def);
+  def.settings.method = POISE_METHOD_RELAXATION;
+  CHECK_STATUS(poise_result_edit(open_result, &def, &out), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_MESSAGE(ctx, "settings.method must be the start's");
+  poise_edit_def_default(&def);
+  def.settings.gravity[1] = -1.62;
+  CHECK_STATUS(poise_result_edit(open_result, &def, &out), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_MESSAGE(ctx, "settings.gravity must be the start's");
   /* A 0.1 caller's smaller def is refused by its size, before anything else. */
   poise_edit_def_default(&def);
   CHECK_STATUS(poise_result_edit(open_result, &def, &out), POISE_ERROR_INVALID_ARGUMENT);

@@ -34,3 +34,19 @@ expect_rc(2 clean ${CLIP} --increment-schedule 1e7)         # a cleanup has no i
 if(NOT last_err MATCHES "clean uses --schedule")
   message(FATAL_ERROR "clean should refuse --increment-schedule by name: ${last_err}")
 endif()
+
+# A transition solves with the friction it is given (before 0.2 it was accepted and ignored):
+# one iteration is enough for the report to say which friction the solve used.
+file(REMOVE_RECURSE ${OUT})
+file(MAKE_DIRECTORY ${OUT})
+expect_rc(1 transition ${CLIP} --range 0.2:0.3 ${CLIP} --range 1.0:1.1 --gap 4 --max-iterations 1
+          --friction 0.6 -o ${OUT}/t.glb --report ${OUT}/t.json --quiet)
+file(READ ${OUT}/t.json report)
+string(JSON friction GET "${report}" physics friction)
+if(NOT friction EQUAL 0.6)
+  message(FATAL_ERROR "transition --friction 0.6 solved with friction ${friction}")
+endif()
+expect_rc(1 transition ${CLIP} ${CLIP} --friction -1)        # out of range: the library says so
+if(NOT last_err MATCHES "settings.friction must be finite and > 0")
+  message(FATAL_ERROR "transition --friction -1 should be refused naming the field: ${last_err}")
+endif()
