@@ -438,8 +438,10 @@ POISE_API void poise_export_def_default(poise_export_def* def);
 /* Writes the motion onto the clip's SOURCE skeleton as a .glb at path: mapped bones follow
  * the rig links, the root follows the pelvis, other bones keep their source animation; in
  * metres, Y up. Written to a temporary file and renamed when complete; never over an input
- * of the clip or of def->result ("Files written" above: POISE_ERROR_IO). Errors:
- * INVALID_ARGUMENT, INVALID_HANDLE, IO. */
+ * of the clip or of def->result ("Files written" above: POISE_ERROR_IO). The path must end in
+ * .glb (any case): the file is glTF binary, and a name such as .fbx, .bvh or .gltf would have
+ * the next tool read it as another format (POISE_ERROR_INVALID_ARGUMENT, nothing written).
+ * Errors: INVALID_ARGUMENT, INVALID_HANDLE, IO. */
 POISE_API poise_status poise_clip_export_gltf(const poise_clip* clip, const char* path, const poise_export_def* def);
 
 /* ---- Cleanup: the physically valid motion ----------------------------------------- */

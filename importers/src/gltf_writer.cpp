@@ -2,6 +2,7 @@
 // animation sampled at the clip's rate (LINEAR), meshes with skins, materials and embedded
 // images. Everything lives in one binary buffer; every bufferView is 4-byte aligned.
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -409,6 +410,18 @@ std::string gltfBinary(const SourceScene* scene, const SourceClip& clip, const s
   return glb.pack(w.str());
 }
 
+void requireGlbPath(const std::string& path) {
+  if (path.empty()) throw Error(ErrorCode::InvalidArgument, "gltf export: the output path is empty");
+  const size_t dot = path.find_last_of('.');
+  const size_t slash = path.find_last_of('/');
+  std::string ext = dot == std::string::npos || (slash != std::string::npos && dot < slash) ? "" : path.substr(dot);
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext != ".glb")
+    throw Error(ErrorCode::InvalidArgument,
+                "gltf export: '" + path + "' does not end in .glb; the export writes glTF binary only (" +
+                    (ext.empty() ? std::string("no extension") : "'" + ext + "' would name another format") + ")");
+}
+
 void exportGltf(const std::string& path, const SourceScene* scene, const SourceClip& clip, const RetargetResult& rt,
                 const LinkTrajectory& motion, int first_clip_frame, const GltfExportOptions& options,
                 const InputFiles& inputs) {
@@ -416,6 +429,7 @@ void exportGltf(const std::string& path, const SourceScene* scene, const SourceC
   InputFiles guarded = inputs;
   guarded.add(clip.source_path);
   guarded.refuse(path, "the glTF export");
+  requireGlbPath(path);
   const std::vector<BoneTransform> locals = sourcePoseFromRig(clip, rt, motion, first_clip_frame, options.ground_shift);
   writeOutputFile(path, gltfBinary(scene, clip, locals, motion.frames(), motion.dt(), options), guarded,
                   "the glTF export");

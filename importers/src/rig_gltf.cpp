@@ -86,6 +86,7 @@ std::string rigGltfBinary(const Rig& rig, const LinkTrajectory& motion, const st
 void exportRigGltf(const std::string& path, const InputFiles& inputs, const Rig& rig, const LinkTrajectory& motion) {
   if (path.empty()) throw Error(ErrorCode::InvalidArgument, "gltf export: the output path is empty");
   inputs.refuse(path, "the rig export");
+  requireGlbPath(path);
   writeOutputFile(path, rigGltfBinary(rig, motion), inputs, "the rig export");
 }
 

@@ -756,6 +756,14 @@ static void test_bone_maps_and_export(poise_context* ctx) {
   CHECK_STATUS(poise_clip_export_gltf(clip, NULL, NULL), POISE_ERROR_INVALID_ARGUMENT);
   CHECK_STATUS(poise_clip_export_gltf(NULL, out, NULL), POISE_ERROR_INVALID_ARGUMENT);
   CHECK_STATUS(poise_clip_export_gltf(clip, out, NULL), POISE_OK);
+  /* glTF binary under another format's name would fool the next tool: refused, nothing written. */
+  remove(POISE_TEST_OUT "/conformance_export.fbx");
+  CHECK_STATUS(poise_clip_export_gltf(clip, POISE_TEST_OUT "/conformance_export.fbx", NULL), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_MESSAGE(ctx, "does not end in .glb");
+  CHECK(fopen(POISE_TEST_OUT "/conformance_export.fbx", "rb") == NULL);
+  CHECK_STATUS(poise_clip_export_gltf(clip, POISE_TEST_OUT "/conformance_export.gltf", NULL), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_STATUS(poise_clip_export_gltf(clip, POISE_TEST_OUT "/conformance_export", NULL), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_STATUS(poise_clip_export_gltf(clip, POISE_TEST_OUT "/Conformance_Export.GLB", NULL), POISE_OK);
   CHECK(file_starts_with(out, "glTF"));
   CHECK_STATUS(poise_clip_export_gltf(clip, default_clip(), NULL), POISE_ERROR_IO);
   CHECK(strstr(poise_last_error(ctx), "input") != NULL);

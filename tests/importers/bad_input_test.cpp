@@ -1,5 +1,6 @@
 // Bad input never crashes and never loses data: each case gets a specific error code and a
 // message that says what is wrong.
+#include <filesystem>
 #include <gtest/gtest.h>
 
 #include <random>
@@ -145,7 +146,15 @@ TEST(BadInput, ExportNeverOverwritesTheInputAndReportsBadPaths) {
   EXPECT_EQ(errorOf([&] { exportGltf("", &scene, clip, r, r.reference); }).first, ErrorCode::InvalidArgument);
   // A folder, and a path below a regular file, cannot be written either (root ignores
   // permission bits, so these stand for an unwritable place).
-  EXPECT_EQ(errorOf([&] { exportGltf(out(""), &scene, clip, r, r.reference); }).first, ErrorCode::IoFailed);
+  std::filesystem::create_directories(out("folder.glb"));
+  EXPECT_EQ(errorOf([&] { exportGltf(out("folder.glb"), &scene, clip, r, r.reference); }).first, ErrorCode::IoFailed);
+  // glTF binary under another format's name is refused and nothing is written.
+  for (const char* name : {"x.fbx", "x.bvh", "x.gltf", "x"}) {
+    std::filesystem::remove(out(name));
+    EXPECT_EQ(errorOf([&] { exportGltf(out(name), &scene, clip, r, r.reference); }).first, ErrorCode::InvalidArgument)
+        << name;
+    EXPECT_FALSE(std::filesystem::exists(out(name))) << name;
+  }
   EXPECT_EQ(errorOf([&] { exportGltf(copy + "/x.glb", &scene, clip, r, r.reference); }).first, ErrorCode::IoFailed);
 }
 

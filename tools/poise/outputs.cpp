@@ -1,5 +1,6 @@
 #include "outputs.hpp"
 
+#include <cctype>
 #include <cstdio>
 
 #include "context.hpp"
@@ -35,6 +36,15 @@ bool outputsAllowed(const poise_context* ctx, const std::vector<const poise_clip
         return false;
       }
   return true;
+}
+
+bool glbOutputAllowed(const std::string& gltf) {
+  if (gltf.empty()) return true;
+  std::string ext = gltf.size() >= 4 ? gltf.substr(gltf.size() - 4) : "";
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".glb") return true;
+  std::fprintf(stderr, "poise: -o %s: the motion is written as glTF binary only; name it .glb\n", gltf.c_str());
+  return false;
 }
 
 int exportGltf(poise_context* ctx, const poise_clip* clip, const std::string& path, const poise_result* result,

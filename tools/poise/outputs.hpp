@@ -21,6 +21,10 @@ struct OutputFiles {
 
 bool readOutputFiles(const Invocation& inv, OutputFiles& out);
 
+// The motion's output path (-o) names glTF binary: anything but .glb is refused before any
+// solve (the library refuses it too), since a .fbx or .bvh holding glTF would fool the next tool.
+bool glbOutputAllowed(const std::string& gltf);
+
 // Every output checked against the clips' inputs before any solve, so that a refusal costs
 // no solving time (the writers refuse too, whatever the command checked).
 bool outputsAllowed(const poise_context* ctx, const std::vector<const poise_clip*>& clips,

@@ -37,6 +37,11 @@ struct GltfExportOptions {
 std::string gltfBinary(const SourceScene* scene, const SourceClip& clip, const std::vector<BoneTransform>& locals,
                        int frames, double dt, const GltfExportOptions& options = {});
 
+// Throws Error(InvalidArgument) unless `path` ends in ".glb" (any case): the exporters write
+// glTF binary only, and a file named .fbx, .bvh or .gltf holding it would be taken for that
+// format by the next tool.
+void requireGlbPath(const std::string& path);
+
 // The rig itself (a node and a box per link, at the link COMs) moving along `motion`, for
 // debugging a mapping.
 std::string rigGltfBinary(const Rig& rig, const LinkTrajectory& motion, const std::string& animation_name = "rig");
@@ -45,7 +50,7 @@ void exportRigGltf(const std::string& path, const InputFiles& inputs, const Rig&
 
 // gltfBinary of sourcePoseFromRig, written to `path` by writeOutputFile. Throws
 // Error(IoFailed) when `path` is the clip's own source file or another of `inputs`, or cannot
-// be written; InvalidArgument on an empty motion.
+// be written; InvalidArgument on an empty motion or a path not ending in .glb.
 void exportGltf(const std::string& path, const SourceScene* scene, const SourceClip& clip,
                 const RetargetResult& retarget, const LinkTrajectory& motion, int first_clip_frame = 0,
                 const GltfExportOptions& options = {}, const InputFiles& inputs = {});
