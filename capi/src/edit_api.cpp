@@ -62,7 +62,7 @@ POISE_API poise_status poise_result_edit(const poise_result* start_handle, const
     if (o.solve.method != was.method) bad(fn, "settings.method must be the start's (an edit continues its solve)");
     if (!(o.solve.physics.gravity - was.physics.gravity).isZero(1e-12))
       bad(fn, "settings.gravity must be the start's (slope_deg turns it)");
-    o.solve.physics = was.physics;
+    o.solve.physics.gravity = was.physics.gravity;  // exactly the start's; friction is the def's
     const std::vector<double> increments = scheduleOf(d.settings);
     if (!increments.empty()) o.increment_schedule = increments;
     validateSettings(o.solve);

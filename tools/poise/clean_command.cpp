@@ -37,13 +37,7 @@ int runClean(const Invocation& inv) {
   fillCleanupDef(solve, def);
   ResultHandle result;
   const poise_status s = poise_clip_clean(clip.get(), &def, receive(result));
-  const CallError solve_error(ctx.get(), s);
-  if (!solve.quiet) std::fprintf(stderr, "\n");
-  if (!result) return solve_error.print();
-  printResult(result.get());
-  int rc = writeOutputs(ctx.get(), clip.get(), result.get(), out, ragdoll);
-  if (s != POISE_OK) rc = solve_error.print();
-  return rc;
+  return finishSolve(ctx.get(), clip.get(), s, result.get(), out, ragdoll, solve.quiet);
 }
 
 }  // namespace

@@ -112,13 +112,7 @@ int editOnce(const EditJob& job, const poise_result* base) {
   fillEditDef(job.solve, job.edit, def);
   ResultHandle edited;
   const poise_status s = poise_result_edit(base, &def, receive(edited));
-  const CallError edit_error(job.ctx, s);
-  if (!job.solve.quiet) std::fprintf(stderr, "\n");
-  if (!edited) return edit_error.print();
-  printResult(edited.get());
-  int rc = writeOutputs(job.ctx, job.clip, edited.get(), job.out, job.ragdoll);
-  if (s != POISE_OK) rc = edit_error.print();
-  return rc;
+  return finishSolve(job.ctx, job.clip, s, edited.get(), job.out, job.ragdoll, job.solve.quiet);
 }
 
 // The clip's own value, then outwards on each side, each value continued from its neighbour.

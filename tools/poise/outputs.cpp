@@ -5,6 +5,7 @@
 
 #include "context.hpp"
 #include "ragdoll_check.hpp"
+#include "result_printing.hpp"
 
 namespace poise_cli {
 
@@ -56,6 +57,17 @@ int exportGltf(poise_context* ctx, const poise_clip* clip, const std::string& pa
   if (poise_status s = poise_clip_export_gltf(clip, path.c_str(), &def)) return failWith(ctx, s);
   std::printf("glTF: %s\n", path.c_str());
   return 0;
+}
+
+int finishSolve(poise_context* ctx, const poise_clip* clip, poise_status status, poise_result* result,
+                const OutputFiles& files, const RagdollSettings& ragdoll, bool quiet) {
+  const CallError solve_error(ctx, status);
+  if (!quiet) std::fprintf(stderr, "\n");
+  if (!result) return solve_error.print();
+  printResult(result);
+  int rc = writeOutputs(ctx, clip, result, files, ragdoll);
+  if (status != POISE_OK) rc = solve_error.print();
+  return rc;
 }
 
 int writeOutputs(poise_context* ctx, const poise_clip* clip, poise_result* result, const OutputFiles& files,

@@ -40,4 +40,10 @@ int exportGltf(poise_context* ctx, const poise_clip* clip, const std::string& pa
 int writeOutputs(poise_context* ctx, const poise_clip* clip, poise_result* result, const OutputFiles& files,
                  const RagdollSettings& ragdoll);
 
+// After a solve call returned `status` and (maybe) `result`: prints the result and writes its
+// outputs (a failed solve still has its best point written), then the solve's error, if any.
+// Call it straight after the solve, before any other C call clears the error message.
+int finishSolve(poise_context* ctx, const poise_clip* clip, poise_status status, poise_result* result,
+                const OutputFiles& files, const RagdollSettings& ragdoll, bool quiet);
+
 }  // namespace poise_cli

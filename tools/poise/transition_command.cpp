@@ -98,13 +98,7 @@ int runTransition(const Invocation& inv) {
   }
   ResultHandle result;
   const poise_status s = poise_clip_transition(a.get(), b.get(), &def, receive(result));
-  const CallError transition_error(ctx.get(), s);
-  if (!solve.quiet) std::fprintf(stderr, "\n");
-  if (!result) return transition_error.print();
-  printResult(result.get());
-  int rc = writeOutputs(ctx.get(), a.get(), result.get(), out, ragdoll);
-  if (s != POISE_OK) rc = transition_error.print();
-  return rc;
+  return finishSolve(ctx.get(), a.get(), s, result.get(), out, ragdoll, solve.quiet);
 }
 
 }  // namespace
