@@ -25,6 +25,7 @@ add_executable(poise_tests
   importers/retarget_test.cpp
   importers/formats_test.cpp
   importers/export_test.cpp
+  importers/export_skeleton_test.cpp
   importers/bad_input_test.cpp
   importers/hostile_input_test.cpp
   importers/interpolation_test.cpp
@@ -181,6 +182,15 @@ add_test(NAME samples.retarget_to_gltf
   COMMAND sample_retarget_to_gltf ${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh
           ${CMAKE_CURRENT_BINARY_DIR}/test_out/sample_jump.glb 0)
 set_tests_properties(samples.retarget_to_gltf PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*sample_jump.glb")
+
+# Exports through `poise` imported in Blender (headless, Debian's blender from tools/setup.sh):
+# one armature with a bone per joint, one action, the clip's duration, bone heads within 1 mm
+# at three times. A missing Blender fails the test with its reason.
+add_test(NAME blender.gltf_import
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/blender/check_gltf_import.py $<TARGET_FILE:poise_cli>
+          ${CMAKE_CURRENT_SOURCE_DIR}/blender/blender_import.py ${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh
+          ${CMAKE_CURRENT_BINARY_DIR}/blender_out ${POISE_SHARED_DATA})
+set_tests_properties(blender.gltf_import PROPERTIES TIMEOUT 900)
 
 # `poise batch` over a temporary folder: two tiny clips, one corrupt file, a resumed rerun.
 add_test(NAME cli.batch

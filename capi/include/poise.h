@@ -431,13 +431,31 @@ typedef struct poise_export_def {
   int32_t rig_skeleton;      /* 1: write the rig itself (a node and a box per link) instead
                                 of the source skeleton, for debugging a mapping; default 0 */
   int32_t reserved;          /* 0 */
+  /* Since 0.3 (struct_size >= 40; a 0.2 caller's 32 bytes get the defaults below): */
+  int32_t keep_units;        /* 0 (default): joint translations in metres, Y up, with no
+                                scaled parent (meshes and inverse bind matrices scaled to
+                                match); 1: joints in the source's units under a root node
+                                "poise_units" carrying the unit scale and up rotation (0.2) */
+  int32_t root_motion;       /* POISE_ROOT_MOTION_*: where the travel goes; default HIPS */
 } poise_export_def;
+
+/* Root motion of an export (poise_export_def.root_motion; docs/export.md). */
+#define POISE_ROOT_MOTION_HIPS      0  /* as the source: the hips carry the travel */
+#define POISE_ROOT_MOTION_ROOT_BONE 1  /* a new bone "root" on the floor under the hips, parent
+                                          of the source's roots, carries the hips' floor
+                                          projection and heading (yaw, averaged over 0.5 s):
+                                          what Unreal's root motion extraction takes */
+#define POISE_ROOT_MOTION_IN_PLACE  2  /* the hips' straight-line horizontal travel from the
+                                          first frame to the last taken off, in proportion to
+                                          time: sway, bob and turns stay, the cycle loops */
 
 POISE_API void poise_export_def_default(poise_export_def* def);
 
 /* Writes the motion onto the clip's SOURCE skeleton as a .glb at path: mapped bones follow
  * the rig links, the root follows the pelvis, other bones keep their source animation; in
- * metres, Y up. Written to a temporary file and renamed when complete; never over an input
+ * metres, Y up. The file always has a skin over the skeleton (the meshes' own, or without a
+ * skinned mesh one with no mesh, its inverse bind matrices from the rest pose), so importers
+ * such as Blender's build one armature. Written to a temporary file and renamed when complete; never over an input
  * of the clip or of def->result ("Files written" above: POISE_ERROR_IO). The path must end in
  * .glb (any case): the file is glTF binary, and a name such as .fbx, .bvh or .gltf would have
  * the next tool read it as another format (POISE_ERROR_INVALID_ARGUMENT, nothing written).

@@ -1,4 +1,6 @@
 // glTF export of a clip's reference or of a cleanup result, onto the clip's source skeleton.
+#include <cstddef>
+
 #include "capi_objects.hpp"
 #include "poise/importers/gltf_export.hpp"
 
@@ -16,6 +18,12 @@ POISE_API void poise_export_def_default(poise_export_def* def) {
   def->animation_name = nullptr;
   def->rig_skeleton = 0;
   def->reserved = 0;
+  def->keep_units = 0;
+  def->root_motion = POISE_ROOT_MOTION_HIPS;
+}
+
+namespace {
+constexpr size_t kExportDefV2 = offsetof(poise_export_def, keep_units);  // 0.2's layout
 }
 
 POISE_API poise_status poise_clip_export_gltf(const poise_clip* handle, const char* path, const poise_export_def* def) {
@@ -28,8 +36,13 @@ POISE_API poise_status poise_clip_export_gltf(const poise_clip* handle, const ch
       return fail(ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_clip_export_gltf: path is NULL or empty");
     poise_export_def d;
     poise_export_def_default(&d);
-    if (def && !readDef(def, d, sizeof(poise_export_def)))
-      return structSizeError(ctx.get(), "poise_clip_export_gltf: def", def->struct_size, sizeof(poise_export_def), sizeof d);
+    if (def && !readDef(def, d, kExportDefV2))
+      return structSizeError(ctx.get(), "poise_clip_export_gltf: def", def->struct_size, kExportDefV2, sizeof d);
+    if (d.keep_units != 0 && d.keep_units != 1)
+      return fail(ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_clip_export_gltf: def->keep_units must be 0 or 1");
+    if (d.root_motion < POISE_ROOT_MOTION_HIPS || d.root_motion > POISE_ROOT_MOTION_IN_PLACE)
+      return fail(ctx.get(), POISE_ERROR_INVALID_ARGUMENT,
+                  "poise_clip_export_gltf: def->root_motion must be POISE_ROOT_MOTION_HIPS, _ROOT_BONE or _IN_PLACE (0-2)");
     const LinkTrajectory* motion = &clip->retarget.reference;
     int first = 0;
     double ground_shift = 0.0;
@@ -49,6 +62,10 @@ POISE_API poise_status poise_clip_export_gltf(const poise_clip* handle, const ch
     GltfExportOptions o;
     o.include_meshes = d.include_meshes != 0;
     o.ground_shift = ground_shift;
+    o.skeleton.keep_units = d.keep_units != 0;
+    o.skeleton.root_motion = d.root_motion == POISE_ROOT_MOTION_ROOT_BONE ? RootMotion::RootBone
+                             : d.root_motion == POISE_ROOT_MOTION_IN_PLACE ? RootMotion::InPlace
+                                                                           : RootMotion::Hips;
     o.animation_name = d.animation_name && *d.animation_name ? d.animation_name
                        : clip->source.animation_name.empty() ? "poise" : clip->source.animation_name;
     if (d.rig_skeleton) exportRigGltf(path, inputs, clip->retarget.rig, *motion);

@@ -1,6 +1,6 @@
-// A small glTF 2.0 binary writer: nodes for the source tree under a units root, one
-// animation sampled at the clip's rate (LINEAR), meshes with skins, materials and embedded
-// images. Everything lives in one binary buffer; every bufferView is 4-byte aligned.
+// A small glTF 2.0 binary writer: nodes for the skeleton the export stage gives
+// (export_skeleton.hpp: units, root motion), a skin over its joints, one animation sampled at
+// the clip's rate (LINEAR), meshes with skins, materials and embedded images. Everything lives in one binary buffer; every bufferView is 4-byte aligned.
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -146,9 +146,11 @@ struct MeshOut {
 };
 
 // Primitive attributes of one source mesh. Skin joints are remapped into the node's skin.
-void writePrimitive(JsonWriter& w, Glb& glb, const SourceMesh& m, const std::vector<int>& joint_slot, int material) {
+// Positions are multiplied by `scale` (the units baked into the joints).
+void writePrimitive(JsonWriter& w, Glb& glb, const SourceMesh& m, const std::vector<int>& joint_slot, int material,
+                    float scale) {
   std::vector<float> pos, nrm, uv;
-  for (const auto& p : m.positions) pos.insert(pos.end(), {p.x(), p.y(), p.z()});
+  for (const auto& p : m.positions) pos.insert(pos.end(), {scale * p.x(), scale * p.y(), scale * p.z()});
   for (const auto& n : m.normals) nrm.insert(nrm.end(), {n.x(), n.y(), n.z()});
   // assimp turns texture coordinates to OpenGL's bottom-left origin; glTF's is top-left.
   for (const auto& t : m.uvs) uv.insert(uv.end(), {t.x(), 1.0f - t.y()});
@@ -204,12 +206,14 @@ std::string gltfBinary(const SourceScene* scene, const SourceClip& clip, const s
     throw Error(ErrorCode::InvalidArgument, "gltf export: no frames, or poses that do not match the skeleton");
   const bool meshes = options.include_meshes && scene && scene->skeleton.bones.size() == nb &&
                       scene->bone_meshes.size() == nb;
+  const ExportSkeleton es = exportSkeleton(clip, locals, frames, dt, options.skeleton);
+  const size_t nw = es.skeleton.bones.size();
+  const float mesh_scale = static_cast<float>(es.mesh_scale);
   Glb glb;
   JsonWriter w;
   w.beginObject();
   w.key("asset").beginObject().field("version", "2.0").field("generator", "Poise").endObject();
   w.field("scene", 0);
-  w.key("scenes").beginArray().beginObject().key("nodes").beginArray().value(0).endArray().endObject().endArray();
 
   // Meshes and skins per bone, decided before the nodes are written.
   std::vector<MeshOut> mesh_of(nb);
@@ -232,7 +236,9 @@ std::string gltfBinary(const SourceScene* scene, const SourceClip& clip, const s
             if (!slot_of_bone.count(m.joints[j])) {
               slot_of_bone[m.joints[j]] = static_cast<int>(joints.size());
               joints.push_back(m.joints[j]);
-              ibm.push_back(m.inverse_bind[j]);
+              Eigen::Matrix4d inv = m.inverse_bind[j];
+              inv.block<3, 1>(0, 3) *= es.mesh_scale;  // s * IBM * s^-1: the units now in the joints
+              ibm.push_back(inv);
             }
         }
         JsonWriter pw;
@@ -241,7 +247,8 @@ std::string gltfBinary(const SourceScene* scene, const SourceClip& clip, const s
           const SourceMesh& m = scene->meshes[mi];
           std::vector<int> slot(m.joints.size());
           for (size_t j = 0; j < m.joints.size(); ++j) slot[j] = slot_of_bone[m.joints[j]];
-          writePrimitive(pw, glb, m, slot, m.material >= 0 && m.material < static_cast<int>(scene->materials.size()) ? m.material : -1);
+          writePrimitive(pw, glb, m, slot, m.material >= 0 && m.material < static_cast<int>(scene->materials.size()) ? m.material : -1,
+                         mesh_scale);
         }
         pw.endArray();
         prims.push_back(pw.str());
@@ -255,7 +262,8 @@ std::string gltfBinary(const SourceScene* scene, const SourceClip& clip, const s
         pw.beginArray();
         for (int mi : rigid) {
           const SourceMesh& m = scene->meshes[mi];
-          writePrimitive(pw, glb, m, {}, m.material >= 0 && m.material < static_cast<int>(scene->materials.size()) ? m.material : -1);
+          writePrimitive(pw, glb, m, {}, m.material >= 0 && m.material < static_cast<int>(scene->materials.size()) ? m.material : -1,
+                         mesh_scale);
         }
         pw.endArray();
         prims.push_back(pw.str());
@@ -265,39 +273,47 @@ std::string gltfBinary(const SourceScene* scene, const SourceClip& clip, const s
     for (size_t i = 0; i < prims.size(); ++i) mesh_array += (i ? "," : "") + std::string("{\"primitives\":") + prims[i] + "}";
   }
 
-  // Nodes: 0 = units root, 1 + b = bone b, then one extra child per node with both kinds.
-  std::vector<std::vector<int>> children(nb);
+  // Nodes: an optional top node (the units with keep_units, or a plain parent when the
+  // skeleton has several roots, since a skin's joints need a common root), then the written
+  // bones, then one extra child per bone with both kinds of mesh.
+  std::vector<std::vector<int>> children(nw);
   std::vector<int> roots;
-  for (size_t b = 0; b < nb; ++b) {
-    const int p = clip.skeleton.bones[b].parent;
+  for (size_t b = 0; b < nw; ++b) {
+    const int p = es.skeleton.bones[b].parent;
     (p < 0 ? roots : children[p]).push_back(static_cast<int>(b));
   }
-  int extra = 1 + static_cast<int>(nb);
+  const bool top = !es.top_is_identity || roots.size() > 1;
+  const int first_bone = top ? 1 : 0;
+  auto nodeOf = [&](size_t written) { return first_bone + static_cast<int>(written); };
+  int extra = first_bone + static_cast<int>(nw);
   std::vector<int> rigid_node(nb, -1);
   for (size_t b = 0; b < nb; ++b)
     if (mesh_of[b].rigid_mesh >= 0) rigid_node[b] = extra++;
+  w.key("scenes").beginArray().beginObject().key("nodes").beginArray();
+  if (top) w.value(0);
+  else
+    for (int r : roots) w.value(nodeOf(r));
+  w.endArray().endObject().endArray();
   w.key("nodes").beginArray();
-  {
-    BoneTransform units;
-    units.rotation = Eigen::Quaterniond(clip.to_rig_space.rotation()).normalized();
-    units.scale = Eigen::Vector3d::Constant(clip.unit_scale);
-    w.beginObject().field("name", "poise_units");
-    trs(w, units);
+  if (top) {
+    w.beginObject().field("name", es.top_is_identity ? "poise_root" : "poise_units");
+    trs(w, es.top);
     w.key("children").beginArray();
-    for (int r : roots) w.value(1 + r);
+    for (int r : roots) w.value(nodeOf(r));
     w.endArray().endObject();
   }
-  for (size_t b = 0; b < nb; ++b) {
-    w.beginObject().field("name", clip.skeleton.bones[b].name);
-    trs(w, clip.skeleton.bones[b].rest);
-    if (!children[b].empty() || rigid_node[b] >= 0) {
+  for (size_t wb = 0; wb < nw; ++wb) {
+    const int b = es.source_of_written[wb];
+    w.beginObject().field("name", es.skeleton.bones[wb].name);
+    trs(w, es.skeleton.bones[wb].rest);
+    if (!children[wb].empty() || (b >= 0 && rigid_node[b] >= 0)) {
       w.key("children").beginArray();
-      for (int c : children[b]) w.value(1 + c);
-      if (rigid_node[b] >= 0) w.value(rigid_node[b]);
+      for (int c : children[wb]) w.value(nodeOf(c));
+      if (b >= 0 && rigid_node[b] >= 0) w.value(rigid_node[b]);
       w.endArray();
     }
-    if (mesh_of[b].mesh >= 0) w.field("mesh", mesh_of[b].mesh);
-    if (mesh_of[b].skin >= 0) w.field("skin", mesh_of[b].skin);
+    if (b >= 0 && mesh_of[b].mesh >= 0) w.field("mesh", mesh_of[b].mesh);
+    if (b >= 0 && mesh_of[b].skin >= 0) w.field("skin", mesh_of[b].skin);
     w.endObject();
   }
   for (size_t b = 0; b < nb; ++b)
@@ -305,20 +321,34 @@ std::string gltfBinary(const SourceScene* scene, const SourceClip& clip, const s
       w.beginObject().field("name", clip.skeleton.bones[b].name + "_rigid").field("mesh", mesh_of[b].rigid_mesh).endObject();
   w.endArray();
 
-  if (!skin_joints.empty()) {
-    w.key("skins").beginArray();
-    for (size_t s = 0; s < skin_joints.size(); ++s) {
-      std::vector<float> m;
-      for (const Eigen::Matrix4d& ibm : skin_ibm[s])
-        for (int c = 0; c < 4; ++c)
-          for (int r = 0; r < 4; ++r) m.push_back(static_cast<float>(ibm(r, c)));  // column-major
-      w.beginObject().field("inverseBindMatrices", glb.addFloats(m, 16, "MAT4", false));
-      w.key("joints").beginArray();
-      for (int j : skin_joints[s]) w.value(1 + j);
-      w.endArray().endObject();
+  // Without a skinned mesh, one skin over every bone with no mesh using it: importers build
+  // their armature from skins, and turn a bare node tree into loose empties.
+  if (skin_joints.empty()) {
+    const std::vector<Eigen::Affine3d> rest = es.restWorld();
+    std::vector<int> joints;
+    std::vector<Eigen::Matrix4d> ibm;
+    for (size_t wb = 0; wb < nw; ++wb) {
+      joints.push_back(static_cast<int>(wb));
+      ibm.push_back(rest[wb].inverse().matrix());
     }
-    w.endArray();
+    skin_joints.push_back(joints);
+    skin_ibm.push_back(ibm);
+  } else {
+    for (auto& joints : skin_joints)
+      for (int& j : joints) j = es.written_of_source[j];
   }
+  w.key("skins").beginArray();
+  for (size_t sk = 0; sk < skin_joints.size(); ++sk) {
+    std::vector<float> m;
+    for (const Eigen::Matrix4d& ibm : skin_ibm[sk])
+      for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) m.push_back(static_cast<float>(ibm(r, c)));  // column-major
+    w.beginObject().field("inverseBindMatrices", glb.addFloats(m, 16, "MAT4", false));
+    w.key("joints").beginArray();
+    for (int j : skin_joints[sk]) w.value(nodeOf(j));
+    w.endArray().endObject();
+  }
+  w.endArray();
 
   // The animation: every bone whose transform moves or differs from its rest.
   {
@@ -334,14 +364,14 @@ std::string gltfBinary(const SourceScene* scene, const SourceClip& clip, const s
       channels.beginObject().field("sampler", sampler++).key("target").beginObject().field("node", node)
           .field("path", path).endObject().endObject();
     };
-    for (size_t b = 0; b < nb; ++b) {
+    for (size_t b = 0; b < nw; ++b) {
       bool moves = false, scale_moves = false;
-      for (int f = 0; f < frames && !moves; ++f) moves = differs(locals[f * nb + b], clip.skeleton.bones[b].rest, scale_moves);
+      for (int f = 0; f < frames && !moves; ++f) moves = differs(es.locals[f * nw + b], es.skeleton.bones[b].rest, scale_moves);
       if (!moves) continue;
       std::vector<float> tr, rot, sc;
-      Eigen::Quaterniond prev = locals[b].rotation;
+      Eigen::Quaterniond prev = es.locals[b].rotation;
       for (int f = 0; f < frames; ++f) {
-        const BoneTransform& l = locals[f * nb + b];
+        const BoneTransform& l = es.locals[f * nw + b];
         Eigen::Quaterniond q = l.rotation.normalized();
         if (q.dot(prev) < 0.0) q.coeffs() = -q.coeffs();  // shortest way for LINEAR
         prev = q;
@@ -351,9 +381,9 @@ std::string gltfBinary(const SourceScene* scene, const SourceClip& clip, const s
         rot.insert(rot.end(), {qf[0], qf[1], qf[2], qf[3]});
         sc.insert(sc.end(), {float(l.scale.x()), float(l.scale.y()), float(l.scale.z())});
       }
-      channel(1 + static_cast<int>(b), "translation", glb.addFloats(tr, 3, "VEC3", false));
-      channel(1 + static_cast<int>(b), "rotation", glb.addFloats(rot, 4, "VEC4", false));
-      if (scale_moves) channel(1 + static_cast<int>(b), "scale", glb.addFloats(sc, 3, "VEC3", false));
+      channel(nodeOf(b), "translation", glb.addFloats(tr, 3, "VEC3", false));
+      channel(nodeOf(b), "rotation", glb.addFloats(rot, 4, "VEC4", false));
+      if (scale_moves) channel(nodeOf(b), "scale", glb.addFloats(sc, 3, "VEC3", false));
     }
     samplers.endArray();
     channels.endArray();
@@ -431,7 +461,10 @@ void exportGltf(const std::string& path, const SourceScene* scene, const SourceC
   guarded.refuse(path, "the glTF export");
   requireGlbPath(path);
   const std::vector<BoneTransform> locals = sourcePoseFromRig(clip, rt, motion, first_clip_frame, options.ground_shift);
-  writeOutputFile(path, gltfBinary(scene, clip, locals, motion.frames(), motion.dt(), options), guarded,
+  GltfExportOptions o = options;
+  if (o.skeleton.hips_bone < 0) o.skeleton.hips_bone = resolveBoneMap(clip.skeleton, rt.map).joint[kPelvis];
+  o.skeleton.floor_height = -rt.ground_offset;  // the source's floor, in its own coordinates
+  writeOutputFile(path, gltfBinary(scene, clip, locals, motion.frames(), motion.dt(), o), guarded,
                   "the glTF export");
 }
 

@@ -3,7 +3,7 @@
 # with their frame ranges and durations, and the world position (metres, Blender's Z up) of
 # every bone head at the given times (seconds from the start of the armature's action).
 #
-#   blender --background --python tests/blender/blender_import.py -- FILE [TIME ...]
+#   blender --background --python-exit-code 1 --python tests/blender/blender_import.py -- FILE [TIME ...]
 #
 # Exits 1 (with a message) when the file cannot be imported.
 import json

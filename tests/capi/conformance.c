@@ -100,7 +100,9 @@ static void test_abi_layout(void) {
   CHECK(sizeof(poise_animation_info) == 152);
   CHECK(offsetof(poise_animation_info, name) == 24);
   CHECK(sizeof(poise_bone_info) == 144);
-  CHECK(sizeof(poise_export_def) == 32);
+  CHECK(sizeof(poise_export_def) == 40);
+  CHECK(offsetof(poise_export_def, keep_units) == 32);
+  CHECK(offsetof(poise_export_def, root_motion) == 36);
   CHECK(offsetof(poise_export_def, rig_skeleton) == 24);
   CHECK(offsetof(poise_export_def, result) == 8);
   CHECK(sizeof(poise_rig_info) == 64);
@@ -775,6 +777,24 @@ static void test_bone_maps_and_export(poise_context* ctx) {
   poise_export_def_default(&ex);
   ex.result = (const poise_result*)(size_t)0x5550u;
   CHECK_STATUS(poise_clip_export_gltf(clip, out, &ex), POISE_ERROR_INVALID_HANDLE);
+  /* Since 0.3: units and root motion; bad values refused; a 0.2 caller's 32 bytes still work. */
+  poise_export_def_default(&ex);
+  CHECK(ex.keep_units == 0 && ex.root_motion == POISE_ROOT_MOTION_HIPS);
+  ex.root_motion = 3;
+  CHECK_STATUS(poise_clip_export_gltf(clip, out, &ex), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_MESSAGE(ctx, "root_motion");
+  ex.root_motion = POISE_ROOT_MOTION_ROOT_BONE;
+  ex.keep_units = 2;
+  CHECK_STATUS(poise_clip_export_gltf(clip, out, &ex), POISE_ERROR_INVALID_ARGUMENT);
+  ex.keep_units = 1;
+  CHECK_STATUS(poise_clip_export_gltf(clip, POISE_TEST_OUT "/conformance_root_bone.glb", &ex), POISE_OK);
+  ex.root_motion = POISE_ROOT_MOTION_IN_PLACE;
+  ex.keep_units = 0;
+  CHECK_STATUS(poise_clip_export_gltf(clip, POISE_TEST_OUT "/conformance_in_place.glb", &ex), POISE_OK);
+  poise_export_def_default(&ex);
+  ex.struct_size = 32;
+  ex.root_motion = 99; /* beyond a 0.2 struct: not read */
+  CHECK_STATUS(poise_clip_export_gltf(clip, out, &ex), POISE_OK);
   poise_export_def_default(&ex);
   ex.rig_skeleton = 1;
   CHECK_STATUS(poise_clip_export_gltf(clip, POISE_TEST_OUT "/conformance_rig.glb", &ex), POISE_OK);

@@ -3,6 +3,7 @@
 // up), and re-imported through Poise to the same motion (0.1 mm, 0.01 degrees).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 
@@ -68,7 +69,12 @@ TEST_P(Export, WritesValidGlbThatReimportsToTheSameMotion) {
 
   // Re-import: same skeleton names, same bone map, same motion.
   const SourceScene back = readScene(out);
-  EXPECT_EQ(back.skeleton.bones.size(), scene.skeleton.bones.size() + 1) << "plus the units root";
+  // The units are in the joints: no "poise_units" node; a plain "poise_root" only over a
+  // skeleton with several roots (a skin's joints need a common root).
+  EXPECT_LT(back.skeleton.find("poise_units"), 0);
+  const size_t roots = std::count_if(scene.skeleton.bones.begin(), scene.skeleton.bones.end(),
+                                     [](const SourceBone& b) { return b.parent < 0; });
+  EXPECT_EQ(back.skeleton.bones.size(), scene.skeleton.bones.size() + (roots > 1 ? 1 : 0));
   ASSERT_EQ(back.animations.size(), 1u);
   if (c.meshes) {
     EXPECT_EQ(back.meshes.size(), scene.meshes.size());
@@ -131,6 +137,32 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 }  // namespace
+
+// Every root-motion mode, with the units baked or kept, passes the validator and re-imports
+// with the source's bones (plus "root" for root-bone, plus "poise_units" when kept).
+TEST(Export, EveryRootMotionAndUnitsModeIsValid) {
+  const SourceScene scene = readScene(defaultClip());
+  SourceClip clip = sampleClip(scene);
+  const RetargetResult r = retarget(clip, detectBoneMap(scene.skeleton, scene.is_joint));
+  for (RootMotion mode : {RootMotion::Hips, RootMotion::RootBone, RootMotion::InPlace})
+    for (bool keep : {false, true}) {
+      GltfExportOptions o;
+      o.skeleton.root_motion = mode;
+      o.skeleton.keep_units = keep;
+      const std::string out = outDir() + "/modes_" + rootMotionName(mode) + (keep ? "_kept" : "") + ".glb";
+      exportGltf(out, &scene, clip, r, r.reference, 0, o);
+      const SourceScene back = readScene(out);
+      EXPECT_EQ(back.skeleton.bones.size(), scene.skeleton.bones.size() + (mode == RootMotion::RootBone) + keep) << out;
+      EXPECT_EQ(back.skeleton.find("root") >= 0, mode == RootMotion::RootBone) << out;
+      EXPECT_EQ(back.skeleton.find("poise_units") >= 0, keep) << out;
+      std::string line;
+      const int errors = validatorErrors(out, line);
+      std::printf("[modes] %s: validator %s\n", out.c_str(), errors < 0 ? ("skipped: " + line).c_str() : line.c_str());
+      if (errors >= 0) {
+        EXPECT_EQ(errors, 0) << line;
+      }
+    }
+}
 
 TEST(Export, RigSkeletonForDebuggingIsValidAndFollowsTheLinks) {
   SourceClip clip = importClip(defaultClip());
@@ -254,5 +286,6 @@ TEST(Export, GroundShiftOfTheMotionIsTakenOut) {
   SourceClip back = importClip(out);
   const auto a = back.worldAt(30), b = clip.worldAt(30);
   const int hips = clip.skeleton.find("Hips");
-  EXPECT_LT((a[hips + 1].translation() - b[hips].translation()).norm(), 1e-6) << "the root where the source had it";
+  EXPECT_LT((a[back.skeleton.find("Hips")].translation() - b[hips].translation()).norm(), 1e-6)
+      << "the root where the source had it";
 }

@@ -23,6 +23,7 @@
 #include "command_table.hpp"
 #include "context.hpp"
 #include "json_text.hpp"
+#include "outputs.hpp"
 #include "poise.h"
 #include "solve_options.hpp"
 
@@ -74,7 +75,8 @@ const OptionGroup kBatchOptions = {
 
 // The clean option groups batch passes on to every clip (not the outputs: batch names them).
 const std::vector<const OptionGroup*> kCleanGroups = {&kInputOptions,   &kRangeOption,    &kCleanupOptions,
-                                                      &kSolveOptions,   &kValidateOption, &kRagdollOptions};
+                                                      &kSolveOptions,   &kValidateOption, &kRagdollOptions,
+                                                      &kExportOptions};
 
 std::vector<const OptionGroup*> batchOptionGroups() {
   std::vector<const OptionGroup*> groups = {&kBatchOptions};
@@ -106,7 +108,9 @@ bool readBatchArgs(const Invocation& inv, BatchArgs& a) {
   InputSettings input;
   SolveOptions solve;
   RagdollSettings ragdoll;
-  if (!readInputSettings(inv, input) || !readSolveOptions(inv, solve) || !readRagdollSettings(inv, ragdoll))
+  OutputFiles export_settings;  // --root-motion's value, checked once
+  if (!readInputSettings(inv, input) || !readSolveOptions(inv, solve) || !readRagdollSettings(inv, ragdoll) ||
+      !readOutputFiles(inv, export_settings))
     return false;
   for (const GivenOption& given : inv.options) {
     if (!isCleanOption(given.spec)) continue;

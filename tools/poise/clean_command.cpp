@@ -56,7 +56,7 @@ const Command kCleanCommand = {
     "--load-spread W: a sole on one corner is valid but a ragdoll's box foot rolls off it\n"
     "(docs/ragdoll.md). --validate plays the result on the Bullet ragdoll (see poise validate).\n",
     {&kInputOptions, &kRangeOption, &kCleanupOptions, &kSolveOptions, &kValidateOption, &kRagdollOptions,
-     &kReportOption, &kGltfOptions, &kHtmlOption},
+     &kReportOption, &kGltfOptions, &kExportOptions, &kHtmlOption},
     runClean,
     {{"--increment-schedule", "it is for edit and transition --b-heading; clean uses --schedule"}}};
 

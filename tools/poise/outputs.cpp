@@ -17,6 +17,13 @@ const OptionGroup kGltfOptions = {
     {{"--output", "-o", "OUT.glb", "write the motion on the source skeleton as glTF binary"},
      {"--rig-skeleton", nullptr, nullptr, "the glTF holds the rig itself, a box per link (for debugging)"}}};
 
+const OptionGroup kExportOptions = {
+    "export",
+    {{"--root-motion", nullptr, "hips|root-bone|in-place",
+      "where -o puts the travel: on the hips (default), on a new floor-level root bone, or removed"},
+     {"--keep-units", nullptr, nullptr,
+      "joints in the source's units under a scaled root node \"poise_units\" (default: metres in the joints)"}}};
+
 const OptionGroup kHtmlOption = {
     "HTML",
     {{"--html", nullptr, "OUT.html",
@@ -24,6 +31,13 @@ const OptionGroup kHtmlOption = {
 
 bool readOutputFiles(const Invocation& inv, OutputFiles& out) {
   out.rig_skeleton = inv.has("--rig-skeleton");
+  out.keep_units = inv.has("--keep-units");
+  if (const std::string* mode = inv.last("--root-motion")) {
+    if (*mode == "hips") out.root_motion = POISE_ROOT_MOTION_HIPS;
+    else if (*mode == "root-bone") out.root_motion = POISE_ROOT_MOTION_ROOT_BONE;
+    else if (*mode == "in-place") out.root_motion = POISE_ROOT_MOTION_IN_PLACE;
+    else return badValue(inv, "--root-motion takes hips, root-bone or in-place, not '" + *mode + "'");
+  }
   return readString(inv, "--report", out.report) && readString(inv, "--output", out.gltf) &&
          readString(inv, "--html", out.html);
 }
@@ -48,14 +62,15 @@ bool glbOutputAllowed(const std::string& gltf) {
   return false;
 }
 
-int exportGltf(poise_context* ctx, const poise_clip* clip, const std::string& path, const poise_result* result,
-               bool rig_skeleton) {
+int exportGltf(poise_context* ctx, const poise_clip* clip, const OutputFiles& files, const poise_result* result) {
   poise_export_def def;
   poise_export_def_default(&def);
   def.result = result;
-  def.rig_skeleton = rig_skeleton ? 1 : 0;
-  if (poise_status s = poise_clip_export_gltf(clip, path.c_str(), &def)) return failWith(ctx, s);
-  std::printf("glTF: %s\n", path.c_str());
+  def.rig_skeleton = files.rig_skeleton ? 1 : 0;
+  def.keep_units = files.keep_units ? 1 : 0;
+  def.root_motion = files.root_motion;
+  if (poise_status s = poise_clip_export_gltf(clip, files.gltf.c_str(), &def)) return failWith(ctx, s);
+  std::printf("glTF: %s\n", files.gltf.c_str());
   return 0;
 }
 
@@ -74,7 +89,7 @@ int writeOutputs(poise_context* ctx, const poise_clip* clip, poise_result* resul
                  const RagdollSettings& ragdoll) {
   int rc = 0;
   if (ragdoll.validate && validateResult(ctx, result, ragdoll)) rc = 1;
-  if (!files.gltf.empty() && exportGltf(ctx, clip, files.gltf, result, files.rig_skeleton)) rc = 1;
+  if (!files.gltf.empty() && exportGltf(ctx, clip, files, result)) rc = 1;
   if (!files.html.empty()) {
     if (poise_status h = poise_result_write_html(result, files.html.c_str(), nullptr)) rc = failWith(ctx, h);
     else std::printf("html: %s\n", files.html.c_str());

@@ -12,11 +12,14 @@ namespace poise_cli {
 
 extern const OptionGroup kReportOption;  // --report
 extern const OptionGroup kGltfOptions;   // -o/--output, --rig-skeleton
+extern const OptionGroup kExportOptions; // --root-motion, --keep-units (how -o writes the skeleton)
 extern const OptionGroup kHtmlOption;    // --html
 
 struct OutputFiles {
   std::string report, gltf, html;  // empty: not written
   bool rig_skeleton = false;       // the glTF holds the rig, a box per link
+  int32_t root_motion = POISE_ROOT_MOTION_HIPS;
+  bool keep_units = false;         // joints in the source's units under a scaled root node
 };
 
 bool readOutputFiles(const Invocation& inv, OutputFiles& out);
@@ -31,8 +34,7 @@ bool outputsAllowed(const poise_context* ctx, const std::vector<const poise_clip
                     const std::vector<std::string>& outputs);
 
 // The clip as glTF binary, with the result's motion (or, without one, its retargeted reference).
-int exportGltf(poise_context* ctx, const poise_clip* clip, const std::string& path, const poise_result* result,
-               bool rig_skeleton);
+int exportGltf(poise_context* ctx, const poise_clip* clip, const OutputFiles& files, const poise_result* result);
 
 // Plays the result on the ragdoll when asked (its report then has "bullet"), writes the glTF,
 // the HTML page and the report; 1 if any of them failed or the ragdoll fell. The report comes

@@ -27,7 +27,7 @@ int runRetarget(const Invocation& inv) {
   if (!glbOutputAllowed(out.gltf)) return 2;
   printClipSummary(clip.get());
   int rc = 0;
-  if (!out.gltf.empty()) rc = exportGltf(ctx.get(), clip.get(), out.gltf, nullptr, out.rig_skeleton);
+  if (!out.gltf.empty()) rc = exportGltf(ctx.get(), clip.get(), out, nullptr);
   if (!out.report.empty()) {
     if (poise_status s = poise_clip_write_report(clip.get(), out.report.c_str())) rc = failWith(ctx.get(), s);
     else std::printf("report: %s\n", out.report.c_str());
@@ -44,7 +44,7 @@ const Command kRetargetCommand = {
     "Import and retarget IN only: -o writes the retargeted reference on the source skeleton as glTF\n"
     "binary (a preview of the mapping); the report holds the rig and the reference (written by\n"
     "default, <name>.report.json, when there is no -o).\n",
-    {&kInputOptions, &kReportOption, &kGltfOptions},
+    {&kInputOptions, &kReportOption, &kGltfOptions, &kExportOptions},
     runRetarget};
 
 }  // namespace poise_cli

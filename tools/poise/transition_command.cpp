@@ -112,7 +112,7 @@ const Command kTransitionCommand = {
     "the input they follow. Writes OUT.glb (default <A>.transition.glb) and its report (default\n"
     "<OUT>.report.json).\n",
     {&kInputOptions, &kRangeOption, &kTransitionOptions, &kSolveOptions, &kEditWeightOptions, &kValidateOption,
-     &kRagdollOptions, &kReportOption, &kGltfOptions, &kHtmlOption},
+     &kRagdollOptions, &kReportOption, &kGltfOptions, &kExportOptions, &kHtmlOption},
     runTransition};
 
 }  // namespace poise_cli

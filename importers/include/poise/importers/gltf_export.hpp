@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "poise/importers/export_skeleton.hpp"
 #include "poise/importers/retarget.hpp"
 #include "poise/importers/source_scene.hpp"
 #include "poise/motion.hpp"
@@ -30,10 +31,17 @@ struct GltfExportOptions {
   std::string animation_name = "poise";
   bool include_meshes = true;  // when the scene has them
   double ground_shift = 0.0;   // as for sourcePoseFromRig
+  // Units and root motion (export_skeleton.hpp). exportGltf fills in the hips bone and the
+  // floor from the retarget.
+  ExportSkeletonOptions skeleton;
 };
 
-// The .glb bytes. `scene` may be null (no meshes then). The file is in metres, Y up: a root
-// node "poise_units" carries the clip's unit scale and up rotation over the source's tree.
+// The .glb bytes. `scene` may be null (no meshes then). The file is in metres, Y up: by
+// default the joints carry metres themselves; with options.skeleton.keep_units a root node
+// "poise_units" carries the clip's unit scale and up rotation over the source's tree. Every
+// file has a skin over the skeleton's joints: the source meshes' own skins, or, when no
+// skinned mesh is written, one mesh-less skin over every bone with inverse bind matrices
+// from the rest pose, so that importers (Blender, three.js, engines) build an armature.
 std::string gltfBinary(const SourceScene* scene, const SourceClip& clip, const std::vector<BoneTransform>& locals,
                        int frames, double dt, const GltfExportOptions& options = {});
 
