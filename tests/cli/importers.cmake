@@ -63,6 +63,27 @@ if(NOT preset STREQUAL "cmu_motionbuilder" OR NOT frames EQUAL 108)
   message(FATAL_ERROR "re-import of jump.glb: preset=${preset} frames=${frames}")
 endif()
 
+# --root-motion and --keep-units: the bones read back (plus "root", plus "poise_units");
+# an unknown mode is bad usage, refused before anything is written.
+string(JSON source_bones LENGTH "${out}" bones)
+run(0 retarget ${CLIP} -o ${OUT}/root_bone.glb --root-motion root-bone --keep-units)
+run(0 info ${OUT}/root_bone.glb --json)
+string(JSON bones LENGTH "${out}" bones)
+string(JSON first GET "${out}" bones 0 name)
+string(JSON second GET "${out}" bones 1 name)
+math(EXPR expected "${source_bones} + 2")
+if(NOT bones EQUAL expected OR NOT first STREQUAL "poise_units" OR NOT second STREQUAL "root")
+  message(FATAL_ERROR "root-bone --keep-units: ${bones} bones (expected ${expected}), first ${first}, ${second}")
+endif()
+run(0 retarget ${CLIP} -o ${OUT}/in_place.glb --root-motion in-place)
+file(REMOVE ${OUT}/sideways.glb)
+run(2 retarget ${CLIP} -o ${OUT}/sideways.glb --root-motion sideways)
+expect_in("${err}" "--root-motion takes hips, root-bone or in-place")
+run(2 clean ${CLIP} -o ${OUT}/sideways.glb --root-motion root --max-iterations 1)
+if(EXISTS ${OUT}/sideways.glb)
+  message(FATAL_ERROR "a refused --root-motion wrote a file")
+endif()
+
 # --map: an explicit map overrides detection; --anim by index and by name.
 file(WRITE ${OUT}/map.json "{\"name\": \"mine\", \"preset\": \"cmu_motionbuilder\", \"links\": {\"neck\": \"Neck\"}}")
 run(0 retarget ${CLIP} --map ${OUT}/map.json -o ${OUT}/mine.glb)
