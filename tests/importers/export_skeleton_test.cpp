@@ -247,3 +247,34 @@ TEST(ExportSkeleton, SkinnedMeshDeformsTheSameWithUnitsBaked) {
   EXPECT_GT(extent, 0.005) << "the figure is there (1.5 m tall at 1 cm per unit: about 15 mm)";
   EXPECT_LT(worst, 1e-6);
 }
+
+// What the file holds is Poise's own world transforms of every bone (the stage's), in every
+// mode: read back through Poise's importer, each bone within a micrometre at three frames.
+// (blender.gltf_import then checks Blender's bone heads against the file.)
+TEST(ExportSkeleton, TheFileHoldsTheStagesWorldTransformsOfEveryBone) {
+  const Fixture s = defaultSetup();
+  const int frames = s.rt.reference.frames();
+  for (RootMotion mode : {RootMotion::Hips, RootMotion::RootBone, RootMotion::InPlace})
+    for (bool keep : {false, true}) {
+      GltfExportOptions o;
+      o.skeleton = optionsFor(s, mode, keep);
+      const std::string glb = gltfBinary(&s.scene, s.clip, s.locals, frames, s.rt.reference.dt(), o);
+      const SourceClip back = importClipFromMemory(glb.data(), glb.size(), "glb");
+      const ExportSkeleton es = exportSkeleton(s.clip, s.locals, frames, s.rt.reference.dt(), o.skeleton);
+      ASSERT_EQ(back.frames, frames);
+      double worst = 0.0;
+      size_t compared = 0;
+      for (int f : {0, frames / 2, frames - 1}) {
+        const auto a = back.worldAt(f);
+        const auto b = es.worldAt(f);
+        for (size_t k = 0; k < es.skeleton.bones.size(); ++k) {
+          const int at = back.skeleton.find(es.skeleton.bones[k].name);
+          ASSERT_GE(at, 0) << es.skeleton.bones[k].name;
+          worst = std::max(worst, (a[at].translation() - b[k].translation()).norm());
+          ++compared;
+        }
+      }
+      EXPECT_GT(compared, 100u);
+      EXPECT_LT(worst, 1e-6) << rootMotionName(mode) << (keep ? " kept" : " baked");
+    }
+}

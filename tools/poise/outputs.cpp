@@ -20,7 +20,7 @@ const OptionGroup kGltfOptions = {
 const OptionGroup kExportOptions = {
     "export",
     {{"--root-motion", nullptr, "hips|root-bone|in-place",
-      "where -o puts the travel: on the hips (default), on a new floor-level root bone, or removed"},
+      "where the exported motion's travel goes: on the hips (default), a new floor-level root bone, or removed"},
      {"--keep-units", nullptr, nullptr,
       "joints in the source's units under a scaled root node \"poise_units\" (default: metres in the joints)"}}};
 
