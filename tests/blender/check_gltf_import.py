@@ -1,10 +1,12 @@
 #!/usr/bin/env python3
 # ctest blender.gltf_import: exports through the `poise` command, imports each file in
 # Blender (blender_import.py) and checks what an artist gets: one armature with one bone per
-# joint of the source, one action, the clip's duration, and bone heads within 1 mm of the
-# reference at three times. The reference is the exported file's own skeleton, evaluated here
-# from its nodes and animation (the glTF round-trip tests check that Poise reads the same file
-# back to its own motion within 0.1 mm).
+# node of the source's skeleton (BVH end sites included; a skinned source: its skin's joints),
+# one action, the clip's duration, and bone heads within 1 mm of the reference at three
+# times. The reference is the exported file's own skeleton, evaluated here from its nodes and
+# animation; ExportSkeleton.TheFileHoldsTheStagesWorldTransformsOfEveryBone checks that the
+# file holds Poise's own world transform of every bone (read back by Poise, within 1 um), and
+# the glTF round-trip tests that it re-imports to the same rig motion within 0.1 mm.
 #
 #   check_gltf_import.py POISE BLENDER_IMPORT_PY CLIP OUT_DIR [SHARED_DATA_DIR]
 #
