@@ -1,7 +1,9 @@
 # Imports a .glb/.gltf or .fbx in Blender, headless, and prints what an artist would see as
 # one JSON line after "POISE_BLENDER_JSON ": armatures and their bone counts, the actions
-# with their frame ranges and durations, and the world position (metres, Blender's Z up) of
-# every bone head at the given times (seconds from the start of the armature's action).
+# with their frame ranges and durations, and the world position (Blender units, Z up: metres
+# for glTF; an FBX as Blender's FBX importer scales it) of every bone head at the given times
+# (seconds from the start of the armature's action, at the scene's rate: 24 fps after a glTF
+# import, the file's rate after an FBX import).
 #
 #   blender --background --python-exit-code 1 --python tests/blender/blender_import.py -- FILE [TIME ...]
 #
