@@ -36,6 +36,25 @@ Fixture defaultSetup() {
   return s;
 }
 
+// The same motion as if the file were Z up: file space turned so that to_rig_space has an up
+// rotation (as a Z-up FBX has), which the stage must put on the roots or on poise_units.
+Fixture zUpSetup() {
+  Fixture s = defaultSetup();
+  const Eigen::Quaterniond up(Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitX()));  // file -> rig
+  s.clip.to_rig_space = Eigen::Affine3d(Eigen::Scaling(s.clip.unit_scale)) * Eigen::Affine3d(up);
+  const size_t nb = s.clip.skeleton.bones.size();
+  auto turn = [&](BoneTransform& l) {  // the root's transform in Z-up file space
+    l.translation = up.conjugate() * l.translation;
+    l.rotation = up.conjugate() * l.rotation;
+  };
+  for (size_t b = 0; b < nb; ++b) {
+    if (s.clip.skeleton.bones[b].parent >= 0) continue;
+    turn(s.clip.skeleton.bones[b].rest);
+    for (size_t f = 0; f * nb < s.locals.size(); ++f) turn(s.locals[f * nb + b]);
+  }
+  return s;
+}
+
 // World transforms in rig space straight from the file-space locals: the reference.
 std::vector<Eigen::Affine3d> sourceWorld(const SourceClip& clip, const std::vector<BoneTransform>& locals, int f) {
   const size_t nb = clip.skeleton.bones.size();
@@ -66,7 +85,7 @@ JsonValue glbJson(const std::string& glb) {
 }  // namespace
 
 TEST(ExportSkeleton, BakedAndKeptUnitsPutEveryJointWhereTheSourceHasIt) {
-  const Fixture s = defaultSetup();
+  for (const Fixture& s : {defaultSetup(), zUpSetup()}) {
   ASSERT_GE(s.hips, 0);
   EXPECT_LT(s.clip.unit_scale, 0.5) << "the default clip is not in metres, so the units matter";
   const int frames = s.rt.reference.frames();
@@ -89,10 +108,11 @@ TEST(ExportSkeleton, BakedAndKeptUnitsPutEveryJointWhereTheSourceHasIt) {
       EXPECT_NEAR(es.skeleton.bones[c].rest.translation.norm(), s.clip.skeleton.bones[c].rest.translation.norm() * s.clip.unit_scale, 1e-12);
     }
   }
+  }
 }
 
 TEST(ExportSkeleton, RootBoneSitsOnTheFloorUnderTheHipsAndChangesNoJoint) {
-  const Fixture s = defaultSetup();
+  for (const Fixture& s : {defaultSetup(), zUpSetup()}) {
   const int frames = s.rt.reference.frames();
   const double dt = s.rt.reference.dt();
   const ExportSkeleton hips = exportSkeleton(s.clip, s.locals, frames, dt, optionsFor(s, RootMotion::Hips, false));
@@ -114,13 +134,15 @@ TEST(ExportSkeleton, RootBoneSitsOnTheFloorUnderTheHipsAndChangesNoJoint) {
       EXPECT_NEAR(root.y(), -s.rt.ground_offset, 1e-9) << "on the floor at frame " << f;
       EXPECT_NEAR(root.x(), hp.x(), 1e-9);
       EXPECT_NEAR(root.z(), hp.z(), 1e-9);
-      // Only a heading: the root's up axis stays up (its scale is the kept units').
-      const Eigen::Vector3d up = a[0].linear() * Eigen::Vector3d::UnitY();
+      // Only a heading: the root turns the up axis into itself (kept units: the root's frame
+      // is under poise_units, so its world is the heading times poise_units').
+      const Eigen::Vector3d up = (a[0] * es.top.matrix().inverse()).linear() * Eigen::Vector3d::UnitY();
       EXPECT_LT((up.normalized() - Eigen::Vector3d::UnitY()).norm(), 1e-9);
       travel = std::max(travel, (root - start).norm());
     }
     EXPECT_LT(worst, 1e-9) << "every source joint keeps its world position";
     EXPECT_GT(travel, 0.3) << "the jump travels, and the root carries it";
+  }
   }
 }
 
