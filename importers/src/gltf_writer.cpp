@@ -1,6 +1,7 @@
 // A small glTF 2.0 binary writer: nodes for the skeleton the export stage gives
 // (export_skeleton.hpp: units, root motion), a skin over its joints, one animation sampled at
-// the clip's rate (LINEAR), meshes with skins, materials and embedded images. Everything lives in one binary buffer; every bufferView is 4-byte aligned.
+// the clip's rate (LINEAR), meshes with skins, materials and embedded images. Everything
+// lives in one binary buffer; every bufferView is 4-byte aligned.
 #include <algorithm>
 #include <cctype>
 #include <cmath>
