@@ -69,6 +69,10 @@ def trs_matrix(t, r, s):
     return m + [[0.0, 0.0, 0.0, 1.0]]
 
 
+def blob_of(path):
+    return read_glb(path)[1]
+
+
 def reference(path):
     """Key times of the file's animation and, per key index, world positions of its skin joints."""
     doc, blob = read_glb(path)
@@ -148,8 +152,15 @@ def check(name, glb, expected_bones, blender, script):
         fail("%s: %d bones, expected %d (the source's joints)" % (name, arm["bones"], expected_bones))
     if report["action_count"] != len(doc.get("animations", [])):
         fail("%s: %d actions, expected %d" % (name, report["action_count"], len(doc.get("animations", []))))
-    if report["actions"] and abs(report["actions"][0]["duration_s"] - duration) > 1e-3:
-        fail("%s: action lasts %.4f s, the file %.4f s" % (name, report["actions"][0]["duration_s"], duration))
+    # Each animation has its action (Blender names it ANIMATION_OBJECT) lasting as long.
+    for anim in doc.get("animations", []):
+        inputs = {anim["samplers"][c["sampler"]]["input"] for c in anim["channels"]}
+        keys = [t[0] for i in inputs for t in accessor(doc, blob_of(glb), i)]
+        length = max(keys) - min(keys)
+        matches = [a for a in report["actions"] if a["name"].startswith(anim.get("name", ""))]
+        if not any(abs(a["duration_s"] - length) < 1e-3 for a in matches):
+            fail("%s: no action of animation '%s' lasting %.4f s (actions: %s)" % (
+                name, anim.get("name", ""), length, [(a["name"], round(a["duration_s"], 4)) for a in report["actions"]]))
     worst, worst_bone, compared = 0.0, "", 0
     for k, sample in zip(picks, arm["positions"]):
         for bone, g in ref[k].items():
