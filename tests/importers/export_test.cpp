@@ -139,7 +139,8 @@ INSTANTIATE_TEST_SUITE_P(
 }  // namespace
 
 // Every root-motion mode, with the units baked or kept, passes the validator and re-imports
-// with the source's bones (plus "root" for root-bone, plus "poise_units" when kept).
+// with the source's bones (plus "root" for root-bone, plus "poise_units" when kept), to the
+// same rig motion except in place.
 TEST(Export, EveryRootMotionAndUnitsModeIsValid) {
   const SourceScene scene = readScene(defaultClip());
   SourceClip clip = sampleClip(scene);
@@ -155,6 +156,17 @@ TEST(Export, EveryRootMotionAndUnitsModeIsValid) {
       EXPECT_EQ(back.skeleton.bones.size(), scene.skeleton.bones.size() + (mode == RootMotion::RootBone) + keep) << out;
       EXPECT_EQ(back.skeleton.find("root") >= 0, mode == RootMotion::RootBone) << out;
       EXPECT_EQ(back.skeleton.find("poise_units") >= 0, keep) << out;
+      if (mode != RootMotion::InPlace) {
+        // The same motion: the root bone only re-parents, kept units only move the scale.
+        SourceClip back_clip = sampleClip(back);
+        const RetargetResult rb = retarget(back_clip, detectBoneMap(back.skeleton, back.is_joint));
+        ASSERT_EQ(rb.reference.frames(), r.reference.frames());
+        double pos_mm = 0.0;
+        for (int t = 0; t < r.reference.frames(); ++t)
+          for (int l = 0; l < kLinkCount; ++l)
+            pos_mm = std::max(pos_mm, 1000.0 * (rb.reference.pose(t, l).p - r.reference.pose(t, l).p).norm());
+        EXPECT_LT(pos_mm, 0.1) << out;
+      }
       std::string line;
       const int errors = validatorErrors(out, line);
       std::printf("[modes] %s: validator %s\n", out.c_str(), errors < 0 ? ("skipped: " + line).c_str() : line.c_str());
