@@ -10,6 +10,7 @@ add_library(poise_importers STATIC
   src/sample_clip.cpp
   src/bone_map.cpp
   src/bone_map_presets.cpp
+  src/bone_map_names.cpp
   src/bone_map_topology.cpp
   src/bone_map_json.cpp
   src/units.cpp

@@ -23,6 +23,7 @@ add_executable(poise_tests
   sdk/ragdoll_test.cpp
   importers/import_test.cpp
   importers/retarget_test.cpp
+  importers/bone_map_names_test.cpp
   importers/formats_test.cpp
   importers/export_test.cpp
   importers/bad_input_test.cpp

@@ -198,7 +198,9 @@ typedef struct poise_import_def {
   int32_t animation_index;   /* which animation of the file; default 0 */
   const char* animation_name;/* NULL or "" = use animation_index; copied during the call */
   double sample_rate;        /* frames per second of the sampled clip; default 60 */
-  double total_mass;         /* kg of the character; default 70 */
+  double total_mass;         /* kg of the character; 0 (the default since 0.3; 70 before) =
+                                from the stature: 24 kg/m^2 x height^2 (a body-mass index
+                                about the worldwide adult mean), 61 kg at 1.60 m */
   double unit_scale;         /* metres per file unit; 0 (default) = the file's declared unit
                                 (glTF metres, FBX UnitScaleFactor) or, failing that, the
                                 unit that gives a 1.7 m stature */
@@ -258,6 +260,9 @@ typedef struct poise_clip_info {
   int32_t animation_count;   /* animations in the file */
   int32_t mesh_count;        /* meshes the file carries (written back by the glTF export) */
   int32_t reserved;          /* 0 */
+  /* Since 0.3 (struct_size >= 296): */
+  int32_t warning_count;     /* warnings about the clip (poise_clip_get_warning), also logged */
+  int32_t mass_from_stature; /* 1 when total_mass was 0 and the rig's mass follows its height */
 } poise_clip_info;
 
 /* Fills the caller's *info (struct_size set by the caller). Owns: the caller's struct; the
@@ -347,6 +352,18 @@ POISE_API poise_status poise_clip_get_link_bones(const poise_clip* clip, int32_t
 /* The bone map the clip used, as JSON in the bone-map file format (handle-owned, valid until
  * the clip is destroyed): save it, edit it, give it back through bone_map_file. */
 POISE_API poise_status poise_clip_get_bone_map_json(const poise_clip* clip, const char** json);
+
+/* Since 0.3: writes the same bone map JSON to path (atomically, never over the clip's file or
+ * bone map file: POISE_ERROR_IO) as an editable template: loading the clip again with
+ * bone_map_file = path maps it the same way. Threads: the clip's context's. */
+POISE_API poise_status poise_clip_write_bone_map(const poise_clip* clip, const char* path);
+
+/* Since 0.3: the i-th warning about the clip (0 <= index < warning_count), one sentence: a
+ * stature outside 1.0-2.3 m (a unit or bone map problem, or not a human) or a retarget joint
+ * distance RMS above 30 mm. The same sentences go to the context's log (POISE_LOG_WARNING)
+ * when the clip is loaded and into the reports' source.warnings. Owns: the clip owns the
+ * string; valid until the clip is destroyed. Threads: the clip's context's. */
+POISE_API poise_status poise_clip_get_warning(const poise_clip* clip, int32_t index, const char** text);
 
 /* Writes the JSON report of the clip's current state (rig, reference, retarget quality) to
  * path, atomically: on failure the file that was there is left untouched. Never over the

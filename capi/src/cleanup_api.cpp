@@ -51,6 +51,8 @@ RunSource runSourceOf(const Clip& clip) {
   s.unit_scale = clip.source.unit_scale;
   s.ground_offset_m = clip.retarget.ground_offset;
   s.retarget_rms_mm = clip.retarget.quality.rms_mm;
+  s.warnings = clip.retarget.warnings;
+  s.mass_from_stature = clip.retarget.mass_from_stature;
   return s;
 }
 

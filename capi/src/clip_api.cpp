@@ -50,7 +50,7 @@ POISE_API void poise_import_def_default(poise_import_def* def) {
   def->animation_index = 0;
   def->animation_name = nullptr;
   def->sample_rate = 60.0;
-  def->total_mass = 70.0;
+  def->total_mass = 0.0;  // from the stature
   def->unit_scale = 0.0;
   def->bone_map_file = nullptr;
   def->bone_map_json = nullptr;
@@ -106,6 +106,8 @@ POISE_API poise_status poise_clip_get_info(const poise_clip* handle, poise_clip_
     f.animation_index = c.animation_index;
     f.animation_count = c.scene ? static_cast<int32_t>(c.scene->animations.size()) : 1;
     f.mesh_count = c.scene ? static_cast<int32_t>(c.scene->meshes.size()) : 0;
+    f.warning_count = static_cast<int32_t>(c.retarget.warnings.size());
+    f.mass_from_stature = c.retarget.mass_from_stature ? 1 : 0;
     if (!writeInfo(f, info, kClipInfoV1))
       return structSizeError(call.ctx.get(), "poise_clip_get_info: info", info->struct_size, kClipInfoV1, sizeof f);
     return POISE_OK;
@@ -264,6 +266,30 @@ POISE_API poise_status poise_clip_get_bone_map_json(const poise_clip* handle, co
   return guarded(call.ctx.get(), __func__, [&]() -> poise_status {
     if (!json) return fail(call.ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_clip_get_bone_map_json: json is NULL");
     *json = call.clip->bone_map_json.c_str();
+    return POISE_OK;
+  });
+}
+
+POISE_API poise_status poise_clip_write_bone_map(const poise_clip* handle, const char* path) {
+  ClipCall call;
+  if (poise_status s = openClip(handle, "poise_clip_write_bone_map", call)) return s;
+  return guarded(call.ctx.get(), __func__, [&]() -> poise_status {
+    if (!path || !*path) return fail(call.ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_clip_write_bone_map: path is NULL or empty");
+    writeOutputFile(path, call.clip->bone_map_json + "\n", call.clip->inputs, "the bone map");
+    return POISE_OK;
+  });
+}
+
+POISE_API poise_status poise_clip_get_warning(const poise_clip* handle, int32_t index, const char** text) {
+  ClipCall call;
+  if (poise_status s = openClip(handle, "poise_clip_get_warning", call)) return s;
+  return guarded(call.ctx.get(), __func__, [&]() -> poise_status {
+    if (!text) return fail(call.ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_clip_get_warning: text is NULL");
+    *text = nullptr;
+    const auto& w = call.clip->retarget.warnings;
+    if (index < 0 || index >= static_cast<int32_t>(w.size()))
+      return fail(call.ctx.get(), POISE_ERROR_OUT_OF_RANGE, "poise_clip_get_warning: index out of range");
+    *text = w[index].c_str();
     return POISE_OK;
   });
 }

@@ -19,8 +19,9 @@ poise_status makeClip(const std::shared_ptr<Context>& ctx, std::shared_ptr<const
   poise_import_def_default(&d);
   if (def && !readDef(def, d, offsetof(poise_import_def, bone_map_file)))
     return structSizeError(ctx.get(), std::string(fn) + ": def", def->struct_size, offsetof(poise_import_def, bone_map_file), sizeof d);
-  if (!(d.total_mass > 0.0) || !std::isfinite(d.total_mass) || d.total_mass > 1000.0)
-    return fail(ctx.get(), POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": total_mass must be in (0, 1000] kg");
+  if (!(d.total_mass >= 0.0) || !std::isfinite(d.total_mass) || d.total_mass > 1000.0)
+    return fail(ctx.get(), POISE_ERROR_INVALID_ARGUMENT,
+                std::string(fn) + ": total_mass must be 0 (from the stature) or in (0, 1000] kg");
   if (!(d.unit_scale >= 0.0) || !std::isfinite(d.unit_scale))
     return fail(ctx.get(), POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": unit_scale must be >= 0");
   const bool map_file = d.bone_map_file && *d.bone_map_file, map_json = d.bone_map_json && *d.bone_map_json;
@@ -52,6 +53,7 @@ poise_status makeClip(const std::shared_ptr<Context>& ctx, std::shared_ptr<const
   ctx->log(POISE_LOG_INFO, "loaded '" + clip->source.source_path + "': " + std::to_string(clip->source.frames) +
                                " frames at " + std::to_string(clip->source.rate) + " Hz, bone map " + map.name +
                                ", unit " + clip->source.unit_name);
+  for (const std::string& w : clip->retarget.warnings) ctx->log(POISE_LOG_WARNING, std::string(fn) + ": " + w);
   return POISE_OK;
 }
 

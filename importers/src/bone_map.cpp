@@ -57,7 +57,13 @@ BoneMap detectBoneMap(const SourceSkeleton& skeleton, const std::vector<char>& i
       best_resolved = std::move(r);
     }
   }
-  std::string shape_problem;
+  std::string names_problem, shape_problem;
+  try {
+    return namedBoneMap(skeleton, is_joint);
+  } catch (const Error& e) {
+    if (e.code() != ErrorCode::NotHumanoid) throw;
+    names_problem = e.what();
+  }
   try {
     return topologyBoneMap(skeleton, is_joint);
   } catch (const Error& e) {
@@ -72,7 +78,7 @@ BoneMap detectBoneMap(const SourceSkeleton& skeleton, const std::vector<char>& i
   } else {
     msg += " (no bone names match any preset)";
   }
-  msg += "; by shape: " + shape_problem + "; pass an explicit bone map (--map FILE)";
+  msg += "; by names: " + names_problem + "; by shape: " + shape_problem + "; pass an explicit bone map (--map FILE)";
   throw Error(ErrorCode::NotHumanoid, msg);
 }
 

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <set>
 
 #include "poise/error.hpp"
@@ -77,7 +78,31 @@ Eigen::Quaterniond soleInRest(const Eigen::Quaterniond& foot, const Eigen::Vecto
   return (foot.conjugate() * Eigen::Quaterniond(level)).normalized();
 }
 
+std::string fixed(double v, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+std::vector<std::string> retargetWarnings(const RetargetResult& r) {
+  std::vector<std::string> w;
+  const double h = r.rig.height;
+  if (h < kPlausibleStatureMin || h > kPlausibleStatureMax)
+    w.push_back("stature " + fixed(h, 2) + " m is outside the human range " + fixed(kPlausibleStatureMin, 1) + "-" +
+                fixed(kPlausibleStatureMax, 1) + " m (check the unit and the bone map); mass " +
+                fixed(r.rig.total_mass, 1) + " kg" + (r.mass_from_stature ? " from that stature" : " as given"));
+  if (r.quality.rms_mm > kRetargetRmsWarningMm)
+    w.push_back("retarget joint distance RMS " + fixed(r.quality.rms_mm, 1) + " mm is above " +
+                fixed(kRetargetRmsWarningMm, 0) + " mm: the rig follows this skeleton poorly (check the bone map)");
+  return w;
+}
+
 }  // namespace
+
+double massFromStature(double stature_m) {
+  // Bounded to what poise_import_def accepts as a given mass.
+  return std::clamp(kBodyMassIndex * stature_m * stature_m, 1.0, 1000.0);
+}
 
 RetargetResult retarget(SourceClip& clip, const BoneMap& map, const RetargetOptions& options) {
   if (clip.frames < 1) throw Error(ErrorCode::NoAnimation, "the clip has no frames");
@@ -118,7 +143,11 @@ RetargetResult retarget(SourceClip& clip, const BoneMap& map, const RetargetOpti
     const int t = stanceFrame(source_joints, feet[s]);
     landmarks.sole[s] = soleInRest(q[t][feet[s]], landmarks.toe_tip[s] - landmarks.joint[feet[s]]);
   }
-  out.rig = buildRig(landmarks, options.total_mass);
+  out.rig = buildRig(landmarks, options.total_mass > 0.0 ? options.total_mass : 70.0);
+  if (!(options.total_mass > 0.0)) {  // the height does not depend on the mass: size, then weigh
+    out.mass_from_stature = true;
+    out.rig = buildRig(landmarks, massFromStature(out.rig.height));
+  }
   const Rig& rig = out.rig;
   // The pelvis COM relative to the root bone, in the pelvis body frame.
   const Eigen::Vector3d root_to_com = rig.links[kPelvis].rest_com - rig.root_point;
@@ -159,6 +188,8 @@ RetargetResult retarget(SourceClip& clip, const BoneMap& map, const RetargetOpti
     sum_sq += frame_sq;
   }
   out.quality.rms_mm = std::sqrt(sum_sq / (kLinkCount * clip.frames));
+
+  out.warnings = retargetWarnings(out);
 
   std::set<int> used;
   for (int l = 0; l < kLinkCount; ++l) {

@@ -15,6 +15,8 @@ std::string retargetReportJson(const SourceClip& source, const RetargetResult& r
   h.unit_name = source.unit_name;
   h.unit_scale = source.unit_scale;
   h.ground_offset_m = retarget.ground_offset;
+  h.warnings = retarget.warnings;
+  h.mass_from_stature = retarget.mass_from_stature;
   return reportJson(h, retarget.rig, retarget.reference, retarget.quality, ragdoll);
 }
 

@@ -63,6 +63,7 @@ public struct ClipInfo {
   [MarshalAs(UnmanagedType.ByValTStr, SizeConst = 16)] public string unit_name;
   [MarshalAs(UnmanagedType.ByValTStr, SizeConst = 128)] public string animation_name;
   public int animation_index, animation_count, mesh_count, reserved;  // since 0.1 (>= 288)
+  public int warning_count, mass_from_stature;  // since 0.3 (>= 296)
 }
 
 [StructLayout(LayoutKind.Sequential)]

@@ -87,7 +87,8 @@ static void test_abi_layout(void) {
   CHECK(offsetof(poise_import_def, unit_scale) == 32);
   CHECK(offsetof(poise_import_def, bone_map_file) == 40); /* 40 = the first layout's size */
   CHECK(offsetof(poise_import_def, bone_map_json) == 48);
-  CHECK(sizeof(poise_clip_info) == 288);
+  CHECK(sizeof(poise_clip_info) == 296);
+  CHECK(offsetof(poise_clip_info, warning_count) == 288); /* 288 = the 0.1 layout's size */
   CHECK(offsetof(poise_clip_info, retarget_rms_mm) == 56);
   CHECK(offsetof(poise_clip_info, animation_name) == 144);
   CHECK(offsetof(poise_clip_info, animation_index) == 272); /* 272 = the first layout's size */
@@ -277,7 +278,11 @@ static void test_clip(poise_context* ctx) {
   rig.struct_size = sizeof rig;
   CHECK_STATUS(poise_clip_get_rig(clip, &rig), POISE_OK);
   CHECK(rig.link_count == 20 && rig.joint_count == 19 && rig.contact_count == 8 && rig.dof == 63);
-  CHECK(rig.total_mass == 70.0);
+  /* No mass given: 24 kg/m^2 x stature^2; no warning for this ordinary clip. */
+  CHECK(fabs(rig.total_mass - 24.0 * rig.height * rig.height) < 1e-9);
+  CHECK(info.mass_from_stature == 1 && info.warning_count == 0);
+  CHECK_STATUS(poise_clip_get_warning(clip, 0, &name), POISE_ERROR_OUT_OF_RANGE);
+  CHECK_STATUS(poise_clip_get_warning(clip, 0, NULL), POISE_ERROR_INVALID_ARGUMENT);
   CHECK(rig.height > 1.4 && rig.height < 1.95);
   CHECK(rig.rest_com[1] > 0.5 * rig.height && rig.rest_com[1] < 0.6 * rig.height);
 
@@ -289,7 +294,7 @@ static void test_clip(poise_context* ctx) {
     CHECK(link.inertia[1] == link.inertia[3] && link.inertia[0] > 0.0);
     mass += link.mass;
   }
-  CHECK(mass > 69.999 && mass < 70.001);
+  CHECK(fabs(mass - rig.total_mass) < 1e-6);
   link.struct_size = sizeof link;
   CHECK_STATUS(poise_clip_get_link(clip, 0, &link), POISE_OK);
   CHECK(strcmp(link.name, "pelvis") == 0 && link.parent == -1);
@@ -723,6 +728,51 @@ static void test_bone_maps_and_export(poise_context* ctx) {
   CHECK_STATUS(poise_clip_get_bone_map_json(clip, &json), POISE_OK);
   CHECK(json != NULL && strstr(json, "\"LeftArm\"") != NULL);
 
+  /* The map written as a template and given back as a file maps the clip the same way. */
+  CHECK_STATUS(poise_clip_write_bone_map(clip, NULL), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_STATUS(poise_clip_write_bone_map(clip, default_clip()), POISE_ERROR_IO); /* never over the input */
+  CHECK(file_size(default_clip()) == input_size);
+  CHECK_STATUS(poise_clip_write_bone_map(clip, POISE_TEST_OUT "/conformance_map.json"), POISE_OK);
+  poise_import_def_default(&def);
+  def.bone_map_file = POISE_TEST_OUT "/conformance_map.json";
+  CHECK_STATUS(poise_clip_load(ctx, default_clip(), &def, &again), POISE_OK);
+  if (again) {
+    size_t need = 0, need_again = 0;
+    double *a, *b;
+    CHECK_STATUS(poise_clip_get_reference(clip, NULL, 0, &need), POISE_OK);
+    CHECK_STATUS(poise_clip_get_reference(again, NULL, 0, &need_again), POISE_OK);
+    CHECK(need == need_again && need > 0);
+    a = (double*)malloc(need * sizeof(double));
+    b = (double*)malloc(need * sizeof(double));
+    if (a && b && need == need_again) {
+      CHECK_STATUS(poise_clip_get_reference(clip, a, need, NULL), POISE_OK);
+      CHECK_STATUS(poise_clip_get_reference(again, b, need, NULL), POISE_OK);
+      CHECK(memcmp(a, b, need * sizeof(double)) == 0);
+    }
+    free(a);
+    free(b);
+    CHECK_STATUS(poise_clip_destroy(again), POISE_OK);
+  }
+  /* A given mass wins over the stature; a stature outside 1.0-2.3 m warns (here the unit is
+   * forced to 1.9 times CMU's, a 3 m figure). */
+  poise_import_def_default(&def);
+  def.total_mass = 80.0;
+  def.unit_scale = 0.0254 / 0.45 * 1.9;
+  CHECK_STATUS(poise_clip_load(ctx, default_clip(), &def, &again), POISE_OK);
+  if (again) {
+    const char* warning = NULL;
+    poise_rig_info big;
+    big.struct_size = sizeof big;
+    ci.struct_size = sizeof ci;
+    CHECK_STATUS(poise_clip_get_info(again, &ci), POISE_OK);
+    CHECK_STATUS(poise_clip_get_rig(again, &big), POISE_OK);
+    CHECK(big.total_mass == 80.0 && ci.mass_from_stature == 0 && big.height > 2.3);
+    CHECK(ci.warning_count == 1);
+    CHECK_STATUS(poise_clip_get_warning(again, 0, &warning), POISE_OK);
+    CHECK(warning != NULL && strstr(warning, "stature") != NULL && strstr(warning, "as given") != NULL);
+    CHECK_STATUS(poise_clip_destroy(again), POISE_OK);
+  }
+
   /* The map given back as JSON gives the same clip; broken maps get specific errors. */
   poise_import_def_default(&def);
   def.bone_map_json = json;
@@ -1139,7 +1189,7 @@ static void test_clip_load_more(poise_context* ctx) {
   /* Import options out of range are refused before any work, each by name. */
   poise_import_def_default(NULL); /* ignored, no crash */
   poise_import_def_default(&def);
-  CHECK(def.struct_size == sizeof def && def.sample_rate == 60.0 && def.total_mass == 70.0);
+  CHECK(def.struct_size == sizeof def && def.sample_rate == 60.0 && def.total_mass == 0.0);
   def.sample_rate = 0.0;
   CHECK_STATUS(poise_clip_load(ctx, default_clip(), &def, &clip), POISE_ERROR_INVALID_ARGUMENT);
   CHECK_MESSAGE(ctx, "poise_clip_load");

@@ -11,7 +11,9 @@ namespace poise::test_clips {
 inline const RetargetResult& defaultRetarget() {
   static const RetargetResult r = [] {
     SourceClip clip = importClip(defaultClip());
-    return retarget(clip, detectBoneMap(clip.skeleton));
+    RetargetOptions options;
+    options.total_mass = 70.0;  // what these tests were tuned at (the default before mass from stature)
+    return retarget(clip, detectBoneMap(clip.skeleton), options);
   }();
   return r;
 }

@@ -8,7 +8,7 @@ const OptionGroup kInputOptions = {
     "input",
     {{"--anim", nullptr, "NAME|INDEX", "the animation to use: its name or, when no animation has that name, its index"},
      {"--map", nullptr, "MAP.json", "a bone map file (docs/ARCHITECTURE.md, \"Bone map files\"); overrides detection"},
-     {"--mass", nullptr, "KG", "the character's total mass (default 70)"}}};
+     {"--mass", nullptr, "KG", "the character's total mass (default: from the stature, 24 kg/m^2 x height^2)"}}};
 
 bool readInputSettings(const Invocation& inv, InputSettings& out) {
   return readString(inv, "--anim", out.anim) && readString(inv, "--map", out.map) &&

@@ -12,7 +12,7 @@ extern const OptionGroup kInputOptions;  // --anim, --map, --mass
 struct InputSettings {
   std::string anim;  // a name or, when no animation has that name, an index; empty: the first
   std::string map;   // bone map file; empty: detected
-  double mass = 70.0;
+  double mass = 0.0;  // 0: from the stature
 };
 
 // The options' values; false after a usage error.

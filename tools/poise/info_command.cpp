@@ -13,7 +13,32 @@
 namespace poise_cli {
 namespace {
 
-const OptionGroup kInfoOptions = {"info", {{"--json", nullptr, nullptr, "print the same as one JSON object"}}};
+const OptionGroup kInfoOptions = {
+    "info",
+    {{"--json", nullptr, nullptr, "print the same as one JSON object"},
+     {"--map-template", nullptr, "OUT.json", "write the bone map chosen as an editable map file (for --map)"}}};
+
+// The bone map chosen, as a file to edit and give back with --map; the clip's warnings.
+int writeMapTemplate(poise_context* ctx, const poise_clip* clip, const std::string& path, bool json) {
+  if (path.empty() || !clip) return 0;
+  if (poise_status s = poise_clip_write_bone_map(clip, path.c_str())) return failWith(ctx, s);
+  if (!json) std::printf("bone map template written to %s\n", path.c_str());
+  return 0;
+}
+std::string warningsJson(const poise_clip* clip, int32_t count) {
+  std::string j = ",\"warnings\":[";
+  for (int32_t i = 0; i < count; ++i) {
+    const char* text = nullptr;
+    if (!poise_clip_get_warning(clip, i, &text)) j += std::string(i ? "," : "") + jsonString(text);
+  }
+  return j + "]";
+}
+void printWarnings(const poise_clip* clip, int32_t count) {
+  for (int32_t i = 0; i < count; ++i) {
+    const char* text = nullptr;
+    if (!poise_clip_get_warning(clip, i, &text)) std::printf("warning: %s\n", text);
+  }
+}
 
 void printMapping(const poise_clip* clip) {
   std::printf("\n%-12s %-24s %-24s %s\n", "link", "joint bone", "driver bone", "end bone / joint placement");
@@ -52,6 +77,8 @@ int runInfo(const Invocation& inv) {
   InputSettings in;
   if (!readInputSettings(inv, in)) return 2;
   const bool json = inv.has("--json");
+  std::string map_template;
+  if (!readString(inv, "--map-template", map_template)) return 2;
   ContextHandle ctx = openContext(inv);
   if (!ctx) return 1;
   SceneHandle scene;
@@ -75,6 +102,7 @@ int runInfo(const Invocation& inv) {
   poise_clip_info ci;
   ci.struct_size = sizeof ci;
   if (clip) poise_clip_get_info(clip.get(), &ci);
+  if (int written = writeMapTemplate(ctx.get(), clip.get(), map_template, json)) return written;
 
   if (json) {
     std::string j = "{\"file\":" + jsonString(input.c_str()) + ",\"format\":" + jsonString(si.format);
@@ -127,7 +155,7 @@ int runInfo(const Invocation& inv) {
         const char* name = nullptr;
         if (!poise_clip_get_unmapped_bone(clip.get(), i, &name)) j += std::string(i ? "," : "") + jsonString(name);
       }
-      j += "]}";
+      j += "]" + warningsJson(clip.get(), ci.warning_count) + "}";
     }
     if (!clip_error.empty()) j += ",\"error\":" + jsonString(clip_error.c_str());
     j += "}";
@@ -158,6 +186,7 @@ int runInfo(const Invocation& inv) {
     if (clip) {
       std::printf("\n");
       printClipSummary(clip.get());
+      printWarnings(clip.get(), ci.warning_count);
       printMapping(clip.get());
       if (ci.unmapped_bone_count > 0) {
         std::printf("\nbones merged into a link or left over:");

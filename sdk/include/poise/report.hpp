@@ -26,6 +26,8 @@ struct ReportHeader {
   double ground_offset_m = 0.0;
   bool cyclic = false;
   std::string method;    // "penalty" or "relaxation" for cleanup reports
+  std::vector<std::string> warnings;  // about the source clip (implausible stature, poor retarget)
+  bool mass_from_stature = false;
 };
 
 // `ragdoll`, when given, adds the "bullet" section (the input played on the ragdoll).

@@ -25,6 +25,8 @@ struct RunSource {
   double unit_scale = 1.0;
   double ground_offset_m = 0.0;  // where retargeting put the clip's ground
   double retarget_rms_mm = 0.0;
+  std::vector<std::string> warnings;  // the clip's (RetargetResult::warnings)
+  bool mass_from_stature = false;
 };
 
 // The independent checks of a solved motion, recomputed from the motion itself.

@@ -11,6 +11,8 @@ std::string reportJson(const Run& run) {
   report.header.unit_name = run.source.unit_name;
   report.header.unit_scale = run.source.unit_scale;
   report.header.ground_offset_m = run.ground_offset_m;
+  report.header.warnings = run.source.warnings;
+  report.header.mass_from_stature = run.source.mass_from_stature;
   report.header.method = run.settings.method == ComplementarityMethod::ExactPenalty ? "penalty" : "relaxation";
   report.rig = &run.rig;
   report.reference = &run.solve.reference;

@@ -84,6 +84,12 @@ void writeRagdoll(JsonWriter& w, const RagdollValidation& v) {
   w.endObject();
 }
 
+void writeWarnings(JsonWriter& w, const std::vector<std::string>& warnings) {
+  w.key("warnings").beginArray();
+  for (const std::string& s : warnings) w.value(s);
+  w.endArray();
+}
+
 }  // namespace
 
 std::string reportJson(const ReportHeader& h, const Rig& rig, const LinkTrajectory& traj,
@@ -96,7 +102,9 @@ std::string reportJson(const ReportHeader& h, const Rig& rig, const LinkTrajecto
       .field("path", h.source_path).field("animation", h.animation)
       .field("bone_map", h.bone_map).field("unit", h.unit_name)
       .field("unit_scale_m", h.unit_scale).field("ground_offset_m", h.ground_offset_m)
-      .endObject();
+      .field("mass_from_stature", h.mass_from_stature);
+  writeWarnings(w, h.warnings);
+  w.endObject();
   w.key("retarget").beginObject()
       .field("joint_distance_max_mm", quality.max_mm)
       .field("joint_distance_rms_mm", quality.rms_mm);
@@ -132,7 +140,10 @@ std::string cleanupReportJson(const CleanupReport& r) {
       .field("path", r.header.source_path).field("animation", r.header.animation)
       .field("bone_map", r.header.bone_map).field("unit", r.header.unit_name)
       .field("unit_scale_m", r.header.unit_scale).field("ground_offset_m", r.header.ground_offset_m)
-      .field("retarget_joint_distance_rms_mm", r.quality.rms_mm).endObject();
+      .field("retarget_joint_distance_rms_mm", r.quality.rms_mm)
+      .field("mass_from_stature", r.header.mass_from_stature);
+  writeWarnings(w, r.header.warnings);
+  w.endObject();
   w.field("ground_shift_m", res.ground_shift_m);  // the range's own ground, over the clip's
   if (res.physics.cyclic)
     w.key("cyclic_offset").beginObject().field("yaw_deg", res.physics.offset.yaw * 180.0 / M_PI)

@@ -5,6 +5,7 @@
 #pragma once
 #include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "poise/rig.hpp"
@@ -45,11 +46,34 @@ struct ResolvedBoneMap {
 };
 ResolvedBoneMap resolveBoneMap(const SourceSkeleton& skeleton, const BoneMap& map);
 
-// The preset that maps every link of this skeleton; failing that, a map found from the
-// skeleton's shape (bone_map_topology.cpp) over the bones flagged in `is_joint` (all bones when
-// empty). Throws Error(NotHumanoid) naming the closest preset and what it lacks, and why the
-// shape is not a humanoid's, when neither works.
+// The preset that maps every link of this skeleton; failing that, a map read from the bone
+// names with synonyms (bone_map_names.cpp); failing that, a map found from the skeleton's shape
+// (bone_map_topology.cpp) over the bones flagged in `is_joint` (all bones when empty). Throws
+// Error(NotHumanoid) naming the closest preset and what it lacks, what the names lack, and why
+// the shape is not a humanoid's, when none works.
 BoneMap detectBoneMap(const SourceSkeleton& skeleton, const std::vector<char>& is_joint = {});
+
+// What a bone's name says (bone_map_names.cpp): the words left once the namespace, rig
+// prefixes (Bip01, CC_Base_, DEF-), digits and side words are dropped, joined ("upperarm"), and
+// the body parts they can stand for, with a rank (0 = surely; "shoulder" is rank 2 as a
+// clavicle, 4 as an upper arm). side: 0 none, 1 left, 2 right. helper: a twist, IK/FK or
+// control bone or an end marker, never a limb itself; end: an end marker (Head_end, Toe_End).
+enum class BodyPart { Pelvis, Spine, Neck, Head, Clavicle, UpperArm, Forearm, Hand, Thigh, Shin, Foot, Toe };
+struct BoneNameReading {
+  std::string core;
+  int side = 0;
+  bool helper = false;
+  bool end = false;
+  std::vector<std::pair<BodyPart, int>> parts;
+  int rankAs(BodyPart part) const;  // -1 when the name cannot be this part
+};
+BoneNameReading readBoneName(const std::string& name);
+
+// The humanoid read from the names: each limb bone by name and side wherever it hangs (feet
+// under IK controls are fine), the pelvis, spine and neck from the chain between the pelvis and
+// the head. Names that fit several bones go to the one below the limb's previous bone, then to
+// skin joints (`is_joint`), then to the shallowest. Throws NotHumanoid saying what is missing.
+BoneMap namedBoneMap(const SourceSkeleton& skeleton, const std::vector<char>& is_joint = {});
 
 // The humanoid found from the tree and the rest pose alone (no names): two leg chains going
 // down and a spine going up from one bone, two arms and a neck branching off the spine's top;
