@@ -177,6 +177,13 @@ add_test(NAME cli.importers_and_export
           -DSPIDER=/usr/share/assimp/models/FBX/spider.fbx
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/importers.cmake)
 
+# Bone maps read from names (the IK-foot character), --map-template round trips, mass.
+add_test(NAME cli.bone_map
+  COMMAND ${CMAKE_COMMAND} -DPOISE=$<TARGET_FILE:poise_cli> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_bone_map
+          -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh
+          -DIK=${CMAKE_CURRENT_SOURCE_DIR}/data/ik_feet_character.glb
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/bone_map.cmake)
+
 # The C sample that lists animations and exports glTF, end to end.
 add_test(NAME samples.retarget_to_gltf
   COMMAND sample_retarget_to_gltf ${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh

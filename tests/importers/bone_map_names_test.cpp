@@ -10,6 +10,8 @@
 #include "poise/importers/bone_map.hpp"
 #include "poise/importers/import.hpp"
 #include "poise/importers/retarget.hpp"
+#include "poise/importers/retarget_report.hpp"
+#include "poise/json_value.hpp"
 #include "poise/importers/source_scene.hpp"
 #include "test_paths.hpp"
 
@@ -368,6 +370,11 @@ TEST(StatureMass, GivenMassWinsAndOddStaturesWarn) {
     ASSERT_EQ(w.warnings.size(), 1u) << w.rig.height;
     EXPECT_NE(w.warnings[0].find("stature"), std::string::npos) << w.warnings[0];
     EXPECT_NEAR(w.rig.total_mass, massFromStature(w.rig.height), 1e-9);
+    // The clip's report carries it.
+    const JsonValue report = JsonValue::parse(retargetReportJson(odd, w));
+    ASSERT_EQ(report["source"]["warnings"].items().size(), 1u);
+    EXPECT_EQ(report["source"]["warnings"][size_t{0}].string(), w.warnings[0]);
+    EXPECT_TRUE(report["source"]["mass_from_stature"].boolean());
   }
 }
 

@@ -25,9 +25,15 @@ int writeMapTemplate(poise_context* ctx, const poise_clip* clip, const std::stri
   if (!json) std::printf("bone map template written to %s\n", path.c_str());
   return 0;
 }
-std::string warningsJson(const poise_clip* clip, int32_t count) {
-  std::string j = ",\"warnings\":[";
-  for (int32_t i = 0; i < count; ++i) {
+std::string massAndWarningsJson(const poise_clip* clip, const poise_clip_info& ci) {
+  poise_rig_info rig;
+  rig.struct_size = sizeof rig;
+  poise_clip_get_rig(clip, &rig);
+  char num[64];
+  std::snprintf(num, sizeof num, "%.9g", rig.total_mass);
+  std::string j = ",\"total_mass_kg\":" + std::string(num) + ",\"mass_from_stature\":" +
+                  (ci.mass_from_stature ? "true" : "false") + ",\"warnings\":[";
+  for (int32_t i = 0; i < ci.warning_count; ++i) {
     const char* text = nullptr;
     if (!poise_clip_get_warning(clip, i, &text)) j += std::string(i ? "," : "") + jsonString(text);
   }
@@ -155,7 +161,7 @@ int runInfo(const Invocation& inv) {
         const char* name = nullptr;
         if (!poise_clip_get_unmapped_bone(clip.get(), i, &name)) j += std::string(i ? "," : "") + jsonString(name);
       }
-      j += "]" + warningsJson(clip.get(), ci.warning_count) + "}";
+      j += "]" + massAndWarningsJson(clip.get(), ci) + "}";
     }
     if (!clip_error.empty()) j += ",\"error\":" + jsonString(clip_error.c_str());
     j += "}";
@@ -210,7 +216,8 @@ const Command kInfoCommand = {
     "print a file's skeleton, animations, bone map, mapping and rig",
     "info IN [options]",
     "Print the file's skeleton, animations, detected bone map, the mapping per rig link, the bones\n"
-    "left over and the rig (--json: the same as one JSON object).\n",
+    "left over and the rig (--json: the same as one JSON object). --map-template OUT.json writes\n"
+    "the map chosen as a bone map file to edit and give back with --map.\n",
     {&kInputOptions, &kInfoOptions},
     runInfo};
 
