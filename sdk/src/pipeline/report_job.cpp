@@ -16,6 +16,8 @@ Run runFromReport(const std::string& path) {
   run.source.unit_scale = loaded.header.unit_scale;
   run.ground_offset_m = loaded.header.ground_offset_m;
   run.source.retarget_rms_mm = loaded.retarget_rms_mm;
+  run.source.warnings = loaded.header.warnings;
+  run.source.mass_from_stature = loaded.header.mass_from_stature;
   run.settings.method =
       loaded.header.method == "relaxation" ? ComplementarityMethod::Relaxation : ComplementarityMethod::ExactPenalty;
   run.settings.physics = run.solve.physics;

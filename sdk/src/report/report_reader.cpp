@@ -155,6 +155,8 @@ LoadedCleanup readCleanupReport(const std::string& path) {
   out.header.unit_scale = in.optional(source["unit_scale_m"], "source.unit_scale_m", 1.0);
   out.header.ground_offset_m = in.optional(source["ground_offset_m"], "source.ground_offset_m", 0.0);
   out.retarget_rms_mm = in.optional(source["retarget_joint_distance_rms_mm"], "source.retarget_joint_distance_rms_mm", 0.0);
+  out.header.mass_from_stature = source["mass_from_stature"].boolean();
+  for (const JsonValue& w : source["warnings"].items()) out.header.warnings.push_back(w.string());
   out.header.method = in.need(in.need(doc, "solver"), "method").string();
   out.rig = in.rig(in.need(doc, "rig"));
 
