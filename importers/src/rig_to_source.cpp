@@ -31,6 +31,16 @@ std::vector<BoneTransform> sourcePoseFromRig(const SourceClip& clip, const Retar
   std::vector<int> link_of(nb, -1);
   for (int l = kLinkCount - 1; l >= 0; --l) link_of[m.driver[l]] = l;
   const int root_driver = m.driver[kPelvis], root_joint = m.joint[kPelvis];
+  // Joint bones that do not hang below their parent link's driver (feet under IK control
+  // bones): rotations above them do not place them, so they are put on the rig's joint.
+  std::vector<int> detached_joint(nb, -1);
+  for (int l = 1; l < kLinkCount; ++l) {
+    const int bone = m.joint[l], above = m.driver[linkParent(l)];
+    if (m.toward[l] >= 0 || bone == above) continue;
+    int k = clip.skeleton.bones[bone].parent;
+    while (k >= 0 && k != above) k = clip.skeleton.bones[k].parent;
+    if (k < 0) detached_joint[bone] = l - 1;
+  }
 
   const Eigen::Quaterniond up(clip.to_rig_space.rotation());  // rig = scale * up * file
   const Eigen::Affine3d to_file = clip.to_rig_space.inverse();
@@ -52,6 +62,13 @@ std::vector<BoneTransform> sourcePoseFromRig(const SourceClip& clip, const Retar
         const Eigen::Quaterniond w_rig = motion.pose(t, link_of[b]).q * Eigen::Quaterniond(rest[b].rotation());
         const Eigen::Quaterniond w_file = up.conjugate() * w_rig;
         local.rotation = (polar(parent).conjugate() * w_file).normalized();
+      }
+      if (detached_joint[b] >= 0) {
+        const RigJoint& j = rt.rig.joints[detached_joint[b]];
+        const LinkPose& child = motion.pose(t, j.child);
+        Eigen::Vector3d at_rig = child.p + child.q * j.anchor_child;
+        at_rig.y() -= rt.ground_offset + ground_shift;
+        local.translation = (parent.inverse() * (to_file * at_rig)).eval();
       }
       if (static_cast<int>(b) == root_driver) {
         // Where the root joint bone lands with this translation, then the shift that puts it

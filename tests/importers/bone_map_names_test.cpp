@@ -4,10 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <filesystem>
 #include <map>
 
 #include "poise/error.hpp"
 #include "poise/importers/bone_map.hpp"
+#include "poise/importers/gltf_export.hpp"
 #include "poise/importers/import.hpp"
 #include "poise/importers/retarget.hpp"
 #include "poise/importers/retarget_report.hpp"
@@ -346,6 +348,43 @@ TEST(BoneNames, IkFeetCharacterImportsMapsAndRetargets) {
   const int last = r.reference.frames() - 1;
   const Eigen::Vector3d travel = r.reference.pose(last, kPelvis).p - r.reference.pose(0, kPelvis).p;
   EXPECT_NEAR(travel.norm(), 2.4, 0.15);
+}
+
+// The export writes the rig's motion back through the IK parenting: an edited motion (pelvis
+// 5 cm aside, left forearm bent 0.3 rad more) re-imports, maps by names and retargets as
+// edited; the feet, whose control bones keep their source motion, are put on the rig's ankles.
+// (Re-retargeting a motion whose feet turn differently would calibrate other soles: the
+// edit leaves the feet's orientation alone.)
+TEST(BoneNames, IkFeetCharacterExportsThroughItsControlBones) {
+  const SourceScene scene = readScene(testData("ik_feet_character.glb"));
+  SourceClip clip = sampleClip(scene);
+  const RetargetResult r = retarget(clip, detectBoneMap(scene.skeleton, scene.is_joint));
+  LinkTrajectory edited(r.reference.frames(), r.reference.dt());
+  for (int t = 0; t < edited.frames(); ++t) {
+    JointPose jp = jointPoseFromLinks(r.rig, r.reference.frame(t));
+    jp.rotation[kForearmL - 1] = jp.rotation[kForearmL - 1] * Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()));
+    jp.root_position.x() += 0.05;
+    edited.setFrame(t, forwardKinematics(r.rig, jp));
+  }
+  const std::string dir = std::string(POISE_TEST_OUT) + "/bone_map_names";
+  std::filesystem::create_directories(dir);
+  exportGltf(dir + "/ik_feet_edited.glb", &scene, clip, r, edited);
+  SourceClip back = importClip(dir + "/ik_feet_edited.glb");
+  const BoneMap back_map = detectBoneMap(back.skeleton);
+  EXPECT_EQ(back_map.name, "names");
+  const RetargetResult rb = retarget(back, back_map);
+  ASSERT_EQ(rb.reference.frames(), edited.frames());
+  double pos_mm = 0.0, moved_mm = 0.0;
+  for (int t = 0; t < edited.frames(); ++t)
+    for (int l = 0; l < kLinkCount; ++l) {
+      pos_mm = std::max(pos_mm, 1000.0 * (rb.reference.pose(t, l).p - edited.pose(t, l).p).norm());
+      moved_mm = std::max(moved_mm, 1000.0 * (edited.pose(t, l).p - r.reference.pose(t, l).p).norm());
+    }
+  EXPECT_GT(moved_mm, 50.0) << "the edit is real";
+  EXPECT_LT(pos_mm, 0.5);
+  // The reference is the rig's own kinematics from the pelvis: where the exported feet really
+  // are shows in the joint distance, rig ankle to Foot bone.
+  EXPECT_LT(rb.quality.max_mm, 1.0) << "the feet stayed behind on their control bones";
 }
 
 TEST(StatureMass, GivenMassWinsAndOddStaturesWarn) {

@@ -329,11 +329,19 @@ TEST(HostileInput, AssimpsBoxingToesHasOneLineMoreThanItsFrames) {
   const auto [code, message] = errorOf([&] { readScene(path); });
   EXPECT_EQ(code, ErrorCode::ImportFailed);
   EXPECT_NE(message.find("line 3199: more motion data than the 3069 frames of Frames: (line 128)"), std::string::npos) << message;
-  // With its count mended it is the skeleton the topology fallback maps.
+  // With its count mended it maps: by its names (LeftCollar, LeftHip, LeftKnee, ...) to the
+  // same bones as the topology fallback, which mapped it before names were read.
   const std::string mended = replaced(readFile(path), "Frames:    3069", "Frames:    3070");
   const SourceScene scene = readSceneFromMemory(mended.data(), mended.size(), "bvh");
   const BoneMap map = detectBoneMap(scene.skeleton, scene.is_joint);
-  EXPECT_EQ(map.name, "topology");
+  EXPECT_EQ(map.name, "names");
+  const BoneMap shape = topologyBoneMap(scene.skeleton, scene.is_joint);
+  for (int l = 0; l < kLinkCount; ++l) {
+    EXPECT_EQ(map.links[l].joint, shape.links[l].joint) << linkName(l);
+    EXPECT_EQ(map.links[l].driver, shape.links[l].driver) << linkName(l);
+    EXPECT_EQ(map.links[l].end, shape.links[l].end) << linkName(l);
+    EXPECT_EQ(map.links[l].joint_toward, shape.links[l].joint_toward) << linkName(l);
+  }
   SourceClip clip = sampleClip(scene);
   EXPECT_LT(retarget(clip, map).quality.rms_mm, 20.0);
 }
