@@ -131,19 +131,42 @@ struct Skeleton {
   const std::vector<char>& is_joint;
   std::vector<BoneNameReading> read;
   std::vector<int> depth;
+  std::vector<int> enter, leave;  // depth-first visit order: ancestry in constant time
 
   Skeleton(const SourceSkeleton& sk, const std::vector<char>& j) : s(sk), is_joint(j) {
-    for (const SourceBone& b : s.bones) {
-      read.push_back(readBoneName(b.name));
-      depth.push_back(b.parent >= 0 ? depth[b.parent] + 1 : 0);
+    const int n = static_cast<int>(s.bones.size());
+    std::vector<std::vector<int>> kids(static_cast<size_t>(n));
+    for (int b = 0; b < n; ++b) {
+      read.push_back(readBoneName(s.bones[b].name));
+      const int p = s.bones[b].parent;
+      depth.push_back(p >= 0 ? depth[p] + 1 : 0);
+      if (p >= 0) kids[p].push_back(b);
+    }
+    enter.assign(n, 0);
+    leave.assign(n, 0);
+    int clock = 0;
+    std::vector<std::pair<int, size_t>> stack;
+    for (int r = 0; r < n; ++r) {
+      if (s.bones[r].parent >= 0) continue;
+      stack.push_back({r, 0});
+      enter[r] = clock++;
+      while (!stack.empty()) {
+        auto& [b, next] = stack.back();
+        if (next < kids[b].size()) {
+          const int c = kids[b][next++];
+          enter[c] = clock++;
+          stack.push_back({c, 0});
+        } else {
+          leave[b] = clock++;
+          stack.pop_back();
+        }
+      }
     }
   }
   int size() const { return static_cast<int>(s.bones.size()); }
   bool joint(int b) const { return is_joint.empty() || (b < static_cast<int>(is_joint.size()) && is_joint[b]); }
   bool below(int b, int ancestor) const {  // strictly
-    for (int p = s.bones[b].parent; p >= 0; p = s.bones[p].parent)
-      if (p == ancestor) return true;
-    return false;
+    return b != ancestor && enter[ancestor] < enter[b] && leave[b] < leave[ancestor];
   }
   int commonAncestor(int a, int b) const {
     for (int x = a; x >= 0; x = s.bones[x].parent)

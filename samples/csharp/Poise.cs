@@ -275,6 +275,10 @@ public static class Native {
   public static extern int poise_clip_get_unmapped_bone(IntPtr clip, int index, out IntPtr name);
   [DllImport(Lib, CallingConvention = C)]
   public static extern int poise_clip_write_report(IntPtr clip, [MarshalAs(UnmanagedType.LPStr)] string path);
+  [DllImport(Lib, CallingConvention = C)]  // since 0.3
+  public static extern int poise_clip_write_bone_map(IntPtr clip, [MarshalAs(UnmanagedType.LPStr)] string path);
+  [DllImport(Lib, CallingConvention = C)]  // since 0.3
+  public static extern int poise_clip_get_warning(IntPtr clip, int index, out IntPtr text);
   [DllImport(Lib, CallingConvention = C)]
   public static extern int poise_clip_check_output(IntPtr clip, [MarshalAs(UnmanagedType.LPStr)] string path);
 
