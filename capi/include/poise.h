@@ -215,8 +215,9 @@ typedef struct poise_import_def {
 POISE_API void poise_import_def_default(poise_import_def* def);
 
 /* Imports the animation file at `path` (FBX, glTF/GLB, BVH or COLLADA, through assimp),
- * maps its skeleton onto the rig (explicit map, else a naming preset, else the skeleton's
- * shape), samples the chosen animation and retargets it onto a rig sized from the skeleton.
+ * maps its skeleton onto the rig (explicit map, else a naming preset, else the bone names
+ * read with synonyms, sides and prefixes, else the skeleton's shape), samples the chosen
+ * animation and retargets it onto a rig sized from the skeleton.
  * def may be NULL. The clip belongs to ctx; errors: FILE_NOT_FOUND, IMPORT_FAILED,
  * NO_ANIMATION, NOT_HUMANOID, INVALID_ARGUMENT. A file whose skeleton is not a humanoid gets
  * NOT_HUMANOID even when it also has no animation. The file is only read, by default in a
@@ -403,7 +404,7 @@ typedef struct poise_scene_info {
   int32_t humanoid;          /* 1 when a bone map (preset or shape) fits */
   double declared_unit;      /* metres per unit the file declares; 0 when it declares none */
   char format[16];           /* "bvh", "fbx", "gltf", "collada", ... */
-  char bone_map[64];         /* the detected map ("cmu_motionbuilder", ..., "topology"), or "" */
+  char bone_map[64];         /* the detected map ("cmu_motionbuilder", ..., "names", "topology"), or "" */
   char not_humanoid[256];    /* when humanoid == 0: why, NUL-terminated */
 } poise_scene_info;
 
