@@ -23,6 +23,7 @@ add_executable(poise_tests
   sdk/ragdoll_test.cpp
   importers/import_test.cpp
   importers/retarget_test.cpp
+  importers/bone_map_names_test.cpp
   importers/formats_test.cpp
   importers/export_test.cpp
   importers/export_skeleton_test.cpp
@@ -176,6 +177,13 @@ add_test(NAME cli.importers_and_export
           -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh
           -DSPIDER=/usr/share/assimp/models/FBX/spider.fbx
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/importers.cmake)
+
+# Bone maps read from names (the IK-foot character), --map-template round trips, mass.
+add_test(NAME cli.bone_map
+  COMMAND ${CMAKE_COMMAND} -DPOISE=$<TARGET_FILE:poise_cli> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_bone_map
+          -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh
+          -DIK=${CMAKE_CURRENT_SOURCE_DIR}/data/ik_feet_character.glb
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/bone_map.cmake)
 
 # The C sample that lists animations and exports glTF, end to end.
 add_test(NAME samples.retarget_to_gltf

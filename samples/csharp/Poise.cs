@@ -63,6 +63,7 @@ public struct ClipInfo {
   [MarshalAs(UnmanagedType.ByValTStr, SizeConst = 16)] public string unit_name;
   [MarshalAs(UnmanagedType.ByValTStr, SizeConst = 128)] public string animation_name;
   public int animation_index, animation_count, mesh_count, reserved;  // since 0.1 (>= 288)
+  public int warning_count, mass_from_stature;  // since 0.3 (>= 296)
 }
 
 [StructLayout(LayoutKind.Sequential)]
@@ -274,6 +275,10 @@ public static class Native {
   public static extern int poise_clip_get_unmapped_bone(IntPtr clip, int index, out IntPtr name);
   [DllImport(Lib, CallingConvention = C)]
   public static extern int poise_clip_write_report(IntPtr clip, [MarshalAs(UnmanagedType.LPStr)] string path);
+  [DllImport(Lib, CallingConvention = C)]  // since 0.3
+  public static extern int poise_clip_write_bone_map(IntPtr clip, [MarshalAs(UnmanagedType.LPStr)] string path);
+  [DllImport(Lib, CallingConvention = C)]  // since 0.3
+  public static extern int poise_clip_get_warning(IntPtr clip, int index, out IntPtr text);
   [DllImport(Lib, CallingConvention = C)]
   public static extern int poise_clip_check_output(IntPtr clip, [MarshalAs(UnmanagedType.LPStr)] string path);
 
