@@ -258,6 +258,15 @@ typedef struct poise_clip_info {
   int32_t animation_count;   /* animations in the file */
   int32_t mesh_count;        /* meshes the file carries (written back by the glTF export) */
   int32_t reserved;          /* 0 */
+  /* Since 0.3: the file's own sampling of this animation, which the export keeps by default
+   * (poise_export_def.frame_rate). The rate is 1 / the most common interval between
+   * consecutive keys (BVH: 1 / Frame Time; FBX and glTF: their key spacing), snapped to a
+   * whole rate within 0.05 %; 0 when no channel has two keys. frame_rate above is the
+   * solve's (poise_import_def.sample_rate). */
+  double source_frame_rate;
+  double source_duration;    /* seconds from the first key to the end */
+  int32_t source_frame_count;/* frames at source_frame_rate (0 when that is 0) */
+  int32_t reserved2;         /* 0 */
 } poise_clip_info;
 
 /* Fills the caller's *info (struct_size set by the caller). Owns: the caller's struct; the
@@ -399,6 +408,10 @@ typedef struct poise_animation_info {
   int32_t channel_count;     /* animated nodes */
   int32_t reserved;
   char name[128];            /* as in the file (truncated), NUL-terminated */
+  /* Since 0.3: the file's own sampling, as poise_clip_info.source_frame_rate. */
+  double frame_rate;         /* 0 when no channel has two keys */
+  int32_t frame_count;       /* frames at frame_rate from the first key through duration */
+  int32_t morph_channel_count; /* morph target weight channels */
 } poise_animation_info;
 
 /* The index-th animation: pass its name or index to poise_scene_load_clip / poise_clip_load. */
@@ -431,6 +444,15 @@ typedef struct poise_export_def {
   int32_t rig_skeleton;      /* 1: write the rig itself (a node and a box per link) instead
                                 of the source skeleton, for debugging a mapping; default 0 */
   int32_t reserved;          /* 0 */
+  /* Since 0.3 (struct_size >= 40): frames per second of the written animation. 0 (default):
+   * the source's own rate (poise_clip_info.source_frame_rate; the solve's rate when the file
+   * has none). > 0 (at most 1000): resampled to that rate. At another rate than the solve's
+   * the file's animation is sampled again at that rate: the reference is retargeted again
+   * from it (an export of the reference at the source rate gives back the source's keys); a
+   * cleanup result is resampled in time (positions linear, rotations slerp) while the bones
+   * no link drives keep their source animation. Morph target weights are carried at the same
+   * rate. */
+  double frame_rate;
 } poise_export_def;
 
 POISE_API void poise_export_def_default(poise_export_def* def);
@@ -443,6 +465,35 @@ POISE_API void poise_export_def_default(poise_export_def* def);
  * the next tool read it as another format (POISE_ERROR_INVALID_ARGUMENT, nothing written).
  * Errors: INVALID_ARGUMENT, INVALID_HANDLE, IO. */
 POISE_API poise_status poise_clip_export_gltf(const poise_clip* clip, const char* path, const poise_export_def* def);
+
+/* Since 0.3: one animation of a multi-animation export (poise_export_gltf_multi). */
+typedef struct poise_export_item {
+  uint32_t struct_size;      /* sizeof(poise_export_item) */
+  int32_t reserved;          /* 0 */
+  const poise_clip* clip;    /* required */
+  const poise_result* result;/* NULL: the clip's retargeted reference; else a cleanup result of
+                                this clip */
+  const char* animation_name;/* NULL or "": the clip's animation name (or "poise") */
+} poise_export_item;
+
+/* Fills *item with defaults (no clip). NULL is ignored. */
+POISE_API void poise_export_item_default(poise_export_item* item);
+
+/* Since 0.3: writes `count` animations into one .glb at path, in the order given, with
+ * their names: for instance every animation of a file, each loaded as its own clip
+ * (poise_scene_load_clip with each index) and optionally cleaned. All clips must come from
+ * one file (the same skeleton: bone names and parents), which gives the nodes, meshes,
+ * morph targets, materials and textures, once; each animation carries its own morph target
+ * weights. `items` is an array of `count` structs of items[0].struct_size bytes each (set
+ * each one's struct_size; start from poise_export_item_default). def may be NULL;
+ * def->include_meshes and def->frame_rate apply to every animation; def->result and
+ * def->animation_name must be NULL and def->rig_skeleton 0. Errors: INVALID_ARGUMENT (count
+ * < 1, a NULL clip, clips of different skeletons, a result not cleaned from its item's clip,
+ * two animations with one name, a path not ending in .glb, the def fields above), 
+ * INVALID_HANDLE, IO (as poise_clip_export_gltf, never over an input of any item). The
+ * context of errors is the first clip's. Threads: that context's. */
+POISE_API poise_status poise_export_gltf_multi(const poise_export_item* items, int32_t count, const char* path,
+                                               const poise_export_def* def);
 
 /* ---- Cleanup: the physically valid motion ----------------------------------------- */
 

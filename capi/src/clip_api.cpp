@@ -1,4 +1,5 @@
 // Clips: import + retarget, and read-only views of the rig and reference they hold.
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <filesystem>
@@ -106,6 +107,12 @@ POISE_API poise_status poise_clip_get_info(const poise_clip* handle, poise_clip_
     f.animation_index = c.animation_index;
     f.animation_count = c.scene ? static_cast<int32_t>(c.scene->animations.size()) : 1;
     f.mesh_count = c.scene ? static_cast<int32_t>(c.scene->meshes.size()) : 0;
+    if (c.scene && c.animation_index >= 0 && c.animation_index < static_cast<int>(c.scene->animations.size())) {
+      const SourceAnimation& a = c.scene->animations[c.animation_index];
+      f.source_frame_rate = sourceFrameRate(a);
+      f.source_frame_count = framesAt(a, f.source_frame_rate);
+      f.source_duration = std::max(0.0, a.duration - animationStart(a));
+    }
     if (!writeInfo(f, info, kClipInfoV1))
       return structSizeError(call.ctx.get(), "poise_clip_get_info: info", info->struct_size, kClipInfoV1, sizeof f);
     return POISE_OK;

@@ -1,9 +1,63 @@
-// glTF export of a clip's reference or of a cleanup result, onto the clip's source skeleton.
+// glTF export of a clip's reference or of a cleanup result, onto the clip's source skeleton,
+// and of several of them (every animation of a file) into one file.
+#include <set>
+
 #include "capi_objects.hpp"
 #include "poise/importers/gltf_export.hpp"
+#include "poise/importers/import.hpp"
 
 using namespace poise;
 using namespace poise::capi;
+
+namespace {
+
+constexpr size_t kExportDefV1 = offsetof(poise_export_def, frame_rate);
+constexpr size_t kExportItemV1 = sizeof(poise_export_item);
+
+// The rate an export is written at: the def's, else the source's own, else the solve's.
+double exportRate(const Clip& clip, double asked) {
+  if (asked != 0.0) return asked;
+  if (clip.scene && clip.animation_index >= 0 && clip.animation_index < static_cast<int>(clip.scene->animations.size())) {
+    const double source = sourceFrameRate(clip.scene->animations[clip.animation_index]);
+    if (source > 0.0) return source;
+  }
+  return clip.source.rate;
+}
+
+// One clip's motion (its reference, or a result cleaned from it) as an export animation.
+// Returns a status when the result does not belong to the clip.
+poise_status exportOf(Context* ctx, const char* fn, const Clip& clip, const poise_result* result_handle,
+                      const char* name, double asked_rate, InputFiles& inputs, ExportAnimation& out) {
+  ExportMotion m;
+  m.clip = &clip.source;
+  m.retarget = &clip.retarget;
+  m.animation_index = clip.animation_index;
+  m.name = name && *name ? name : clip.source.animation_name.empty() ? "poise" : clip.source.animation_name;
+  std::shared_ptr<Result> result;
+  if (result_handle) {
+    result = findHandle<Result>(result_handle, HandleKind::Result);
+    if (!result) return fail(ctx, POISE_ERROR_INVALID_HANDLE, std::string(fn) + ": the result is not a live result");
+    if (result->clip != clip.id)
+      return fail(ctx, POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": the result was not cleaned from its clip");
+    m.motion = &result->run.solve.solution.trajectory;
+    m.first_clip_frame = result->run.first_frame;
+    // The cleanup moved its range onto that range's own ground; the file goes back to the
+    // source's coordinates.
+    m.ground_shift = result->run.solve.ground_shift_m;
+    inputs.add(result->inputs);
+  }
+  out = exportAnimation(clip.scene.get(), m, exportRate(clip, asked_rate));
+  return POISE_OK;
+}
+
+bool sameSkeleton(const SourceSkeleton& a, const SourceSkeleton& b) {
+  if (a.bones.size() != b.bones.size()) return false;
+  for (size_t i = 0; i < a.bones.size(); ++i)
+    if (a.bones[i].name != b.bones[i].name || a.bones[i].parent != b.bones[i].parent) return false;
+  return true;
+}
+
+}  // namespace
 
 extern "C" {
 
@@ -16,6 +70,16 @@ POISE_API void poise_export_def_default(poise_export_def* def) {
   def->animation_name = nullptr;
   def->rig_skeleton = 0;
   def->reserved = 0;
+  def->frame_rate = 0.0;
+}
+
+POISE_API void poise_export_item_default(poise_export_item* item) {
+  if (!item) return;
+  std::memset(item, 0, sizeof *item);
+  item->struct_size = sizeof *item;
+  item->clip = nullptr;
+  item->result = nullptr;
+  item->animation_name = nullptr;
 }
 
 POISE_API poise_status poise_clip_export_gltf(const poise_clip* handle, const char* path, const poise_export_def* def) {
@@ -28,32 +92,94 @@ POISE_API poise_status poise_clip_export_gltf(const poise_clip* handle, const ch
       return fail(ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_clip_export_gltf: path is NULL or empty");
     poise_export_def d;
     poise_export_def_default(&d);
-    if (def && !readDef(def, d, sizeof(poise_export_def)))
-      return structSizeError(ctx.get(), "poise_clip_export_gltf: def", def->struct_size, sizeof(poise_export_def), sizeof d);
-    const LinkTrajectory* motion = &clip->retarget.reference;
-    int first = 0;
-    double ground_shift = 0.0;
+    if (def && !readDef(def, d, kExportDefV1))
+      return structSizeError(ctx.get(), "poise_clip_export_gltf: def", def->struct_size, kExportDefV1, sizeof d);
     InputFiles inputs = clip->inputs;
-    if (d.result) {
-      auto result = findHandle<Result>(d.result, HandleKind::Result);
-      if (!result) return fail(ctx.get(), POISE_ERROR_INVALID_HANDLE, "poise_clip_export_gltf: def->result is not a live result");
-      if (result->clip != clip->id)
-        return fail(ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_clip_export_gltf: def->result was not cleaned from this clip");
-      motion = &result->run.solve.solution.trajectory;
-      first = result->run.first_frame;
-      // The cleanup moved its range onto that range's own ground; the file goes back to the
-      // source's coordinates.
-      ground_shift = result->run.solve.ground_shift_m;
-      inputs.add(result->inputs);
+    if (d.rig_skeleton) {
+      const LinkTrajectory* motion = &clip->retarget.reference;
+      if (d.result) {
+        auto result = findHandle<Result>(d.result, HandleKind::Result);
+        if (!result) return fail(ctx.get(), POISE_ERROR_INVALID_HANDLE, "poise_clip_export_gltf: def->result is not a live result");
+        if (result->clip != clip->id)
+          return fail(ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_clip_export_gltf: def->result was not cleaned from this clip");
+        motion = &result->run.solve.solution.trajectory;
+        inputs.add(result->inputs);
+      }
+      exportRigGltf(path, inputs, clip->retarget.rig, *motion);
+    } else {
+      // The output is checked before anything is resampled or retargeted again.
+      InputFiles guarded_inputs = inputs;
+      guarded_inputs.add(clip->source.source_path);
+      guarded_inputs.refuse(path, "the glTF export");
+      requireGlbPath(path);
+      ExportAnimation a;
+      if (poise_status s = exportOf(ctx.get(), "poise_clip_export_gltf: def->result", *clip, d.result, d.animation_name,
+                                    d.frame_rate, inputs, a))
+        return s;
+      GltfExportOptions o;
+      o.include_meshes = d.include_meshes != 0;
+      exportGltfAnimations(path, clip->scene.get(), clip->source, {std::move(a)}, o, inputs);
+    }
+    if (ctx) ctx->log(POISE_LOG_INFO, "wrote '" + std::string(path) + "'");
+    return POISE_OK;
+  });
+}
+
+POISE_API poise_status poise_export_gltf_multi(const poise_export_item* items, int32_t count, const char* path,
+                                               const poise_export_def* def) {
+  constexpr const char* fn = "poise_export_gltf_multi";
+  if (!items || count < 1) return fail(nullptr, POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": no items");
+  const uint32_t stride = items[0].struct_size;
+  if (stride < kExportItemV1 || stride > sizeof(poise_export_item))
+    return structSizeError(nullptr, std::string(fn) + ": items", stride, kExportItemV1, sizeof(poise_export_item));
+  auto item = [&](int32_t i) {
+    return reinterpret_cast<const poise_export_item*>(reinterpret_cast<const char*>(items) + static_cast<size_t>(i) * stride);
+  };
+  std::vector<std::shared_ptr<Clip>> clips;
+  for (int32_t i = 0; i < count; ++i) {
+    if (!item(i)->clip)
+      return fail(nullptr, POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": item " + std::to_string(i) + " has no clip");
+    auto clip = findHandle<Clip>(item(i)->clip, HandleKind::Clip);
+    if (!clip)
+      return fail(ownerContext(item(i)->clip).get(), POISE_ERROR_INVALID_HANDLE,
+                  std::string(fn) + ": item " + std::to_string(i) + "'s clip is not a live clip handle");
+    clips.push_back(clip);
+  }
+  auto ctx = findHandle<Context>(reinterpret_cast<const void*>(clips[0]->context), HandleKind::Context);
+  return guarded(ctx.get(), fn, [&]() -> poise_status {
+    if (!path || !*path) return fail(ctx.get(), POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": path is NULL or empty");
+    poise_export_def d;
+    poise_export_def_default(&d);
+    if (def && !readDef(def, d, kExportDefV1))
+      return structSizeError(ctx.get(), std::string(fn) + ": def", def->struct_size, kExportDefV1, sizeof d);
+    if (d.result || (d.animation_name && *d.animation_name) || d.rig_skeleton)
+      return fail(ctx.get(), POISE_ERROR_INVALID_ARGUMENT,
+                  std::string(fn) + ": def->result, def->animation_name and def->rig_skeleton are per item here (leave them unset)");
+    InputFiles inputs;
+    for (const auto& c : clips) {
+      if (!sameSkeleton(c->source.skeleton, clips[0]->source.skeleton))
+        return fail(ctx.get(), POISE_ERROR_INVALID_ARGUMENT,
+                    std::string(fn) + ": the clips do not share one skeleton (they must come from one file)");
+      inputs.add(c->inputs);
+      inputs.add(c->source.source_path);
+    }
+    inputs.refuse(path, "the glTF export");
+    requireGlbPath(path);
+    std::vector<ExportAnimation> animations(clips.size());
+    std::set<std::string> names;
+    for (size_t i = 0; i < clips.size(); ++i) {
+      const std::string where = std::string(fn) + ": item " + std::to_string(i) + "'s result";
+      if (poise_status s = exportOf(ctx.get(), where.c_str(), *clips[i], item(static_cast<int32_t>(i))->result,
+                                    item(static_cast<int32_t>(i))->animation_name, d.frame_rate, inputs, animations[i]))
+        return s;
+      if (!names.insert(animations[i].name).second)
+        return fail(ctx.get(), POISE_ERROR_INVALID_ARGUMENT,
+                    std::string(fn) + ": two animations are named '" + animations[i].name + "'");
     }
     GltfExportOptions o;
     o.include_meshes = d.include_meshes != 0;
-    o.ground_shift = ground_shift;
-    o.animation_name = d.animation_name && *d.animation_name ? d.animation_name
-                       : clip->source.animation_name.empty() ? "poise" : clip->source.animation_name;
-    if (d.rig_skeleton) exportRigGltf(path, inputs, clip->retarget.rig, *motion);
-    else exportGltf(path, clip->scene.get(), clip->source, clip->retarget, *motion, first, o, inputs);
-    if (ctx) ctx->log(POISE_LOG_INFO, "wrote '" + std::string(path) + "'");
+    exportGltfAnimations(path, clips[0]->scene.get(), clips[0]->source, animations, o, inputs);
+    if (ctx) ctx->log(POISE_LOG_INFO, "wrote '" + std::string(path) + "' (" + std::to_string(count) + " animations)");
     return POISE_OK;
   });
 }

@@ -60,7 +60,7 @@ poise_status makeClip(const std::shared_ptr<Context>& ctx, std::shared_ptr<const
 namespace {
 
 constexpr size_t kSceneInfoV1 = sizeof(poise_scene_info);
-constexpr size_t kAnimationInfoV1 = sizeof(poise_animation_info);
+constexpr size_t kAnimationInfoV1 = offsetof(poise_animation_info, frame_rate);
 constexpr size_t kBoneInfoV1 = sizeof(poise_bone_info);
 
 struct SceneCall {
@@ -169,6 +169,9 @@ POISE_API poise_status poise_scene_get_animation(const poise_scene* handle, int3
     f.duration = anims[index].duration;
     f.channel_count = static_cast<int32_t>(anims[index].channels.size());
     copyString(f.name, sizeof f.name, anims[index].name);
+    f.frame_rate = sourceFrameRate(anims[index]);
+    f.frame_count = framesAt(anims[index], f.frame_rate);
+    f.morph_channel_count = static_cast<int32_t>(anims[index].morph_channels.size());
     if (!writeInfo(f, info, kAnimationInfoV1))
       return structSizeError(call.ctx.get(), "poise_scene_get_animation: info", info->struct_size, kAnimationInfoV1, sizeof f);
     return POISE_OK;

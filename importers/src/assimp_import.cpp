@@ -154,7 +154,68 @@ SourceAnimation readAnimation(const aiAnimation* anim, const Builder& b) {
   return out;
 }
 
-void readMeshes(const aiScene* s, Builder& b) {
+// Blend shapes of one mesh. assimp holds them as whole vertex arrays (base plus offset); the
+// glTF writer wants the offsets back.
+void readMorphTargets(const aiMesh* am, SourceMesh& mesh) {
+  if (!am->mAnimMeshes) return;
+  for (unsigned a = 0; a < am->mNumAnimMeshes; ++a) {
+    const aiAnimMesh* an = am->mAnimMeshes[a];
+    if (!an || !an->mVertices || an->mNumVertices != am->mNumVertices) return;  // all or none
+  }
+  for (unsigned a = 0; a < am->mNumAnimMeshes; ++a) {
+    const aiAnimMesh* an = am->mAnimMeshes[a];
+    MorphTarget t;
+    t.name = an->mName.C_Str();
+    for (unsigned v = 0; v < am->mNumVertices; ++v) {
+      const aiVector3D d = an->mVertices[v] - am->mVertices[v];
+      t.position_deltas.emplace_back(d.x, d.y, d.z);
+    }
+    if (an->mNormals && am->mNormals)
+      for (unsigned v = 0; v < am->mNumVertices; ++v) {
+        const aiVector3D d = an->mNormals[v] - am->mNormals[v];
+        t.normal_deltas.emplace_back(d.x, d.y, d.z);
+      }
+    mesh.morph_targets.push_back(std::move(t));
+    mesh.morph_weights.push_back(std::isfinite(an->mWeight) ? an->mWeight : 0.0);
+  }
+}
+
+// Morph weight channels name the node whose mesh they drive; assimp made one aiMesh per
+// glTF primitive, and the channel drives all of that node's meshes.
+void readMorphChannels(const aiAnimation* anim, const Builder& b, const std::vector<int>& mesh_index,
+                       SourceAnimation& out) {
+  const double tps = snappedTicksPerSecond(anim->mTicksPerSecond);
+  for (unsigned c = 0; c < anim->mNumMorphMeshChannels && anim->mMorphMeshChannels; ++c) {
+    const aiMeshMorphAnim* ch = anim->mMorphMeshChannels[c];
+    if (!ch || ch->mNumKeys == 0 || !ch->mKeys) continue;
+    MorphChannel mc;
+    auto it = b.raw_by_name.find(ch->mName.C_Str());
+    if (it == b.raw_by_name.end()) continue;
+    for (int r : it->second)
+      for (unsigned k = 0; k < b.raw[r]->mNumMeshes; ++k) {
+        const unsigned m = b.raw[r]->mMeshes[k];
+        if (m < mesh_index.size() && mesh_index[m] >= 0 && !b.scene.meshes[mesh_index[m]].morph_targets.empty())
+          mc.meshes.push_back(mesh_index[m]);
+      }
+    if (mc.meshes.empty()) continue;
+    mc.targets = static_cast<int>(b.scene.meshes[mc.meshes[0]].morph_targets.size());
+    bool same = true;
+    for (int m : mc.meshes) same = same && static_cast<int>(b.scene.meshes[m].morph_targets.size()) == mc.targets;
+    if (!same) continue;  // glTF needs one target count for all primitives of a mesh
+    for (unsigned k = 0; k < ch->mNumKeys; ++k) {
+      const aiMeshMorphKey& key = ch->mKeys[k];
+      mc.times.push_back(key.mTime / tps);
+      const size_t row = mc.weights.size();
+      mc.weights.resize(row + mc.targets, 0.0);
+      for (unsigned v = 0; v < key.mNumValuesAndWeights && key.mValues && key.mWeights; ++v)
+        if (key.mValues[v] < static_cast<unsigned>(mc.targets) && std::isfinite(key.mWeights[v]))
+          mc.weights[row + key.mValues[v]] = key.mWeights[v];
+    }
+    out.morph_channels.push_back(std::move(mc));
+  }
+}
+
+std::vector<int> readMeshes(const aiScene* s, Builder& b) {
   SourceScene& scene = b.scene;
   scene.bone_meshes.assign(scene.skeleton.bones.size(), {});
   std::vector<int> mesh_index(s->mNumMeshes, -1);
@@ -185,6 +246,7 @@ void readMeshes(const aiScene* s, Builder& b) {
         mesh.indices.insert(mesh.indices.end(), {face.mIndices[0], face.mIndices[k], face.mIndices[k + 1]});
     }
     if (mesh.indices.empty()) continue;
+    readMorphTargets(am, mesh);
     if (am->HasBones()) {
       std::vector<std::vector<std::pair<float, uint16_t>>> influences(am->mNumVertices);
       for (unsigned j = 0; j < am->mNumBones; ++j) {
@@ -229,6 +291,7 @@ void readMeshes(const aiScene* s, Builder& b) {
       if (m < s->mNumMeshes && mesh_index[m] >= 0) scene.bone_meshes[bone].push_back(mesh_index[m]);
     }
   }
+  return mesh_index;
 }
 
 void readMaterials(const aiScene* s, SourceScene& scene) {
@@ -292,7 +355,9 @@ SourceScene fromScene(const aiScene* s, const std::string& format, const std::st
   }
   // BVH meshes are assimp's own stick figure of the skeleton, not the user's character.
   if (format != "bvh") {
-    readMeshes(s, b);
+    const std::vector<int> mesh_index = readMeshes(s, b);
+    for (unsigned a = 0; a < s->mNumAnimations; ++a)
+      readMorphChannels(s->mAnimations[a], b, mesh_index, scene.animations[a]);
     readMaterials(s, scene);
   } else {
     scene.bone_meshes.assign(scene.skeleton.bones.size(), {});

@@ -145,8 +145,55 @@ struct MeshOut {
   int rigid_mesh = -1;        // unskinned primitives of a node that also has skinned ones
 };
 
+// The target count all of a glTF mesh's primitives share (glTF requires one), else 0: then
+// none of them gets its morph targets.
+int sharedTargetCount(const SourceScene& scene, const std::vector<int>& sources) {
+  if (sources.empty()) return 0;
+  const size_t n = scene.meshes[sources[0]].morph_targets.size();
+  for (int mi : sources)
+    if (scene.meshes[mi].morph_targets.size() != n) return 0;
+  return static_cast<int>(n);
+}
+
+// Morph targets of a primitive: position offsets (with the bounds glTF requires) and normal
+// offsets when every target has them.
+void writeTargets(JsonWriter& w, Glb& glb, const SourceMesh& m) {
+  bool normals = m.normals.size() == m.positions.size();
+  for (const MorphTarget& t : m.morph_targets) normals = normals && t.normal_deltas.size() == m.positions.size();
+  w.key("targets").beginArray();
+  for (const MorphTarget& t : m.morph_targets) {
+    std::vector<float> d, n;
+    for (const auto& v : t.position_deltas) d.insert(d.end(), {v.x(), v.y(), v.z()});
+    w.beginObject().field("POSITION", glb.addFloats(d, 3, "VEC3", true, kArrayBuffer));
+    if (normals) {
+      for (const auto& v : t.normal_deltas) n.insert(n.end(), {v.x(), v.y(), v.z()});
+      w.field("NORMAL", glb.addFloats(n, 3, "VEC3", false, kArrayBuffer));
+    }
+    w.endObject();
+  }
+  w.endArray();
+}
+
+// The mesh object around its primitives: the rest weights and target names of a mesh with
+// morph targets (names in extras.targetNames, the convention Blender and three.js read).
+std::string meshJson(const SourceScene& scene, const std::vector<int>& sources, const std::string& primitives) {
+  const int targets = sharedTargetCount(scene, sources);
+  if (targets == 0) return "{\"primitives\":" + primitives + "}";
+  const SourceMesh& first = scene.meshes[sources[0]];
+  JsonWriter w;
+  w.beginObject().key("primitives");
+  w.raw(primitives);
+  w.key("weights").beginArray();
+  for (int k = 0; k < targets; ++k) w.value(k < static_cast<int>(first.morph_weights.size()) ? first.morph_weights[k] : 0.0);
+  w.endArray().key("extras").beginObject().key("targetNames").beginArray();
+  for (const MorphTarget& t : first.morph_targets) w.value(t.name);
+  w.endArray().endObject().endObject();
+  return w.str();
+}
+
 // Primitive attributes of one source mesh. Skin joints are remapped into the node's skin.
-void writePrimitive(JsonWriter& w, Glb& glb, const SourceMesh& m, const std::vector<int>& joint_slot, int material) {
+void writePrimitive(JsonWriter& w, Glb& glb, const SourceMesh& m, const std::vector<int>& joint_slot, int material,
+                    bool targets = false) {
   std::vector<float> pos, nrm, uv;
   for (const auto& p : m.positions) pos.insert(pos.end(), {p.x(), p.y(), p.z()});
   for (const auto& n : m.normals) nrm.insert(nrm.end(), {n.x(), n.y(), n.z()});
@@ -184,6 +231,7 @@ void writePrimitive(JsonWriter& w, Glb& glb, const SourceMesh& m, const std::vec
     w.field("WEIGHTS_0", glb.addFloats(ws, 4, "VEC4", false, kArrayBuffer));
   }
   w.endObject();
+  if (targets && !m.morph_targets.empty()) writeTargets(w, glb, m);
   const bool small = m.positions.size() <= 65535;
   if (small) {
     std::vector<uint16_t> idx(m.indices.begin(), m.indices.end());
@@ -199,9 +247,21 @@ void writePrimitive(JsonWriter& w, Glb& glb, const SourceMesh& m, const std::vec
 
 std::string gltfBinary(const SourceScene* scene, const SourceClip& clip, const std::vector<BoneTransform>& locals,
                        int frames, double dt, const GltfExportOptions& options) {
+  ExportAnimation a;
+  a.name = options.animation_name;
+  a.locals = locals;
+  a.frames = frames;
+  a.dt = dt;
+  return gltfBinary(scene, clip, std::vector<ExportAnimation>{std::move(a)}, options);
+}
+
+std::string gltfBinary(const SourceScene* scene, const SourceClip& clip, const std::vector<ExportAnimation>& animations,
+                       const GltfExportOptions& options) {
   const size_t nb = clip.skeleton.bones.size();
-  if (frames < 1 || locals.size() != static_cast<size_t>(frames) * nb || !(dt > 0.0))
-    throw Error(ErrorCode::InvalidArgument, "gltf export: no frames, or poses that do not match the skeleton");
+  if (animations.empty()) throw Error(ErrorCode::InvalidArgument, "gltf export: no animation to write");
+  for (const ExportAnimation& a : animations)
+    if (a.frames < 1 || a.locals.size() != static_cast<size_t>(a.frames) * nb || !(a.dt > 0.0))
+      throw Error(ErrorCode::InvalidArgument, "gltf export: no frames, or poses that do not match the skeleton");
   const bool meshes = options.include_meshes && scene && scene->skeleton.bones.size() == nb &&
                       scene->bone_meshes.size() == nb;
   Glb glb;
@@ -217,6 +277,7 @@ std::string gltfBinary(const SourceScene* scene, const SourceClip& clip, const s
   std::vector<std::vector<Eigen::Matrix4d>> skin_ibm;
   int mesh_count = 0;
   std::string mesh_array;
+  std::vector<std::vector<int>> mesh_sources;  // per glTF mesh: the source meshes in it
   if (meshes) {
     std::vector<std::string> prims;  // per glTF mesh: its JSON
     for (size_t b = 0; b < nb; ++b) {
@@ -237,14 +298,17 @@ std::string gltfBinary(const SourceScene* scene, const SourceClip& clip, const s
         }
         JsonWriter pw;
         pw.beginArray();
+        const bool targets = sharedTargetCount(*scene, skinned) > 0;
         for (int mi : skinned) {
           const SourceMesh& m = scene->meshes[mi];
           std::vector<int> slot(m.joints.size());
           for (size_t j = 0; j < m.joints.size(); ++j) slot[j] = slot_of_bone[m.joints[j]];
-          writePrimitive(pw, glb, m, slot, m.material >= 0 && m.material < static_cast<int>(scene->materials.size()) ? m.material : -1);
+          writePrimitive(pw, glb, m, slot, m.material >= 0 && m.material < static_cast<int>(scene->materials.size()) ? m.material : -1,
+                         targets);
         }
         pw.endArray();
         prims.push_back(pw.str());
+        mesh_sources.push_back(skinned);
         mesh_of[b].mesh = mesh_count++;
         mesh_of[b].skin = static_cast<int>(skin_joints.size());
         skin_joints.push_back(joints);
@@ -253,16 +317,19 @@ std::string gltfBinary(const SourceScene* scene, const SourceClip& clip, const s
       if (!rigid.empty()) {
         JsonWriter pw;
         pw.beginArray();
+        const bool targets = sharedTargetCount(*scene, rigid) > 0;
         for (int mi : rigid) {
           const SourceMesh& m = scene->meshes[mi];
-          writePrimitive(pw, glb, m, {}, m.material >= 0 && m.material < static_cast<int>(scene->materials.size()) ? m.material : -1);
+          writePrimitive(pw, glb, m, {}, m.material >= 0 && m.material < static_cast<int>(scene->materials.size()) ? m.material : -1,
+                         targets);
         }
         pw.endArray();
         prims.push_back(pw.str());
+        mesh_sources.push_back(rigid);
         (skinned.empty() ? mesh_of[b].mesh : mesh_of[b].rigid_mesh) = mesh_count++;
       }
     }
-    for (size_t i = 0; i < prims.size(); ++i) mesh_array += (i ? "," : "") + std::string("{\"primitives\":") + prims[i] + "}";
+    for (size_t i = 0; i < prims.size(); ++i) mesh_array += (i ? "," : "") + meshJson(*scene, mesh_sources[i], prims[i]);
   }
 
   // Nodes: 0 = units root, 1 + b = bone b, then one extra child per node with both kinds.
@@ -320,10 +387,28 @@ std::string gltfBinary(const SourceScene* scene, const SourceClip& clip, const s
     w.endArray();
   }
 
-  // The animation: every bone whose transform moves or differs from its rest.
-  {
-    std::vector<float> times(frames);
-    for (int f = 0; f < frames; ++f) times[f] = static_cast<float>(f * dt);
+  // The animations. A bone that moves, or differs from its rest, in any of them has its
+  // channels in all of them, so switching animations never leaves a bone where another put it.
+  std::vector<char> moves(nb, 0), scale_moves(nb, 0);
+  for (const ExportAnimation& a : animations)
+    for (size_t b = 0; b < nb; ++b) {
+      bool m = false, sm = false;
+      for (int f = 0; f < a.frames && !(m && sm); ++f) m = differs(a.locals[f * nb + b], clip.skeleton.bones[b].rest, sm) || m;
+      moves[b] = moves[b] || m;
+      scale_moves[b] = scale_moves[b] || sm;
+    }
+  // The node carrying each glTF mesh and its morph target count, for the weight channels.
+  std::vector<int> node_of_mesh(mesh_count, -1);
+  for (size_t b = 0; b < nb; ++b) {
+    if (mesh_of[b].mesh >= 0) node_of_mesh[mesh_of[b].mesh] = 1 + static_cast<int>(b);
+    if (mesh_of[b].rigid_mesh >= 0) node_of_mesh[mesh_of[b].rigid_mesh] = rigid_node[b];
+  }
+  JsonWriter anims;
+  anims.beginArray();
+  int written = 0;
+  for (const ExportAnimation& a : animations) {
+    std::vector<float> times(a.frames);
+    for (int f = 0; f < a.frames; ++f) times[f] = static_cast<float>(f * a.dt);
     const int input = glb.addFloats(times, 1, "SCALAR", true);
     JsonWriter samplers, channels;
     samplers.beginArray();
@@ -335,13 +420,11 @@ std::string gltfBinary(const SourceScene* scene, const SourceClip& clip, const s
           .field("path", path).endObject().endObject();
     };
     for (size_t b = 0; b < nb; ++b) {
-      bool moves = false, scale_moves = false;
-      for (int f = 0; f < frames && !moves; ++f) moves = differs(locals[f * nb + b], clip.skeleton.bones[b].rest, scale_moves);
-      if (!moves) continue;
+      if (!moves[b]) continue;
       std::vector<float> tr, rot, sc;
-      Eigen::Quaterniond prev = locals[b].rotation;
-      for (int f = 0; f < frames; ++f) {
-        const BoneTransform& l = locals[f * nb + b];
+      Eigen::Quaterniond prev = a.locals[b].rotation;
+      for (int f = 0; f < a.frames; ++f) {
+        const BoneTransform& l = a.locals[f * nb + b];
         Eigen::Quaterniond q = l.rotation.normalized();
         if (q.dot(prev) < 0.0) q.coeffs() = -q.coeffs();  // shortest way for LINEAR
         prev = q;
@@ -353,18 +436,36 @@ std::string gltfBinary(const SourceScene* scene, const SourceClip& clip, const s
       }
       channel(1 + static_cast<int>(b), "translation", glb.addFloats(tr, 3, "VEC3", false));
       channel(1 + static_cast<int>(b), "rotation", glb.addFloats(rot, 4, "VEC4", false));
-      if (scale_moves) channel(1 + static_cast<int>(b), "scale", glb.addFloats(sc, 3, "VEC3", false));
+      if (scale_moves[b]) channel(1 + static_cast<int>(b), "scale", glb.addFloats(sc, 3, "VEC3", false));
+    }
+    // Morph weights: one channel per node, on the glTF mesh holding the track's meshes.
+    std::vector<char> weighted(mesh_count, 0);
+    for (const MorphTrack& t : a.morphs) {
+      if (!meshes || t.meshes.empty() || t.targets < 1 || t.weights.size() != static_cast<size_t>(a.frames) * t.targets) continue;
+      for (int g = 0; g < mesh_count; ++g) {
+        const auto& src = mesh_sources[g];
+        if (weighted[g] || node_of_mesh[g] < 0 || std::find(src.begin(), src.end(), t.meshes[0]) == src.end() ||
+            sharedTargetCount(*scene, src) != t.targets)
+          continue;
+        weighted[g] = 1;
+        channel(node_of_mesh[g], "weights", glb.addFloats(t.weights, 1, "SCALAR", false));
+      }
     }
     samplers.endArray();
     channels.endArray();
-    if (sampler > 0) {
-      w.key("animations").beginArray().beginObject().field("name", options.animation_name);
-      w.key("samplers");
-      w.raw(samplers.str());
-      w.key("channels");
-      w.raw(channels.str());
-      w.endObject().endArray();
-    }
+    if (sampler == 0) continue;
+    anims.beginObject().field("name", a.name.empty() ? std::string("poise") : a.name);
+    anims.key("samplers");
+    anims.raw(samplers.str());
+    anims.key("channels");
+    anims.raw(channels.str());
+    anims.endObject();
+    ++written;
+  }
+  anims.endArray();
+  if (written > 0) {
+    w.key("animations");
+    w.raw(anims.str());
   }
 
   if (meshes && mesh_count > 0) {
@@ -430,9 +531,26 @@ void exportGltf(const std::string& path, const SourceScene* scene, const SourceC
   guarded.add(clip.source_path);
   guarded.refuse(path, "the glTF export");
   requireGlbPath(path);
-  const std::vector<BoneTransform> locals = sourcePoseFromRig(clip, rt, motion, first_clip_frame, options.ground_shift);
-  writeOutputFile(path, gltfBinary(scene, clip, locals, motion.frames(), motion.dt(), options), guarded,
-                  "the glTF export");
+  ExportMotion m;
+  m.clip = &clip;
+  m.retarget = &rt;
+  m.motion = &motion == &rt.reference ? nullptr : &motion;
+  m.first_clip_frame = first_clip_frame;
+  m.ground_shift = options.ground_shift;
+  m.animation_index = options.animation_index;
+  m.name = options.animation_name;
+  exportGltfAnimations(path, scene, clip, {exportAnimation(scene, m, options.frame_rate)}, options, inputs);
+}
+
+void exportGltfAnimations(const std::string& path, const SourceScene* scene, const SourceClip& clip,
+                          const std::vector<ExportAnimation>& animations, const GltfExportOptions& options,
+                          const InputFiles& inputs) {
+  if (path.empty()) throw Error(ErrorCode::InvalidArgument, "gltf export: the output path is empty");
+  InputFiles guarded = inputs;
+  guarded.add(clip.source_path);
+  guarded.refuse(path, "the glTF export");
+  requireGlbPath(path);
+  writeOutputFile(path, gltfBinary(scene, clip, animations, options), guarded, "the glTF export");
 }
 
 }  // namespace poise

@@ -91,6 +91,67 @@ double firstKey(const SourceAnimation& anim) {
 
 }  // namespace
 
+double animationStart(const SourceAnimation& anim) {
+  double first = firstKey(anim);
+  for (const MorphChannel& ch : anim.morph_channels)
+    if (!ch.times.empty() && anim.channels.empty()) first = std::min(first, ch.times.front());
+  return std::max(0.0, first);
+}
+
+double sourceFrameRate(const SourceAnimation& anim) {
+  std::vector<double> steps;
+  auto add = [&steps](const std::vector<double>& times) {
+    for (size_t k = 1; k < times.size(); ++k) {
+      const double d = times[k] - times[k - 1];
+      if (d > 1e-6 && std::isfinite(d)) steps.push_back(d);
+    }
+  };
+  for (const NodeChannel& ch : anim.channels)
+    for (const auto* times : {&ch.position_times, &ch.rotation_times, &ch.scale_times}) add(*times);
+  for (const MorphChannel& ch : anim.morph_channels) add(ch.times);
+  if (steps.empty()) return 0.0;
+  std::sort(steps.begin(), steps.end());
+  // Runs of intervals within 0.1 % of the run's first: the longest wins, the shorter
+  // interval (the higher rate) on a tie.
+  size_t best_begin = 0, best_count = 0;
+  for (size_t i = 0; i < steps.size();) {
+    size_t j = i;
+    while (j < steps.size() && steps[j] <= steps[i] * 1.001) ++j;
+    if (j - i > best_count) {
+      best_begin = i;
+      best_count = j - i;
+    }
+    i = j;
+  }
+  double sum = 0.0;
+  for (size_t k = best_begin; k < best_begin + best_count; ++k) sum += steps[k];
+  double rate = best_count / sum;
+  const double whole = std::round(rate);
+  if (whole > 0.0 && std::abs(rate - whole) <= 5e-4 * whole) rate = whole;
+  return std::min(rate, 1000.0);
+}
+
+int framesAt(const SourceAnimation& anim, double rate) {
+  const double duration = anim.duration - animationStart(anim);
+  if (!(rate > 0.0) || !std::isfinite(duration) || duration < 0.0 || duration > 3600.0) return 0;
+  // Times often come as float (glTF): a last key a hair before its frame still counts.
+  return 1 + static_cast<int>(std::floor(duration * rate + 1e-3));
+}
+
+void sampleMorphWeights(const MorphChannel& ch, double t, double* out) {
+  const size_t n = static_cast<size_t>(ch.targets);
+  if (ch.times.empty() || ch.weights.size() != ch.times.size() * n) {
+    std::fill(out, out + n, 0.0);
+    return;
+  }
+  const size_t i = keyBefore(ch.times, t);
+  const double w = fraction(ch.times, i, t);
+  for (size_t k = 0; k < n; ++k) {
+    const double a = ch.weights[i * n + k];
+    out[k] = w > 0.0 ? (1.0 - w) * a + w * ch.weights[(i + 1) * n + k] : a;
+  }
+}
+
 int chooseAnimation(const SourceScene& scene, const ImportOptions& o) {
   const int n = static_cast<int>(scene.animations.size());
   if (n == 0) throw Error(ErrorCode::NoAnimation, "the file holds no animation (it has " +
@@ -146,12 +207,9 @@ SourceClip sampleClip(const SourceScene& scene, const ImportOptions& o) {
   }
 
   // Blender's glTF exports may start at the first frame's time rather than 0.
-  const double start = std::max(0.0, firstKey(anim));
-  const double duration = anim.duration - start;
-  if (!std::isfinite(duration) || duration < 0.0 || duration > 3600.0)
-    throw Error(ErrorCode::ImportFailed, "the animation's duration is not usable");
-  // Times often come as float (glTF): a last key a hair before its frame still counts.
-  clip.frames = 1 + static_cast<int>(std::floor(duration * o.sample_rate + 1e-3));
+  const double start = animationStart(anim);
+  clip.frames = framesAt(anim, o.sample_rate);
+  if (clip.frames < 1) throw Error(ErrorCode::ImportFailed, "the animation's duration is not usable");
 
   // 20 million bone transforms (1.6 GB) is past any real clip (half an hour of a 100-bone
   // skeleton at 60 Hz is 10.8 million): a larger request is a broken or hostile file.

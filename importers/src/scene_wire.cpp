@@ -13,7 +13,7 @@ namespace poise {
 namespace {
 
 constexpr char kMagic[8] = {'P', 'o', 'i', 's', 'e', 'W', 'i', 'r'};
-constexpr uint32_t kVersion = 1;
+constexpr uint32_t kVersion = 2;  // 2: morph targets and their weight channels
 constexpr uint32_t kKindScene = 1, kKindError = 2;
 constexpr uint32_t kErrorCodeCount = static_cast<uint32_t>(ErrorCode::Internal) + 1;
 constexpr uint64_t kMaxMessage = 1 << 16;  // bytes of an error's text
@@ -225,6 +225,12 @@ void putMesh(Writer& w, const SourceMesh& m) {
     for (float x : j) w.f32(x);
   });
   w.i32(m.material);
+  putAll(w, m.morph_targets, [&](const MorphTarget& t) {
+    w.str(t.name);
+    putAll(w, t.position_deltas, [&](const Eigen::Vector3f& v) { putVec<3>(w, v); });
+    putAll(w, t.normal_deltas, [&](const Eigen::Vector3f& v) { putVec<3>(w, v); });
+  });
+  putF64s(w, m.morph_weights);
 }
 
 void putScene(Writer& w, const SourceScene& s) {
@@ -239,6 +245,12 @@ void putScene(Writer& w, const SourceScene& s) {
     w.str(a.name);
     w.f64(a.duration);
     putAll(w, a.channels, [&](const NodeChannel& c) { putChannel(w, c); });
+    putAll(w, a.morph_channels, [&](const MorphChannel& c) {
+      putInts(w, c.meshes);
+      w.i32(c.targets);
+      putF64s(w, c.times);
+      putF64s(w, c.weights);
+    });
   });
   putAll(w, s.meshes, [&](const SourceMesh& m) { putMesh(w, m); });
   putAll(w, s.materials, [&](const SourceMaterial& m) {
@@ -359,6 +371,14 @@ SourceMesh getMesh(Reader& r) {
     return j;
   });
   m.material = r.i32();
+  m.morph_targets = getAll<MorphTarget>(r, 24, [&] {
+    MorphTarget t;
+    t.name = r.str();
+    t.position_deltas = getAll<Eigen::Vector3f>(r, 12, [&] { return getVec<Eigen::Vector3f>(r); });
+    t.normal_deltas = getAll<Eigen::Vector3f>(r, 12, [&] { return getVec<Eigen::Vector3f>(r); });
+    return t;
+  });
+  m.morph_weights = getF64s(r);
   return m;
 }
 
@@ -371,14 +391,22 @@ SourceScene getScene(Reader& r) {
   s.raw_chain = getAll<std::vector<int>>(r, 8, [&] { return getInts(r); });
   s.is_joint = getAll<char>(r, 1, [&] { return static_cast<char>(r.u8()); });
   s.bone_meshes = getAll<std::vector<int>>(r, 8, [&] { return getInts(r); });
-  s.animations = getAll<SourceAnimation>(r, 24, [&] {
+  s.animations = getAll<SourceAnimation>(r, 32, [&] {
     SourceAnimation a;
     a.name = r.str();
     a.duration = r.f64();
     a.channels = getAll<NodeChannel>(r, 4 + 3 + 12 * 8, [&] { return getChannel(r); });
+    a.morph_channels = getAll<MorphChannel>(r, 8 + 4 + 16, [&] {
+      MorphChannel c;
+      c.meshes = getInts(r);
+      c.targets = r.i32();
+      c.times = getF64s(r);
+      c.weights = getF64s(r);
+      return c;
+    });
     return a;
   });
-  s.meshes = getAll<SourceMesh>(r, 8 * 9 + 4, [&] { return getMesh(r); });
+  s.meshes = getAll<SourceMesh>(r, 8 * 11 + 4, [&] { return getMesh(r); });
   s.materials = getAll<SourceMaterial>(r, 8 + 32 + 16 + 4 + 1, [&] {
     SourceMaterial m;
     m.name = r.str();
@@ -419,8 +447,16 @@ void checkIndices(const SourceScene& s, Reader& r) {
     for (int n : chain) need(in(n, s.raw_nodes.size()), "a bone made of a node out of range");
   for (const auto& list : s.bone_meshes)
     for (int m : list) need(in(m, s.meshes.size()), "a bone carrying a mesh out of range");
-  for (const SourceAnimation& a : s.animations)
+  for (const SourceAnimation& a : s.animations) {
     for (const NodeChannel& c : a.channels) need(in(c.node, s.raw_nodes.size()), "a channel of a node out of range");
+    for (const MorphChannel& c : a.morph_channels) {
+      need(!c.meshes.empty() && c.targets > 0 && c.weights.size() == c.times.size() * static_cast<size_t>(c.targets),
+           "morph weights not one per target per key");
+      for (int m : c.meshes)
+        need(in(m, s.meshes.size()) && s.meshes[m].morph_targets.size() == static_cast<size_t>(c.targets),
+             "a morph channel of a mesh out of range or with another target count");
+    }
+  }
   for (const SourceMesh& m : s.meshes) {
     const size_t nv = m.positions.size();
     need(m.normals.empty() || m.normals.size() == nv, "normals not one per vertex");
@@ -432,6 +468,11 @@ void checkIndices(const SourceScene& s, Reader& r) {
     need(m.vertex_weights.size() == m.vertex_joints.size(), "skin joints and weights of different lengths");
     for (const auto& vj : m.vertex_joints)
       for (uint16_t j : vj) need(j < m.joints.size(), "a vertex joint out of range");
+    need(m.morph_weights.size() == m.morph_targets.size(), "morph weights not one per target");
+    for (const MorphTarget& t : m.morph_targets) {
+      need(t.position_deltas.size() == nv, "morph target offsets not one per vertex");
+      need(t.normal_deltas.empty() || t.normal_deltas.size() == nv, "morph target normals not one per vertex");
+    }
   }
 }
 

@@ -87,7 +87,9 @@ static void test_abi_layout(void) {
   CHECK(offsetof(poise_import_def, unit_scale) == 32);
   CHECK(offsetof(poise_import_def, bone_map_file) == 40); /* 40 = the first layout's size */
   CHECK(offsetof(poise_import_def, bone_map_json) == 48);
-  CHECK(sizeof(poise_clip_info) == 288);
+  CHECK(sizeof(poise_clip_info) == 312);
+  CHECK(offsetof(poise_clip_info, source_frame_rate) == 288); /* 288 = the 0.1 layout's size */
+  CHECK(offsetof(poise_clip_info, source_frame_count) == 304);
   CHECK(offsetof(poise_clip_info, retarget_rms_mm) == 56);
   CHECK(offsetof(poise_clip_info, animation_name) == 144);
   CHECK(offsetof(poise_clip_info, animation_index) == 272); /* 272 = the first layout's size */
@@ -97,10 +99,14 @@ static void test_abi_layout(void) {
   CHECK(sizeof(poise_scene_info) == 368);
   CHECK(offsetof(poise_scene_info, declared_unit) == 24);
   CHECK(offsetof(poise_scene_info, not_humanoid) == 112);
-  CHECK(sizeof(poise_animation_info) == 152);
+  CHECK(sizeof(poise_animation_info) == 168);
+  CHECK(offsetof(poise_animation_info, frame_rate) == 152); /* 152 = the 0.1 layout's size */
   CHECK(offsetof(poise_animation_info, name) == 24);
   CHECK(sizeof(poise_bone_info) == 144);
-  CHECK(sizeof(poise_export_def) == 32);
+  CHECK(sizeof(poise_export_def) == 40);
+  CHECK(offsetof(poise_export_def, frame_rate) == 32); /* 32 = the 0.1 layout's size */
+  CHECK(sizeof(poise_export_item) == 32);
+  CHECK(offsetof(poise_export_item, animation_name) == 24);
   CHECK(offsetof(poise_export_def, rig_skeleton) == 24);
   CHECK(offsetof(poise_export_def, result) == 8);
   CHECK(sizeof(poise_rig_info) == 64);

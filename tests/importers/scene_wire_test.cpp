@@ -97,6 +97,15 @@ void expectSameScene(const SourceScene& a, const SourceScene& b) {
       EXPECT_TRUE(sameMatrices(p.rotation_in, q.rotation_in, w + "rotation_in"));
       EXPECT_TRUE(sameMatrices(p.rotation_out, q.rotation_out, w + "rotation_out"));
     }
+    ASSERT_EQ(x.morph_channels.size(), y.morph_channels.size());
+    for (size_t c = 0; c < x.morph_channels.size(); ++c) {
+      const MorphChannel &p = x.morph_channels[c], &q = y.morph_channels[c];
+      const std::string w = "animation " + std::to_string(i) + " morph channel " + std::to_string(c) + " ";
+      EXPECT_EQ(p.meshes, q.meshes) << w;
+      EXPECT_EQ(p.targets, q.targets) << w;
+      EXPECT_TRUE(samePlain(p.times, q.times, w + "times"));
+      EXPECT_TRUE(samePlain(p.weights, q.weights, w + "weights"));
+    }
   }
   ASSERT_EQ(a.meshes.size(), b.meshes.size());
   for (size_t i = 0; i < a.meshes.size(); ++i) {
@@ -112,6 +121,13 @@ void expectSameScene(const SourceScene& a, const SourceScene& b) {
     EXPECT_TRUE(samePlain(x.vertex_joints, y.vertex_joints, w + "vertex_joints"));
     EXPECT_TRUE(samePlain(x.vertex_weights, y.vertex_weights, w + "vertex_weights"));
     EXPECT_EQ(x.material, y.material) << w;
+    ASSERT_EQ(x.morph_targets.size(), y.morph_targets.size()) << w;
+    for (size_t t = 0; t < x.morph_targets.size(); ++t) {
+      EXPECT_EQ(x.morph_targets[t].name, y.morph_targets[t].name) << w;
+      EXPECT_TRUE(sameMatrices(x.morph_targets[t].position_deltas, y.morph_targets[t].position_deltas, w + "morph deltas"));
+      EXPECT_TRUE(sameMatrices(x.morph_targets[t].normal_deltas, y.morph_targets[t].normal_deltas, w + "morph normals"));
+    }
+    EXPECT_TRUE(samePlain(x.morph_weights, y.morph_weights, w + "morph_weights"));
   }
   ASSERT_EQ(a.materials.size(), b.materials.size());
   for (size_t i = 0; i < a.materials.size(); ++i) {
@@ -176,6 +192,11 @@ TEST(SceneWire, RobotExpressiveRoundTrips) {
   const SourceScene scene = readScene(path);
   EXPECT_GT(scene.animations.size(), 5u);
   EXPECT_FALSE(scene.materials.empty());
+  // The face's three blend shapes (Angry, Surprised, Sad) and every clip's weight channel.
+  size_t morphed = 0;
+  for (const SourceMesh& m : scene.meshes) morphed += m.morph_targets.size() == 3;
+  EXPECT_EQ(morphed, 3u);
+  for (const SourceAnimation& a : scene.animations) EXPECT_EQ(a.morph_channels.size(), 1u) << a.name;
   roundTrip(path, true);
 }
 
@@ -217,7 +238,17 @@ TEST(SceneWire, EveryFieldRoundTrips) {
   m.vertex_joints = {{0, 1, 0, 0}, {1, 0, 0, 0}, {0, 0, 0, 0}};
   m.vertex_weights = {{0.5f, 0.5f, 0, 0}, {1, 0, 0, 0}, {1, 0, 0, 0}};
   m.material = 0;
+  m.morph_targets = {{"smile", {Eigen::Vector3f(0, 0.1f, 0), Eigen::Vector3f(0, -0.0f, 0), Eigen::Vector3f(1e-30f, 0, 0)}, {}},
+                     {"frown", std::vector<Eigen::Vector3f>(3, Eigen::Vector3f(0, 0, 1)),
+                      std::vector<Eigen::Vector3f>(3, Eigen::Vector3f(0.5f, 0, 0))}};
+  m.morph_weights = {0.25, 0.0};
   s.meshes.push_back(m);
+  MorphChannel mc;
+  mc.meshes = {static_cast<int>(s.meshes.size()) - 1};
+  mc.targets = 2;
+  mc.times = {0.0, 0.5};
+  mc.weights = {0.0, 1.0, 0.75, -0.0};
+  s.animations[0].morph_channels.push_back(mc);
   s.bone_meshes[1].push_back(0);
   s.materials.push_back({"mat", Eigen::Vector4d(0.1, 0.2, 0.3, 0.4), 0.25, 0.75, 0, true});
   s.textures.push_back({"image/png", {0x89, 'P', 'N', 'G', 0, 255}});
@@ -285,6 +316,21 @@ TEST(SceneWire, InconsistentIndicesAreRefused) {
         m.vertex_weights.resize(1);
         s.meshes.push_back(m);
       },
+      [](SourceScene& s) {  // a morph target with fewer offsets than vertices
+        SourceMesh m;
+        m.positions.resize(3);
+        m.morph_targets = {{"a", std::vector<Eigen::Vector3f>(2), {}}};
+        m.morph_weights = {0.0};
+        s.meshes.push_back(m);
+      },
+      [](SourceScene& s) {  // a weight channel of a mesh that is not there
+        MorphChannel c;
+        c.meshes = {7};
+        c.targets = 1;
+        c.times = {0.0};
+        c.weights = {1.0};
+        s.animations[0].morph_channels.push_back(c);
+      },
   };
   for (size_t i = 0; i < breaks.size(); ++i) {
     SourceScene s = good;
@@ -298,8 +344,8 @@ TEST(SceneWire, HeaderClaimsAreChecked) {
   const std::string bytes = encodeScene(readScene(defaultClip()));
   EXPECT_EQ(wireMessageSize(bytes), bytes.size());
   std::string other_version = bytes;
-  other_version[8] = 2;
-  EXPECT_NE(malformedWhy([&] { wireMessageSize(other_version); }).find("version 2"), std::string::npos);
+  other_version[8] = 3;
+  EXPECT_NE(malformedWhy([&] { wireMessageSize(other_version); }).find("version 3"), std::string::npos);
   std::string huge = bytes;
   huge[23] = 0x7f;  // payload size's top byte
   EXPECT_NE(malformedWhy([&] { wireMessageSize(huge); }).find("payload"), std::string::npos);

@@ -51,6 +51,7 @@ int runInfo(const Invocation& inv) {
   const std::string& input = inv.positionals[0];
   InputSettings in;
   if (!readInputSettings(inv, in)) return 2;
+  if (in.all_animations()) in.anim.clear();  // every animation is listed; the mapping is the first's
   const bool json = inv.has("--json");
   ContextHandle ctx = openContext(inv);
   if (!ctx) return 1;
@@ -95,8 +96,12 @@ int runInfo(const Invocation& inv) {
       ai.struct_size = sizeof ai;
       if (poise_scene_get_animation(scene.get(), i, &ai)) continue;
       std::snprintf(num, sizeof num, "%.6g", ai.duration);
+      char rate[32];
+      std::snprintf(rate, sizeof rate, "%.9g", ai.frame_rate);
       j += std::string(i ? "," : "") + "{\"index\":" + std::to_string(i) + ",\"name\":" + jsonString(ai.name) +
-           ",\"duration\":" + num + ",\"channels\":" + std::to_string(ai.channel_count) + "}";
+           ",\"duration\":" + num + ",\"frame_rate\":" + rate + ",\"frames\":" + std::to_string(ai.frame_count) +
+           ",\"channels\":" + std::to_string(ai.channel_count) +
+           ",\"morph_channels\":" + std::to_string(ai.morph_channel_count) + "}";
     }
     j += "],\"humanoid\":" + std::string(si.humanoid ? "true" : "false") + ",\"detected_bone_map\":" +
          jsonString(si.bone_map);
@@ -108,10 +113,10 @@ int runInfo(const Invocation& inv) {
       char buf[512];
       std::snprintf(buf, sizeof buf,
                     ",\"clip\":{\"animation\":%s,\"animation_index\":%d,\"frames\":%d,\"rate\":%g,"
-                    "\"bone_map\":%s,\"unit\":%s,\"unit_scale\":%.9g,\"rig_height_m\":%.6g,"
+                    "\"source_frames\":%d,\"source_rate\":%.9g,\"bone_map\":%s,\"unit\":%s,\"unit_scale\":%.9g,\"rig_height_m\":%.6g,"
                     "\"retarget_rms_mm\":%.6g,\"retarget_max_mm\":%.6g,\"mapping\":{",
                     jsonString(ci.animation_name).c_str(), ci.animation_index, ci.frame_count, ci.frame_rate,
-                    jsonString(ci.bone_map).c_str(), jsonString(ci.unit_name).c_str(), ci.unit_scale, rig.height,
+                    ci.source_frame_count, ci.source_frame_rate, jsonString(ci.bone_map).c_str(), jsonString(ci.unit_name).c_str(), ci.unit_scale, rig.height,
                     ci.retarget_rms_mm, ci.retarget_max_mm);
       j += buf;
       for (int32_t l = 0; l < 20; ++l) {
@@ -140,9 +145,12 @@ int runInfo(const Invocation& inv) {
     for (int32_t i = 0; i < si.animation_count; ++i) {
       poise_animation_info ai;
       ai.struct_size = sizeof ai;
-      if (!poise_scene_get_animation(scene.get(), i, &ai))
-        std::printf("  %2d  %-32s %8.3f s  %d channels\n", i, ai.name[0] ? ai.name : "(unnamed)", ai.duration,
-                    ai.channel_count);
+      if (poise_scene_get_animation(scene.get(), i, &ai)) continue;
+      std::printf("  %2d  %-32s %8.3f s  %6g Hz %6d frames  %d channels", i, ai.name[0] ? ai.name : "(unnamed)",
+                  ai.duration, ai.frame_rate, ai.frame_count, ai.channel_count);
+      if (ai.morph_channel_count > 0)
+        std::printf(", %d morph weight channel%s", ai.morph_channel_count, ai.morph_channel_count > 1 ? "s" : "");
+      std::printf("\n");
     }
     std::printf("skeleton (* = skin joint or animated):\n");
     std::vector<int> depth(static_cast<size_t>(si.bone_count), 0);
@@ -180,8 +188,9 @@ const Command kInfoCommand = {
     "info",
     "print a file's skeleton, animations, bone map, mapping and rig",
     "info IN [options]",
-    "Print the file's skeleton, animations, detected bone map, the mapping per rig link, the bones\n"
-    "left over and the rig (--json: the same as one JSON object).\n",
+    "Print the file's skeleton, animations (each with its own frame rate, the most common key\n"
+    "interval, its frame count and duration), detected bone map, the mapping per rig link, the\n"
+    "bones left over and the rig (--json: the same as one JSON object).\n",
     {&kInputOptions, &kInfoOptions},
     runInfo};
 

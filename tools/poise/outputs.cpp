@@ -1,5 +1,6 @@
 #include "outputs.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cstdio>
 
@@ -15,7 +16,9 @@ const OptionGroup kReportOption = {
 const OptionGroup kGltfOptions = {
     "glTF",
     {{"--output", "-o", "OUT.glb", "write the motion on the source skeleton as glTF binary"},
-     {"--rig-skeleton", nullptr, nullptr, "the glTF holds the rig itself, a box per link (for debugging)"}}};
+     {"--rig-skeleton", nullptr, nullptr, "the glTF holds the rig itself, a box per link (for debugging)"},
+     {"--fps", nullptr, "source|N", "the glTF's frame rate: the source's own (default) or N frames per second"},
+     {"--split-anims", nullptr, nullptr, "with --anim all: one file per animation, OUT_<animation>.glb, not one file"}}};
 
 const OptionGroup kHtmlOption = {
     "HTML",
@@ -24,8 +27,16 @@ const OptionGroup kHtmlOption = {
 
 bool readOutputFiles(const Invocation& inv, OutputFiles& out) {
   out.rig_skeleton = inv.has("--rig-skeleton");
-  return readString(inv, "--report", out.report) && readString(inv, "--output", out.gltf) &&
-         readString(inv, "--html", out.html);
+  out.split_anims = inv.has("--split-anims");
+  std::string fps;
+  if (!(readString(inv, "--report", out.report) && readString(inv, "--output", out.gltf) &&
+        readString(inv, "--html", out.html) && readString(inv, "--fps", fps)))
+    return false;
+  if (!fps.empty() && fps != "source" && !(parseNumber(fps, out.fps) && out.fps > 0.0 && out.fps <= 1000.0))
+    return badValue(inv, "--fps takes 'source' or a rate in (0, 1000]");
+  if (out.split_anims && out.gltf.empty()) return badValue(inv, "--split-anims needs -o OUT.glb");
+  if (out.rig_skeleton && inv.has("--fps")) return badValue(inv, "--rig-skeleton writes the rig at the solve's rate; drop --fps");
+  return true;
 }
 
 bool outputsAllowed(const poise_context* ctx, const std::vector<const poise_clip*>& clips,
@@ -49,13 +60,62 @@ bool glbOutputAllowed(const std::string& gltf) {
 }
 
 int exportGltf(poise_context* ctx, const poise_clip* clip, const std::string& path, const poise_result* result,
-               bool rig_skeleton) {
+               bool rig_skeleton, double fps) {
   poise_export_def def;
   poise_export_def_default(&def);
   def.result = result;
   def.rig_skeleton = rig_skeleton ? 1 : 0;
+  def.frame_rate = fps;
   if (poise_status s = poise_clip_export_gltf(clip, path.c_str(), &def)) return failWith(ctx, s);
   std::printf("glTF: %s\n", path.c_str());
+  return 0;
+}
+
+std::string perAnimationPath(const std::string& path, const std::string& animation) {
+  std::string safe;
+  for (char c : animation) safe += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '.' ? c : '_';
+  static const std::string kReport = ".report.json";
+  const size_t slash = path.find_last_of('/');
+  size_t cut = path.size() >= kReport.size() && path.compare(path.size() - kReport.size(), kReport.size(), kReport) == 0
+                   ? path.size() - kReport.size()
+                   : path.rfind('.');
+  if (cut == std::string::npos || (slash != std::string::npos && cut < slash)) cut = path.size();
+  return path.substr(0, cut) + "_" + safe + path.substr(cut);
+}
+
+int exportAnimations(poise_context* ctx, const std::vector<const poise_clip*>& clips,
+                     const std::vector<const poise_result*>& results, const OutputFiles& files) {
+  if (files.gltf.empty() || clips.empty()) return 0;
+  // Names as in the file; a repeated one gets its index so every animation keeps a name of its own.
+  std::vector<std::string> names;
+  for (size_t i = 0; i < clips.size(); ++i) {
+    poise_clip_info info;
+    info.struct_size = sizeof info;
+    std::string name = poise_clip_get_info(clips[i], &info) == POISE_OK ? info.animation_name : "";
+    if (name.empty() || std::find(names.begin(), names.end(), name) != names.end()) name += "_" + std::to_string(i);
+    names.push_back(name);
+  }
+  auto result_of = [&](size_t i) { return i < results.size() ? results[i] : nullptr; };
+  if (files.split_anims || files.rig_skeleton) {
+    int rc = 0;
+    for (size_t i = 0; i < clips.size(); ++i)
+      if (exportGltf(ctx, clips[i], perAnimationPath(files.gltf, names[i]), result_of(i), files.rig_skeleton, files.fps))
+        rc = 1;
+    return rc;
+  }
+  std::vector<poise_export_item> items(clips.size());
+  for (size_t i = 0; i < clips.size(); ++i) {
+    poise_export_item_default(&items[i]);
+    items[i].clip = clips[i];
+    items[i].result = result_of(i);
+    items[i].animation_name = names[i].c_str();
+  }
+  poise_export_def def;
+  poise_export_def_default(&def);
+  def.frame_rate = files.fps;
+  if (poise_status s = poise_export_gltf_multi(items.data(), static_cast<int32_t>(items.size()), files.gltf.c_str(), &def))
+    return failWith(ctx, s);
+  std::printf("glTF: %s (%zu animations)\n", files.gltf.c_str(), items.size());
   return 0;
 }
 
@@ -74,7 +134,7 @@ int writeOutputs(poise_context* ctx, const poise_clip* clip, poise_result* resul
                  const RagdollSettings& ragdoll) {
   int rc = 0;
   if (ragdoll.validate && validateResult(ctx, result, ragdoll)) rc = 1;
-  if (!files.gltf.empty() && exportGltf(ctx, clip, files.gltf, result, files.rig_skeleton)) rc = 1;
+  if (!files.gltf.empty() && exportGltf(ctx, clip, files.gltf, result, files.rig_skeleton, files.fps)) rc = 1;
   if (!files.html.empty()) {
     if (poise_status h = poise_result_write_html(result, files.html.c_str(), nullptr)) rc = failWith(ctx, h);
     else std::printf("html: %s\n", files.html.c_str());

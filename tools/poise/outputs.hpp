@@ -11,12 +11,14 @@
 namespace poise_cli {
 
 extern const OptionGroup kReportOption;  // --report
-extern const OptionGroup kGltfOptions;   // -o/--output, --rig-skeleton
+extern const OptionGroup kGltfOptions;   // -o/--output, --rig-skeleton, --fps, --split-anims
 extern const OptionGroup kHtmlOption;    // --html
 
 struct OutputFiles {
   std::string report, gltf, html;  // empty: not written
   bool rig_skeleton = false;       // the glTF holds the rig, a box per link
+  double fps = 0.0;                // the glTF's frame rate; 0: the source's (--fps source)
+  bool split_anims = false;        // --anim all: a file per animation, not one file
 };
 
 bool readOutputFiles(const Invocation& inv, OutputFiles& out);
@@ -32,7 +34,17 @@ bool outputsAllowed(const poise_context* ctx, const std::vector<const poise_clip
 
 // The clip as glTF binary, with the result's motion (or, without one, its retargeted reference).
 int exportGltf(poise_context* ctx, const poise_clip* clip, const std::string& path, const poise_result* result,
-               bool rig_skeleton);
+               bool rig_skeleton, double fps = 0.0);
+
+// "dir/out.glb" for animation "Walk" -> "dir/out_Walk.glb" ("x.report.json" -> "x_Walk.report.json"):
+// the output of one animation under --anim all. Characters other than letters, digits, '-'
+// and '.' become '_'.
+std::string perAnimationPath(const std::string& path, const std::string& animation);
+
+// --anim all: every clip's motion (its result's, or its reference where results is empty or
+// holds NULL) into files.gltf, or one file per animation with --split-anims. 1 on failure.
+int exportAnimations(poise_context* ctx, const std::vector<const poise_clip*>& clips,
+                     const std::vector<const poise_result*>& results, const OutputFiles& files);
 
 // Plays the result on the ragdoll when asked (its report then has "bullet"), writes the glTF,
 // the HTML page and the report; 1 if any of them failed or the ragdoll fell. The report comes

@@ -10,8 +10,8 @@ void printClipSummary(const poise_clip* clip) {
   poise_rig_info rig;
   rig.struct_size = sizeof rig;
   if (poise_clip_get_info(clip, &info) || poise_clip_get_rig(clip, &rig)) return;
-  std::printf("clip: %d frames at %.0f Hz (%.2f s), animation '%s'\n", info.frame_count, info.frame_rate,
-              info.duration, info.animation_name);
+  std::printf("clip: %d frames at %.0f Hz (%.2f s), animation '%s'; source %g Hz, %d frames\n", info.frame_count,
+              info.frame_rate, info.duration, info.animation_name, info.source_frame_rate, info.source_frame_count);
   std::printf("skeleton: %d bones, bone map %s, unit %s (%.5f m), %d bones merged or unused\n",
               info.source_bone_count, info.bone_map, info.unit_name, info.unit_scale, info.unmapped_bone_count);
   std::printf("rig: %d links, %d DOF, %.2f m, %.1f kg; retarget joint distance max %.1f mm, RMS %.1f mm\n",

@@ -30,12 +30,62 @@ struct GltfExportOptions {
   std::string animation_name = "poise";
   bool include_meshes = true;  // when the scene has them
   double ground_shift = 0.0;   // as for sourcePoseFromRig
+  // Since 0.3: frames per second of the written animation; 0 = the motion's own. Another
+  // rate resamples (exportAnimation).
+  double frame_rate = 0.0;
+  // The scene's animation the clip was sampled from: its morph weights are written and its
+  // keys resample the bones no link drives. -1: none (no morph weights).
+  int animation_index = -1;
 };
+
+// Morph weights of the meshes one weight channel drives, per exported frame.
+struct MorphTrack {
+  std::vector<int> meshes;     // indices into SourceScene::meshes
+  int targets = 0;
+  std::vector<float> weights;  // frames x targets
+};
+
+// One animation of a .glb: local transforms of every source bone per frame, and the morph
+// weights of the meshes that have them. Several make a file with several animations.
+struct ExportAnimation {
+  std::string name;
+  std::vector<BoneTransform> locals;  // frames x bones
+  int frames = 0;
+  double dt = 0.0;
+  std::vector<MorphTrack> morphs;
+};
+
+// One rig motion of one clip, to be written onto the clip's source skeleton.
+struct ExportMotion {
+  const SourceClip* clip = nullptr;
+  const RetargetResult* retarget = nullptr;
+  const LinkTrajectory* motion = nullptr;  // null: the retarget's reference
+  int first_clip_frame = 0;                // as for sourcePoseFromRig
+  double ground_shift = 0.0;
+  int animation_index = -1;                // as GltfExportOptions::animation_index
+  std::string name;
+};
+
+// The animation of `m` sampled at `rate` frames per second (0: the motion's own rate). At
+// another rate than the clip's, the source animation is sampled again at that rate from
+// `scene`: the reference is retargeted again from it, so an export at the source's own rate
+// gives back the source's keys; any other motion is resampled in time (positions linear,
+// orientations slerp) and the bones no link drives keep their source animation at the new
+// rate. Motion frame 0 sits at time first_clip_frame / clip.rate of the clip. Morph weights
+// are sampled from the animation's weight channels at the same times. Throws InvalidArgument
+// (a rate outside (0, 1000], an empty motion), NotHumanoid (a map that does not fit).
+ExportAnimation exportAnimation(const SourceScene* scene, const ExportMotion& m, double rate);
 
 // The .glb bytes. `scene` may be null (no meshes then). The file is in metres, Y up: a root
 // node "poise_units" carries the clip's unit scale and up rotation over the source's tree.
 std::string gltfBinary(const SourceScene* scene, const SourceClip& clip, const std::vector<BoneTransform>& locals,
                        int frames, double dt, const GltfExportOptions& options = {});
+
+// Since 0.3: a file with several animations (each its own locals, rate and morph weights) on
+// the one skeleton of `clip`, in the order given. Throws InvalidArgument when there is none
+// or one does not match the skeleton.
+std::string gltfBinary(const SourceScene* scene, const SourceClip& clip, const std::vector<ExportAnimation>& animations,
+                       const GltfExportOptions& options = {});
 
 // Throws Error(InvalidArgument) unless `path` ends in ".glb" (any case): the exporters write
 // glTF binary only, and a file named .fbx, .bvh or .gltf holding it would be taken for that
@@ -54,5 +104,11 @@ void exportRigGltf(const std::string& path, const InputFiles& inputs, const Rig&
 void exportGltf(const std::string& path, const SourceScene* scene, const SourceClip& clip,
                 const RetargetResult& retarget, const LinkTrajectory& motion, int first_clip_frame = 0,
                 const GltfExportOptions& options = {}, const InputFiles& inputs = {});
+
+// The multi-animation gltfBinary written to `path` as exportGltf writes (the clip's source
+// file is refused as the output, as are `inputs`).
+void exportGltfAnimations(const std::string& path, const SourceScene* scene, const SourceClip& clip,
+                          const std::vector<ExportAnimation>& animations, const GltfExportOptions& options = {},
+                          const InputFiles& inputs = {});
 
 }  // namespace poise

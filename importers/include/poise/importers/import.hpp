@@ -19,6 +19,20 @@ struct ImportOptions {
 // has when there is no such animation (or none at all).
 int chooseAnimation(const SourceScene& scene, const ImportOptions& options);
 
+// The rate the source was sampled at: 1 / the most common interval between consecutive keys
+// of any channel (bone or morph weight), the intervals within 0.1 % of each other counted as
+// one and averaged, snapped to a whole rate within 0.05 % (float key times, assimp's BVH
+// ticks). BVH: 1 / Frame Time; FBX: its key spacing (the frame rate when baked); keyframed
+// glTF: its most common key spacing. At most 1000; 0 when no channel has two keys.
+double sourceFrameRate(const SourceAnimation& anim);
+// Time of the animation's first key, where sampling starts (0 when it would be negative).
+double animationStart(const SourceAnimation& anim);
+// Frames of the animation sampled at `rate` from its first key through its duration.
+int framesAt(const SourceAnimation& anim, double rate);
+// A morph channel's weights at time t (linear between keys, held past either end) into
+// out[0 .. channel.targets).
+void sampleMorphWeights(const MorphChannel& channel, double t, double* out);
+
 // Samples the chosen animation at options.sample_rate from its first key: linear/slerp,
 // STEP and glTF cubic-spline channels as the file says. Throws NoAnimation, InvalidArgument,
 // ImportFailed (non-finite or out-of-range keys).

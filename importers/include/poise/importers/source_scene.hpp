@@ -29,10 +29,28 @@ struct NodeChannel {
   std::vector<Eigen::Vector4d> rotation_in, rotation_out;                       // x y z w, cubic only
 };
 
+// Morph target weights of some meshes in one animation (glTF "weights" channels): one value
+// per target per key, row-major by key. `meshes` index SourceScene::meshes (the primitives of
+// the node the channel animates).
+struct MorphChannel {
+  std::vector<int> meshes;
+  int targets = 0;
+  std::vector<double> times;    // seconds
+  std::vector<double> weights;  // times.size() x targets
+};
+
 struct SourceAnimation {
   std::string name;
   double duration = 0.0;  // seconds
   std::vector<NodeChannel> channels;
+  std::vector<MorphChannel> morph_channels;
+};
+
+// One blend shape of a mesh: offsets added to the base vertices at weight 1.
+struct MorphTarget {
+  std::string name;
+  std::vector<Eigen::Vector3f> position_deltas;  // one per vertex
+  std::vector<Eigen::Vector3f> normal_deltas;    // one per vertex, or empty
 };
 
 // One triangle list with one material; skinned when `joints` is not empty.
@@ -46,6 +64,8 @@ struct SourceMesh {
   std::vector<std::array<uint16_t, 4>> vertex_joints;  // indices into `joints`
   std::vector<std::array<float, 4>> vertex_weights;    // as in the file (may not sum to 1)
   int material = -1;
+  std::vector<MorphTarget> morph_targets;
+  std::vector<double> morph_weights;  // the weights at rest, one per target
 };
 
 struct SourceMaterial {
