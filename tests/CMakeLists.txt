@@ -28,6 +28,7 @@ add_executable(poise_tests
   importers/bad_input_test.cpp
   importers/hostile_input_test.cpp
   importers/interpolation_test.cpp
+  importers/animations_test.cpp
   importers/scene_wire_test.cpp
 )
 target_include_directories(poise_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/sdk/src
@@ -175,6 +176,13 @@ add_test(NAME cli.importers_and_export
           -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh
           -DSPIDER=/usr/share/assimp/models/FBX/spider.fbx
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/importers.cmake)
+
+# Frame rates and every animation of a file (--fps, --solve-fps, --anim all, --split-anims).
+add_test(NAME cli.animations
+  COMMAND ${CMAKE_COMMAND} -DPOISE=$<TARGET_FILE:poise_cli> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_animations
+          -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh
+          -DMULTI=${CMAKE_CURRENT_SOURCE_DIR}/data/multi_anim_morph.glb
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/animations.cmake)
 
 # The C sample that lists animations and exports glTF, end to end.
 add_test(NAME samples.retarget_to_gltf

@@ -1879,6 +1879,107 @@ static void test_bad_files_in_process(void) {
  * is repeated solves and ragdoll playbacks, each of which costs minutes under memcheck: the
  * progress contract, the ragdoll validation and the edits and transitions. They run in the
  * normal and the sanitizer builds. */
+/* Since 0.3: the source's own rate in the infos, and every animation of a file in one export. */
+static void test_rates_and_multi_export(poise_context* ctx) {
+  poise_scene* scene = NULL;
+  poise_animation_info anim;
+  poise_clip* clips[3] = {NULL, NULL, NULL};
+  poise_clip* bvh = NULL;
+  poise_clip_info ci;
+  poise_export_item items[3];
+  poise_export_def ex;
+  const char* out = POISE_TEST_OUT "/conformance_multi.glb";
+  int i;
+
+  CHECK_STATUS(poise_clip_load(ctx, default_clip(), NULL, &bvh), POISE_OK);
+  if (!bvh) return;
+  ci.struct_size = sizeof ci;
+  CHECK_STATUS(poise_clip_get_info(bvh, &ci), POISE_OK);
+  CHECK(ci.frame_rate == 60.0 && ci.source_frame_rate == 120.0 && ci.source_frame_count == 216);
+  CHECK(ci.source_duration > 1.79 && ci.source_duration < 1.8);
+  ci.struct_size = 288; /* a 0.1 caller: the new fields are not written */
+  CHECK_STATUS(poise_clip_get_info(bvh, &ci), POISE_OK);
+
+  CHECK_STATUS(poise_scene_load(ctx, POISE_TEST_DATA "/multi_anim_morph.glb", &scene), POISE_OK);
+  if (!scene) return;
+  anim.struct_size = sizeof anim;
+  CHECK_STATUS(poise_scene_get_animation(scene, 1, &anim), POISE_OK);
+  CHECK(strcmp(anim.name, "Nod") == 0 && anim.frame_rate == 24.0 && anim.frame_count == 13 && anim.morph_channel_count == 1);
+  anim.struct_size = 152; /* the 0.1 layout still works */
+  CHECK_STATUS(poise_scene_get_animation(scene, 1, &anim), POISE_OK);
+  for (i = 0; i < 3; ++i) {
+    poise_import_def def;
+    poise_import_def_default(&def);
+    def.animation_index = i;
+    CHECK_STATUS(poise_scene_load_clip(scene, &def, &clips[i]), POISE_OK);
+    poise_export_item_default(&items[i]);
+    items[i].clip = clips[i];
+  }
+  CHECK_STATUS(poise_scene_destroy(scene), POISE_OK);
+  if (!clips[0] || !clips[1] || !clips[2]) return;
+
+  CHECK_STATUS(poise_export_gltf_multi(items, 3, out, NULL), POISE_OK);
+  CHECK(file_starts_with(out, "glTF"));
+  CHECK_STATUS(poise_scene_load(ctx, out, &scene), POISE_OK);
+  if (scene) {
+    poise_scene_info si;
+    si.struct_size = sizeof si;
+    CHECK_STATUS(poise_scene_get_info(scene, &si), POISE_OK);
+    CHECK(si.animation_count == 3 && si.mesh_count == 1);
+    for (i = 0; i < 3; ++i) {
+      static const char* const names[3] = {"Wave", "Nod", "Squat"};
+      static const double rates[3] = {30.0, 24.0, 25.0};
+      anim.struct_size = sizeof anim;
+      CHECK_STATUS(poise_scene_get_animation(scene, i, &anim), POISE_OK);
+      CHECK(strcmp(anim.name, names[i]) == 0 && anim.frame_rate == rates[i] && anim.morph_channel_count == 1);
+    }
+    CHECK_STATUS(poise_scene_destroy(scene), POISE_OK);
+  }
+  /* An explicit rate and names of the caller's. */
+  poise_export_def_default(&ex);
+  ex.frame_rate = 50.0;
+  items[0].animation_name = "first";
+  CHECK_STATUS(poise_export_gltf_multi(items, 2, POISE_TEST_OUT "/conformance_multi50.glb", &ex), POISE_OK);
+
+  /* Refused: nothing, a NULL clip, two of one name, clips of two files, per-item fields in
+     the def, a bad struct size, a rate out of range, a name that is not .glb, an input. */
+  CHECK_STATUS(poise_export_gltf_multi(NULL, 1, out, NULL), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_STATUS(poise_export_gltf_multi(items, 0, out, NULL), POISE_ERROR_INVALID_ARGUMENT);
+  items[1].clip = NULL;
+  CHECK_STATUS(poise_export_gltf_multi(items, 2, out, NULL), POISE_ERROR_INVALID_ARGUMENT);
+  items[1].clip = clips[1];
+  items[1].animation_name = "first";
+  CHECK_STATUS(poise_export_gltf_multi(items, 2, out, NULL), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_MESSAGE(ctx, "first");
+  items[1].animation_name = NULL;
+  items[2].clip = bvh;
+  CHECK_STATUS(poise_export_gltf_multi(items, 3, out, NULL), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_MESSAGE(ctx, "skeleton");
+  items[2].clip = clips[2];
+  poise_export_def_default(&ex);
+  ex.rig_skeleton = 1;
+  CHECK_STATUS(poise_export_gltf_multi(items, 3, out, &ex), POISE_ERROR_INVALID_ARGUMENT);
+  poise_export_def_default(&ex);
+  ex.frame_rate = 5000.0;
+  CHECK_STATUS(poise_export_gltf_multi(items, 3, out, &ex), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_STATUS(poise_clip_export_gltf(bvh, out, &ex), POISE_ERROR_INVALID_ARGUMENT);
+  ex.frame_rate = 0.0;
+  ex.struct_size = 8;
+  CHECK_STATUS(poise_export_gltf_multi(items, 3, out, &ex), POISE_ERROR_STRUCT_SIZE);
+  items[0].struct_size = 4;
+  CHECK_STATUS(poise_export_gltf_multi(items, 3, out, NULL), POISE_ERROR_STRUCT_SIZE);
+  items[0].struct_size = sizeof items[0];
+  CHECK_STATUS(poise_export_gltf_multi(items, 3, POISE_TEST_OUT "/conformance_multi.fbx", NULL), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_STATUS(poise_export_gltf_multi(items, 3, POISE_TEST_DATA "/multi_anim_morph.glb", NULL), POISE_ERROR_IO);
+  /* A 0.1 export def (32 bytes) exports at the source's rate. */
+  poise_export_def_default(&ex);
+  ex.struct_size = 32;
+  CHECK_STATUS(poise_clip_export_gltf(bvh, POISE_TEST_OUT "/conformance_source_rate.glb", &ex), POISE_OK);
+  for (i = 0; i < 3; ++i) CHECK_STATUS(poise_clip_destroy(clips[i]), POISE_OK);
+  CHECK_STATUS(poise_clip_destroy(bvh), POISE_OK);
+  poise_export_item_default(NULL);
+}
+
 int main(int argc, char** argv) {
   poise_context* ctx = NULL;
   const int memcheck = argc > 1 && strcmp(argv[1], "--memcheck") == 0;
@@ -1890,6 +1991,7 @@ int main(int argc, char** argv) {
   test_clip(ctx);
   test_scene(ctx);
   test_bone_maps_and_export(ctx);
+  test_rates_and_multi_export(ctx);
   test_bad_files(ctx);
   test_bad_files_in_process();
   test_cleanup(ctx);
