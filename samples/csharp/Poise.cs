@@ -63,6 +63,8 @@ public struct ClipInfo {
   [MarshalAs(UnmanagedType.ByValTStr, SizeConst = 16)] public string unit_name;
   [MarshalAs(UnmanagedType.ByValTStr, SizeConst = 128)] public string animation_name;
   public int animation_index, animation_count, mesh_count, reserved;  // since 0.1 (>= 288)
+  public double source_frame_rate, source_duration;                  // since 0.3 (>= 312)
+  public int source_frame_count, reserved2;
 }
 
 [StructLayout(LayoutKind.Sequential)]
