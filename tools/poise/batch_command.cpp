@@ -23,6 +23,7 @@
 #include "command_table.hpp"
 #include "context.hpp"
 #include "json_text.hpp"
+#include "outputs.hpp"
 #include "poise.h"
 #include "solve_options.hpp"
 
@@ -41,11 +42,13 @@ struct BatchArgs {
   bool html = true;  // an HTML report per clip (when the library can write them)
   ProgressMode progress = ProgressMode::Auto;
   std::vector<std::string> clean_options;
+  bool all_animations = false;  // --anim all: a row (a child `poise clean`) per animation
 };
 
 // One clip's line of the summary.
 struct Row {
   std::string clip, input, report, log, html;
+  std::string anim;  // --anim all: the index of the row's animation in its file
   std::string status = "pending";  // report status, or "failed" / "crashed" / "interrupted"
   std::string error;
   bool ok = false, skipped = false, have_report = false;
@@ -108,13 +111,34 @@ bool readBatchArgs(const Invocation& inv, BatchArgs& a) {
   RagdollSettings ragdoll;
   if (!readInputSettings(inv, input) || !readSolveOptions(inv, solve) || !readRagdollSettings(inv, ragdoll))
     return false;
+  a.all_animations = input.all_animations();
   for (const GivenOption& given : inv.options) {
     if (!isCleanOption(given.spec)) continue;
+    if (a.all_animations && std::string(given.spec->name) == "--anim") continue;  // each row names its own
     a.clean_options.push_back(given.spec->name);
     if (given.spec->value_name) a.clean_options.push_back(given.value);
   }
   if (inv.import_in_process) a.clean_options.push_back(kImportInProcess);
   return true;
+}
+
+// The names of a file's animations (a repeated or empty one gets its index), read in the
+// import worker; empty when the file cannot be read.
+std::vector<std::string> animationNames(poise_context* ctx, const std::string& path) {
+  SceneHandle scene;
+  if (poise_scene_load(ctx, path.c_str(), receive(scene)) != POISE_OK) return {};
+  poise_scene_info info;
+  info.struct_size = sizeof info;
+  if (poise_scene_get_info(scene.get(), &info) != POISE_OK) return {};
+  std::vector<std::string> names;
+  for (int32_t i = 0; i < info.animation_count; ++i) {
+    poise_animation_info ai;
+    ai.struct_size = sizeof ai;
+    std::string name = poise_scene_get_animation(scene.get(), i, &ai) == POISE_OK ? ai.name : "";
+    if (name.empty() || std::find(names.begin(), names.end(), name) != names.end()) name += "_" + std::to_string(i);
+    names.push_back(name);
+  }
+  return names;
 }
 
 bool isMotionFile(const std::string& name) {
@@ -348,6 +372,7 @@ void printTable(const std::vector<Row>& rows) {
 // place when it ends).
 bool launch(const std::string& self, const BatchArgs& a, Row& r) {
   std::vector<std::string> args = {self, "clean", r.input, "--report", r.report, "--quiet"};
+  if (!r.anim.empty()) args.insert(args.end(), {"--anim", r.anim});
   if (a.html) args.insert(args.end(), {"--html", r.html});
   args.insert(args.end(), a.clean_options.begin(), a.clean_options.end());
   std::vector<char*> argv;
@@ -453,14 +478,30 @@ int runBatch(const Invocation& inv) {
   // Several clips at once on few cores: one BLAS thread per child unless the user chose.
   if (a.jobs > 1) setenv("OPENBLAS_NUM_THREADS", "1", 0);
 
-  std::vector<Row> rows(names.size());
-  for (size_t i = 0; i < names.size(); ++i) {
-    Row& r = rows[i];
-    r.clip = names[i];
-    r.input = a.in_dir + "/" + names[i];
-    r.report = a.out_dir + "/" + names[i] + ".report.json";
-    r.log = a.out_dir + "/" + names[i] + ".log";
-    r.html = a.out_dir + "/" + names[i] + ".report.html";
+  std::vector<Row> rows;
+  for (const std::string& name : names) {
+    Row r;
+    r.clip = name;
+    r.input = a.in_dir + "/" + name;
+    if (!a.all_animations) {
+      rows.push_back(r);
+      continue;
+    }
+    // --anim all: a row per animation, "<file>_<animation>"; a file that cannot be read (or
+    // has no animation) keeps one row, whose clean says why.
+    const std::vector<std::string> anims = animationNames(ctx.get(), r.input);
+    if (anims.empty()) rows.push_back(r);
+    for (size_t k = 0; k < anims.size(); ++k) {
+      Row ra = r;
+      ra.clip = perAnimationPath(name, anims[k]);
+      ra.anim = std::to_string(k);
+      rows.push_back(ra);
+    }
+  }
+  for (Row& r : rows) {
+    r.report = a.out_dir + "/" + r.clip + ".report.json";
+    r.log = a.out_dir + "/" + r.clip + ".log";
+    r.html = a.out_dir + "/" + r.clip + ".report.html";
   }
 
   struct sigaction sa {};
@@ -562,6 +603,8 @@ const Command kBatchCommand = {
     "in OUT_DIR is skipped (its row comes from that report) unless --force. Progress goes to\n"
     "stderr: a bar on a terminal, one line per clip otherwise, JSON lines with --progress json.\n"
     "The clean options apply to every clip (an input, --report, -o and --html are set by batch).\n"
+    "--anim all: every animation of every file is a clip of its own, <file>_<animation>, solved\n"
+    "in its own child process.\n"
     "Inputs are only read; every output is written atomically.\n",
     batchOptionGroups(),
     runBatch};
