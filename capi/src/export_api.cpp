@@ -137,6 +137,9 @@ POISE_API poise_status poise_export_gltf_multi(const poise_export_item* items, i
   };
   std::vector<std::shared_ptr<Clip>> clips;
   for (int32_t i = 0; i < count; ++i) {
+    if (item(i)->struct_size != stride)
+      return structSizeError(nullptr, std::string(fn) + ": item " + std::to_string(i) + " (not the first's size)",
+                             item(i)->struct_size, kExportItemV1, sizeof(poise_export_item));
     if (!item(i)->clip)
       return fail(nullptr, POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": item " + std::to_string(i) + " has no clip");
     auto clip = findHandle<Clip>(item(i)->clip, HandleKind::Clip);

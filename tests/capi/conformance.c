@@ -1969,6 +1969,9 @@ static void test_rates_and_multi_export(poise_context* ctx) {
   items[0].struct_size = 4;
   CHECK_STATUS(poise_export_gltf_multi(items, 3, out, NULL), POISE_ERROR_STRUCT_SIZE);
   items[0].struct_size = sizeof items[0];
+  items[2].struct_size = 0;
+  CHECK_STATUS(poise_export_gltf_multi(items, 3, out, NULL), POISE_ERROR_STRUCT_SIZE);
+  items[2].struct_size = sizeof items[2];
   CHECK_STATUS(poise_export_gltf_multi(items, 3, POISE_TEST_OUT "/conformance_multi.fbx", NULL), POISE_ERROR_INVALID_ARGUMENT);
   CHECK_STATUS(poise_export_gltf_multi(items, 3, POISE_TEST_DATA "/multi_anim_morph.glb", NULL), POISE_ERROR_IO);
   /* A 0.1 export def (32 bytes) exports at the source's rate. */

@@ -69,7 +69,6 @@ int runClean(const Invocation& inv) {
   if (!readInputSettings(inv, in) || !readSolveOptions(inv, solve) || !readRagdollSettings(inv, ragdoll) ||
       !readOutputFiles(inv, out))
     return 2;
-  if (out.split_anims && !in.all_animations()) return usageError(inv, "--split-anims is for --anim all");
   if (out.report.empty()) out.report = stem(input) + ".report.json";
   if (!out.html.empty() && (out.html == out.report || out.html == out.gltf))
     return usageError(inv, "--html must name a file of its own, not the report or the glTF output");

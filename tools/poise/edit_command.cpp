@@ -196,6 +196,7 @@ int runEdit(const Invocation& inv) {
   if (!readInputSettings(inv, in) || !readSolveOptions(inv, job.solve) || !readEditParameters(inv, job.edit) ||
       !readRagdollSettings(inv, job.ragdoll) || !readOutputFiles(inv, job.out) || !readSweep(inv, sweep))
     return 2;
+  if (in.all_animations()) return usageError(inv, "--anim all is for retarget, clean, batch and info; edit takes one animation");
   if (!sweep.param.empty() && (!job.out.report.empty() || !job.out.html.empty()))
     return usageError(inv, "--report and --html are for a single edit; a sweep names a report per value");
   job.solve.cyclic = true;

@@ -34,6 +34,8 @@ bool readOutputFiles(const Invocation& inv, OutputFiles& out) {
     return false;
   if (!fps.empty() && fps != "source" && !(parseNumber(fps, out.fps) && out.fps > 0.0 && out.fps <= 1000.0))
     return badValue(inv, "--fps takes 'source' or a rate in (0, 1000]");
+  const std::string* anim = inv.last("--anim");
+  if (out.split_anims && !(anim && *anim == "all")) return badValue(inv, "--split-anims is for --anim all");
   if (out.split_anims && out.gltf.empty()) return badValue(inv, "--split-anims needs -o OUT.glb");
   if (out.rig_skeleton && inv.has("--fps")) return badValue(inv, "--rig-skeleton writes the rig at the solve's rate; drop --fps");
   return true;

@@ -41,7 +41,6 @@ int runRetarget(const Invocation& inv) {
   InputSettings in;
   OutputFiles out;
   if (!readInputSettings(inv, in) || !readOutputFiles(inv, out)) return 2;
-  if (out.split_anims && !in.all_animations()) return usageError(inv, "--split-anims is for --anim all");
   if (out.report.empty() && out.gltf.empty()) out.report = stem(input) + ".report.json";
 
   ContextHandle ctx = openContext(inv);

@@ -74,6 +74,7 @@ int runTransition(const Invocation& inv) {
       !readSolveOptions(inv, solve) || !readTransitionSettings(inv, transition) ||
       !readRagdollSettings(inv, ragdoll) || !readOutputFiles(inv, out))
     return 2;
+  if (shared.all_animations()) return usageError(inv, "--anim all is for retarget, clean, batch and info; a transition takes one animation per input");
   if (out.gltf.empty()) out.gltf = stem(inputs[0].path) + ".transition.glb";
   if (out.report.empty()) out.report = stem(out.gltf) + ".report.json";
 

@@ -72,6 +72,7 @@ int runValidate(const Invocation& inv) {
   RagdollSettings ragdoll;
   OutputFiles files;
   if (!readInputSettings(inv, in) || !readRagdollSettings(inv, ragdoll) || !readOutputFiles(inv, files)) return 2;
+  if (in.all_animations()) return usageError(inv, "--anim all is for retarget, clean, batch and info; validate takes one animation");
   const std::string ext = input.size() >= 5 ? input.substr(input.size() - 5) : std::string();
   const bool report = ext == ".json" || ext == ".JSON";
   if (!report && !files.html.empty())
