@@ -261,8 +261,10 @@ typedef struct poise_clip_info {
   /* Since 0.3: the file's own sampling of this animation, which the export keeps by default
    * (poise_export_def.frame_rate). The rate is 1 / the most common interval between
    * consecutive keys (BVH: 1 / Frame Time; FBX and glTF: their key spacing), snapped to a
-   * whole rate within 0.05 %; 0 when no channel has two keys. frame_rate above is the
-   * solve's (poise_import_def.sample_rate). */
+   * whole rate within 0.05 %; 0 (no sampling rate: exports use the solve's) when no channel
+   * has two keys, when fewer than half of all key intervals have that spacing (keys on no
+   * common grid) or when it is below 12 Hz (keys that sparse are poses, not samples).
+   * frame_rate above is the solve's (poise_import_def.sample_rate). */
   double source_frame_rate;
   double source_duration;    /* seconds from the first key to the end */
   int32_t source_frame_count;/* frames at source_frame_rate (0 when that is 0) */

@@ -14,6 +14,9 @@ namespace {
 // and it is how a corrupt file usually shows.
 constexpr double kMaxKeyMagnitude = 1e7;
 
+// Below any film, video or capture rate: keys this sparse are poses, not samples.
+constexpr double kMinSourceRate = 12.0;
+
 size_t keyBefore(const std::vector<double>& times, double t) {
   auto it = std::upper_bound(times.begin(), times.end(), t);
   return it == times.begin() ? 0 : static_cast<size_t>(it - times.begin() - 1);
@@ -123,12 +126,15 @@ double sourceFrameRate(const SourceAnimation& anim) {
     }
     i = j;
   }
+  // Keys on no common grid (a few hand-set poses) are not a sampling of the motion: writing a
+  // cleaned motion at their spacing would throw most of it away.
+  if (2 * best_count < steps.size()) return 0.0;
   double sum = 0.0;
   for (size_t k = best_begin; k < best_begin + best_count; ++k) sum += steps[k];
   double rate = best_count / sum;
   const double whole = std::round(rate);
   if (whole > 0.0 && std::abs(rate - whole) <= 5e-4 * whole) rate = whole;
-  return std::min(rate, 1000.0);
+  return rate < kMinSourceRate ? 0.0 : std::min(rate, 1000.0);
 }
 
 int framesAt(const SourceAnimation& anim, double rate) {

@@ -85,6 +85,17 @@ TEST(SourceRate, IsTheFilesOwnKeySpacing) {
   c.rotations = {Eigen::Quaterniond::Identity()};
   still.channels.push_back(c);
   EXPECT_EQ(sourceFrameRate(still), 0.0);
+  // Hand-set poses are no sampling: keys on no common grid, or a grid under 12 Hz.
+  SourceAnimation poses = still;
+  poses.channels[0].rotation_times = {0.0, 0.1, 0.35, 0.45, 1.2};
+  poses.channels[0].rotations.assign(5, Eigen::Quaterniond::Identity());
+  EXPECT_EQ(sourceFrameRate(poses), 0.0) << "intervals 0.1, 0.25, 0.1, 0.75";
+  poses.channels[0].rotation_times = {0.0, 0.5, 1.0, 1.5, 2.0};
+  EXPECT_EQ(sourceFrameRate(poses), 0.0) << "2 Hz";
+  poses.channels[0].rotation_times = {0.0, 0.1, 0.2, 0.3, 0.6};
+  EXPECT_EQ(sourceFrameRate(poses), 0.0) << "10 Hz";
+  poses.channels[0].rotation_times = {0.0, 1 / 15.0, 2 / 15.0, 3 / 15.0, 0.5};
+  EXPECT_EQ(sourceFrameRate(poses), 15.0) << "three of four intervals on a 15 Hz grid";
 }
 
 // BVH at 120 Hz in, solved at 60 Hz, the reference exported at the source's rate: the same

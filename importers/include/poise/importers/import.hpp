@@ -23,7 +23,10 @@ int chooseAnimation(const SourceScene& scene, const ImportOptions& options);
 // of any channel (bone or morph weight), the intervals within 0.1 % of each other counted as
 // one and averaged, snapped to a whole rate within 0.05 % (float key times, assimp's BVH
 // ticks). BVH: 1 / Frame Time; FBX: its key spacing (the frame rate when baked); keyframed
-// glTF: its most common key spacing. At most 1000; 0 when no channel has two keys.
+// glTF: its most common key spacing. At most 1000. 0 (no sampling rate: exports use the
+// solve's) when no channel has two keys, when that interval is not the spacing of at least
+// half of all intervals (keys on no common grid), or when it gives less than 12 Hz (keys that
+// sparse are poses, not samples).
 double sourceFrameRate(const SourceAnimation& anim);
 // Time of the animation's first key, where sampling starts (0 when it would be negative).
 double animationStart(const SourceAnimation& anim);
