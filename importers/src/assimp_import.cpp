@@ -178,6 +178,15 @@ void readMorphTargets(const aiMesh* am, SourceMesh& mesh) {
     mesh.morph_targets.push_back(std::move(t));
     mesh.morph_weights.push_back(std::isfinite(an->mWeight) ? an->mWeight : 0.0);
   }
+  // A broken file's non-finite or huge offsets would be written on; the mesh keeps its base.
+  for (const MorphTarget& t : mesh.morph_targets)
+    for (const auto* list : {&t.position_deltas, &t.normal_deltas})
+      for (const Eigen::Vector3f& d : *list)
+        if (!d.allFinite() || d.cwiseAbs().maxCoeff() > 1e7f) {
+          mesh.morph_targets.clear();
+          mesh.morph_weights.clear();
+          return;
+        }
 }
 
 // Morph weight channels name the node whose mesh they drive; assimp made one aiMesh per
@@ -202,16 +211,19 @@ void readMorphChannels(const aiAnimation* anim, const Builder& b, const std::vec
     bool same = true;
     for (int m : mc.meshes) same = same && static_cast<int>(b.scene.meshes[m].morph_targets.size()) == mc.targets;
     if (!same) continue;  // glTF needs one target count for all primitives of a mesh
+    bool ordered = true;
     for (unsigned k = 0; k < ch->mNumKeys; ++k) {
       const aiMeshMorphKey& key = ch->mKeys[k];
-      mc.times.push_back(key.mTime / tps);
+      const double t = key.mTime / tps;
+      ordered = ordered && std::isfinite(t) && (mc.times.empty() || t >= mc.times.back());
+      mc.times.push_back(t);
       const size_t row = mc.weights.size();
       mc.weights.resize(row + mc.targets, 0.0);
       for (unsigned v = 0; v < key.mNumValuesAndWeights && key.mValues && key.mWeights; ++v)
         if (key.mValues[v] < static_cast<unsigned>(mc.targets) && std::isfinite(key.mWeights[v]))
           mc.weights[row + key.mValues[v]] = key.mWeights[v];
     }
-    out.morph_channels.push_back(std::move(mc));
+    if (ordered) out.morph_channels.push_back(std::move(mc));  // else a broken file's: dropped
   }
 }
 
