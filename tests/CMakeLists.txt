@@ -177,9 +177,12 @@ add_test(NAME cli.importers_and_export
           -DSPIDER=/usr/share/assimp/models/FBX/spider.fbx
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/importers.cmake)
 
-# Frame rates and every animation of a file (--fps, --solve-fps, --anim all, --split-anims).
+# Frame rates and every animation of a file (--fps, --solve-fps, --anim all, --split-anims),
+# and Blender's import of the result when Blender is installed.
+find_program(POISE_BLENDER blender)
 add_test(NAME cli.animations
   COMMAND ${CMAKE_COMMAND} -DPOISE=$<TARGET_FILE:poise_cli> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_animations
+          -DBLENDER=${POISE_BLENDER}
           -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh
           -DMULTI=${CMAKE_CURRENT_SOURCE_DIR}/data/multi_anim_morph.glb
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/animations.cmake)

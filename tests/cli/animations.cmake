@@ -128,3 +128,23 @@ list(LENGTH skips n)
 if(NOT n EQUAL 3)
   message(FATAL_ERROR "batch --anim all again: ${n} skipped, expected 3\n${out}")
 endif()
+
+# Blender (when installed: tools/setup.sh) imports the --anim all file with the face's shape
+# keys, actions under every animation's name, the material and its texture.
+if(BLENDER)
+  execute_process(COMMAND ${BLENDER} --background --factory-startup
+                          --python ${CMAKE_CURRENT_LIST_DIR}/blender_morphs.py -- ${OUT}/all.glb
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "blender: exit ${rc}\n${out}\n${err}")
+  endif()
+  expect_in("${out}" "POISE_SHAPE_KEYS Face Basis,Smile,Blink")
+  expect_in("${out}" "POISE_MATERIALS FaceMaterial")
+  expect_in("${out}" "POISE_IMAGES 1")
+  string(REGEX MATCH "POISE_ACTIONS [^\n]*" actions "${out}")
+  foreach(name Wave Nod Squat)
+    expect_in("${actions}" "${name}")
+  endforeach()
+else()
+  message(STATUS "blender not found: the Blender import of the --anim all file is not checked")
+endif()
