@@ -461,7 +461,8 @@ POISE_API void poise_export_def_default(poise_export_def* def);
 
 /* Writes the motion onto the clip's SOURCE skeleton as a .glb at path: mapped bones follow
  * the rig links, the root follows the pelvis, other bones keep their source animation; in
- * metres, Y up. Written to a temporary file and renamed when complete; never over an input
+ * metres, Y up; at the source's frame rate unless def->frame_rate says otherwise (since
+ * 0.3), with the file's morph targets and this animation's morph target weights. Written to a temporary file and renamed when complete; never over an input
  * of the clip or of def->result ("Files written" above: POISE_ERROR_IO). The path must end in
  * .glb (any case): the file is glTF binary, and a name such as .fbx, .bvh or .gltf would have
  * the next tool read it as another format (POISE_ERROR_INVALID_ARGUMENT, nothing written).
