@@ -140,8 +140,8 @@ TEST(SourceRate, ReferenceExportedAtTheSourceRateGivesBackTheSourceKeys) {
 }
 
 // Another motion than the reference (a cleanup's) is resampled in time: at 120 Hz its every
-// other frame is a 60 Hz frame, the frames between are interpolated, and the file keeps
-// the morph-free BVH's skeleton.
+// other frame is a 60 Hz frame and the frames between are interpolated; a rate outside
+// (0, 1000] is refused.
 TEST(SourceRate, AMotionIsResampledToTheExportRate) {
   const SourceScene scene = readScene(defaultClip());
   SourceClip clip = sampleClip(scene);
