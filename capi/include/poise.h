@@ -264,6 +264,17 @@ typedef struct poise_clip_info {
   /* Since 0.3 (struct_size >= 296): */
   int32_t warning_count;     /* warnings about the clip (poise_clip_get_warning), also logged */
   int32_t mass_from_stature; /* 1 when total_mass was 0 and the rig's mass follows its height */
+  /* Since 0.3 (struct_size >= 320): the file's own sampling of this animation, which the export keeps by default
+   * (poise_export_def.frame_rate). The rate is 1 / the most common interval between
+   * consecutive keys (BVH: 1 / Frame Time; FBX and glTF: their key spacing), snapped to a
+   * whole rate within 0.05 %; 0 (no sampling rate: exports use the solve's) when no channel
+   * has two keys, when fewer than half of all key intervals have that spacing (keys on no
+   * common grid) or when it is below 12 Hz (keys that sparse are poses, not samples).
+   * frame_rate above is the solve's (poise_import_def.sample_rate). */
+  double source_frame_rate;
+  double source_duration;    /* seconds from the first key to the end */
+  int32_t source_frame_count;/* frames at source_frame_rate (0 when that is 0) */
+  int32_t reserved2;         /* 0 */
 } poise_clip_info;
 
 /* Fills the caller's *info (struct_size set by the caller). Owns: the caller's struct; the
@@ -417,6 +428,10 @@ typedef struct poise_animation_info {
   int32_t channel_count;     /* animated nodes */
   int32_t reserved;
   char name[128];            /* as in the file (truncated), NUL-terminated */
+  /* Since 0.3: the file's own sampling, as poise_clip_info.source_frame_rate. */
+  double frame_rate;         /* 0 when no channel has two keys */
+  int32_t frame_count;       /* frames at frame_rate from the first key through duration */
+  int32_t morph_channel_count; /* morph target weight channels */
 } poise_animation_info;
 
 /* The index-th animation: pass its name or index to poise_scene_load_clip / poise_clip_load. */
@@ -455,6 +470,15 @@ typedef struct poise_export_def {
                                 match); 1: joints in the source's units under a root node
                                 "poise_units" carrying the unit scale and up rotation (0.2) */
   int32_t root_motion;       /* POISE_ROOT_MOTION_*: where the travel goes; default HIPS */
+  /* Since 0.3 (struct_size >= 48): frames per second of the written animation. 0 (default):
+   * the source's own rate (poise_clip_info.source_frame_rate; the solve's rate when the file
+   * has none). > 0 (at most 1000): resampled to that rate. At another rate than the solve's
+   * the file's animation is sampled again at that rate: the reference is retargeted again
+   * from it (an export of the reference at the source rate gives back the source's keys); a
+   * cleanup result is resampled in time (positions linear, rotations slerp) while the bones
+   * no link drives keep their source animation. Morph target weights are carried at the same
+   * rate. */
+  double frame_rate;
 } poise_export_def;
 
 /* Root motion of an export (poise_export_def.root_motion; docs/export.md). */
@@ -471,14 +495,45 @@ POISE_API void poise_export_def_default(poise_export_def* def);
 
 /* Writes the motion onto the clip's SOURCE skeleton as a .glb at path: mapped bones follow
  * the rig links, the root follows the pelvis, other bones keep their source animation; in
- * metres, Y up. The file always has a skin over the skeleton (the meshes' own, or without a
- * skinned mesh one with no mesh, its inverse bind matrices from the rest pose), so importers
- * such as Blender's build one armature. Written to a temporary file and renamed when complete; never over an input
+ * metres, Y up; at the source's frame rate unless def->frame_rate says otherwise (since
+ * 0.3), with the file's morph targets and this animation's morph target weights. The file
+ * always has a skin over the skeleton (the meshes' own, or without a skinned mesh one with no
+ * mesh, its inverse bind matrices from the rest pose), so importers such as Blender's build
+ * one armature. Written to a temporary file and renamed when complete; never over an input
  * of the clip or of def->result ("Files written" above: POISE_ERROR_IO). The path must end in
  * .glb (any case): the file is glTF binary, and a name such as .fbx, .bvh or .gltf would have
  * the next tool read it as another format (POISE_ERROR_INVALID_ARGUMENT, nothing written).
  * Errors: INVALID_ARGUMENT, INVALID_HANDLE, IO. */
 POISE_API poise_status poise_clip_export_gltf(const poise_clip* clip, const char* path, const poise_export_def* def);
+
+/* Since 0.3: one animation of a multi-animation export (poise_export_gltf_multi). */
+typedef struct poise_export_item {
+  uint32_t struct_size;      /* sizeof(poise_export_item) */
+  int32_t reserved;          /* 0 */
+  const poise_clip* clip;    /* required */
+  const poise_result* result;/* NULL: the clip's retargeted reference; else a cleanup result of
+                                this clip */
+  const char* animation_name;/* NULL or "": the clip's animation name (or "poise") */
+} poise_export_item;
+
+/* Fills *item with defaults (no clip). NULL is ignored. */
+POISE_API void poise_export_item_default(poise_export_item* item);
+
+/* Since 0.3: writes `count` animations into one .glb at path, in the order given, with
+ * their names: for instance every animation of a file, each loaded as its own clip
+ * (poise_scene_load_clip with each index) and optionally cleaned. All clips must come from
+ * one file (the same skeleton: bone names and parents), which gives the nodes, meshes,
+ * morph targets, materials and textures, once; each animation carries its own morph target
+ * weights. `items` is an array of `count` structs of items[0].struct_size bytes each (set
+ * each one's struct_size; start from poise_export_item_default). def may be NULL;
+ * def->include_meshes and def->frame_rate apply to every animation; def->result and
+ * def->animation_name must be NULL and def->rig_skeleton 0. Errors: INVALID_ARGUMENT (count
+ * < 1, a NULL clip, clips of different skeletons, a result not cleaned from its item's clip,
+ * two animations with one name, a path not ending in .glb, the def fields above), 
+ * INVALID_HANDLE, IO (as poise_clip_export_gltf, never over an input of any item). The
+ * context of errors is the first clip's. Threads: that context's. */
+POISE_API poise_status poise_export_gltf_multi(const poise_export_item* items, int32_t count, const char* path,
+                                               const poise_export_def* def);
 
 /* ---- Cleanup: the physically valid motion ----------------------------------------- */
 

@@ -1,7 +1,8 @@
 // A small glTF 2.0 binary writer: nodes for the skeleton the export stage gives
-// (export_skeleton.hpp: units, root motion), a skin over its joints, one animation sampled at
-// the clip's rate (LINEAR), meshes with skins, materials and embedded images. Everything
-// lives in one binary buffer; every bufferView is 4-byte aligned.
+// (export_skeleton.hpp: units, root motion), a skin over its joints, one or more animations
+// sampled at a fixed rate (LINEAR, morph target weights too), meshes with skins, morph
+// targets, materials and embedded images. Everything lives in one binary buffer; every
+// bufferView is 4-byte aligned.
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -146,10 +147,62 @@ struct MeshOut {
   int rigid_mesh = -1;        // unskinned primitives of a node that also has skinned ones
 };
 
+// The target count all of a glTF mesh's primitives share (glTF requires one), else 0: then
+// none of them gets its morph targets.
+int sharedTargetCount(const SourceScene& scene, const std::vector<int>& sources) {
+  if (sources.empty()) return 0;
+  const size_t n = scene.meshes[sources[0]].morph_targets.size();
+  for (int mi : sources)
+    if (scene.meshes[mi].morph_targets.size() != n) return 0;
+  return static_cast<int>(n);
+}
+
+// Morph targets of a primitive: position offsets (with the bounds glTF requires) and normal
+// offsets when every target has them.
+void writeTargets(JsonWriter& w, Glb& glb, const SourceMesh& m, float scale) {
+  bool normals = m.normals.size() == m.positions.size();
+  for (const MorphTarget& t : m.morph_targets) normals = normals && t.normal_deltas.size() == m.positions.size();
+  w.key("targets").beginArray();
+  for (const MorphTarget& t : m.morph_targets) {
+    std::vector<float> d, n;
+    for (const auto& v : t.position_deltas) d.insert(d.end(), {scale * v.x(), scale * v.y(), scale * v.z()});
+    w.beginObject().field("POSITION", glb.addFloats(d, 3, "VEC3", true, kArrayBuffer));
+    if (normals) {
+      for (const auto& v : t.normal_deltas) n.insert(n.end(), {v.x(), v.y(), v.z()});
+      w.field("NORMAL", glb.addFloats(n, 3, "VEC3", false, kArrayBuffer));
+    }
+    w.endObject();
+  }
+  w.endArray();
+}
+
+// The mesh object around its primitives: the rest weights and target names of a mesh with
+// morph targets (names in extras.targetNames, the convention Blender and three.js read).
+// The mesh keeps its source's name: importers such as Blender's name the object after it.
+std::string meshJson(const SourceScene& scene, const std::vector<int>& sources, const std::string& primitives) {
+  const int targets = sharedTargetCount(scene, sources);
+  const SourceMesh& first = scene.meshes[sources[0]];
+  JsonWriter w;
+  w.beginObject();
+  if (!first.name.empty()) w.field("name", first.name);
+  w.key("primitives");
+  w.raw(primitives);
+  if (targets == 0) {
+    w.endObject();
+    return w.str();
+  }
+  w.key("weights").beginArray();
+  for (int k = 0; k < targets; ++k) w.value(k < static_cast<int>(first.morph_weights.size()) ? first.morph_weights[k] : 0.0);
+  w.endArray().key("extras").beginObject().key("targetNames").beginArray();
+  for (const MorphTarget& t : first.morph_targets) w.value(t.name);
+  w.endArray().endObject().endObject();
+  return w.str();
+}
+
 // Primitive attributes of one source mesh. Skin joints are remapped into the node's skin.
-// Positions are multiplied by `scale` (the units baked into the joints).
+// Positions and morph position offsets are multiplied by `scale` (the units baked into the joints).
 void writePrimitive(JsonWriter& w, Glb& glb, const SourceMesh& m, const std::vector<int>& joint_slot, int material,
-                    float scale) {
+                    float scale, bool targets = false) {
   std::vector<float> pos, nrm, uv;
   for (const auto& p : m.positions) pos.insert(pos.end(), {scale * p.x(), scale * p.y(), scale * p.z()});
   for (const auto& n : m.normals) nrm.insert(nrm.end(), {n.x(), n.y(), n.z()});
@@ -187,6 +240,7 @@ void writePrimitive(JsonWriter& w, Glb& glb, const SourceMesh& m, const std::vec
     w.field("WEIGHTS_0", glb.addFloats(ws, 4, "VEC4", false, kArrayBuffer));
   }
   w.endObject();
+  if (targets && !m.morph_targets.empty()) writeTargets(w, glb, m, scale);
   const bool small = m.positions.size() <= 65535;
   if (small) {
     std::vector<uint16_t> idx(m.indices.begin(), m.indices.end());
@@ -202,12 +256,28 @@ void writePrimitive(JsonWriter& w, Glb& glb, const SourceMesh& m, const std::vec
 
 std::string gltfBinary(const SourceScene* scene, const SourceClip& clip, const std::vector<BoneTransform>& locals,
                        int frames, double dt, const GltfExportOptions& options) {
+  ExportAnimation a;
+  a.name = options.animation_name;
+  a.locals = locals;
+  a.frames = frames;
+  a.dt = dt;
+  return gltfBinary(scene, clip, std::vector<ExportAnimation>{std::move(a)}, options);
+}
+
+std::string gltfBinary(const SourceScene* scene, const SourceClip& clip, const std::vector<ExportAnimation>& animations,
+                       const GltfExportOptions& options) {
   const size_t nb = clip.skeleton.bones.size();
-  if (frames < 1 || locals.size() != static_cast<size_t>(frames) * nb || !(dt > 0.0))
-    throw Error(ErrorCode::InvalidArgument, "gltf export: no frames, or poses that do not match the skeleton");
+  if (animations.empty()) throw Error(ErrorCode::InvalidArgument, "gltf export: no animation to write");
+  for (const ExportAnimation& a : animations)
+    if (a.frames < 1 || a.locals.size() != static_cast<size_t>(a.frames) * nb || !(a.dt > 0.0))
+      throw Error(ErrorCode::InvalidArgument, "gltf export: no frames, or poses that do not match the skeleton");
   const bool meshes = options.include_meshes && scene && scene->skeleton.bones.size() == nb &&
                       scene->bone_meshes.size() == nb;
-  const ExportSkeleton es = exportSkeleton(clip, locals, frames, dt, options.skeleton);
+  // The export stage per animation; the written skeleton is the same for all of them.
+  std::vector<ExportSkeleton> stages;
+  for (const ExportAnimation& a : animations)
+    stages.push_back(exportSkeleton(clip, a.locals, a.frames, a.dt, options.skeleton));
+  const ExportSkeleton& es = stages.front();
   const size_t nw = es.skeleton.bones.size();
   const float mesh_scale = static_cast<float>(es.mesh_scale);
   Glb glb;
@@ -222,6 +292,7 @@ std::string gltfBinary(const SourceScene* scene, const SourceClip& clip, const s
   std::vector<std::vector<Eigen::Matrix4d>> skin_ibm;
   int mesh_count = 0;
   std::string mesh_array;
+  std::vector<std::vector<int>> mesh_sources;  // per glTF mesh: the source meshes in it
   if (meshes) {
     std::vector<std::string> prims;  // per glTF mesh: its JSON
     for (size_t b = 0; b < nb; ++b) {
@@ -244,15 +315,17 @@ std::string gltfBinary(const SourceScene* scene, const SourceClip& clip, const s
         }
         JsonWriter pw;
         pw.beginArray();
+        const bool targets = sharedTargetCount(*scene, skinned) > 0;
         for (int mi : skinned) {
           const SourceMesh& m = scene->meshes[mi];
           std::vector<int> slot(m.joints.size());
           for (size_t j = 0; j < m.joints.size(); ++j) slot[j] = slot_of_bone[m.joints[j]];
           writePrimitive(pw, glb, m, slot, m.material >= 0 && m.material < static_cast<int>(scene->materials.size()) ? m.material : -1,
-                         mesh_scale);
+                         mesh_scale, targets);
         }
         pw.endArray();
         prims.push_back(pw.str());
+        mesh_sources.push_back(skinned);
         mesh_of[b].mesh = mesh_count++;
         mesh_of[b].skin = static_cast<int>(skin_joints.size());
         skin_joints.push_back(joints);
@@ -261,17 +334,19 @@ std::string gltfBinary(const SourceScene* scene, const SourceClip& clip, const s
       if (!rigid.empty()) {
         JsonWriter pw;
         pw.beginArray();
+        const bool targets = sharedTargetCount(*scene, rigid) > 0;
         for (int mi : rigid) {
           const SourceMesh& m = scene->meshes[mi];
           writePrimitive(pw, glb, m, {}, m.material >= 0 && m.material < static_cast<int>(scene->materials.size()) ? m.material : -1,
-                         mesh_scale);
+                         mesh_scale, targets);
         }
         pw.endArray();
         prims.push_back(pw.str());
+        mesh_sources.push_back(rigid);
         (skinned.empty() ? mesh_of[b].mesh : mesh_of[b].rigid_mesh) = mesh_count++;
       }
     }
-    for (size_t i = 0; i < prims.size(); ++i) mesh_array += (i ? "," : "") + std::string("{\"primitives\":") + prims[i] + "}";
+    for (size_t i = 0; i < prims.size(); ++i) mesh_array += (i ? "," : "") + meshJson(*scene, mesh_sources[i], prims[i]);
   }
 
   // Nodes: an optional top node (the units with keep_units, or a plain parent when the
@@ -351,10 +426,30 @@ std::string gltfBinary(const SourceScene* scene, const SourceClip& clip, const s
   }
   w.endArray();
 
-  // The animation: every bone whose transform moves or differs from its rest.
-  {
-    std::vector<float> times(frames);
-    for (int f = 0; f < frames; ++f) times[f] = static_cast<float>(f * dt);
+  // The animations. A bone that moves, or differs from its rest, in any of them has its
+  // channels in all of them, so switching animations never leaves a bone where another put it.
+  std::vector<char> moves(nw, 0), scale_moves(nw, 0);
+  for (const ExportSkeleton& st : stages)
+    for (size_t b = 0; b < nw; ++b) {
+      bool m = false, sm = false;
+      for (int f = 0; f < st.frames && !(m && sm); ++f) m = differs(st.locals[f * nw + b], es.skeleton.bones[b].rest, sm) || m;
+      moves[b] = moves[b] || m;
+      scale_moves[b] = scale_moves[b] || sm;
+    }
+  // The node carrying each glTF mesh and its morph target count, for the weight channels.
+  std::vector<int> node_of_mesh(mesh_count, -1);
+  for (size_t b = 0; b < nb; ++b) {
+    if (mesh_of[b].mesh >= 0) node_of_mesh[mesh_of[b].mesh] = nodeOf(es.written_of_source[b]);
+    if (mesh_of[b].rigid_mesh >= 0) node_of_mesh[mesh_of[b].rigid_mesh] = rigid_node[b];
+  }
+  JsonWriter anims;
+  anims.beginArray();
+  int written = 0;
+  for (size_t k = 0; k < animations.size(); ++k) {
+    const ExportAnimation& a = animations[k];
+    const ExportSkeleton& st = stages[k];
+    std::vector<float> times(a.frames);
+    for (int f = 0; f < a.frames; ++f) times[f] = static_cast<float>(f * a.dt);
     const int input = glb.addFloats(times, 1, "SCALAR", true);
     JsonWriter samplers, channels;
     samplers.beginArray();
@@ -366,13 +461,11 @@ std::string gltfBinary(const SourceScene* scene, const SourceClip& clip, const s
           .field("path", path).endObject().endObject();
     };
     for (size_t b = 0; b < nw; ++b) {
-      bool moves = false, scale_moves = false;
-      for (int f = 0; f < frames && !moves; ++f) moves = differs(es.locals[f * nw + b], es.skeleton.bones[b].rest, scale_moves);
-      if (!moves) continue;
+      if (!moves[b]) continue;
       std::vector<float> tr, rot, sc;
-      Eigen::Quaterniond prev = es.locals[b].rotation;
-      for (int f = 0; f < frames; ++f) {
-        const BoneTransform& l = es.locals[f * nw + b];
+      Eigen::Quaterniond prev = st.locals[b].rotation;
+      for (int f = 0; f < a.frames; ++f) {
+        const BoneTransform& l = st.locals[f * nw + b];
         Eigen::Quaterniond q = l.rotation.normalized();
         if (q.dot(prev) < 0.0) q.coeffs() = -q.coeffs();  // shortest way for LINEAR
         prev = q;
@@ -384,18 +477,36 @@ std::string gltfBinary(const SourceScene* scene, const SourceClip& clip, const s
       }
       channel(nodeOf(b), "translation", glb.addFloats(tr, 3, "VEC3", false));
       channel(nodeOf(b), "rotation", glb.addFloats(rot, 4, "VEC4", false));
-      if (scale_moves) channel(nodeOf(b), "scale", glb.addFloats(sc, 3, "VEC3", false));
+      if (scale_moves[b]) channel(nodeOf(b), "scale", glb.addFloats(sc, 3, "VEC3", false));
+    }
+    // Morph weights: one channel per node, on the glTF mesh holding the track's meshes.
+    std::vector<char> weighted(mesh_count, 0);
+    for (const MorphTrack& t : a.morphs) {
+      if (!meshes || t.meshes.empty() || t.targets < 1 || t.weights.size() != static_cast<size_t>(a.frames) * t.targets) continue;
+      for (int g = 0; g < mesh_count; ++g) {
+        const auto& src = mesh_sources[g];
+        if (weighted[g] || node_of_mesh[g] < 0 || std::find(src.begin(), src.end(), t.meshes[0]) == src.end() ||
+            sharedTargetCount(*scene, src) != t.targets)
+          continue;
+        weighted[g] = 1;
+        channel(node_of_mesh[g], "weights", glb.addFloats(t.weights, 1, "SCALAR", false));
+      }
     }
     samplers.endArray();
     channels.endArray();
-    if (sampler > 0) {
-      w.key("animations").beginArray().beginObject().field("name", options.animation_name);
-      w.key("samplers");
-      w.raw(samplers.str());
-      w.key("channels");
-      w.raw(channels.str());
-      w.endObject().endArray();
-    }
+    if (sampler == 0) continue;
+    anims.beginObject().field("name", a.name.empty() ? std::string("poise") : a.name);
+    anims.key("samplers");
+    anims.raw(samplers.str());
+    anims.key("channels");
+    anims.raw(channels.str());
+    anims.endObject();
+    ++written;
+  }
+  anims.endArray();
+  if (written > 0) {
+    w.key("animations");
+    w.raw(anims.str());
   }
 
   if (meshes && mesh_count > 0) {
@@ -461,12 +572,34 @@ void exportGltf(const std::string& path, const SourceScene* scene, const SourceC
   guarded.add(clip.source_path);
   guarded.refuse(path, "the glTF export");
   requireGlbPath(path);
-  const std::vector<BoneTransform> locals = sourcePoseFromRig(clip, rt, motion, first_clip_frame, options.ground_shift);
+  ExportMotion m;
+  m.clip = &clip;
+  m.retarget = &rt;
+  m.motion = &motion == &rt.reference ? nullptr : &motion;
+  m.first_clip_frame = first_clip_frame;
+  m.ground_shift = options.ground_shift;
+  m.animation_index = options.animation_index;
+  m.name = options.animation_name;
   GltfExportOptions o = options;
-  if (o.skeleton.hips_bone < 0) o.skeleton.hips_bone = resolveBoneMap(clip.skeleton, rt.map).joint[kPelvis];
-  o.skeleton.floor_height = -rt.ground_offset;  // the source's floor, in its own coordinates
-  writeOutputFile(path, gltfBinary(scene, clip, locals, motion.frames(), motion.dt(), o), guarded,
-                  "the glTF export");
+  o.skeleton = skeletonOptionsFor(clip, rt, options.skeleton);
+  exportGltfAnimations(path, scene, clip, {exportAnimation(scene, m, options.frame_rate)}, o, inputs);
+}
+
+ExportSkeletonOptions skeletonOptionsFor(const SourceClip& clip, const RetargetResult& rt, ExportSkeletonOptions options) {
+  if (options.hips_bone < 0) options.hips_bone = resolveBoneMap(clip.skeleton, rt.map).joint[kPelvis];
+  options.floor_height = -rt.ground_offset;  // the source's floor, in its own coordinates
+  return options;
+}
+
+void exportGltfAnimations(const std::string& path, const SourceScene* scene, const SourceClip& clip,
+                          const std::vector<ExportAnimation>& animations, const GltfExportOptions& options,
+                          const InputFiles& inputs) {
+  if (path.empty()) throw Error(ErrorCode::InvalidArgument, "gltf export: the output path is empty");
+  InputFiles guarded = inputs;
+  guarded.add(clip.source_path);
+  guarded.refuse(path, "the glTF export");
+  requireGlbPath(path);
+  writeOutputFile(path, gltfBinary(scene, clip, animations, options), guarded, "the glTF export");
 }
 
 }  // namespace poise

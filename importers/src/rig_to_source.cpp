@@ -32,7 +32,9 @@ std::vector<BoneTransform> sourcePoseFromRig(const SourceClip& clip, const Retar
   for (int l = kLinkCount - 1; l >= 0; --l) link_of[m.driver[l]] = l;
   const int root_driver = m.driver[kPelvis], root_joint = m.joint[kPelvis];
   // Joint bones that do not hang below their parent link's driver (feet under IK control
-  // bones): rotations above them do not place them, so they are put on the rig's joint.
+  // bones): rotations above them do not place them, so they move with the rig's joint (by
+  // how far the joint moved from the reference at that frame, keeping the retarget's own
+  // small offset, so an export of the reference gives back the source).
   std::vector<int> detached_joint(nb, -1);
   for (int l = 1; l < kLinkCount; ++l) {
     const int bone = m.joint[l], above = m.driver[linkParent(l)];
@@ -47,9 +49,21 @@ std::vector<BoneTransform> sourcePoseFromRig(const SourceClip& clip, const Retar
   const Eigen::Vector3d root_to_com = rt.rig.links[kPelvis].rest_com - rt.rig.root_point;
 
   std::vector<BoneTransform> out(static_cast<size_t>(motion.frames()) * nb);
-  std::vector<Eigen::Affine3d> world(nb);  // file space
+  std::vector<Eigen::Affine3d> world(nb), source_world(nb);  // file space
+  const bool any_detached = std::any_of(detached_joint.begin(), detached_joint.end(), [](int l) { return l >= 0; });
+  auto jointAt = [&](const LinkTrajectory& traj, int frame, const RigJoint& j, double shift) {
+    const LinkPose& child = traj.pose(frame, j.child);
+    Eigen::Vector3d at = child.p + child.q * j.anchor_child;
+    at.y() -= rt.ground_offset + shift;
+    return at;
+  };
   for (int t = 0; t < motion.frames(); ++t) {
     const int src = std::clamp(first_clip_frame + t, 0, clip.frames - 1);
+    if (any_detached)
+      for (size_t b = 0; b < nb; ++b) {
+        const int p = clip.skeleton.bones[b].parent;
+        source_world[b] = (p < 0 ? Eigen::Affine3d::Identity() : source_world[p]) * clip.at(src, static_cast<int>(b)).matrix();
+      }
     const LinkPose& pelvis = motion.pose(t, kPelvis);
     Eigen::Vector3d root_rig = pelvis.p - pelvis.q * root_to_com;
     root_rig.y() -= rt.ground_offset + ground_shift;
@@ -65,10 +79,11 @@ std::vector<BoneTransform> sourcePoseFromRig(const SourceClip& clip, const Retar
       }
       if (detached_joint[b] >= 0) {
         const RigJoint& j = rt.rig.joints[detached_joint[b]];
-        const LinkPose& child = motion.pose(t, j.child);
-        Eigen::Vector3d at_rig = child.p + child.q * j.anchor_child;
-        at_rig.y() -= rt.ground_offset + ground_shift;
-        local.translation = (parent.inverse() * (to_file * at_rig)).eval();
+        const Eigen::Vector3d moved = src < rt.reference.frames()
+                                          ? Eigen::Vector3d(jointAt(motion, t, j, ground_shift) - jointAt(rt.reference, src, j, 0.0))
+                                          : Eigen::Vector3d::Zero();
+        const Eigen::Vector3d at_file = source_world[b].translation() + to_file.linear() * moved;
+        local.translation = (parent.inverse() * at_file).eval();
       }
       if (static_cast<int>(b) == root_driver) {
         // Where the root joint bone lands with this translation, then the shift that puts it
