@@ -16,6 +16,7 @@ add_library(poise_importers STATIC
   src/retarget.cpp
   src/retarget_report.cpp
   src/rig_to_source.cpp
+  src/range_blend.cpp
   src/gltf_writer.cpp
   src/rig_gltf.cpp
   src/scene_wire.cpp

@@ -25,6 +25,7 @@ add_executable(poise_tests
   importers/retarget_test.cpp
   importers/formats_test.cpp
   importers/export_test.cpp
+  importers/range_blend_test.cpp
   importers/bad_input_test.cpp
   importers/hostile_input_test.cpp
   importers/interpolation_test.cpp
@@ -187,6 +188,12 @@ add_test(NAME cli.batch
   COMMAND ${CMAKE_COMMAND} -DPOISE=$<TARGET_FILE:poise_cli> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/batch_out
           -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh -DHTML=${POISE_HAVE_THREE}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/batch.cmake)
+
+# A cleaned range exported in its whole clip, and alone with --range-only (two short solves).
+add_test(NAME cli.range_export
+  COMMAND ${CMAKE_COMMAND} -DPOISE=$<TARGET_FILE:poise_cli> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_range_export
+          -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/range_export.cmake)
 
 # Packaging: install into a temporary prefix, build a separate C project against it with
 # find_package(Poise) and with pkg-config, and run both.

@@ -431,6 +431,22 @@ typedef struct poise_export_def {
   int32_t rig_skeleton;      /* 1: write the rig itself (a node and a box per link) instead
                                 of the source skeleton, for debugging a mapping; default 0 */
   int32_t reserved;          /* 0 */
+  /* Since 0.3: */
+  int32_t range_only;        /* 0 (default): a result of a range of the clip (a cleanup,
+                                an edit that keeps the cycle's length) is written as the
+                                WHOLE clip at the clip's frame times: the source's animation
+                                outside the range, the result inside, and for
+                                seam_blend_frames frames outside each end of the range the
+                                result's offset from the source at that end fading out
+                                (rotations slerped, translations lerped, weight
+                                0.5 (1 + cos(pi k / (seam_blend_frames + 1))) k frames from
+                                the end), so the range is exactly the result and the frames
+                                past the blend exactly the source. 1: the range's frames
+                                alone, from time 0 (0.2's behaviour). The reference (result
+                                NULL), a transition's result, an edit that changes the
+                                cycle's length and rig_skeleton write their own frames
+                                either way. */
+  int32_t seam_blend_frames; /* 6 (default; 0.1 s at 60 fps); 0 cuts without a blend; 0..120 */
 } poise_export_def;
 
 POISE_API void poise_export_def_default(poise_export_def* def);

@@ -5,6 +5,16 @@
 using namespace poise;
 using namespace poise::capi;
 
+namespace {
+// A run whose frames are a range of its clip at the clip's frame times: a cleanup's, or an
+// edit's that kept the cycle's length (one that changed it has no place in the clip).
+bool isRangeOfClip(const Run& run) {
+  if (run.kind == RunKind::Cleanup) return true;
+  return run.kind == RunKind::Edit &&
+         (run.edit_params.frames <= 0 || run.edit_params.frames == run.edit_base_params.frames);
+}
+}  // namespace
+
 extern "C" {
 
 POISE_API void poise_export_def_default(poise_export_def* def) {
@@ -16,6 +26,8 @@ POISE_API void poise_export_def_default(poise_export_def* def) {
   def->animation_name = nullptr;
   def->rig_skeleton = 0;
   def->reserved = 0;
+  def->range_only = 0;
+  def->seam_blend_frames = kSeamBlendFrames;
 }
 
 POISE_API poise_status poise_clip_export_gltf(const poise_clip* handle, const char* path, const poise_export_def* def) {
@@ -30,6 +42,9 @@ POISE_API poise_status poise_clip_export_gltf(const poise_clip* handle, const ch
     poise_export_def_default(&d);
     if (def && !readDef(def, d, sizeof(poise_export_def)))
       return structSizeError(ctx.get(), "poise_clip_export_gltf: def", def->struct_size, sizeof(poise_export_def), sizeof d);
+    if (d.seam_blend_frames < 0 || d.seam_blend_frames > 120)
+      return fail(ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_clip_export_gltf: def->seam_blend_frames must be 0..120");
+    bool whole_clip = false;
     const LinkTrajectory* motion = &clip->retarget.reference;
     int first = 0;
     double ground_shift = 0.0;
@@ -44,11 +59,14 @@ POISE_API poise_status poise_clip_export_gltf(const poise_clip* handle, const ch
       // The cleanup moved its range onto that range's own ground; the file goes back to the
       // source's coordinates.
       ground_shift = result->run.solve.ground_shift_m;
+      whole_clip = !d.range_only && isRangeOfClip(result->run);
       inputs.add(result->inputs);
     }
     GltfExportOptions o;
     o.include_meshes = d.include_meshes != 0;
     o.ground_shift = ground_shift;
+    o.whole_clip = whole_clip;
+    o.seam_blend_frames = d.seam_blend_frames;
     o.animation_name = d.animation_name && *d.animation_name ? d.animation_name
                        : clip->source.animation_name.empty() ? "poise" : clip->source.animation_name;
     if (d.rig_skeleton) exportRigGltf(path, inputs, clip->retarget.rig, *motion);

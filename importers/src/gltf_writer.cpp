@@ -430,9 +430,15 @@ void exportGltf(const std::string& path, const SourceScene* scene, const SourceC
   guarded.add(clip.source_path);
   guarded.refuse(path, "the glTF export");
   requireGlbPath(path);
-  const std::vector<BoneTransform> locals = sourcePoseFromRig(clip, rt, motion, first_clip_frame, options.ground_shift);
-  writeOutputFile(path, gltfBinary(scene, clip, locals, motion.frames(), motion.dt(), options), guarded,
-                  "the glTF export");
+  std::vector<BoneTransform> locals = sourcePoseFromRig(clip, rt, motion, first_clip_frame, options.ground_shift);
+  int frames = motion.frames();
+  double dt = motion.dt();
+  if (options.whole_clip) {
+    locals = wholeClipWithRange(clip, locals, first_clip_frame, dt, options.seam_blend_frames);
+    frames = clip.frames;
+    dt = 1.0 / clip.rate;
+  }
+  writeOutputFile(path, gltfBinary(scene, clip, locals, frames, dt, options), guarded, "the glTF export");
 }
 
 }  // namespace poise

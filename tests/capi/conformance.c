@@ -100,9 +100,10 @@ static void test_abi_layout(void) {
   CHECK(sizeof(poise_animation_info) == 152);
   CHECK(offsetof(poise_animation_info, name) == 24);
   CHECK(sizeof(poise_bone_info) == 144);
-  CHECK(sizeof(poise_export_def) == 32);
+  CHECK(sizeof(poise_export_def) == 40);
   CHECK(offsetof(poise_export_def, rig_skeleton) == 24);
   CHECK(offsetof(poise_export_def, result) == 8);
+  CHECK(offsetof(poise_export_def, range_only) == 32); /* Since 0.3: after the first layout's 32 bytes */
   CHECK(sizeof(poise_rig_info) == 64);
   CHECK(offsetof(poise_rig_info, rest_com) == 40);
   CHECK(sizeof(poise_link_info) == 256);
@@ -580,8 +581,33 @@ static void test_cleanup(poise_context* ctx) {
       poise_export_def ex;
       poise_export_def_default(&ex);
       ex.result = result;
+      CHECK(ex.range_only == 0 && ex.seam_blend_frames == 6);
       CHECK_STATUS(poise_clip_export_gltf(clip, POISE_TEST_OUT "/conformance_clean.glb", &ex), POISE_OK);
       CHECK(file_starts_with(POISE_TEST_OUT "/conformance_clean.glb", "glTF"));
+      /* A range's result comes back as the whole clip by default, as the range alone with
+         range_only; a blend width outside 0..120 is refused and writes nothing. */
+      {
+        poise_clip* back = NULL;
+        poise_clip_info bi;
+        bi.struct_size = sizeof bi;
+        CHECK_STATUS(poise_clip_load(ctx, POISE_TEST_OUT "/conformance_clean.glb", NULL, &back), POISE_OK);
+        CHECK_STATUS(poise_clip_get_info(back, &bi), POISE_OK);
+        CHECK(bi.frame_count == 108);
+        CHECK_STATUS(poise_clip_destroy(back), POISE_OK);
+        ex.range_only = 1;
+        CHECK_STATUS(poise_clip_export_gltf(clip, POISE_TEST_OUT "/conformance_clean_range.glb", &ex), POISE_OK);
+        CHECK_STATUS(poise_clip_load(ctx, POISE_TEST_OUT "/conformance_clean_range.glb", NULL, &back), POISE_OK);
+        CHECK_STATUS(poise_clip_get_info(back, &bi), POISE_OK);
+        CHECK(bi.frame_count == 13);
+        CHECK_STATUS(poise_clip_destroy(back), POISE_OK);
+        ex.range_only = 0;
+        ex.seam_blend_frames = -1;
+        remove(POISE_TEST_OUT "/conformance_clean_bad.glb");
+        CHECK_STATUS(poise_clip_export_gltf(clip, POISE_TEST_OUT "/conformance_clean_bad.glb", &ex),
+                     POISE_ERROR_INVALID_ARGUMENT);
+        CHECK(strstr(poise_last_error(ctx), "seam_blend_frames") != NULL);
+        CHECK(fopen(POISE_TEST_OUT "/conformance_clean_bad.glb", "rb") == NULL);
+      }
     }
     CHECK_STATUS(poise_result_destroy(result), POISE_OK);
     CHECK_STATUS(poise_result_destroy(result), POISE_ERROR_INVALID_HANDLE);

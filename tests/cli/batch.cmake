@@ -1,6 +1,7 @@
 # `poise batch` end to end over a temporary folder: two tiny clips (copies of the default
 # clip, cleaned on a short range) and one corrupt file that must fail alone; then a rerun
-# that skips the clips already done, and --force that redoes them.
+# that skips the clips already done, and --force that redoes them. Each clip's cleaned motion
+# is written beside its reports, whole (the range in place), and linked from the index.
 cmake_minimum_required(VERSION 3.20)
 file(REMOVE_RECURSE ${OUT})
 file(MAKE_DIRECTORY ${OUT}/in)
@@ -71,6 +72,10 @@ function(check_summary expect_skipped)
       if(NOT skipped STREQUAL expect_skipped)
         message(FATAL_ERROR "${clip}: skipped is ${skipped}, want ${expect_skipped}")
       endif()
+      string(JSON motion GET "${json}" clips ${i} motion)
+      if(NOT motion STREQUAL "${OUT}/out/${clip}.clean.glb" OR NOT EXISTS "${motion}")
+        message(FATAL_ERROR "${clip}: motion '${motion}', want ${OUT}/out/${clip}.clean.glb, written")
+      endif()
     endif()
   endforeach()
 endfunction()
@@ -84,6 +89,7 @@ if(NOT HTML)
   set(page json)
 endif()
 foreach(needle "<a href=\"a.bvh.report.${page}\">" "<a href=\"b.bvh.report.${page}\">" "<td>corrupt.bvh</td>"
+               "<a href=\"a.bvh.clean.glb\">" "<a href=\"b.bvh.clean.glb\">"
                "th.addEventListener('click'" "POISE_ERROR_IMPORT_FAILED")
   string(FIND "${index}" "${needle}" at)
   if(at LESS 0)
@@ -102,10 +108,21 @@ file(SHA256 ${OUT}/in/a.bvh after_hash)
 if(NOT after_hash STREQUAL input_hash OR EXISTS ${OUT}/in/summary.json)
   message(FATAL_ERROR "batch touched its input folder")
 endif()
+# The cleaned motion is the whole clip (the three cleaned frames in place), as `clean -o`
+# writes it: its duration is the clip's, read back by `poise info`.
+execute_process(COMMAND ${POISE} retarget ${CLIP} -o ${OUT}/reference.glb OUTPUT_QUIET)
+execute_process(COMMAND ${POISE} info ${OUT}/reference.glb --json OUTPUT_VARIABLE clip_info RESULT_VARIABLE rc)
+execute_process(COMMAND ${POISE} info ${OUT}/out/a.bvh.clean.glb --json OUTPUT_VARIABLE motion_info RESULT_VARIABLE rc2)
+string(JSON clip_seconds GET "${clip_info}" animations 0 duration)
+string(JSON motion_seconds GET "${motion_info}" animations 0 duration)
+if(NOT rc EQUAL 0 OR NOT rc2 EQUAL 0 OR NOT clip_seconds STREQUAL motion_seconds)
+  message(FATAL_ERROR "the cleaned motion lasts ${motion_seconds} s, the clip ${clip_seconds} s")
+endif()
 
 # Rerun: the two clips with reports are skipped (their reports untouched), the corrupt one is
 # tried again and fails again.
 file(TIMESTAMP ${OUT}/out/a.bvh.report.json stamp_a "%s")
+file(TIMESTAMP ${OUT}/out/a.bvh.clean.glb stamp_motion_a "%s")
 execute_process(COMMAND ${CMAKE_COMMAND} -E sleep 1.1)
 execute_process(COMMAND ${POISE} batch ${OUT}/in -o ${OUT}/out --progress none ${opts}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -114,8 +131,9 @@ if(NOT rc EQUAL 1)
 endif()
 check_summary(ON)
 file(TIMESTAMP ${OUT}/out/a.bvh.report.json stamp_a2 "%s")
-if(NOT stamp_a STREQUAL stamp_a2)
-  message(FATAL_ERROR "rerun rewrote a skipped clip's report")
+file(TIMESTAMP ${OUT}/out/a.bvh.clean.glb stamp_motion_a2 "%s")
+if(NOT stamp_a STREQUAL stamp_a2 OR NOT stamp_motion_a STREQUAL stamp_motion_a2)
+  message(FATAL_ERROR "rerun rewrote a skipped clip's report or motion")
 endif()
 # --progress none draws nothing: no bar, no per-clip lines.
 if(err MATCHES "running" OR err MATCHES "\\[#" OR err MATCHES "poise batch: \\[")
@@ -139,6 +157,32 @@ if(HTML)
     message(FATAL_ERROR "a clip without its page: skipped ${a_skipped}, status ${a_status}, page "
                         "exists: see ${OUT}/out; b skipped ${b_skipped}: ${out} ${err}")
   endif()
+endif()
+
+# A clip whose cleaned motion is missing is not done either: run again, its motion comes back.
+file(REMOVE ${OUT}/out/b.bvh.clean.glb)
+execute_process(COMMAND ${POISE} batch ${OUT}/in -o ${OUT}/out --progress none ${opts}
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+file(READ ${OUT}/out/summary.json json)
+string(JSON b_skipped GET "${json}" clips 1 skipped)
+string(JSON b_status GET "${json}" clips 1 status)
+if(b_skipped OR NOT b_status STREQUAL "solved" OR NOT EXISTS ${OUT}/out/b.bvh.clean.glb)
+  message(FATAL_ERROR "a clip without its motion: skipped ${b_skipped}, status ${b_status}: ${out} ${err}")
+endif()
+
+# --format: glb is the default; fbx and bvh are refused until their writers are in, anything
+# else too, with exit 2 and nothing written. OUT_DIR = IN_DIR is refused (the motions written
+# there would be clips to the next run).
+foreach(format fbx bvh obj)
+  execute_process(COMMAND ${POISE} batch ${OUT}/in -o ${OUT}/fmt_${format} --format ${format} ${opts}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 2 OR NOT err MATCHES "--format" OR EXISTS ${OUT}/fmt_${format})
+    message(FATAL_ERROR "--format ${format}: exit ${rc} (want 2), folder written or no message: ${err}")
+  endif()
+endforeach()
+execute_process(COMMAND ${POISE} batch ${OUT}/in -o ${OUT}/in/ ${opts} RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "another folder than IN_DIR" OR EXISTS ${OUT}/in/a.bvh.report.json)
+  message(FATAL_ERROR "OUT_DIR = IN_DIR: exit ${rc}, want 2: ${err}")
 endif()
 
 # --force redoes a done clip (one clip only, to keep the test short).

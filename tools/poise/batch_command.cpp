@@ -23,6 +23,7 @@
 #include "command_table.hpp"
 #include "context.hpp"
 #include "json_text.hpp"
+#include "outputs.hpp"
 #include "poise.h"
 #include "solve_options.hpp"
 
@@ -39,13 +40,14 @@ struct BatchArgs {
   int jobs = 1;
   bool force = false;
   bool html = true;  // an HTML report per clip (when the library can write them)
+  std::string format = "glb";  // the cleaned motion's: <file>.clean.<format>
   ProgressMode progress = ProgressMode::Auto;
   std::vector<std::string> clean_options;
 };
 
 // One clip's line of the summary.
 struct Row {
-  std::string clip, input, report, log, html;
+  std::string clip, input, report, log, html, motion;
   std::string status = "pending";  // report status, or "failed" / "crashed" / "interrupted"
   std::string error;
   bool ok = false, skipped = false, have_report = false;
@@ -66,7 +68,9 @@ void onSignal(int) { g_interrupted = 1; }
 
 const OptionGroup kBatchOptions = {
     "batch",
-    {{"--output", "-o", "OUT_DIR", "where the reports, pages, logs, summary.json and index.html go (required)"},
+    {{"--output", "-o", "OUT_DIR",
+      "where the cleaned motions, reports, pages, logs, summary.json and index.html go (required)"},
+     {"--format", nullptr, "glb|fbx|bvh", "the cleaned motion's format: <file>.clean.glb (default glb)"},
      {"--jobs", "-j", "N", "clips cleaned at once (default 1)"},
      {"--force", nullptr, nullptr, "clean again the clips whose reports are already in OUT_DIR"},
      {"--no-html", nullptr, nullptr, "no HTML report per clip"},
@@ -74,7 +78,8 @@ const OptionGroup kBatchOptions = {
 
 // The clean option groups batch passes on to every clip (not the outputs: batch names them).
 const std::vector<const OptionGroup*> kCleanGroups = {&kInputOptions,   &kRangeOption,    &kCleanupOptions,
-                                                      &kSolveOptions,   &kValidateOption, &kRagdollOptions};
+                                                      &kSolveOptions,   &kValidateOption, &kRagdollOptions,
+                                                      &kRangeOnlyOption};
 
 std::vector<const OptionGroup*> batchOptionGroups() {
   std::vector<const OptionGroup*> groups = {&kBatchOptions};
@@ -96,6 +101,15 @@ bool readBatchArgs(const Invocation& inv, BatchArgs& a) {
   if (a.out_dir.empty()) return badValue(inv, "-o OUT_DIR is required");
   a.force = inv.has("--force");
   a.html = !inv.has("--no-html");
+  if (const std::string* format = inv.last("--format")) {
+    // FBX and BVH come with their writers: `poise clean -o` then takes .fbx/.bvh and batch
+    // passes the name on unchanged.
+    if (*format == "fbx" || *format == "bvh")
+      return badValue(inv, "--format " + *format + ": this build writes the cleaned motion as glTF binary only "
+                           "(--format glb, the default)");
+    if (*format != "glb") return badValue(inv, "--format takes glb, fbx or bvh, not '" + *format + "'");
+    a.format = *format;
+  }
   if (const std::string* progress = inv.last("--progress")) {
     if (*progress == "json") a.progress = ProgressMode::Json;
     else if (*progress == "bar") a.progress = ProgressMode::Bar;
@@ -196,6 +210,7 @@ bool readReport(poise_context* ctx, Row& r) {
 // its page not) is run again. The child writes its report last, so the report marks the rest.
 bool complete(poise_context* ctx, Row& r, const BatchArgs& a) {
   if (a.html && !exists(r.html)) return false;
+  if (!exists(r.motion)) return false;
   return exists(r.report) && readReport(ctx, r);
 }
 
@@ -235,6 +250,7 @@ std::string rowJson(const Row& r) {
     << ", \"deviation_link_position_rms_mm\": " << jsonNumber(r.link_position_rms_mm)
     << ", \"deviation_com_rms_mm\": " << jsonNumber(r.com_rms_mm)
     << ", \"deviation_orientation_rms_deg\": " << jsonNumber(r.orientation_rms_deg)
+    << ", \"motion\": " << (exists(r.motion) ? jsonString(r.motion) : "null")
     << ", \"report\": " << (r.have_report ? jsonString(r.report) : "null")
     << ", \"html\": " << (exists(r.html) ? jsonString(r.html) : "null") << ", \"log\": "
     << (exists(r.log) ? jsonString(r.log) : "null") << ", \"error\": " << jsonString(r.error) << "}";
@@ -347,7 +363,7 @@ void printTable(const std::vector<Row>& rows) {
 // Starts `poise clean` on one clip; its stdout and stderr go to the clip's log (renamed into
 // place when it ends).
 bool launch(const std::string& self, const BatchArgs& a, Row& r) {
-  std::vector<std::string> args = {self, "clean", r.input, "--report", r.report, "--quiet"};
+  std::vector<std::string> args = {self, "clean", r.input, "-o", r.motion, "--report", r.report, "--quiet"};
   if (a.html) args.insert(args.end(), {"--html", r.html});
   args.insert(args.end(), a.clean_options.begin(), a.clean_options.end());
   std::vector<char*> argv;
@@ -416,6 +432,7 @@ std::vector<IndexRow> indexRows(const std::vector<Row>& rows) {
     i.output_force_residual_max_bw = r.force_max_bw;
     i.deviation_link_position_rms_mm = r.link_position_rms_mm;
     i.link = exists(r.html) ? base(r.html) : r.have_report ? base(r.report) : "";
+    i.motion = exists(r.motion) ? base(r.motion) : "";
     out.push_back(i);
   }
   return out;
@@ -434,6 +451,14 @@ int runBatch(const Invocation& inv) {
   if (!makeDirs(a.out_dir)) {
     std::fprintf(stderr, "poise batch: cannot create the folder '%s': %s\n", a.out_dir.c_str(),
                  std::strerror(errno));
+    return 2;
+  }
+  // The cleaned motions are motion files: in IN_DIR the next run would take them for clips.
+  struct stat in_st {}, out_st {};
+  if (stat(a.in_dir.c_str(), &in_st) == 0 && stat(a.out_dir.c_str(), &out_st) == 0 && in_st.st_dev == out_st.st_dev &&
+      in_st.st_ino == out_st.st_ino) {
+    std::fprintf(stderr, "poise batch: OUT_DIR must be another folder than IN_DIR: the cleaned motions written "
+                         "there would be taken for clips by the next run\n");
     return 2;
   }
   const std::string self = selfPath();
@@ -461,6 +486,7 @@ int runBatch(const Invocation& inv) {
     r.report = a.out_dir + "/" + names[i] + ".report.json";
     r.log = a.out_dir + "/" + names[i] + ".log";
     r.html = a.out_dir + "/" + names[i] + ".report.html";
+    r.motion = a.out_dir + "/" + names[i] + ".clean." + a.format;
   }
 
   struct sigaction sa {};
@@ -556,10 +582,12 @@ const Command kBatchCommand = {
     "batch IN_DIR -o OUT_DIR [options]",
     "Clean every .bvh/.fbx/.gltf/.glb file of IN_DIR (not recursive), one child `poise clean`\n"
     "process per clip, N at a time (default 1), so a crash in one clip never stops the others.\n"
-    "Per clip OUT_DIR gets <file>.report.json, the HTML report <file>.report.html (unless\n"
-    "--no-html) and <file>.log; at the end a table on stdout, OUT_DIR/summary.json and\n"
-    "OUT_DIR/index.html (a sortable table linking every report). A clip whose report is already\n"
-    "in OUT_DIR is skipped (its row comes from that report) unless --force. Progress goes to\n"
+    "Per clip OUT_DIR gets the cleaned motion <file>.clean.glb (--format; with --range the whole\n"
+    "clip, the range in place, unless --range-only), <file>.report.json, the HTML report\n"
+    "<file>.report.html (unless --no-html) and <file>.log; at the end a table on stdout,\n"
+    "OUT_DIR/summary.json and OUT_DIR/index.html (a sortable table linking every report and\n"
+    "motion). A clip whose outputs are all in OUT_DIR is skipped (its row comes from its report,\n"
+    "nothing of it is rewritten) unless --force. Progress goes to\n"
     "stderr: a bar on a terminal, one line per clip otherwise, JSON lines with --progress json.\n"
     "The clean options apply to every clip (an input, --report, -o and --html are set by batch).\n"
     "Inputs are only read; every output is written atomically.\n",

@@ -88,7 +88,7 @@ std::string batchIndexHtml(const std::string& in_dir, const std::vector<IndexRow
        "beyond the feet); after: the cleaned motion's. bw = body weight.</p>\n";
   h += "<table><thead><tr><th>clip</th><th>status</th><th>wall s</th><th>solve s</th><th>iterations</th>"
        "<th>residual before (bw)</th><th>residual after (bw)</th><th>Newton residual (bw)</th>"
-       "<th>link deviation RMS (mm)</th><th>report</th></tr></thead>\n<tbody>\n";
+       "<th>link deviation RMS (mm)</th><th>report</th><th>motion</th></tr></thead>\n<tbody>\n";
   for (const IndexRow& r : rows) {
     h += std::string("<tr") + (r.ok ? "" : " class=\"failed\"") + "><td>" + escape(r.clip) + "</td><td>" +
          escape(r.status);
@@ -97,6 +97,8 @@ std::string batchIndexHtml(const std::string& in_dir, const std::vector<IndexRow
          number(r.input_hand_of_god_max_bw, "%.3g") + number(r.output_hand_of_god_max_bw, "%.3g") +
          number(r.output_force_residual_max_bw, "%.2g") + number(r.deviation_link_position_rms_mm, "%.1f");
     h += r.link.empty() ? "<td>-</td>" : "<td><a href=\"" + urlPath(r.link) + "\">" + escape(r.link) + "</a></td>";
+    h += r.motion.empty() ? "<td>-</td>"
+                          : "<td><a href=\"" + urlPath(r.motion) + "\">" + escape(r.motion) + "</a></td>";
     h += "</tr>\n";
   }
   h += "</tbody></table>\n";

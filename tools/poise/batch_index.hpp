@@ -13,6 +13,7 @@ struct IndexRow {
   double input_hand_of_god_max_bw, output_hand_of_god_max_bw, output_force_residual_max_bw;
   double deviation_link_position_rms_mm;
   std::string link;  // relative to the index: "<clip>.report.html", "<clip>.report.json" or ""
+  std::string motion;  // the cleaned motion, relative to the index ("<clip>.clean.glb"), or ""
 };
 
 // A self-contained page (no network): the table, sortable by clicking a column head.

@@ -50,13 +50,16 @@ const Command kCleanCommand = {
     "valid motion and write the JSON report (default: <name>.report.json); -o also writes the\n"
     "cleaned motion on the source skeleton as glTF binary, --html a self-contained HTML report\n"
     "that plays the input beside the cleaned motion (opens offline).\n"
+    "With --range, -o holds the whole clip: the source outside the range, the cleaned range in\n"
+    "place, its offset from the source fading out over 6 frames past each end (--range-only:\n"
+    "the range alone, from time 0).\n"
     "With --cyclic the range's last frame is the first frame of the next cycle, unless\n"
     "--cyclic-offset gives the offset between cycles; then every frame of the range is optimized.\n"
     "The range is moved so its lowest foot corner touches the ground, unless --keep-ground.\n"
     "--load-spread W: a sole on one corner is valid but a ragdoll's box foot rolls off it\n"
     "(docs/ragdoll.md). --validate plays the result on the Bullet ragdoll (see poise validate).\n",
     {&kInputOptions, &kRangeOption, &kCleanupOptions, &kSolveOptions, &kValidateOption, &kRagdollOptions,
-     &kReportOption, &kGltfOptions, &kHtmlOption},
+     &kReportOption, &kGltfOptions, &kRangeOnlyOption, &kHtmlOption},
     runClean,
     {{"--increment-schedule", "it is for edit and transition --b-heading; clean uses --schedule"}}};
 

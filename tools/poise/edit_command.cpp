@@ -247,7 +247,7 @@ const Command kEditCommand = {
     "(OUT from -o, default the input's name with .edit). Without --sweep it writes OUT.glb and\n"
     "the report (default OUT.report.json).\n",
     {&kInputOptions, &kRangeOption, &kCleanupOptions, &kSolveOptions, &kEditParameterOptions, &kSweepOption,
-     &kEditWeightOptions, &kValidateOption, &kRagdollOptions, &kReportOption, &kGltfOptions, &kHtmlOption},
+     &kEditWeightOptions, &kValidateOption, &kRagdollOptions, &kReportOption, &kGltfOptions, &kRangeOnlyOption, &kHtmlOption},
     runEdit};
 
 }  // namespace poise_cli

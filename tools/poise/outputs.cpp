@@ -17,6 +17,12 @@ const OptionGroup kGltfOptions = {
     {{"--output", "-o", "OUT.glb", "write the motion on the source skeleton as glTF binary"},
      {"--rig-skeleton", nullptr, nullptr, "the glTF holds the rig itself, a box per link (for debugging)"}}};
 
+const OptionGroup kRangeOnlyOption = {
+    "range export",
+    {{"--range-only", nullptr, nullptr,
+      "-o holds the range alone, from time 0 (default: the whole clip, the cleaned range in place and "
+      "its seams blended over 6 frames)"}}};
+
 const OptionGroup kHtmlOption = {
     "HTML",
     {{"--html", nullptr, "OUT.html",
@@ -24,6 +30,7 @@ const OptionGroup kHtmlOption = {
 
 bool readOutputFiles(const Invocation& inv, OutputFiles& out) {
   out.rig_skeleton = inv.has("--rig-skeleton");
+  out.range_only = inv.has("--range-only");
   return readString(inv, "--report", out.report) && readString(inv, "--output", out.gltf) &&
          readString(inv, "--html", out.html);
 }
@@ -49,11 +56,12 @@ bool glbOutputAllowed(const std::string& gltf) {
 }
 
 int exportGltf(poise_context* ctx, const poise_clip* clip, const std::string& path, const poise_result* result,
-               bool rig_skeleton) {
+               bool rig_skeleton, bool range_only) {
   poise_export_def def;
   poise_export_def_default(&def);
   def.result = result;
   def.rig_skeleton = rig_skeleton ? 1 : 0;
+  def.range_only = range_only ? 1 : 0;
   if (poise_status s = poise_clip_export_gltf(clip, path.c_str(), &def)) return failWith(ctx, s);
   std::printf("glTF: %s\n", path.c_str());
   return 0;
@@ -74,7 +82,7 @@ int writeOutputs(poise_context* ctx, const poise_clip* clip, poise_result* resul
                  const RagdollSettings& ragdoll) {
   int rc = 0;
   if (ragdoll.validate && validateResult(ctx, result, ragdoll)) rc = 1;
-  if (!files.gltf.empty() && exportGltf(ctx, clip, files.gltf, result, files.rig_skeleton)) rc = 1;
+  if (!files.gltf.empty() && exportGltf(ctx, clip, files.gltf, result, files.rig_skeleton, files.range_only)) rc = 1;
   if (!files.html.empty()) {
     if (poise_status h = poise_result_write_html(result, files.html.c_str(), nullptr)) rc = failWith(ctx, h);
     else std::printf("html: %s\n", files.html.c_str());

@@ -13,10 +13,12 @@ namespace poise_cli {
 extern const OptionGroup kReportOption;  // --report
 extern const OptionGroup kGltfOptions;   // -o/--output, --rig-skeleton
 extern const OptionGroup kHtmlOption;    // --html
+extern const OptionGroup kRangeOnlyOption;  // --range-only (clean, edit, batch)
 
 struct OutputFiles {
   std::string report, gltf, html;  // empty: not written
   bool rig_skeleton = false;       // the glTF holds the rig, a box per link
+  bool range_only = false;         // a range's result alone, not in its whole clip
 };
 
 bool readOutputFiles(const Invocation& inv, OutputFiles& out);
@@ -30,9 +32,10 @@ bool glbOutputAllowed(const std::string& gltf);
 bool outputsAllowed(const poise_context* ctx, const std::vector<const poise_clip*>& clips,
                     const std::vector<std::string>& outputs);
 
-// The clip as glTF binary, with the result's motion (or, without one, its retargeted reference).
+// The clip as glTF binary, with the result's motion (or, without one, its retargeted reference);
+// a range's result in its whole clip unless range_only.
 int exportGltf(poise_context* ctx, const poise_clip* clip, const std::string& path, const poise_result* result,
-               bool rig_skeleton);
+               bool rig_skeleton, bool range_only = false);
 
 // Plays the result on the ragdoll when asked (its report then has "bullet"), writes the glTF,
 // the HTML page and the report; 1 if any of them failed or the ragdoll fell. The report comes

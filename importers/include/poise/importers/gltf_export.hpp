@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "poise/importers/range_blend.hpp"
 #include "poise/importers/retarget.hpp"
 #include "poise/importers/source_scene.hpp"
 #include "poise/motion.hpp"
@@ -30,6 +31,10 @@ struct GltfExportOptions {
   std::string animation_name = "poise";
   bool include_meshes = true;  // when the scene has them
   double ground_shift = 0.0;   // as for sourcePoseFromRig
+  // The whole clip with the motion's frames in place and its seams blended
+  // (wholeClipWithRange), rather than the motion's frames alone from time 0.
+  bool whole_clip = false;
+  int seam_blend_frames = kSeamBlendFrames;
 };
 
 // The .glb bytes. `scene` may be null (no meshes then). The file is in metres, Y up: a root
@@ -48,7 +53,7 @@ std::string rigGltfBinary(const Rig& rig, const LinkTrajectory& motion, const st
 // The same written to `path` by writeOutputFile, which refuses any of `inputs`.
 void exportRigGltf(const std::string& path, const InputFiles& inputs, const Rig& rig, const LinkTrajectory& motion);
 
-// gltfBinary of sourcePoseFromRig, written to `path` by writeOutputFile. Throws
+// gltfBinary of sourcePoseFromRig (in its whole clip with options.whole_clip), written to `path` by writeOutputFile. Throws
 // Error(IoFailed) when `path` is the clip's own source file or another of `inputs`, or cannot
 // be written; InvalidArgument on an empty motion or a path not ending in .glb.
 void exportGltf(const std::string& path, const SourceScene* scene, const SourceClip& clip,
