@@ -1,6 +1,7 @@
 // Opens an HTML report in Debian's headless Chromium (through playwright-core) and checks what
 // an animator relies on: the scene appears, nothing logs an error, playing advances the
-// animation time, the scrubber moves the character. Screenshots go to OUT_DIR.
+// animation time, the scrubber moves the character; in a 1280x800 window the verdict shows
+// without scrolling and nothing overflows sideways. Screenshots go to OUT_DIR.
 //
 //   node tools/report-viewer/browser_test.js REPORT.html OUT_DIR [--screenshot-only PNG]
 //
@@ -82,10 +83,39 @@ async function main() {
       // The README's picture: a frame in the middle of the clip, the whole page's top.
       await page.evaluate(() => { window.poiseViewer.pause(); window.poiseViewer.setFrame(Math.floor(window.poiseViewer.frames * 0.55)); });
       await page.waitForTimeout(200);
-      await page.screenshot({ path: shotPath, clip: { x: 0, y: 0, width: 1400, height: 1000 } });
+      // What a 1280x800 window shows first: the verdict above the playback.
+      await page.setViewportSize({ width: 1280, height: 800 });
+      await page.evaluate(() => window.scrollTo(0, 0));
+      await page.waitForTimeout(200);
+      await page.screenshot({ path: shotPath, clip: { x: 0, y: 0, width: 1280, height: 800 } });
       console.log('wrote ' + shotPath);
       return errors.length ? (errors.forEach((e) => console.error(e)), 1) : 0;
     }
+
+    // In a 1280x800 window (a laptop's browser): the verdict is in view before any scrolling,
+    // states its thresholds and the hand of god before and after, and the page is no wider
+    // than the window.
+    await page.setViewportSize({ width: 1280, height: 800 });
+    await page.evaluate(() => window.scrollTo(0, 0));
+    await page.waitForTimeout(200);
+    const fit = await page.evaluate(() => {
+      const v = document.getElementById('verdict').getBoundingClientRect();
+      return { top: v.top, bottom: v.bottom, height: v.height, text: document.getElementById('verdict').innerText,
+        scrollWidth: document.documentElement.scrollWidth, clientWidth: document.documentElement.clientWidth,
+        verdict: window.poiseViewer.verdict };
+    });
+    if (!(fit.height > 0 && fit.top >= 0 && fit.bottom <= 800))
+      fail(`the verdict is not in view at 1280x800 without scrolling: top ${fit.top}, bottom ${fit.bottom}`);
+    if (!/^(Physically valid|Not physically valid)/.test(fit.text)) fail(`the verdict reads: ${fit.text}`);
+    if (!/hand of god/.test(fit.text) || !/Newton residual .* 0\.001 bw/.test(fit.text) || !/penetration/.test(fit.text)
+        || !/complementarity/.test(fit.text) || !/foot sliding/.test(fit.text))
+      fail(`the verdict does not state the hand of god and its thresholds: ${fit.text}`);
+    if (!fit.verdict || fit.verdict.valid !== fit.verdict.checks.every((c) => c.pass)) fail('verdict and checks disagree');
+    if (fit.scrollWidth > 1280) fail(`the page is ${fit.scrollWidth} px wide in a 1280-px window: it scrolls sideways`);
+    await page.screenshot({ path: path.join(outDir, 'report-1280x800.png') });
+    if (!process.exitCode)
+      console.log(`1280x800: verdict "${fit.text.split('\n')[0]}" at ${Math.round(fit.top)}..${Math.round(fit.bottom)} px, `
+        + `page ${fit.scrollWidth} px wide`);
 
     // Playing advances the animation time.
     await page.evaluate(() => { window.poiseViewer.setFrame(0); window.poiseViewer.play(); });
@@ -140,6 +170,8 @@ async function main() {
     const wantPlots = hadBullet ? plots : plots + 1;
     if (bulletPlots !== wantPlots) fail(`bullet: ${bulletPlots} plots, want ${wantPlots}`);
     if (bulletRuns.join() !== 'cleaned_ff,cleaned_pd,input_pd') fail(`bullet table rows: ${bulletRuns.join()}`);
+    const ragdollLine = await page.evaluate(() => document.getElementById('verdict').innerText);
+    if (!/ragdoll with feedforward: stayed up/.test(ragdollLine)) fail(`the verdict lacks the ragdoll: ${ragdollLine}`);
     for (const e of errors) fail('with bullet: ' + e);
     if (!process.exitCode) console.log(`bullet key: a tracking plot and a table of ${bulletRuns.join(', ')}`);
     if (!process.exitCode) console.log(`passed: ${plots} plots, ${rows} table rows, screenshots in ${outDir}`);

@@ -27,6 +27,70 @@ const status = $('status');
 status.textContent = `${report.status}: ${report.message || ''}`;
 status.classList.add(report.status === 'solved' ? 'solved' : 'failed');
 
+// ---- verdict --------------------------------------------------------------------------------
+// Physically valid means every check of the cleaned motion within its threshold (docs/report.md,
+// "The verdict"): the residuals of Newton's and Euler's laws, the feet's penetration, the
+// contact complementarity, the friction cone, the joints' gaps and the stance feet's sliding.
+// window.poiseViewer.verdict holds the outcome for the browser test.
+const VALIDITY_LIMITS = [
+  { label: 'Newton residual', key: ['residuals', 'force_max_bw'], limit: 1e-3, unit: 'bw' },
+  { label: 'Euler residual', key: ['residuals', 'torque_max_bwm'], limit: 1e-3, unit: 'bw m' },
+  { label: 'penetration', key: ['residuals', 'penetration_max_mm'], limit: 1, unit: 'mm' },
+  { label: 'complementarity', key: ['residuals', 'complementarity_max'], limit: 1e-4, unit: 'ref. units' },
+  { label: 'friction cone', key: ['residuals', 'friction_cone_max_n'], limit: 1, unit: 'N' },
+  { label: 'joint gap', key: ['residuals', 'joint_gap_max_mm'], limit: 1, unit: 'mm' },
+  { label: 'foot sliding', key: ['feet', 'sliding_mm_per_contact_frame'], limit: 2, unit: 'mm per contact frame' },
+];
+
+function renderVerdict() {
+  const box = $('verdict');
+  const checks = VALIDITY_LIMITS.map((c) => {
+    const section = report[c.key[0]] || {};
+    const value = section[c.key[1]];
+    const known = typeof value === 'number' && Number.isFinite(value);
+    return { ...c, value: known ? value : null, pass: known && Math.abs(value) <= c.limit };
+  });
+  const valid = checks.every((c) => c.pass);
+  box.className = valid ? 'valid' : 'invalid';
+  const h = document.createElement('h2');
+  h.textContent = valid ? 'Physically valid' : 'Not physically valid';
+  box.appendChild(h);
+  const ir = report.input_residuals || {}, r = report.residuals || {};
+  const hogLine = document.createElement('span');
+  hogLine.className = 'hog';
+  hogLine.textContent = `hand of god (external force beyond the feet), max: ${fmt(ir.hand_of_god_max_bw)} bw `
+    + `in the input \u2192 ${fmt(r.hand_of_god_max_bw)} bw cleaned`;
+  box.appendChild(hogLine);
+  const list = document.createElement('ul');
+  for (const c of checks) {
+    const li = document.createElement('li');
+    li.className = c.pass ? 'pass' : 'fail';
+    li.textContent = `${c.label} ${fmt(c.value)} ${c.pass ? '\u2264' : '>'} ${fmt(c.limit)} ${c.unit}`;
+    list.appendChild(li);
+  }
+  const status = document.createElement('li');
+  status.className = 'info';
+  status.textContent = `solver: ${report.status}`;
+  list.appendChild(status);
+  const ff = report.bullet && report.bullet.cleaned_ff;
+  if (ff) {
+    const li = document.createElement('li');
+    li.className = 'info';
+    li.textContent = `ragdoll with feedforward: ${ff.fell ? `fell at ${fmt(ff.fell_at_s)} s` : 'stayed up'}`
+      + `, tracking RMS ${fmt(ff.tracking_rms_mm)} mm`;
+    list.appendChild(li);
+  }
+  box.appendChild(list);
+  const note = document.createElement('div');
+  note.className = 'note';
+  note.textContent = 'Valid: every check at or under its threshold (the largest value over the motion, foot sliding its mean; '
+    + 'bw = body weight; complementarity in the reference units of docs/report.md). The ragdoll line is '
+    + 'shown, not judged: a box foot may roll off a valid one-corner stance (docs/ragdoll.md).';
+  box.appendChild(note);
+  viewer.verdict = { valid, checks: checks.map(({ label, value, limit, pass }) => ({ label, value, limit, pass })) };
+}
+renderVerdict();
+
 // ---- plots ----------------------------------------------------------------------------------
 const plots = $('plots');
 const cursors = [];
