@@ -20,8 +20,8 @@ const OptionGroup kGltfOptions = {
 const OptionGroup kRangeOnlyOption = {
     "range export",
     {{"--range-only", nullptr, nullptr,
-      "-o holds the range alone, from time 0 (default: the whole clip, the cleaned range in place and "
-      "its seams blended over 6 frames)"}}};
+      "the cleaned motion's file holds the range alone, from time 0 (default: the whole clip, the "
+      "cleaned range in place and its seams blended over 6 frames)"}}};
 
 const OptionGroup kHtmlOption = {
     "HTML",
