@@ -185,18 +185,25 @@ if(NOT rc EQUAL 2 OR NOT err MATCHES "another folder than IN_DIR" OR EXISTS ${OU
   message(FATAL_ERROR "OUT_DIR = IN_DIR: exit ${rc}, want 2: ${err}")
 endif()
 
-# --force redoes a done clip (one clip only, to keep the test short).
+# --force redoes a done clip (one clip only, to keep the test short); --range-only reaches the
+# clip's `poise clean`: its motion is the three cleaned frames alone.
 file(MAKE_DIRECTORY ${OUT}/one)
 file(COPY_FILE ${CLIP} ${OUT}/one/a.bvh)
 file(MAKE_DIRECTORY ${OUT}/one_out)
 file(COPY_FILE ${OUT}/out/a.bvh.report.json ${OUT}/one_out/a.bvh.report.json)
-execute_process(COMMAND ${POISE} batch ${OUT}/one -o ${OUT}/one_out --force --progress none ${opts}
+file(COPY_FILE ${OUT}/out/a.bvh.clean.glb ${OUT}/one_out/a.bvh.clean.glb)
+execute_process(COMMAND ${POISE} batch ${OUT}/one -o ${OUT}/one_out --force --progress none ${opts} --range-only
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 file(READ ${OUT}/one_out/summary.json json)
 string(JSON skipped GET "${json}" clips 0 skipped)
 string(JSON status GET "${json}" clips 0 status)
 if(NOT rc EQUAL 0 OR skipped OR NOT status STREQUAL "solved")
   message(FATAL_ERROR "--force: exit ${rc}, skipped ${skipped}, status ${status}: ${out} ${err}")
+endif()
+execute_process(COMMAND ${POISE} info ${OUT}/one_out/a.bvh.clean.glb --json OUTPUT_VARIABLE motion_info)
+string(JSON motion_seconds GET "${motion_info}" animations 0 duration)
+if(motion_seconds GREATER 0.05)
+  message(FATAL_ERROR "batch --range-only: the motion lasts ${motion_seconds} s, want the range's 0.033 s")
 endif()
 
 # Bad usage exits 2 and writes nothing.
