@@ -65,7 +65,9 @@ function renderVerdict() {
   for (const c of checks) {
     const li = document.createElement('li');
     li.className = c.pass ? 'pass' : 'fail';
-    li.textContent = `${c.label} ${fmt(c.value)} ${c.pass ? '\u2264' : '>'} ${fmt(c.limit)} ${c.unit}`;
+    // A check the report does not carry (an older report) cannot be passed.
+    li.textContent = c.value === null ? `${c.label}: not in this report (limit ${fmt(c.limit)} ${c.unit})`
+      : `${c.label} ${fmt(c.value)} ${c.pass ? '\u2264' : '>'} ${fmt(c.limit)} ${c.unit}`;
     list.appendChild(li);
   }
   const status = document.createElement('li');
