@@ -19,6 +19,7 @@ add_library(poise_importers STATIC
   src/rig_to_source.cpp
   src/export_skeleton.cpp
   src/export_animation.cpp
+  src/range_blend.cpp
   src/gltf_writer.cpp
   src/rig_gltf.cpp
   src/scene_wire.cpp

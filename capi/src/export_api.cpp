@@ -25,10 +25,19 @@ double exportRate(const Clip& clip, double asked) {
   return clip.source.rate;
 }
 
+// A run whose frames are a range of its clip at the clip's frame times: a cleanup's, or an
+// edit's that kept the cycle's length (one that changed it has no place in the clip).
+bool isRangeOfClip(const Run& run) {
+  if (run.kind == RunKind::Cleanup) return true;
+  return run.kind == RunKind::Edit &&
+         (run.edit_params.frames <= 0 || run.edit_params.frames == run.edit_base_params.frames);
+}
+
 // One clip's motion (its reference, or a result cleaned from it) as an export animation.
 // Returns a status when the result does not belong to the clip.
 poise_status exportOf(Context* ctx, const char* fn, const Clip& clip, const poise_result* result_handle,
-                      const char* name, double asked_rate, InputFiles& inputs, ExportAnimation& out) {
+                      const char* name, double asked_rate, const poise_export_def& d, InputFiles& inputs,
+                      ExportAnimation& out) {
   ExportMotion m;
   m.clip = &clip.source;
   m.retarget = &clip.retarget;
@@ -45,6 +54,8 @@ poise_status exportOf(Context* ctx, const char* fn, const Clip& clip, const pois
     // The cleanup moved its range onto that range's own ground; the file goes back to the
     // source's coordinates.
     m.ground_shift = result->run.solve.ground_shift_m;
+    m.whole_clip = !d.range_only && isRangeOfClip(result->run);
+    m.seam_blend_frames = d.seam_blend_frames;
     inputs.add(result->inputs);
   }
   out = exportAnimation(clip.scene.get(), m, exportRate(clip, asked_rate));
@@ -58,6 +69,10 @@ poise_status checkExportDef(Context* ctx, const std::string& fn, const poise_exp
   if (d.root_motion < POISE_ROOT_MOTION_HIPS || d.root_motion > POISE_ROOT_MOTION_IN_PLACE)
     return fail(ctx, POISE_ERROR_INVALID_ARGUMENT,
                 fn + ": def->root_motion must be POISE_ROOT_MOTION_HIPS, _ROOT_BONE or _IN_PLACE (0-2)");
+  if (d.range_only != 0 && d.range_only != 1)
+    return fail(ctx, POISE_ERROR_INVALID_ARGUMENT, fn + ": def->range_only must be 0 or 1");
+  if (d.seam_blend_frames < 0 || d.seam_blend_frames > 120)
+    return fail(ctx, POISE_ERROR_INVALID_ARGUMENT, fn + ": def->seam_blend_frames must be 0..120");
   return POISE_OK;
 }
 
@@ -97,6 +112,8 @@ POISE_API void poise_export_def_default(poise_export_def* def) {
   def->keep_units = 0;
   def->root_motion = POISE_ROOT_MOTION_HIPS;
   def->frame_rate = 0.0;
+  def->range_only = 0;
+  def->seam_blend_frames = kSeamBlendFrames;
 }
 
 POISE_API void poise_export_item_default(poise_export_item* item) {
@@ -141,7 +158,7 @@ POISE_API poise_status poise_clip_export_gltf(const poise_clip* handle, const ch
       requireGlbPath(path);
       ExportAnimation a;
       if (poise_status s = exportOf(ctx.get(), "poise_clip_export_gltf: def->result", *clip, d.result, d.animation_name,
-                                    d.frame_rate, inputs, a))
+                                    d.frame_rate, d, inputs, a))
         return s;
       exportGltfAnimations(path, clip->scene.get(), clip->source, {std::move(a)}, exportOptions(d, *clip), inputs);
     }
@@ -199,7 +216,7 @@ POISE_API poise_status poise_export_gltf_multi(const poise_export_item* items, i
     for (size_t i = 0; i < clips.size(); ++i) {
       const std::string where = std::string(fn) + ": item " + std::to_string(i) + "'s result";
       if (poise_status s = exportOf(ctx.get(), where.c_str(), *clips[i], item(static_cast<int32_t>(i))->result,
-                                    item(static_cast<int32_t>(i))->animation_name, d.frame_rate, inputs, animations[i]))
+                                    item(static_cast<int32_t>(i))->animation_name, d.frame_rate, d, inputs, animations[i]))
         return s;
       if (!names.insert(animations[i].name).second)
         return fail(ctx.get(), POISE_ERROR_INVALID_ARGUMENT,

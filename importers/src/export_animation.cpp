@@ -1,6 +1,7 @@
 // One animation of an export at the rate asked for: the rig motion put back on the source
 // skeleton (sourcePoseFromRig), resampled in time when the export's rate is not the solve's,
 // and the morph weights of the source animation at the same times.
+#include <algorithm>
 #include <cmath>
 
 #include "poise/error.hpp"
@@ -46,11 +47,11 @@ ExportAnimation exportAnimation(const SourceScene* scene, const ExportMotion& m,
   out.name = m.name;
   out.dt = 1.0 / rate;
   int first = m.first_clip_frame;
+  SourceClip at_rate;  // the clip sampled at `rate`, when that is not the clip's own
   if (sameRate(rate, clip.rate)) {
     out.locals = sourcePoseFromRig(clip, *m.retarget, motion, first, m.ground_shift);
     out.frames = motion.frames();
   } else {
-    SourceClip at_rate;
     if (has_animation) {
       ImportOptions o;
       o.animation_index = m.animation_index;
@@ -79,6 +80,18 @@ ExportAnimation exportAnimation(const SourceScene* scene, const ExportMotion& m,
       out.locals = sourcePoseFromRig(at_rate, *m.retarget, resampled, first, m.ground_shift);
       out.frames = resampled.frames();
     }
+  }
+
+  if (m.whole_clip) {
+    // The range in its whole clip, at this rate: the source's frames around it, seams blended.
+    const SourceClip& whole = sameRate(rate, clip.rate) ? clip : at_rate;
+    const size_t nb = clip.skeleton.bones.size();
+    const int n = std::min(out.frames, whole.frames - first);
+    if (first < 0 || n < 1) throw Error(ErrorCode::InvalidArgument, "export: the range does not lie in its clip");
+    out.locals.resize(static_cast<size_t>(n) * nb);
+    out.locals = wholeClipWithRange(whole, out.locals, first, 1.0 / whole.rate, m.seam_blend_frames);
+    out.frames = whole.frames;
+    first = 0;
   }
 
   if (has_animation) {

@@ -580,6 +580,8 @@ void exportGltf(const std::string& path, const SourceScene* scene, const SourceC
   m.ground_shift = options.ground_shift;
   m.animation_index = options.animation_index;
   m.name = options.animation_name;
+  m.whole_clip = options.whole_clip;
+  m.seam_blend_frames = options.seam_blend_frames;
   GltfExportOptions o = options;
   o.skeleton = skeletonOptionsFor(clip, rt, options.skeleton);
   exportGltfAnimations(path, scene, clip, {exportAnimation(scene, m, options.frame_rate)}, o, inputs);

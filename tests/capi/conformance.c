@@ -104,10 +104,12 @@ static void test_abi_layout(void) {
   CHECK(offsetof(poise_animation_info, frame_rate) == 152); /* 152 = the 0.1 layout's size */
   CHECK(offsetof(poise_animation_info, name) == 24);
   CHECK(sizeof(poise_bone_info) == 144);
-  CHECK(sizeof(poise_export_def) == 48);
+  CHECK(sizeof(poise_export_def) == 56);
   CHECK(offsetof(poise_export_def, keep_units) == 32); /* 32 = the 0.1 layout's size */
   CHECK(offsetof(poise_export_def, root_motion) == 36);
   CHECK(offsetof(poise_export_def, frame_rate) == 40);
+  CHECK(offsetof(poise_export_def, range_only) == 48);
+  CHECK(offsetof(poise_export_def, seam_blend_frames) == 52);
   CHECK(sizeof(poise_export_item) == 32);
   CHECK(offsetof(poise_export_item, animation_name) == 24);
   CHECK(offsetof(poise_export_def, rig_skeleton) == 24);
@@ -593,8 +595,33 @@ static void test_cleanup(poise_context* ctx) {
       poise_export_def ex;
       poise_export_def_default(&ex);
       ex.result = result;
+      CHECK(ex.range_only == 0 && ex.seam_blend_frames == 6);
       CHECK_STATUS(poise_clip_export_gltf(clip, POISE_TEST_OUT "/conformance_clean.glb", &ex), POISE_OK);
       CHECK(file_starts_with(POISE_TEST_OUT "/conformance_clean.glb", "glTF"));
+      /* A range's result comes back as the whole clip by default, as the range alone with
+         range_only; a blend width outside 0..120 is refused and writes nothing. */
+      {
+        poise_clip* back = NULL;
+        poise_clip_info bi;
+        bi.struct_size = sizeof bi;
+        CHECK_STATUS(poise_clip_load(ctx, POISE_TEST_OUT "/conformance_clean.glb", NULL, &back), POISE_OK);
+        CHECK_STATUS(poise_clip_get_info(back, &bi), POISE_OK);
+        CHECK(bi.frame_count == 108);
+        CHECK_STATUS(poise_clip_destroy(back), POISE_OK);
+        ex.range_only = 1;
+        CHECK_STATUS(poise_clip_export_gltf(clip, POISE_TEST_OUT "/conformance_clean_range.glb", &ex), POISE_OK);
+        CHECK_STATUS(poise_clip_load(ctx, POISE_TEST_OUT "/conformance_clean_range.glb", NULL, &back), POISE_OK);
+        CHECK_STATUS(poise_clip_get_info(back, &bi), POISE_OK);
+        CHECK(bi.frame_count == 13);
+        CHECK_STATUS(poise_clip_destroy(back), POISE_OK);
+        ex.range_only = 0;
+        ex.seam_blend_frames = -1;
+        remove(POISE_TEST_OUT "/conformance_clean_bad.glb");
+        CHECK_STATUS(poise_clip_export_gltf(clip, POISE_TEST_OUT "/conformance_clean_bad.glb", &ex),
+                     POISE_ERROR_INVALID_ARGUMENT);
+        CHECK(strstr(poise_last_error(ctx), "seam_blend_frames") != NULL);
+        CHECK(fopen(POISE_TEST_OUT "/conformance_clean_bad.glb", "rb") == NULL);
+      }
     }
     CHECK_STATUS(poise_result_destroy(result), POISE_OK);
     CHECK_STATUS(poise_result_destroy(result), POISE_ERROR_INVALID_HANDLE);

@@ -102,13 +102,16 @@ const Command kCleanCommand = {
     "--anim all cleans every animation on its own: one glTF holding all of them under their names\n"
     "(--split-anims: OUT_<animation>.glb each), and a report (and --html page) each, named\n"
     "<name>_<animation>.report.json.\n"
+    "With --range, -o holds the whole clip: the source outside the range, the cleaned range in\n"
+    "place, its offset from the source fading out over 6 frames past each end (--range-only:\n"
+    "the range alone, from time 0).\n"
     "With --cyclic the range's last frame is the first frame of the next cycle, unless\n"
     "--cyclic-offset gives the offset between cycles; then every frame of the range is optimized.\n"
     "The range is moved so its lowest foot corner touches the ground, unless --keep-ground.\n"
     "--load-spread W: a sole on one corner is valid but a ragdoll's box foot rolls off it\n"
     "(docs/ragdoll.md). --validate plays the result on the Bullet ragdoll (see poise validate).\n",
     {&kInputOptions, &kRangeOption, &kCleanupOptions, &kSolveOptions, &kValidateOption, &kRagdollOptions,
-     &kReportOption, &kGltfOptions, &kExportOptions, &kHtmlOption},
+     &kReportOption, &kGltfOptions, &kExportOptions, &kRangeOnlyOption, &kHtmlOption},
     runClean,
     {{"--increment-schedule", "it is for edit and transition --b-heading; clean uses --schedule"}}};
 

@@ -27,6 +27,12 @@ const OptionGroup kExportOptions = {
      {"--keep-units", nullptr, nullptr,
       "joints in the source's units under a scaled root node \"poise_units\" (default: metres in the joints)"}}};
 
+const OptionGroup kRangeOnlyOption = {
+    "range export",
+    {{"--range-only", nullptr, nullptr,
+      "the cleaned motion's file holds the range alone, from time 0 (default: the whole clip, the "
+      "cleaned range in place and its seams blended over 6 frames)"}}};
+
 const OptionGroup kHtmlOption = {
     "HTML",
     {{"--html", nullptr, "OUT.html",
@@ -34,6 +40,7 @@ const OptionGroup kHtmlOption = {
 
 bool readOutputFiles(const Invocation& inv, OutputFiles& out) {
   out.rig_skeleton = inv.has("--rig-skeleton");
+  out.range_only = inv.has("--range-only");
   out.keep_units = inv.has("--keep-units");
   if (const std::string* mode = inv.last("--root-motion")) {
     if (*mode == "hips") out.root_motion = POISE_ROOT_MOTION_HIPS;
@@ -84,6 +91,7 @@ int exportGltf(poise_context* ctx, const poise_clip* clip, const std::string& pa
   def.keep_units = files.keep_units ? 1 : 0;
   def.root_motion = files.root_motion;
   def.frame_rate = files.fps;
+  def.range_only = files.range_only ? 1 : 0;
   if (poise_status s = poise_clip_export_gltf(clip, path.c_str(), &def)) return failWith(ctx, s);
   std::printf("glTF: %s\n", path.c_str());
   return 0;

@@ -14,6 +14,7 @@ extern const OptionGroup kReportOption;  // --report
 extern const OptionGroup kGltfOptions;   // -o/--output, --rig-skeleton, --fps, --split-anims
 extern const OptionGroup kExportOptions; // --root-motion, --keep-units (how -o writes the skeleton)
 extern const OptionGroup kHtmlOption;    // --html
+extern const OptionGroup kRangeOnlyOption;  // --range-only (clean, edit, batch)
 
 struct OutputFiles {
   std::string report, gltf, html;  // empty: not written
@@ -22,6 +23,7 @@ struct OutputFiles {
   bool keep_units = false;         // joints in the source's units under a scaled root node
   double fps = 0.0;                // the glTF's frame rate; 0: the source's (--fps source)
   bool split_anims = false;        // --anim all: a file per animation, not one file
+  bool range_only = false;         // a range's result alone, not in its whole clip
 };
 
 bool readOutputFiles(const Invocation& inv, OutputFiles& out);
@@ -35,7 +37,8 @@ bool glbOutputAllowed(const std::string& gltf);
 bool outputsAllowed(const poise_context* ctx, const std::vector<const poise_clip*>& clips,
                     const std::vector<std::string>& outputs);
 
-// The clip as glTF binary, with the result's motion (or, without one, its retargeted reference).
+// The clip as glTF binary, with the result's motion (or, without one, its retargeted reference);
+// a range's result in its whole clip unless range_only.
 int exportGltf(poise_context* ctx, const poise_clip* clip, const std::string& path, const poise_result* result,
                const OutputFiles& files);
 

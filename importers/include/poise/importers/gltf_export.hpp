@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "poise/importers/export_skeleton.hpp"
+#include "poise/importers/range_blend.hpp"
 #include "poise/importers/retarget.hpp"
 #include "poise/importers/source_scene.hpp"
 #include "poise/motion.hpp"
@@ -40,6 +41,10 @@ struct GltfExportOptions {
   // The scene's animation the clip was sampled from: its morph weights are written and its
   // keys resample the bones no link drives. -1: none (no morph weights).
   int animation_index = -1;
+  // The whole clip with the motion's frames in place and its seams blended
+  // (wholeClipWithRange), rather than the motion's frames alone from time 0.
+  bool whole_clip = false;
+  int seam_blend_frames = kSeamBlendFrames;
 };
 
 // Morph weights of the meshes one weight channel drives, per exported frame.
@@ -68,6 +73,10 @@ struct ExportMotion {
   double ground_shift = 0.0;
   int animation_index = -1;                // as GltfExportOptions::animation_index
   std::string name;
+  // A range's motion written in its whole clip (wholeClipWithRange at the export's rate),
+  // rather than the range's frames alone from time 0.
+  bool whole_clip = false;
+  int seam_blend_frames = kSeamBlendFrames;
 };
 
 // The animation of `m` sampled at `rate` frames per second (0: the motion's own rate). At
@@ -106,7 +115,7 @@ std::string rigGltfBinary(const Rig& rig, const LinkTrajectory& motion, const st
 // The same written to `path` by writeOutputFile, which refuses any of `inputs`.
 void exportRigGltf(const std::string& path, const InputFiles& inputs, const Rig& rig, const LinkTrajectory& motion);
 
-// gltfBinary of sourcePoseFromRig, written to `path` by writeOutputFile. Throws
+// gltfBinary of sourcePoseFromRig (in its whole clip with options.whole_clip), written to `path` by writeOutputFile. Throws
 // Error(IoFailed) when `path` is the clip's own source file or another of `inputs`, or cannot
 // be written; InvalidArgument on an empty motion or a path not ending in .glb.
 void exportGltf(const std::string& path, const SourceScene* scene, const SourceClip& clip,
