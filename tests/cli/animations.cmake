@@ -129,7 +129,7 @@ if(NOT n EQUAL 3)
   message(FATAL_ERROR "batch --anim all again: ${n} skipped, expected 3\n${out}")
 endif()
 
-# Blender (when installed: tools/setup.sh) imports the --anim all file with the face's shape
+# Blender (installed by tools/setup.sh; a missing one fails the test) imports the --anim all file with the face's shape
 # keys, actions under every animation's name, the material and its texture.
 if(BLENDER)
   execute_process(COMMAND ${BLENDER} --background --factory-startup
@@ -146,5 +146,6 @@ if(BLENDER)
     expect_in("${actions}" "${name}")
   endforeach()
 else()
-  message(STATUS "blender not found: the Blender import of the --anim all file is not checked")
+  message(FATAL_ERROR "blender not found: the Blender import of the --anim all file cannot be checked "
+                      "(tools/setup.sh installs Debian's blender and python3-numpy)")
 endif()
