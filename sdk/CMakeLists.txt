@@ -23,6 +23,7 @@ add_library(poise_sdk STATIC
   src/report/html_report.cpp
   src/report/base64.cpp
   src/motion/cyclic_offset_fit.cpp
+  src/motion/in_place_detection.cpp
   src/nlp/problem.cpp
   src/formulation/problem_layout.cpp
   src/formulation/problem_data.cpp

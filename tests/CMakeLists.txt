@@ -21,6 +21,7 @@ add_executable(poise_tests
   sdk/validation_test.cpp
   sdk/nnls_test.cpp
   sdk/ragdoll_test.cpp
+  sdk/in_place_test.cpp
   importers/import_test.cpp
   importers/retarget_test.cpp
   importers/formats_test.cpp
@@ -164,6 +165,12 @@ add_test(NAME cli.load_spread
   COMMAND ${CMAKE_COMMAND} -DPOISE=$<TARGET_FILE:poise_cli> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_load_spread
           -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/load_spread.cmake)
+
+# In-place input end to end: detected, cleaned travelling, exported in place (one short solve).
+add_test(NAME cli.in_place
+  COMMAND ${CMAKE_COMMAND} -DPOISE=$<TARGET_FILE:poise_cli> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_in_place
+          -DWALK=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_03_walk_in_place.bvh
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/in_place.cmake)
 
 # The command-line tool on import, bone maps, export and bad input.
 add_test(NAME cli.edit_errors

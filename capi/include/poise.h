@@ -552,7 +552,27 @@ typedef struct poise_cleanup_def {
   poise_solve_settings settings;
   poise_progress_fn progress;    /* may be NULL */
   void* progress_user_data;
+  /* Since 0.3: in-place input, a walk or run exported "in place" (the hips do not travel, the
+   * stance feet slide backwards as on a treadmill). Cleaned as it is it stays a moonwalk; so
+   * the range is looked at first (POISE_IN_PLACE_* below, poise_result_get_in_place), and an
+   * in-place range is cleaned as the travelling motion it stands for: the velocity of its
+   * planted feet, reversed, is added to every frame (and to cyclic_translation when given),
+   * so the stance feet are still. The result (its trajectory, checks and report) travels;
+   * poise_clip_export_gltf takes the travel off again unless keep_travel. */
+  int32_t in_place;              /* POISE_IN_PLACE_*; default AUTO */
+  int32_t keep_travel;           /* 0 (default): exports of the result come back in place, as
+                                    the input was; 1: they keep the travel added */
 } poise_cleanup_def;
+
+/* poise_cleanup_def.in_place (since 0.3). AUTO: cleaned travelling when the range's planted
+ * feet (each foot's lowest corner within 30 mm of the ground) move together at 0.25 m/s or
+ * more while the hips move at most 0.3 times as fast (docs/method.md, "In-place input"); standing
+ * and travelling clips are cleaned as they are. YES: always cleaned with the planted feet's
+ * velocity taken out (a warning when the range does not look in place). NO: never (a warning
+ * when it looks in place). */
+#define POISE_IN_PLACE_AUTO 0
+#define POISE_IN_PLACE_YES  1
+#define POISE_IN_PLACE_NO   2
 
 /* Fills *def with defaults (the chapter's method, schedules and weights). NULL is ignored.
  * Threads: any thread. */
@@ -626,6 +646,30 @@ typedef struct poise_solver_step {
  * context's. */
 POISE_API poise_status poise_result_get_info(const poise_result* result, poise_result_info* info);
 POISE_API poise_status poise_result_get_step(const poise_result* result, int32_t step, poise_solver_step* info);
+
+/* Since 0.3: what a cleanup found and did about in-place input (poise_cleanup_def.in_place),
+ * as the report's "in_place" section says it. Velocities are horizontal, m/s, world frame. */
+typedef struct poise_in_place_info {
+  uint32_t struct_size;          /* sizeof(poise_in_place_info), set by the caller */
+  int32_t known;                 /* 1: a cleanup of this library; 0 (the rest 0): an edit, a
+                                    transition, or a result read from a report */
+  int32_t mode;                  /* POISE_IN_PLACE_* the cleanup was given */
+  int32_t detected;              /* 1: the range looked in place */
+  int32_t applied;               /* 1: it was cleaned with travel_velocity added */
+  int32_t removed_on_export;     /* 1: exports take travel_velocity off again (not keep_travel) */
+  int32_t stance_samples;        /* planted foot-frame pairs measured */
+  int32_t reserved;              /* 0 */
+  double travel_velocity[3];     /* added to the reference; 0 unless applied */
+  double travel_speed;           /* its length */
+  double stance_velocity[3];     /* the planted feet's common velocity in the input */
+  double hips_velocity[3];       /* the pelvis' mean velocity in the input */
+  double coherent_fraction;      /* share of the planted samples moving with stance_velocity */
+  char reason[192];              /* why it is, or is not, in place */
+} poise_in_place_info;
+
+/* Errors: INVALID_ARGUMENT (info NULL), INVALID_HANDLE, STRUCT_SIZE. Threads: the result's
+ * context's. */
+POISE_API poise_status poise_result_get_in_place(const poise_result* result, poise_in_place_info* info);
 
 /* The settings the result was solved with (a result read from a report: its method and
  * physics, the rest the defaults), e.g. to edit it with the same ones. Errors:

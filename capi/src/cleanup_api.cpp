@@ -2,6 +2,7 @@
 // the result.
 #include <cmath>
 #include <cstddef>
+#include <cstdio>
 
 #include "capi_objects.hpp"
 #include "solve_settings.hpp"
@@ -13,7 +14,7 @@ using namespace poise::capi;
 namespace {
 
 // The first 0.2 layouts: struct sizes below these are refused.
-constexpr size_t kCleanupDefV1 = sizeof(poise_cleanup_def);
+constexpr size_t kCleanupDefV1 = offsetof(poise_cleanup_def, in_place);
 constexpr size_t kResultInfoV1 = offsetof(poise_result_info, input_hand_of_god_torque_max_bwm);
 constexpr size_t kSolverStepV1 = sizeof(poise_solver_step);
 
@@ -32,6 +33,22 @@ SolveSettings optionsFrom(const poise_cleanup_def& d) {
   o.physics.offset.translation = Eigen::Vector3d(d.cyclic_translation[0], 0.0, d.cyclic_translation[2]);
   validateSettings(o);
   return o;
+}
+
+InPlaceOptions inPlaceFrom(const poise_cleanup_def& d) {
+  auto bad = [](const std::string& m) { throw Error(ErrorCode::InvalidArgument, "poise_clip_clean: " + m); };
+  if (d.in_place != POISE_IN_PLACE_AUTO && d.in_place != POISE_IN_PLACE_YES && d.in_place != POISE_IN_PLACE_NO)
+    bad("in_place must be POISE_IN_PLACE_AUTO, _YES or _NO");
+  if (d.keep_travel != 0 && d.keep_travel != 1) bad("keep_travel must be 0 or 1");
+  InPlaceOptions o;
+  o.mode = d.in_place == POISE_IN_PLACE_YES ? InPlaceMode::Yes : d.in_place == POISE_IN_PLACE_NO ? InPlaceMode::No
+                                                                                               : InPlaceMode::Auto;
+  o.keep_travel = d.keep_travel != 0;
+  return o;
+}
+
+int32_t inPlaceModeCode(InPlaceMode m) {
+  return m == InPlaceMode::Yes ? POISE_IN_PLACE_YES : m == InPlaceMode::No ? POISE_IN_PLACE_NO : POISE_IN_PLACE_AUTO;
 }
 
 void put(double* dst, const Eigen::Vector3d& v) {
@@ -121,11 +138,19 @@ POISE_API poise_status poise_clip_clean(poise_clip* handle, const poise_cleanup_
     if (def && !readDef(def, d, kCleanupDefV1))
       return structSizeError(ctx.get(), "poise_clip_clean: def", def->struct_size, kCleanupDefV1, sizeof d);
     const SolveSettings options = optionsFrom(d);
+    const InPlaceOptions in_place = inPlaceFrom(d);
     ProgressRelay progress(d.progress, d.progress_user_data);
     if (ctx) ctx->log(POISE_LOG_INFO, "poise_clip_clean: started");
     auto result = std::make_shared<Result>();
     result->run = runCleanup(clip->retarget.rig, clip->retarget.reference, TimeRange{d.range_start, d.range_end},
-                             runSourceOf(*clip), options, progress.callback());
+                             runSourceOf(*clip), options, progress.callback(), in_place);
+    if (ctx && result->run.in_place && result->run.in_place->applied) {
+      const Eigen::Vector3d v = result->run.in_place->travel_velocity;
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "poise_clip_clean: in-place input, cleaned travelling at (%.3f, %.3f) m/s%s: ",
+                    v.x(), v.z(), result->run.in_place->keep_travel ? "" : " (exports take it off again)");
+      ctx->log(POISE_LOG_INFO, buf + result->run.in_place->detection.reason);
+    }
     progress.finish(result->run.solve);
     result->context = clip->context;
     result->clip = clip->id;
@@ -187,6 +212,33 @@ POISE_API poise_status poise_result_get_info(const poise_result* handle, poise_r
     f.ground_shift_m = c.ground_shift_m;
     if (!writeInfo(f, info, kResultInfoV1))
       return structSizeError(call.ctx.get(), "poise_result_get_info: info", info->struct_size, kResultInfoV1, sizeof f);
+    return POISE_OK;
+  });
+}
+
+POISE_API poise_status poise_result_get_in_place(const poise_result* handle, poise_in_place_info* info) {
+  ResultCall call;
+  if (poise_status s = openResult(handle, "poise_result_get_in_place", call)) return s;
+  return guarded(call.ctx.get(), "poise_result_get_in_place", [&]() -> poise_status {
+    if (!info) return fail(call.ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_result_get_in_place: info is NULL");
+    poise_in_place_info f{};
+    f.struct_size = sizeof f;
+    if (const std::optional<InPlaceSection>& ip = call.result->run.in_place) {
+      f.known = 1;
+      f.mode = inPlaceModeCode(ip->mode);
+      f.detected = ip->detection.detected ? 1 : 0;
+      f.applied = ip->applied ? 1 : 0;
+      f.removed_on_export = ip->removedOnExport() ? 1 : 0;
+      f.stance_samples = ip->detection.stance_samples;
+      put(f.travel_velocity, ip->travel_velocity);
+      f.travel_speed = ip->travel_velocity.norm();
+      put(f.stance_velocity, ip->detection.stance_velocity);
+      put(f.hips_velocity, ip->detection.hips_velocity);
+      f.coherent_fraction = ip->detection.coherent_fraction;
+      copyString(f.reason, sizeof f.reason, ip->detection.reason);
+    }
+    if (!writeInfo(f, info, sizeof f))
+      return structSizeError(call.ctx.get(), "poise_result_get_in_place: info", info->struct_size, sizeof f, sizeof f);
     return POISE_OK;
   });
 }

@@ -31,6 +31,7 @@ POISE_API poise_status poise_clip_export_gltf(const poise_clip* handle, const ch
     if (def && !readDef(def, d, sizeof(poise_export_def)))
       return structSizeError(ctx.get(), "poise_clip_export_gltf: def", def->struct_size, sizeof(poise_export_def), sizeof d);
     const LinkTrajectory* motion = &clip->retarget.reference;
+    LinkTrajectory exported;
     int first = 0;
     double ground_shift = 0.0;
     InputFiles inputs = clip->inputs;
@@ -39,7 +40,9 @@ POISE_API poise_status poise_clip_export_gltf(const poise_clip* handle, const ch
       if (!result) return fail(ctx.get(), POISE_ERROR_INVALID_HANDLE, "poise_clip_export_gltf: def->result is not a live result");
       if (result->clip != clip->id)
         return fail(ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_clip_export_gltf: def->result was not cleaned from this clip");
-      motion = &result->run.solve.solution.trajectory;
+      // An in-place input comes back in place: the travel its cleanup added is taken off.
+      exported = motionToExport(result->run);
+      motion = &exported;
       first = result->run.first_frame;
       // The cleanup moved its range onto that range's own ground; the file goes back to the
       // source's coordinates.

@@ -142,6 +142,7 @@ public struct CleanupDef {
   public SolveSettings settings;
   public IntPtr progress;            // Marshal.GetFunctionPointerForDelegate(a ProgressFn kept alive)
   public IntPtr progress_user_data;
+  public int in_place, keep_travel;  // since 0.3: POISE_IN_PLACE_* (0 auto, 1 yes, 2 no); 1: exports keep the travel
 }
 
 [StructLayout(LayoutKind.Sequential, CharSet = CharSet.Ansi)]

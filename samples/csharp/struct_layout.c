@@ -44,6 +44,7 @@ int main(void) {
   OFFSET(poise_cleanup_def, settings);
   OFFSET(poise_cleanup_def, progress);
   OFFSET(poise_cleanup_def, progress_user_data);
+  OFFSET(poise_cleanup_def, in_place);
   SIZE(poise_result_info);
   OFFSET(poise_result_info, total_seconds);
   OFFSET(poise_result_info, status);

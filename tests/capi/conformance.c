@@ -115,9 +115,11 @@ static void test_abi_layout(void) {
   CHECK(offsetof(poise_solve_settings, weights) == 144);
   CHECK(offsetof(poise_solve_settings, friction) == 400);
   CHECK(offsetof(poise_solve_settings, reserved) == 512);
-  CHECK(sizeof(poise_cleanup_def) == 656);
   CHECK(offsetof(poise_cleanup_def, settings) == 64);
+  CHECK(sizeof(poise_cleanup_def) == 664);
   CHECK(offsetof(poise_cleanup_def, progress) == 640);
+  CHECK(offsetof(poise_cleanup_def, in_place) == 656); /* added in 0.3 */
+  CHECK(sizeof(poise_in_place_info) == 312);
   CHECK(sizeof(poise_result_info) == 480);
   CHECK(offsetof(poise_result_info, status) == 200);
   CHECK(offsetof(poise_result_info, input_hand_of_god_torque_max_bwm) == 456); /* added in 0.1.x */
@@ -407,7 +409,8 @@ static void test_error_messages(poise_context* ctx) {
   poise_cleanup_def_default(&def);
   def.struct_size = 8;
   CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_STRUCT_SIZE);
-  sprintf(expected, "this library takes %u (set it", (unsigned)sizeof def);
+  sprintf(expected, "this library takes %u (its first layout) to %u (set it",
+          (unsigned)offsetof(poise_cleanup_def, in_place), (unsigned)sizeof def);
   CHECK_MESSAGE(ctx, expected);
   /* A destroyed handle of a live context: its message reaches that context, not only the thread. */
   CHECK_STATUS(poise_clip_load(ctx, default_clip(), NULL, &other), POISE_OK);
@@ -472,8 +475,35 @@ static void test_progress_contract(poise_context* ctx) {
   CHECK(log.iterations_seen == info.total_iterations && info.total_iterations > 0);
   CHECK(log.done_calls == 1 && log.last_done == 1 && log.last_fraction == 1.0);
   CHECK(!log.bad_iteration && !log.fraction_went_back && !log.fraction_reached_one_early && !log.done_not_last);
+  {
+    /* The default jump is not in place: looked at, and cleaned as it is. */
+    poise_in_place_info ip;
+    memset(&ip, 0xff, sizeof ip);
+    ip.struct_size = sizeof ip;
+    CHECK_STATUS(poise_result_get_in_place(result, &ip), POISE_OK);
+    CHECK(ip.known == 1 && ip.mode == POISE_IN_PLACE_AUTO && ip.detected == 0 && ip.applied == 0);
+    CHECK(ip.removed_on_export == 0 && ip.travel_speed == 0.0 && ip.stance_samples > 0 && ip.reason[0] != 0);
+    CHECK_STATUS(poise_result_get_in_place(result, NULL), POISE_ERROR_INVALID_ARGUMENT);
+    ip.struct_size = sizeof ip + 8;
+    CHECK_STATUS(poise_result_get_in_place(result, &ip), POISE_ERROR_STRUCT_SIZE);
+  }
   poise_result_destroy(result);
   result = NULL;
+  {
+    /* in_place and keep_travel are checked; a def of the 0.2 layout leaves them at their defaults. */
+    poise_cleanup_def bad = def;
+    bad.progress = NULL;
+    bad.in_place = 3;
+    CHECK_STATUS(poise_clip_clean(clip, &bad, &result), POISE_ERROR_INVALID_ARGUMENT);
+    CHECK(result == NULL);
+    bad.in_place = POISE_IN_PLACE_NO;
+    bad.keep_travel = 2;
+    CHECK_STATUS(poise_clip_clean(clip, &bad, &result), POISE_ERROR_INVALID_ARGUMENT);
+    bad.struct_size = (uint32_t)offsetof(poise_cleanup_def, in_place);
+    CHECK_STATUS(poise_clip_clean(clip, &bad, &result), POISE_ERROR_SOLVER_FAILED);
+    poise_result_destroy(result);
+    result = NULL;
+  }
 
   /* Cancelled at the third call: three iterations ran, no last call. */
   memset(&log, 0, sizeof log);
@@ -513,7 +543,7 @@ static void test_cleanup(poise_context* ctx) {
   CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_STRUCT_SIZE);
   /* 0.2's first layout is the smallest read: a 0.1 caller's smaller def is refused. */
   poise_cleanup_def_default(&def);
-  def.struct_size = (uint32_t)sizeof def - 8;
+  def.struct_size = (uint32_t)offsetof(poise_cleanup_def, in_place) - 8;
   CHECK_STATUS(poise_clip_clean(clip, &def, &result), POISE_ERROR_STRUCT_SIZE);
   poise_cleanup_def_default(&def);
   def.settings.method = 7;

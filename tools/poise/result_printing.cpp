@@ -39,6 +39,15 @@ void printResult(const poise_result* result) {
               info.input_hand_of_god_mean_bw, info.output_hand_of_god_max_bw);
   std::printf("deviation: link position %.1f mm, COM %.1f mm, orientation %.2f deg (RMS)\n",
               info.link_position_rms_mm, info.com_rms_mm, info.orientation_rms_deg);
+  poise_in_place_info ip{};
+  ip.struct_size = sizeof ip;
+  if (poise_result_get_in_place(result, &ip) == POISE_OK && ip.applied)
+    std::printf("in place: cleaned travelling at %.3f m/s (x %.3f, z %.3f), %s: %s\n", ip.travel_speed,
+                ip.travel_velocity[0], ip.travel_velocity[2],
+                ip.removed_on_export ? "the export takes it off again" : "the export keeps it (--keep-travel)",
+                ip.reason);
+  else if (ip.detected)
+    std::printf("in place: detected but cleaned as it is (--in-place no): %s\n", ip.reason);
   poise_edit_info e;
   e.struct_size = sizeof e;
   if (poise_result_get_edit(result, &e) == POISE_OK) {

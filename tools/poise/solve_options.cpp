@@ -17,7 +17,11 @@ const OptionGroup kCleanupOptions = {
      {"--method", nullptr, "penalty|relaxation", "complementarity method (default penalty)"},
      {"--no-scaling", nullptr, nullptr, "solve in SI units instead of characteristic units"},
      {"--keep-ground", nullptr, nullptr,
-      "keep the whole clip's ground (default: the range's lowest foot corner touches it)"}}};
+      "keep the whole clip's ground (default: the range's lowest foot corner touches it)"},
+     {"--in-place", nullptr, "auto|yes|no",
+      "in-place input (hips stay, stance feet slide back): clean it travelling (default auto: when detected)"},
+     {"--keep-travel", nullptr, nullptr,
+      "the export of in-place input keeps the travel added (default: it comes back in place)"}}};
 
 const OptionGroup kSolveOptions = {
     "solve",
@@ -184,6 +188,12 @@ bool readSolveOptions(const Invocation& inv, SolveOptions& out) {
   if (inv.has("--cyclic")) out.cyclic = true;
   if (inv.has("--no-scaling")) out.scaling = false;
   if (inv.has("--keep-ground")) out.keep_ground = true;
+  if (const std::string* in_place = inv.last("--in-place")) {
+    if (*in_place != "auto" && *in_place != "yes" && *in_place != "no")
+      return badValue(inv, "--in-place takes auto, yes or no, not '" + *in_place + "'");
+    out.in_place = *in_place == "yes" ? POISE_IN_PLACE_YES : *in_place == "no" ? POISE_IN_PLACE_NO : POISE_IN_PLACE_AUTO;
+  }
+  if (inv.has("--keep-travel")) out.keep_travel = true;
   if (inv.has("--quiet")) out.quiet = true;
   out.given_friction = inv.has("--friction");
   return readNumber(inv, "--friction", out.friction) &&
@@ -218,6 +228,8 @@ void fillCleanupDef(const SolveOptions& s, poise_cleanup_def& def) {
   def.settings.scaling = s.scaling ? 1 : 0;
   def.cyclic = s.cyclic ? 1 : 0;
   def.keep_ground = s.keep_ground ? 1 : 0;
+  def.in_place = s.in_place;
+  def.keep_travel = s.keep_travel ? 1 : 0;
   if (s.given_offset) {
     def.offset_from_reference = 0;
     def.cyclic_yaw = s.yaw_deg * 3.14159265358979323846 / 180.0;

@@ -34,6 +34,8 @@ struct SolveOptions {
   TimeRange range;
   int method = POISE_METHOD_PENALTY;
   bool cyclic = false, scaling = true, keep_ground = false;
+  int in_place = POISE_IN_PLACE_AUTO;  // --in-place
+  bool keep_travel = false;
   bool given_offset = false;
   double yaw_deg = 0.0, dx = 0.0, dz = 0.0;
   bool given_friction = false;

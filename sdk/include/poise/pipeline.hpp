@@ -5,6 +5,7 @@
 
 #include "poise/cleanup.hpp"
 #include "poise/edit.hpp"
+#include "poise/in_place.hpp"
 #include "poise/motion.hpp"
 #include "poise/ragdoll.hpp"
 #include "poise/rig.hpp"
@@ -25,9 +26,12 @@ LinkTrajectory framesInRange(const LinkTrajectory& clip, const TimeRange& range,
 // The clip frame a range starts at.
 int firstFrameOf(const LinkTrajectory& clip, const TimeRange& range);
 
-// Cleanup of `range` of a retargeted clip.
+// Cleanup of `range` of a retargeted clip. In-place input (poise/in_place.hpp: detected on
+// the range, or `in_place.mode` Yes) is cleaned with the travel its planted feet show added to
+// the reference (a cyclic offset given in the settings gains the cycle's travel too).
 Run runCleanup(const Rig& rig, const LinkTrajectory& clip, const TimeRange& range, const RunSource& source,
-               const SolveSettings& settings, const CleanupProgressFn& progress = {});
+               const SolveSettings& settings, const CleanupProgressFn& progress = {},
+               const InPlaceOptions& in_place = {});
 
 // An edit of a solved cyclic run (a cleanup or an earlier edit) towards options.target.
 // Throws Error(InvalidArgument) for bad parameters, then for a start that is not cyclic or

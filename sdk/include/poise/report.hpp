@@ -6,6 +6,7 @@
 
 #include "poise/cleanup.hpp"
 #include "poise/edit.hpp"
+#include "poise/in_place.hpp"
 #include "poise/motion.hpp"
 #include "poise/ragdoll.hpp"
 #include "poise/validation.hpp"
@@ -56,6 +57,7 @@ struct CleanupReport {
   const RagdollValidation* ragdoll = nullptr;  // the "bullet" section, once validated
   FootMetrics feet;                  // key "feet"
   const EditSection* edit = nullptr; // key "edit" when set
+  const InPlaceSection* in_place = nullptr;  // key "in_place" when set (cleanups)
 };
 
 std::string cleanupReportJson(const CleanupReport& report);

@@ -9,6 +9,7 @@
 #include "poise/cleanup.hpp"
 #include "poise/edit.hpp"
 #include "poise/html_report.hpp"
+#include "poise/in_place.hpp"
 #include "poise/ragdoll.hpp"
 #include "poise/report.hpp"
 #include "poise/rig.hpp"
@@ -54,7 +55,14 @@ struct Run {
   std::vector<std::string> warnings;      // for the caller's log
   // The ground the run's frames stand on, in the source's coordinates.
   double ground_offset_m = 0.0;
+  // Cleanups: what was found and done about in-place input (the report's "in_place"). When
+  // the travel was applied, solve, checks and report hold the travelling motion.
+  std::optional<InPlaceSection> in_place;
 };
+
+// The motion an export writes: the solved frames, less the travel an in-place cleanup added
+// (unless it keeps it), so that an in-place input comes back in place.
+LinkTrajectory motionToExport(const Run& run);
 
 // The run's JSON report (docs/report.md).
 std::string reportJson(const Run& run);

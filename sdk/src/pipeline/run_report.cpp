@@ -22,6 +22,7 @@ std::string reportJson(const Run& run) {
   report.quality.rms_mm = run.source.retarget_rms_mm;
   report.feet = run.checks.feet;
   report.edit = run.edit ? &*run.edit : nullptr;
+  report.in_place = run.in_place ? &*run.in_place : nullptr;
   report.ragdoll = run.ragdoll ? &*run.ragdoll : nullptr;
   return cleanupReportJson(report);
 }

@@ -190,6 +190,16 @@ std::string cleanupReportJson(const CleanupReport& r) {
       .field("stance_foot_frames", r.feet.stance_foot_frames)
       .field("max_corner_share_mean", r.feet.max_corner_share_mean)
       .field("single_corner_frames", r.feet.single_corner_frames).endObject();
+  if (r.in_place) {
+    const InPlaceSection& ip = *r.in_place;
+    const InPlaceDetection& d = ip.detection;
+    w.key("in_place").beginObject().field("mode", inPlaceModeName(ip.mode)).field("detected", d.detected)
+        .field("applied", ip.applied).field("removed_on_export", ip.removedOnExport())
+        .field("travel_velocity_m_s", ip.travel_velocity).field("travel_speed_m_s", ip.travel_velocity.norm())
+        .field("stance_velocity_m_s", d.stance_velocity).field("hips_velocity_m_s", d.hips_velocity)
+        .field("stance_samples", d.stance_samples).field("coherent_fraction", d.coherent_fraction)
+        .field("reason", d.reason).endObject();
+  }
   if (r.edit) {
     const EditSection& e = *r.edit;
     auto params = [&](const char* key, const EditParameters& p) {
