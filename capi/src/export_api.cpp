@@ -44,12 +44,15 @@ poise_status exportOf(Context* ctx, const char* fn, const Clip& clip, const pois
   m.animation_index = clip.animation_index;
   m.name = name && *name ? name : clip.source.animation_name.empty() ? "poise" : clip.source.animation_name;
   std::shared_ptr<Result> result;
+  LinkTrajectory exported;
   if (result_handle) {
     result = findHandle<Result>(result_handle, HandleKind::Result);
     if (!result) return fail(ctx, POISE_ERROR_INVALID_HANDLE, std::string(fn) + ": the result is not a live result");
     if (result->clip != clip.id)
       return fail(ctx, POISE_ERROR_INVALID_ARGUMENT, std::string(fn) + ": the result was not cleaned from its clip");
-    m.motion = &result->run.solve.solution.trajectory;
+    // An in-place input comes back in place: the travel its cleanup added is taken off.
+    exported = motionToExport(result->run);
+    m.motion = &exported;
     m.first_clip_frame = result->run.first_frame;
     // The cleanup moved its range onto that range's own ground; the file goes back to the
     // source's coordinates.
