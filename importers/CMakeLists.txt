@@ -18,6 +18,9 @@ add_library(poise_importers STATIC
   src/rig_to_source.cpp
   src/gltf_writer.cpp
   src/rig_gltf.cpp
+  src/motion_export.cpp
+  src/bvh_writer.cpp
+  src/fbx_writer.cpp
   src/scene_wire.cpp
   src/isolated_import.cpp
 )

@@ -25,6 +25,7 @@ add_executable(poise_tests
   importers/retarget_test.cpp
   importers/formats_test.cpp
   importers/export_test.cpp
+  importers/export_formats_test.cpp
   importers/bad_input_test.cpp
   importers/hostile_input_test.cpp
   importers/interpolation_test.cpp

@@ -441,8 +441,22 @@ POISE_API void poise_export_def_default(poise_export_def* def);
  * of the clip or of def->result ("Files written" above: POISE_ERROR_IO). The path must end in
  * .glb (any case): the file is glTF binary, and a name such as .fbx, .bvh or .gltf would have
  * the next tool read it as another format (POISE_ERROR_INVALID_ARGUMENT, nothing written).
- * Errors: INVALID_ARGUMENT, INVALID_HANDLE, IO. */
+ * Errors: INVALID_ARGUMENT, INVALID_HANDLE, IO. Since 0.3, poise_clip_export writes FBX and
+ * BVH as well; this function stays glTF binary only. */
 POISE_API poise_status poise_clip_export_gltf(const poise_clip* clip, const char* path, const poise_export_def* def);
+
+/* Since 0.3: the same motion in the format the path's extension names, in any case: .glb (as
+ * poise_clip_export_gltf), .fbx (binary FBX 7.5 through assimp's exporter: the skeleton as an
+ * armature of LimbNodes with one animation stack, every bone keyed at every frame, the unit
+ * in UnitScaleFactor, Y up, the frame rate in GlobalSettings; a source without a skinned mesh
+ * gets a one-triangle placeholder mesh "poise_skeleton" bound to the root, since importers
+ * build an armature only from skinned bones) or .bvh (text: the rest pose world-aligned, Z X Y
+ * rotation channels on every joint, positions on the roots and on joints whose offset moves,
+ * metres, Y up). docs/export-fbx-bvh.md says what each format keeps and loses. Any other
+ * extension: POISE_ERROR_INVALID_ARGUMENT naming the three, nothing written. def->rig_skeleton
+ * writes .glb only. Written as poise_clip_export_gltf writes (temporary file, rename, never
+ * over an input). Errors: INVALID_ARGUMENT, INVALID_HANDLE, IO. */
+POISE_API poise_status poise_clip_export(const poise_clip* clip, const char* path, const poise_export_def* def);
 
 /* ---- Cleanup: the physically valid motion ----------------------------------------- */
 

@@ -418,8 +418,9 @@ void requireGlbPath(const std::string& path) {
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (ext != ".glb")
     throw Error(ErrorCode::InvalidArgument,
-                "gltf export: '" + path + "' does not end in .glb; the export writes glTF binary only (" +
-                    (ext.empty() ? std::string("no extension") : "'" + ext + "' would name another format") + ")");
+                "gltf export: '" + path + "' does not end in .glb; this export writes glTF binary only (" +
+                    (ext.empty() ? std::string("no extension") : "'" + ext + "' would name another format") +
+                    "; .fbx and .bvh are written by poise_clip_export)");
 }
 
 void exportGltf(const std::string& path, const SourceScene* scene, const SourceClip& clip, const RetargetResult& rt,

@@ -765,6 +765,22 @@ static void test_bone_maps_and_export(poise_context* ctx) {
   CHECK_STATUS(poise_clip_export_gltf(clip, POISE_TEST_OUT "/conformance_export", NULL), POISE_ERROR_INVALID_ARGUMENT);
   CHECK_STATUS(poise_clip_export_gltf(clip, POISE_TEST_OUT "/Conformance_Export.GLB", NULL), POISE_OK);
   CHECK(file_starts_with(out, "glTF"));
+  /* poise_clip_export: the format the extension names; anything else refused, nothing written. */
+  remove(POISE_TEST_OUT "/conformance_export.fbx");
+  CHECK_STATUS(poise_clip_export(clip, POISE_TEST_OUT "/conformance_export.fbx", NULL), POISE_OK);
+  CHECK(file_starts_with(POISE_TEST_OUT "/conformance_export.fbx", "Kaydara "));
+  CHECK_STATUS(poise_clip_export(clip, POISE_TEST_OUT "/Conformance_Export.BVH", NULL), POISE_OK);
+  CHECK(file_starts_with(POISE_TEST_OUT "/Conformance_Export.BVH", "HIERARCH"));
+  CHECK_STATUS(poise_clip_export(clip, POISE_TEST_OUT "/conformance_export2.glb", NULL), POISE_OK);
+  CHECK(file_starts_with(POISE_TEST_OUT "/conformance_export2.glb", "glTF"));
+  remove(POISE_TEST_OUT "/conformance_export.gltf");
+  CHECK_STATUS(poise_clip_export(clip, POISE_TEST_OUT "/conformance_export.gltf", NULL), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_MESSAGE(ctx, ".glb, .fbx or .bvh");
+  CHECK(fopen(POISE_TEST_OUT "/conformance_export.gltf", "rb") == NULL);
+  CHECK_STATUS(poise_clip_export(clip, POISE_TEST_OUT "/conformance_export", NULL), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_STATUS(poise_clip_export(clip, NULL, NULL), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_STATUS(poise_clip_export(NULL, out, NULL), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_STATUS(poise_clip_export(clip, default_clip(), NULL), POISE_ERROR_IO);
   CHECK_STATUS(poise_clip_export_gltf(clip, default_clip(), NULL), POISE_ERROR_IO);
   CHECK(strstr(poise_last_error(ctx), "input") != NULL);
   CHECK(file_size(default_clip()) == input_size);

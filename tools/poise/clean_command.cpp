@@ -31,7 +31,7 @@ int runClean(const Invocation& inv) {
   ClipHandle clip = loadClip(ctx.get(), input, in);
   if (!clip) return 1;
   if (!outputsAllowed(ctx.get(), {clip.get()}, {out.report, out.gltf, out.html})) return 1;
-  if (!glbOutputAllowed(out.gltf)) return 2;
+  if (!motionOutputAllowed(out.gltf)) return 2;
   printClipSummary(clip.get());
   poise_cleanup_def def;
   fillCleanupDef(solve, def);

@@ -101,6 +101,7 @@ struct EditJob {
   poise_context* ctx;
   const poise_clip* clip;
   std::string input, out_stem;
+  std::string out_ext = ".glb";  // of -o: the format every written motion takes
   SolveOptions solve;
   EditParameters edit;
   RagdollSettings ragdoll;
@@ -157,7 +158,7 @@ int editSweep(const EditJob& job, const Sweep& sweep, const poise_result* base) 
       const std::string name = sweepName(job.out_stem, sweep.param, v);
       OutputFiles files = job.out;
       files.report = name + ".report.json";
-      files.gltf = name + ".glb";
+      files.gltf = name + job.out_ext;
       files.html.clear();
       if (writeOutputs(job.ctx, job.clip, edited.get(), files, job.ragdoll)) rc = 1;
       rows.push_back(sweepRow(v, edited.get()));
@@ -206,9 +207,11 @@ int runEdit(const Invocation& inv) {
     return usageError(inv, "edit parameters out of range (|slope| < 60 deg, |heading| <= 360 deg, stride 0..5 m, "
                            "frames 4..1000)");
   const std::string& gltf = job.out.gltf;
-  job.out_stem = gltf.empty() ? stem(job.input) + ".edit" : gltf.substr(0, std::min(gltf.rfind(".glb"), gltf.size()));
+  if (!motionOutputAllowed(gltf)) return 2;
+  job.out_ext = gltf.empty() ? ".glb" : gltf.substr(gltf.size() - 4);
+  job.out_stem = gltf.empty() ? stem(job.input) + ".edit" : gltf.substr(0, gltf.size() - 4);
   if (job.out.report.empty()) job.out.report = job.out_stem + ".report.json";
-  job.out.gltf = job.out_stem + ".glb";
+  job.out.gltf = job.out_stem + job.out_ext;
 
   ContextHandle ctx = openContext(inv);
   if (!ctx) return 1;

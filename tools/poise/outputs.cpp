@@ -14,7 +14,7 @@ const OptionGroup kReportOption = {
 
 const OptionGroup kGltfOptions = {
     "glTF",
-    {{"--output", "-o", "OUT.glb", "write the motion on the source skeleton as glTF binary"},
+    {{"--output", "-o", "OUT.glb|.fbx|.bvh", "write the motion on the source skeleton, in the format of its extension"},
      {"--rig-skeleton", nullptr, nullptr, "the glTF holds the rig itself, a box per link (for debugging)"}}};
 
 const OptionGroup kHtmlOption = {
@@ -39,12 +39,16 @@ bool outputsAllowed(const poise_context* ctx, const std::vector<const poise_clip
   return true;
 }
 
-bool glbOutputAllowed(const std::string& gltf) {
-  if (gltf.empty()) return true;
-  std::string ext = gltf.size() >= 4 ? gltf.substr(gltf.size() - 4) : "";
+std::string motionExtension(const std::string& path) {
+  std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : "";
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (ext == ".glb") return true;
-  std::fprintf(stderr, "poise: -o %s: the motion is written as glTF binary only; name it .glb\n", gltf.c_str());
+  return ext == ".glb" || ext == ".fbx" || ext == ".bvh" ? ext : "";
+}
+
+bool motionOutputAllowed(const std::string& path) {
+  if (path.empty() || !motionExtension(path).empty()) return true;
+  std::fprintf(stderr, "poise: -o %s: the motion is written as .glb (glTF binary), .fbx or .bvh; name it so\n",
+               path.c_str());
   return false;
 }
 
@@ -54,8 +58,9 @@ int exportGltf(poise_context* ctx, const poise_clip* clip, const std::string& pa
   poise_export_def_default(&def);
   def.result = result;
   def.rig_skeleton = rig_skeleton ? 1 : 0;
-  if (poise_status s = poise_clip_export_gltf(clip, path.c_str(), &def)) return failWith(ctx, s);
-  std::printf("glTF: %s\n", path.c_str());
+  if (poise_status s = poise_clip_export(clip, path.c_str(), &def)) return failWith(ctx, s);
+  const std::string ext = motionExtension(path);
+  std::printf("%s: %s\n", ext == ".fbx" ? "FBX" : ext == ".bvh" ? "BVH" : "glTF", path.c_str());
   return 0;
 }
 

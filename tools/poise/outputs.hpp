@@ -21,16 +21,19 @@ struct OutputFiles {
 
 bool readOutputFiles(const Invocation& inv, OutputFiles& out);
 
-// The motion's output path (-o) names glTF binary: anything but .glb is refused before any
-// solve (the library refuses it too), since a .fbx or .bvh holding glTF would fool the next tool.
-bool glbOutputAllowed(const std::string& gltf);
+// The motion's output path (-o) names its format: .glb, .fbx or .bvh (any case); anything else
+// is refused before any solve (the library refuses it too), never written as another format.
+bool motionOutputAllowed(const std::string& path);
+// ".glb", ".fbx" or ".bvh" (lower case) when `path` ends in one, else "".
+std::string motionExtension(const std::string& path);
 
 // Every output checked against the clips' inputs before any solve, so that a refusal costs
 // no solving time (the writers refuse too, whatever the command checked).
 bool outputsAllowed(const poise_context* ctx, const std::vector<const poise_clip*>& clips,
                     const std::vector<std::string>& outputs);
 
-// The clip as glTF binary, with the result's motion (or, without one, its retargeted reference).
+// The clip in the format of the path's extension (poise_clip_export), with the result's motion
+// (or, without one, its retargeted reference).
 int exportGltf(poise_context* ctx, const poise_clip* clip, const std::string& path, const poise_result* result,
                bool rig_skeleton);
 

@@ -24,7 +24,7 @@ int runRetarget(const Invocation& inv) {
   ClipHandle clip = loadClip(ctx.get(), input, in);
   if (!clip) return 1;
   if (!outputsAllowed(ctx.get(), {clip.get()}, {out.gltf, out.report})) return 1;
-  if (!glbOutputAllowed(out.gltf)) return 2;
+  if (!motionOutputAllowed(out.gltf)) return 2;
   printClipSummary(clip.get());
   int rc = 0;
   if (!out.gltf.empty()) rc = exportGltf(ctx.get(), clip.get(), out.gltf, nullptr, out.rig_skeleton);

@@ -84,7 +84,7 @@ int runTransition(const Invocation& inv) {
   ClipHandle b = loadClip(ctx.get(), inputs[1].path, inputs[1].settings);
   if (!b) return 1;
   if (!outputsAllowed(ctx.get(), {a.get(), b.get()}, {out.report, out.gltf, out.html})) return 1;
-  if (!glbOutputAllowed(out.gltf)) return 2;
+  if (!motionOutputAllowed(out.gltf)) return 2;
   printClipSummary(a.get());
   printClipSummary(b.get());
   poise_transition_def def;

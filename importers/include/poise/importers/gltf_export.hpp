@@ -37,9 +37,9 @@ struct GltfExportOptions {
 std::string gltfBinary(const SourceScene* scene, const SourceClip& clip, const std::vector<BoneTransform>& locals,
                        int frames, double dt, const GltfExportOptions& options = {});
 
-// Throws Error(InvalidArgument) unless `path` ends in ".glb" (any case): the exporters write
+// Throws Error(InvalidArgument) unless `path` ends in ".glb" (any case): these exporters write
 // glTF binary only, and a file named .fbx, .bvh or .gltf holding it would be taken for that
-// format by the next tool.
+// format by the next tool (exportMotion, motion_export.hpp, picks the writer by extension).
 void requireGlbPath(const std::string& path);
 
 // The rig itself (a node and a box per link, at the link COMs) moving along `motion`, for

@@ -1,0 +1,111 @@
+// FBX and BVH out, chosen by the output's extension: the default clip retargeted, written,
+// read back through Poise's importer and retargeted again comes back as the same reference
+// (0.1 mm, 0.01 degrees, as the glTF export), and every source joint lands where it was, frame
+// by frame. Also: the extension check, and what each writer puts in the file.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "error_of.hpp"
+#include "poise/error.hpp"
+#include "poise/importers/bone_map.hpp"
+#include "poise/importers/bvh_export.hpp"
+#include "poise/importers/fbx_export.hpp"
+#include "poise/importers/import.hpp"
+#include "poise/importers/motion_export.hpp"
+#include "poise/importers/retarget.hpp"
+#include "test_paths.hpp"
+
+using namespace poise;
+
+namespace {
+
+std::string outPath(const std::string& name) {
+  const std::string d = std::string(POISE_TEST_OUT) + "/export_formats";
+  std::filesystem::create_directories(d);
+  return d + "/" + name;
+}
+
+double degrees(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
+  return Eigen::Quaterniond(a).angularDistance(Eigen::Quaterniond(b)) * 180.0 / M_PI;
+}
+
+struct RoundTrip {
+  double link_mm = 0, link_deg = 0;    // the re-retargeted reference against the first
+  double joint_mm = 0, joint_deg = 0;  // every source joint's world position and rotation (from rest)
+  size_t joints = 0;
+};
+
+RoundTrip roundTrip(const std::string& ext, SourceScene* back_out = nullptr) {
+  const SourceScene scene = readScene(defaultClip());
+  const BoneMap map = detectBoneMap(scene.skeleton, scene.is_joint);
+  SourceClip clip = sampleClip(scene);
+  const RetargetResult r = retarget(clip, map);
+  const std::string out = outPath("cmu_01_01_jump" + ext);
+  exportMotion(out, &scene, clip, r, r.reference);
+
+  const SourceScene back = readScene(out);
+  const BoneMap back_map = detectBoneMap(back.skeleton, back.is_joint);
+  EXPECT_EQ(back_map.name, map.name);
+  EXPECT_EQ(back.animations.size(), 1u);
+  SourceClip back_clip = sampleClip(back);
+  const RetargetResult rb = retarget(back_clip, back_map);
+  EXPECT_EQ(rb.reference.frames(), r.reference.frames());
+  RoundTrip rt;
+  for (int t = 0; t < std::min(r.reference.frames(), rb.reference.frames()); ++t)
+    for (int l = 0; l < kLinkCount; ++l) {
+      rt.link_mm = std::max(rt.link_mm, 1000.0 * (rb.reference.pose(t, l).p - r.reference.pose(t, l).p).norm());
+      rt.link_deg = std::max(rt.link_deg, rb.reference.pose(t, l).q.angularDistance(r.reference.pose(t, l).q) * 180.0 / M_PI);
+    }
+  // The source joints, both sides in rig space (metres, Y up): what was written against what
+  // came back, rotations relative to each side's rest (BVH's rest is world-aligned).
+  const WrittenMotion w = writtenMotion(clip, r, r.reference);
+  SourceClip written = clip;
+  written.local = w.locals;
+  written.frames = w.frames;
+  const auto rest_a = written.restWorld();
+  const auto rest_b = back_clip.restWorld();
+  for (int t = 0; t < std::min(w.frames, back_clip.frames); ++t) {
+    const auto a = written.worldAt(t);
+    const auto b = back_clip.worldAt(t);
+    for (size_t i = 0; i < clip.skeleton.bones.size(); ++i) {
+      const int j = back_clip.skeleton.find(clip.skeleton.bones[i].name);
+      if (j < 0) {
+        ADD_FAILURE() << "bone " << clip.skeleton.bones[i].name << " did not come back";
+        continue;
+      }
+      rt.joint_mm = std::max(rt.joint_mm, 1000.0 * (a[i].translation() - b[j].translation()).norm());
+      rt.joint_deg = std::max(rt.joint_deg, degrees(a[i].rotation() * rest_a[i].rotation().transpose(),
+                                                    b[j].rotation() * rest_b[j].rotation().transpose()));
+      ++rt.joints;
+    }
+  }
+  std::printf("[export %s] %d frames | reference %.5f mm %.6f deg | %zu joint poses %.5f mm %.6f deg\n", ext.c_str(),
+              r.reference.frames(), rt.link_mm, rt.link_deg, rt.joints, rt.joint_mm, rt.joint_deg);
+  if (back_out) *back_out = back;
+  return rt;
+}
+
+}  // namespace
+
+TEST(ExportFormats, BvhReimportsToTheSameMotion) {
+  const RoundTrip rt = roundTrip(".bvh");
+  EXPECT_GT(rt.joints, 0u);
+  EXPECT_LT(rt.link_mm, 0.1);
+  EXPECT_LT(rt.link_deg, 0.01);
+  EXPECT_LT(rt.joint_mm, 0.1);
+  EXPECT_LT(rt.joint_deg, 0.01);
+}
+
+TEST(ExportFormats, FbxReimportsToTheSameMotion) {
+  SourceScene back;
+  const RoundTrip rt = roundTrip(".fbx", &back);
+  EXPECT_GT(rt.joints, 0u);
+  EXPECT_LT(rt.link_mm, 0.1);
+  EXPECT_LT(rt.link_deg, 0.01);
+  EXPECT_LT(rt.joint_mm, 0.1);
+  EXPECT_LT(rt.joint_deg, 0.01);
+  // A bone-only source gets the placeholder skin that makes its bones LimbNodes.
+  ASSERT_EQ(back.meshes.size(), 1u);
+  EXPECT_EQ(back.meshes[0].positions.size(), 3u);
+}
