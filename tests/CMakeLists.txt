@@ -171,6 +171,16 @@ add_test(NAME cli.edit_errors
   COMMAND ${CMAKE_COMMAND} -DPOISE=$<TARGET_FILE:poise_cli> -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_edit_errors -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/edit_errors.cmake)
 
+# `poise retarget -o X.fbx` imported in Blender (headless, Debian's blender from
+# tools/setup.sh): one armature with a bone per joint, one action of the clip's duration at its
+# rate, bone heads within 1 mm of the same retarget written as .glb at three times. A missing
+# Blender fails the test with its reason.
+add_test(NAME blender.fbx_import
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/blender/check_fbx_import.py $<TARGET_FILE:poise_cli>
+          ${CMAKE_CURRENT_SOURCE_DIR}/blender/blender_import.py ${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh
+          ${CMAKE_CURRENT_BINARY_DIR}/blender_fbx_out)
+set_tests_properties(blender.fbx_import PROPERTIES TIMEOUT 300)
+
 add_test(NAME cli.importers_and_export
   COMMAND ${CMAKE_COMMAND} -DPOISE=$<TARGET_FILE:poise_cli> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_importers
           -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh

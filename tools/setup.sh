@@ -15,6 +15,7 @@ PACKAGES=(
   valgrind                              # memcheck run of the C conformance test
   mono-mcs mono-runtime                 # C# bindings sample (Unity's scripts run on Mono)
   chromium chromium-driver              # headless browser test of the HTML report
+  blender python3-numpy                 # Blender import tests of the exports (tests/blender/)
 )
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
