@@ -96,6 +96,7 @@ std::string bvhText(const WrittenMotion& m) {
 
   double extent = 0.0;
   for (size_t b = 0; b < nb; ++b) extent = std::max(extent, (rest[b].translation() - rest[0].translation()).norm());
+  // An offset that moves less than this over the clip is constant (in the file's units).
   const double tolerance = 1e-6 * std::max(extent, 1e-3);
   std::vector<Joint> joint(nb);
   for (size_t b = 0; b < nb; ++b) {
@@ -135,15 +136,6 @@ std::string bvhText(const WrittenMotion& m) {
       } else {
         self(self, c, depth + 1);
       }
-    }
-    if (children[b].empty()) {
-      // A leaf joint of its own name: BVH closes it with an End Site, which placing nothing
-      // gets half the joint's length (or a short stub along +Y for a joint at its parent).
-      const double len = j.offset.norm();
-      const Eigen::Vector3d tip = len > 1e-9 ? Eigen::Vector3d(0.5 * j.offset) : Eigen::Vector3d(0.0, std::max(1e-3, 0.05 * extent), 0.0);
-      out += tabs + "\tEnd Site\n" + tabs + "\t{\n" + tabs + "\t\tOFFSET";
-      vec(tip);
-      out += tabs + "\t}\n";
     }
     out += tabs + "}\n";
   };

@@ -237,14 +237,15 @@ std::string fbxBinary(const SourceScene* scene, const WrittenMotion& w, const Fb
   const size_t nb = sk.bones.size();
   if (w.frames < 1 || nb == 0 || w.locals.size() != static_cast<size_t>(w.frames) * nb || !(w.dt > 0.0))
     throw Error(ErrorCode::InvalidArgument, "fbx export: no frames, or poses that do not match the skeleton");
-  std::set<std::string> names;
-  for (const SourceBone& b : sk.bones)
-    if (!names.insert(b.name).second || b.name.empty())
-      throw Error(ErrorCode::InvalidArgument, "fbx export: two bones are named '" + b.name +
-                                                  "' (FBX finds skin bones by name); rename one or export .glb");
-  if (names.count(kFbxPlaceholderMesh) || names.count("RootNode"))
-    throw Error(ErrorCode::InvalidArgument, "fbx export: a bone is named '" + std::string(kFbxPlaceholderMesh) +
-                                                "' or 'RootNode', names the FBX file needs for itself");
+  // FBX finds skin bones and animated nodes by name: a name met again (glTF allows that) gets
+  // a suffix, as does a bone named like a node the file needs for itself.
+  std::set<std::string> names = {"RootNode", kFbxPlaceholderMesh};
+  std::vector<std::string> name(nb);
+  for (size_t b = 0; b < nb; ++b) {
+    const std::string base = sk.bones[b].name.empty() ? "bone" : sk.bones[b].name;
+    name[b] = base;
+    for (int k = 2; !names.insert(name[b]).second; ++k) name[b] = base + "_" + std::to_string(k);
+  }
 
   // The top's rotation goes onto the roots; its scale is the file's unit.
   const Eigen::Quaterniond turn = w.top.rotation.normalized();
@@ -269,7 +270,7 @@ std::string fbxBinary(const SourceScene* scene, const WrittenMotion& w, const Fb
   std::vector<std::vector<aiNode*>> kids(nb);
   std::vector<aiNode*> top_kids;
   for (size_t b = 0; b < nb; ++b) {
-    node[b] = new aiNode(sk.bones[b].name);
+    node[b] = new aiNode(name[b]);
     node[b]->mTransformation = toAi(onRoot(sk.bones[b].rest, static_cast<int>(b)).matrix().matrix());
     const int p = sk.bones[b].parent;
     (p < 0 ? top_kids : kids[p]).push_back(node[b]);
@@ -332,12 +333,12 @@ std::string fbxBinary(const SourceScene* scene, const WrittenMotion& w, const Fb
             const int bone = sm.joints[j];
             if (bone < 0 || bone >= static_cast<int>(nb) || !seen.insert(bone).second) continue;
             in_skin[bone] = 1;
-            bones.push_back(boneOf(sk.bones[bone].name, sm.inverse_bind[j] * unturn, weights[j]));
+            bones.push_back(boneOf(name[bone], sm.inverse_bind[j] * unturn, weights[j]));
           }
           setBones(m, bones);
           if (first_skinned < 0) first_skinned = static_cast<int>(meshes.size());
         }
-        auto* n = new aiNode(sm.name.empty() || names.count(sm.name) ? sk.bones[b].name + "_mesh" + std::to_string(mi) : sm.name);
+        auto* n = new aiNode(sm.name.empty() || names.count(sm.name) ? name[b] + "_mesh" + std::to_string(mi) : sm.name);
         names.insert(n->mName.C_Str());
         n->mNumMeshes = 1;
         n->mMeshes = new unsigned[1]{static_cast<unsigned>(meshes.size())};
@@ -357,7 +358,7 @@ std::string fbxBinary(const SourceScene* scene, const WrittenMotion& w, const Fb
     tri.positions = {p.cast<float>(), (p + Eigen::Vector3d(e, 0, 0)).cast<float>(), (p + Eigen::Vector3d(0, 0, e)).cast<float>()};
     tri.indices = {0, 1, 2};
     aiMesh* m = meshOf(tri, Eigen::Matrix3d::Identity(), static_cast<unsigned>(materials.size()));
-    setBones(m, {boneOf(sk.bones[0].name, rest_world[0].inverse(), {aiVertexWeight(0, 1), aiVertexWeight(1, 1), aiVertexWeight(2, 1)})});
+    setBones(m, {boneOf(name[0], rest_world[0].inverse(), {aiVertexWeight(0, 1), aiVertexWeight(1, 1), aiVertexWeight(2, 1)})});
     in_skin[0] = 1;
     first_skinned = static_cast<int>(meshes.size());
     auto* n = new aiNode(kFbxPlaceholderMesh);
@@ -371,7 +372,7 @@ std::string fbxBinary(const SourceScene* scene, const WrittenMotion& w, const Fb
     aiMesh* m = meshes[first_skinned];
     std::vector<aiBone*> bones(m->mBones, m->mBones + m->mNumBones);
     for (size_t b = 0; b < nb; ++b)
-      if (!in_skin[b]) bones.push_back(boneOf(sk.bones[b].name, rest_world[b].inverse(), {}));
+      if (!in_skin[b]) bones.push_back(boneOf(name[b], rest_world[b].inverse(), {}));
     delete[] m->mBones;
     m->mBones = nullptr;
     setBones(m, bones);
@@ -406,7 +407,7 @@ std::string fbxBinary(const SourceScene* scene, const WrittenMotion& w, const Fb
   anim->mChannels = new aiNodeAnim*[nb];
   for (size_t b = 0; b < nb; ++b) {
     auto* ch = new aiNodeAnim();
-    ch->mNodeName = aiName(sk.bones[b].name);
+    ch->mNodeName = aiName(name[b]);
     ch->mNumPositionKeys = ch->mNumRotationKeys = ch->mNumScalingKeys = static_cast<unsigned>(w.frames);
     ch->mPositionKeys = new aiVectorKey[w.frames];
     ch->mRotationKeys = new aiQuatKey[w.frames];

@@ -36,12 +36,16 @@ struct RoundTrip {
   size_t joints = 0;
 };
 
-RoundTrip roundTrip(const std::string& ext, SourceScene* back_out = nullptr) {
-  const SourceScene scene = readScene(defaultClip());
+RoundTrip roundTrip(const std::string& ext, SourceScene* back_out = nullptr, const std::string& path = defaultClip(),
+                    const std::string& animation = "") {
+  const SourceScene scene = readScene(path);
   const BoneMap map = detectBoneMap(scene.skeleton, scene.is_joint);
-  SourceClip clip = sampleClip(scene);
+  ImportOptions o;
+  o.animation_name = animation;
+  SourceClip clip = sampleClip(scene, o);
   const RetargetResult r = retarget(clip, map);
-  const std::string out = outPath("cmu_01_01_jump" + ext);
+  const std::string out =
+      outPath(std::filesystem::path(path).stem().string() + (animation.empty() ? "" : "_" + animation) + ext);
   exportMotion(out, &scene, clip, r, r.reference);
 
   const SourceScene back = readScene(out);
@@ -69,6 +73,8 @@ RoundTrip roundTrip(const std::string& ext, SourceScene* back_out = nullptr) {
     const auto a = written.worldAt(t);
     const auto b = back_clip.worldAt(t);
     for (size_t i = 0; i < clip.skeleton.bones.size(); ++i) {
+      // A name met twice (glTF allows it) is written once as is and then suffixed.
+      if (clip.skeleton.find(clip.skeleton.bones[i].name) != static_cast<int>(i)) continue;
       const int j = back_clip.skeleton.find(clip.skeleton.bones[i].name);
       if (j < 0) {
         ADD_FAILURE() << "bone " << clip.skeleton.bones[i].name << " did not come back";
@@ -80,8 +86,8 @@ RoundTrip roundTrip(const std::string& ext, SourceScene* back_out = nullptr) {
       ++rt.joints;
     }
   }
-  std::printf("[export %s] %d frames | reference %.5f mm %.6f deg | %zu joint poses %.5f mm %.6f deg\n", ext.c_str(),
-              r.reference.frames(), rt.link_mm, rt.link_deg, rt.joints, rt.joint_mm, rt.joint_deg);
+  std::printf("[export %s %s] %d frames | reference %.5f mm %.6f deg | %zu joint poses %.5f mm %.6f deg\n", ext.c_str(),
+              out.c_str(), r.reference.frames(), rt.link_mm, rt.link_deg, rt.joints, rt.joint_mm, rt.joint_deg);
   if (back_out) *back_out = back;
   return rt;
 }
@@ -108,4 +114,45 @@ TEST(ExportFormats, FbxReimportsToTheSameMotion) {
   // A bone-only source gets the placeholder skin that makes its bones LimbNodes.
   ASSERT_EQ(back.meshes.size(), 1u);
   EXPECT_EQ(back.meshes[0].positions.size(), 3u);
+}
+
+// The example files (skipped without them): skinned meshes with textures, duplicate node
+// names, 120 Hz mocap, the CMU FBX conversion.
+class ExportFormatsShared : public ::testing::TestWithParam<std::tuple<const char*, const char*, const char*>> {};
+
+TEST_P(ExportFormatsShared, ReimportsToTheSameMotion) {
+  const auto [file, animation, ext] = GetParam();
+  const std::string path = std::string(POISE_SHARED_DATA) + "/" + file;
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "needs " << path << "; not present here";
+  const RoundTrip rt = roundTrip(ext, nullptr, path, animation);
+  EXPECT_LT(rt.link_mm, 0.1);
+  EXPECT_LT(rt.link_deg, 0.01);
+  EXPECT_LT(rt.joint_mm, 0.1);
+  EXPECT_LT(rt.joint_deg, 0.01);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Examples, ExportFormatsShared,
+    ::testing::Combine(::testing::Values("CesiumMan.glb", "cmu_02_01_walk_mb.bvh", "cmu_07_01_walk_isaacgym.fbx"),
+                       ::testing::Values(""), ::testing::Values(".fbx", ".bvh")),
+    [](const auto& info) {
+      std::string n = std::string(std::get<0>(info.param)) + std::get<2>(info.param);
+      for (char& ch : n)
+        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+      return n;
+    });
+
+TEST(ExportFormats, RobotExpressiveWithDuplicateNamesToFbx) {
+  const std::string path = std::string(POISE_SHARED_DATA) + "/RobotExpressive.glb";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "needs " << path << "; not present here";
+  SourceScene back;
+  const RoundTrip rt = roundTrip(".fbx", &back, path, "Walking");
+  EXPECT_LT(rt.link_mm, 0.1);
+  EXPECT_LT(rt.link_deg, 0.01);
+  EXPECT_LT(rt.joint_mm, 0.1);
+  EXPECT_LT(rt.joint_deg, 0.01);
+  size_t skinned = 0;
+  for (const SourceMesh& m : back.meshes) skinned += !m.joints.empty();
+  EXPECT_EQ(back.meshes.size(), 19u) << "every mesh comes back";
+  EXPECT_EQ(skinned, 4u);
 }

@@ -9,9 +9,11 @@
 // (as assimp and Blender read them). The Euler angles of consecutive frames are kept
 // continuous (no 360-degree jumps, the closer of the two solutions). `top` (uniform scale and
 // rotation) and any uniform joint scale are baked into the offsets: BVH has no scale; a
-// non-uniform scale keeps only its rotation. Leaf bones named "EndSite_<parent>" (how assimp
-// names a BVH End Site) are written as End Sites; other leaves get one half their length.
-// Frame Time is dt.
+// non-uniform scale keeps only its rotation. A leaf bone named "EndSite_<parent>" (how assimp
+// names a BVH End Site) that is its parent's only child is written as that parent's End Site;
+// other leaves stay joints without an End Site (which assimp and Blender read; an invented
+// End Site would come back as a bone and move the head top or toe ends the bone map uses).
+// Frame Time is dt, with nine decimals.
 #pragma once
 #include <string>
 

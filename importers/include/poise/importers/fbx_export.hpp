@@ -27,9 +27,10 @@ struct FbxExportOptions {
   bool include_meshes = true;  // the scene's meshes (when its skeleton is the motion's)
 };
 
-// The .fbx bytes. `scene` may be null (no meshes then). Throws Error(InvalidArgument) on an
-// empty motion, poses that do not match the skeleton, or two bones of one name (FBX finds
-// skin bones by name); IoFailed when assimp's exporter fails.
+// The .fbx bytes. `scene` may be null (no meshes then). FBX finds skin bones and animated
+// nodes by name: a bone whose name an earlier bone (or "RootNode", or the placeholder) has is
+// written as "<name>_2" (_3, ...). Throws Error(InvalidArgument) on an empty motion or poses
+// that do not match the skeleton; IoFailed when assimp's exporter fails.
 std::string fbxBinary(const SourceScene* scene, const WrittenMotion& motion, const FbxExportOptions& options = {});
 
 }  // namespace poise
