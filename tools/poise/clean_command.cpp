@@ -24,7 +24,7 @@ int runClean(const Invocation& inv) {
     return 2;
   if (out.report.empty()) out.report = stem(input) + ".report.json";
   if (!out.html.empty() && (out.html == out.report || out.html == out.gltf))
-    return usageError(inv, "--html must name a file of its own, not the report or the glTF output");
+    return usageError(inv, "--html must name a file of its own, not the report or the motion output");
 
   ContextHandle ctx = openContext(inv);
   if (!ctx) return 1;
@@ -48,7 +48,7 @@ const Command kCleanCommand = {
     "clean [IN] [options]",
     "Import IN (default: the bundled CMU 01_01 jump), retarget it, optimize it into a physically\n"
     "valid motion and write the JSON report (default: <name>.report.json); -o also writes the\n"
-    "cleaned motion on the source skeleton as glTF binary, --html a self-contained HTML report\n"
+    "cleaned motion on the source skeleton (.glb, .fbx or .bvh), --html a self-contained HTML report\n"
     "that plays the input beside the cleaned motion (opens offline).\n"
     "With --cyclic the range's last frame is the first frame of the next cycle, unless\n"
     "--cyclic-offset gives the offset between cycles; then every frame of the range is optimized.\n"

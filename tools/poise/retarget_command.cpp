@@ -41,8 +41,8 @@ const Command kRetargetCommand = {
     "retarget",
     "import and retarget only: a preview of the bone mapping",
     "retarget IN [options]",
-    "Import and retarget IN only: -o writes the retargeted reference on the source skeleton as glTF\n"
-    "binary (a preview of the mapping); the report holds the rig and the reference (written by\n"
+    "Import and retarget IN only: -o writes the retargeted reference on the source skeleton as .glb,\n"
+    ".fbx or .bvh (a preview of the mapping); the report holds the rig and the reference (written by\n"
     "default, <name>.report.json, when there is no -o).\n",
     {&kInputOptions, &kReportOption, &kGltfOptions},
     runRetarget};
