@@ -61,6 +61,8 @@ poise_status exportClip(const char* fn, const poise_clip* handle, const char* pa
     o.ground_shift = ground_shift;
     o.animation_name = d.animation_name && *d.animation_name ? d.animation_name
                        : clip->source.animation_name.empty() ? "poise" : clip->source.animation_name;
+    if (d.rig_skeleton && by_extension && motionFormatOf(path) != MotionFormat::Glb)
+      return fail(ctx.get(), POISE_ERROR_INVALID_ARGUMENT, name + ": def->rig_skeleton writes glTF binary only (.glb)");
     if (d.rig_skeleton) exportRigGltf(path, inputs, clip->retarget.rig, *motion);
     else if (by_extension) exportMotion(path, clip->scene.get(), clip->source, clip->retarget, *motion, first, o, inputs);
     else exportGltf(path, clip->scene.get(), clip->source, clip->retarget, *motion, first, o, inputs);

@@ -111,9 +111,19 @@ TEST(ExportFormats, FbxReimportsToTheSameMotion) {
   EXPECT_LT(rt.link_deg, 0.01);
   EXPECT_LT(rt.joint_mm, 0.1);
   EXPECT_LT(rt.joint_deg, 0.01);
-  // A bone-only source gets the placeholder skin that makes its bones LimbNodes.
+  // A bone-only source gets the placeholder skin that makes its bones LimbNodes: one
+  // triangle bound to the root, every other bone in its skin without weights.
   ASSERT_EQ(back.meshes.size(), 1u);
+  EXPECT_EQ(back.meshes[0].name, kFbxPlaceholderMesh);
   EXPECT_EQ(back.meshes[0].positions.size(), 3u);
+  // No key reduction: every bone keyed at every frame (rotations as float Euler angles,
+  // docs/export-fbx-bvh.md), and the stack's length is the clip's, not whole seconds.
+  ASSERT_EQ(back.animations.size(), 1u);
+  EXPECT_NEAR(back.animations[0].duration, 107.0 / 60.0, 1e-6);
+  size_t full = 0;
+  for (const NodeChannel& c : back.animations[0].channels)
+    full += c.rotation_times.size() == 108u && c.position_times.size() == 108u;
+  EXPECT_EQ(full, 38u) << "a channel per source bone, 108 keys each";
 }
 
 // The example files (skipped without them): skinned meshes with textures, duplicate node

@@ -24,8 +24,15 @@ const OptionGroup kHtmlOption = {
 
 bool readOutputFiles(const Invocation& inv, OutputFiles& out) {
   out.rig_skeleton = inv.has("--rig-skeleton");
-  return readString(inv, "--report", out.report) && readString(inv, "--output", out.gltf) &&
-         readString(inv, "--html", out.html);
+  if (!readString(inv, "--report", out.report) || !readString(inv, "--output", out.gltf) ||
+      !readString(inv, "--html", out.html))
+    return false;
+  const std::string ext = motionExtension(out.gltf);
+  if (out.rig_skeleton && (ext == ".fbx" || ext == ".bvh")) {
+    std::fprintf(stderr, "poise: -o %s: --rig-skeleton writes glTF binary only; name it .glb\n", out.gltf.c_str());
+    return false;
+  }
+  return true;
 }
 
 bool outputsAllowed(const poise_context* ctx, const std::vector<const poise_clip*>& clips,
