@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <iterator>
+#include <sstream>
 
 #include "error_of.hpp"
 #include "poise/error.hpp"
@@ -165,4 +167,84 @@ TEST(ExportFormats, RobotExpressiveWithDuplicateNamesToFbx) {
   for (const SourceMesh& m : back.meshes) skinned += !m.joints.empty();
   EXPECT_EQ(back.meshes.size(), 19u) << "every mesh comes back";
   EXPECT_EQ(skinned, 4u);
+}
+
+TEST(ExportFormats, TheExtensionPicksTheFormatAndAnyOtherIsRefused) {
+  EXPECT_EQ(motionFormatOf("a/b.glb"), MotionFormat::Glb);
+  EXPECT_EQ(motionFormatOf("a/b.FBX"), MotionFormat::Fbx);
+  EXPECT_EQ(motionFormatOf("b.Bvh"), MotionFormat::Bvh);
+  const SourceScene scene = readScene(defaultClip());
+  SourceClip clip = sampleClip(scene);
+  const RetargetResult r = retarget(clip, detectBoneMap(clip.skeleton));
+  for (const char* name : {"x.gltf", "x.obj", "x", "x.fbx.txt", "dir.fbx/x"}) {
+    const std::string path = outPath(name);
+    std::filesystem::remove(path);
+    const auto [code, message] = errorOf([&] { exportMotion(path, &scene, clip, r, r.reference); });
+    EXPECT_EQ(code, ErrorCode::InvalidArgument) << name;
+    EXPECT_NE(message.find(".glb, .fbx or .bvh"), std::string::npos) << message;
+    EXPECT_FALSE(std::filesystem::exists(path)) << name;
+  }
+  // Each file holds what its name says; none is written over the input.
+  exportMotion(outPath("Upper.GLB"), &scene, clip, r, r.reference);
+  exportMotion(outPath("Upper.FBX"), &scene, clip, r, r.reference);
+  exportMotion(outPath("Upper.BVH"), &scene, clip, r, r.reference);
+  EXPECT_EQ(readFile(outPath("Upper.GLB")).substr(0, 4), "glTF");
+  EXPECT_EQ(readFile(outPath("Upper.FBX")).substr(0, 18), "Kaydara FBX Binary");
+  EXPECT_EQ(readFile(outPath("Upper.BVH")).substr(0, 9), "HIERARCHY");
+  const std::string copy = outPath("input_copy.bvh");
+  std::filesystem::copy_file(defaultClip(), copy, std::filesystem::copy_options::overwrite_existing);
+  const SourceScene own = readScene(copy);
+  SourceClip own_clip = sampleClip(own);
+  const std::string before = readFile(copy);
+  EXPECT_EQ(errorOf([&] { exportMotion(copy, &own, own_clip, r, r.reference); }).first, ErrorCode::IoFailed);
+  EXPECT_EQ(readFile(copy), before);
+}
+
+// BVH's Euler angles: continuous across frames, and the ZXY product reproduces every rotation,
+// including at the gimbal lock (X = 90 degrees) and past it.
+TEST(ExportFormats, BvhAnglesAreContinuousAndExactThroughTheGimbalLock) {
+  WrittenMotion m;
+  m.skeleton.bones = {SourceBone{"Hips", -1, {}}, SourceBone{"Knee", 0, {}}};
+  m.skeleton.bones[1].rest.translation = Eigen::Vector3d(0, -0.5, 0);
+  m.dt = 1.0 / 30.0;
+  m.frames = 91;
+  for (int f = 0; f < m.frames; ++f) {
+    BoneTransform hips, knee;
+    hips.rotation = Eigen::AngleAxisd(f * 4.0 * M_PI / 180.0, Eigen::Vector3d::UnitY());  // turns 360 degrees
+    knee.translation = Eigen::Vector3d(0, -0.5, 0);
+    // Flexes 0..180 degrees about X (its ZXY middle angle, locked at frame 45), twisted about Y.
+    knee.rotation = Eigen::AngleAxisd(f * 2.0 * M_PI / 180.0, Eigen::Vector3d::UnitX()) *
+                    Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY());
+    m.locals.push_back(hips);
+    m.locals.push_back(knee);
+  }
+  const std::string text = bvhText(m);
+  const SourceScene back = readSceneFromMemory(text.data(), text.size(), "bvh");
+  ImportOptions o;
+  o.sample_rate = 30.0;
+  const SourceClip clip = sampleClip(back, o);
+  ASSERT_EQ(clip.frames, m.frames);
+  const int knee = clip.skeleton.find("Knee");
+  ASSERT_GE(knee, 0);
+  double worst = 0.0;
+  for (int f = 0; f < m.frames; ++f) {
+    const Eigen::Quaterniond want = m.locals[f * 2].rotation * m.locals[f * 2 + 1].rotation;
+    const Eigen::Quaterniond got(clip.worldAt(f)[knee].rotation());
+    worst = std::max(worst, got.angularDistance(want) * 180.0 / M_PI);
+  }
+  EXPECT_LT(worst, 1e-4) << "degrees";
+  // Continuity: no value jumps by more than 30 degrees between frames (the motion moves 4).
+  std::istringstream lines(text.substr(text.find("Frame Time:")));
+  std::string line;
+  std::getline(lines, line);
+  std::vector<double> prev;
+  double jump = 0.0;
+  while (std::getline(lines, line)) {
+    std::istringstream v(line);
+    std::vector<double> row{std::istream_iterator<double>(v), std::istream_iterator<double>()};
+    if (!prev.empty())
+      for (size_t i = 3; i < row.size(); ++i) jump = std::max(jump, std::abs(row[i] - prev[i]));
+    prev = row;
+  }
+  EXPECT_LT(jump, 30.0);
 }
