@@ -248,3 +248,40 @@ TEST(ExportFormats, BvhAnglesAreContinuousAndExactThroughTheGimbalLock) {
   }
   EXPECT_LT(jump, 30.0);
 }
+
+// A known loss of assimp 5.2.5's FBX exporter (docs/export-fbx-bvh.md): a skin's bind pose
+// (its clusters' TransformLink) is written from the bones' rest transforms, not from the
+// source's inverse bind matrices, so a file whose bind pose is not its rest pose (CesiumMan)
+// comes back bound at the rest pose. This test holds that, so a fix shows.
+TEST(ExportFormats, FbxSkinIsBoundAtTheRestPose) {
+  const std::string path = std::string(POISE_SHARED_DATA) + "/CesiumMan.glb";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "needs " << path << "; not present here";
+  const SourceScene scene = readScene(path);
+  SourceClip clip = sampleClip(scene);
+  const RetargetResult r = retarget(clip, detectBoneMap(scene.skeleton, scene.is_joint));
+  const std::string out = outPath("CesiumMan_bind.fbx");
+  exportMotion(out, &scene, clip, r, r.reference);
+  const SourceScene back = readScene(out);
+  SourceClip back_clip = sampleClip(back);
+  back_clip.to_rig_space = Eigen::Affine3d::Identity();
+  const auto rest = back_clip.restWorld();
+  ASSERT_EQ(back.meshes.size(), 1u);
+  const SourceMesh& m = back.meshes[0];
+  ASSERT_FALSE(m.joints.empty());
+  // The source's inverse bind matrices as the file should hold them: its up rotation is baked
+  // into the roots, so they take its inverse on the right.
+  Eigen::Matrix4d unturn = Eigen::Matrix4d::Identity();
+  unturn.topLeftCorner<3, 3>() = writtenMotion(clip, r, r.reference).top.rotation.toRotationMatrix().transpose();
+  double from_rest = 0.0, from_source = 0.0;
+  for (size_t j = 0; j < m.joints.size(); ++j) {
+    from_rest = std::max(from_rest, (m.inverse_bind[j] - rest[m.joints[j]].matrix().inverse()).cwiseAbs().maxCoeff());
+    const int s = scene.skeleton.find(back.skeleton.bones[m.joints[j]].name);
+    for (size_t k = 0; k < scene.meshes[0].joints.size(); ++k)
+      if (scene.meshes[0].joints[k] == s)
+        from_source = std::max(from_source, (m.inverse_bind[j] - scene.meshes[0].inverse_bind[k] * unturn).cwiseAbs().maxCoeff());
+  }
+  std::printf("[export fbx skin] inverse bind matrices: %.2e from the rest pose's, %.3f from the source's\n", from_rest,
+              from_source);
+  EXPECT_LT(from_rest, 1e-4);
+  EXPECT_GT(from_source, 0.1) << "the source's bind pose came through: update docs/export-fbx-bvh.md";
+}

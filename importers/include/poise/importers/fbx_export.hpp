@@ -11,7 +11,8 @@
 // skin: the source's skinned meshes list their joints, the other bones are added to the
 // first skin with no weights, and a source without a skinned mesh (every BVH, the CMU FBX
 // files) gets one placeholder: a mesh "poise_skeleton" of one small triangle at the first
-// root, bound to it. docs/export-fbx-bvh.md says what assimp's FBX export loses.
+// root, bound to it. docs/export-fbx-bvh.md says what assimp's FBX export loses (among it: a
+// skin is bound at the rest pose, whatever the inverse bind matrices say).
 #pragma once
 #include <string>
 
