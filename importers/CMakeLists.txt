@@ -10,12 +10,16 @@ add_library(poise_importers STATIC
   src/sample_clip.cpp
   src/bone_map.cpp
   src/bone_map_presets.cpp
+  src/bone_map_names.cpp
   src/bone_map_topology.cpp
   src/bone_map_json.cpp
   src/units.cpp
   src/retarget.cpp
   src/retarget_report.cpp
   src/rig_to_source.cpp
+  src/export_skeleton.cpp
+  src/export_animation.cpp
+  src/range_blend.cpp
   src/gltf_writer.cpp
   src/rig_gltf.cpp
   src/motion_export.cpp

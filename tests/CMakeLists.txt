@@ -23,12 +23,16 @@ add_executable(poise_tests
   sdk/ragdoll_test.cpp
   importers/import_test.cpp
   importers/retarget_test.cpp
+  importers/bone_map_names_test.cpp
   importers/formats_test.cpp
   importers/export_test.cpp
   importers/export_formats_test.cpp
+  importers/export_skeleton_test.cpp
+  importers/range_blend_test.cpp
   importers/bad_input_test.cpp
   importers/hostile_input_test.cpp
   importers/interpolation_test.cpp
+  importers/animations_test.cpp
   importers/scene_wire_test.cpp
 )
 target_include_directories(poise_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/sdk/src
@@ -187,17 +191,48 @@ add_test(NAME cli.importers_and_export
           -DSPIDER=/usr/share/assimp/models/FBX/spider.fbx
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/importers.cmake)
 
+# Bone maps read from names (the IK-foot character), --map-template round trips, mass.
+add_test(NAME cli.bone_map
+  COMMAND ${CMAKE_COMMAND} -DPOISE=$<TARGET_FILE:poise_cli> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_bone_map
+          -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh
+          -DIK=${CMAKE_CURRENT_SOURCE_DIR}/data/ik_feet_character.glb
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/bone_map.cmake)
+# Frame rates and every animation of a file (--fps, --solve-fps, --anim all, --split-anims),
+# and Blender's import of the result when Blender is installed.
+find_program(POISE_BLENDER blender)
+add_test(NAME cli.animations
+  COMMAND ${CMAKE_COMMAND} -DPOISE=$<TARGET_FILE:poise_cli> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_animations
+          -DBLENDER=${POISE_BLENDER}
+          -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh
+          -DMULTI=${CMAKE_CURRENT_SOURCE_DIR}/data/multi_anim_morph.glb
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/animations.cmake)
+
 # The C sample that lists animations and exports glTF, end to end.
 add_test(NAME samples.retarget_to_gltf
   COMMAND sample_retarget_to_gltf ${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh
           ${CMAKE_CURRENT_BINARY_DIR}/test_out/sample_jump.glb 0)
 set_tests_properties(samples.retarget_to_gltf PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*sample_jump.glb")
 
+# Exports through `poise` imported in Blender (headless, Debian's blender from tools/setup.sh):
+# one armature with a bone per joint, one action, the clip's duration, bone heads within 1 mm
+# at three times. A missing Blender fails the test with its reason.
+add_test(NAME blender.gltf_import
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/blender/check_gltf_import.py $<TARGET_FILE:poise_cli>
+          ${CMAKE_CURRENT_SOURCE_DIR}/blender/blender_import.py ${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh
+          ${CMAKE_CURRENT_BINARY_DIR}/blender_out ${POISE_SHARED_DATA})
+set_tests_properties(blender.gltf_import PROPERTIES TIMEOUT 900)
+
 # `poise batch` over a temporary folder: two tiny clips, one corrupt file, a resumed rerun.
 add_test(NAME cli.batch
   COMMAND ${CMAKE_COMMAND} -DPOISE=$<TARGET_FILE:poise_cli> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/batch_out
           -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh -DHTML=${POISE_HAVE_THREE}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/batch.cmake)
+
+# A cleaned range exported in its whole clip, and alone with --range-only (two short solves).
+add_test(NAME cli.range_export
+  COMMAND ${CMAKE_COMMAND} -DPOISE=$<TARGET_FILE:poise_cli> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_range_export
+          -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/range_export.cmake)
 
 # Packaging: install into a temporary prefix, build a separate C project against it with
 # find_package(Poise) and with pkg-config, and run both.

@@ -198,7 +198,9 @@ typedef struct poise_import_def {
   int32_t animation_index;   /* which animation of the file; default 0 */
   const char* animation_name;/* NULL or "" = use animation_index; copied during the call */
   double sample_rate;        /* frames per second of the sampled clip; default 60 */
-  double total_mass;         /* kg of the character; default 70 */
+  double total_mass;         /* kg of the character; 0 (the default since 0.3; 70 before) =
+                                from the stature: 24 kg/m^2 x height^2 (a body-mass index
+                                about the worldwide adult mean), 61 kg at 1.60 m */
   double unit_scale;         /* metres per file unit; 0 (default) = the file's declared unit
                                 (glTF metres, FBX UnitScaleFactor) or, failing that, the
                                 unit that gives a 1.7 m stature */
@@ -213,8 +215,9 @@ typedef struct poise_import_def {
 POISE_API void poise_import_def_default(poise_import_def* def);
 
 /* Imports the animation file at `path` (FBX, glTF/GLB, BVH or COLLADA, through assimp),
- * maps its skeleton onto the rig (explicit map, else a naming preset, else the skeleton's
- * shape), samples the chosen animation and retargets it onto a rig sized from the skeleton.
+ * maps its skeleton onto the rig (explicit map, else a naming preset, else the bone names
+ * read with synonyms, sides and prefixes, else the skeleton's shape), samples the chosen
+ * animation and retargets it onto a rig sized from the skeleton.
  * def may be NULL. The clip belongs to ctx; errors: FILE_NOT_FOUND, IMPORT_FAILED,
  * NO_ANIMATION, NOT_HUMANOID, INVALID_ARGUMENT. A file whose skeleton is not a humanoid gets
  * NOT_HUMANOID even when it also has no animation. The file is only read, by default in a
@@ -258,6 +261,20 @@ typedef struct poise_clip_info {
   int32_t animation_count;   /* animations in the file */
   int32_t mesh_count;        /* meshes the file carries (written back by the glTF export) */
   int32_t reserved;          /* 0 */
+  /* Since 0.3 (struct_size >= 296): */
+  int32_t warning_count;     /* warnings about the clip (poise_clip_get_warning), also logged */
+  int32_t mass_from_stature; /* 1 when total_mass was 0 and the rig's mass follows its height */
+  /* Since 0.3 (struct_size >= 320): the file's own sampling of this animation, which the export keeps by default
+   * (poise_export_def.frame_rate). The rate is 1 / the most common interval between
+   * consecutive keys (BVH: 1 / Frame Time; FBX and glTF: their key spacing), snapped to a
+   * whole rate within 0.05 %; 0 (no sampling rate: exports use the solve's) when no channel
+   * has two keys, when fewer than half of all key intervals have that spacing (keys on no
+   * common grid) or when it is below 12 Hz (keys that sparse are poses, not samples).
+   * frame_rate above is the solve's (poise_import_def.sample_rate). */
+  double source_frame_rate;
+  double source_duration;    /* seconds from the first key to the end */
+  int32_t source_frame_count;/* frames at source_frame_rate (0 when that is 0) */
+  int32_t reserved2;         /* 0 */
 } poise_clip_info;
 
 /* Fills the caller's *info (struct_size set by the caller). Owns: the caller's struct; the
@@ -348,6 +365,18 @@ POISE_API poise_status poise_clip_get_link_bones(const poise_clip* clip, int32_t
  * the clip is destroyed): save it, edit it, give it back through bone_map_file. */
 POISE_API poise_status poise_clip_get_bone_map_json(const poise_clip* clip, const char** json);
 
+/* Since 0.3: writes the same bone map JSON to path (atomically, never over the clip's file or
+ * bone map file: POISE_ERROR_IO) as an editable template: loading the clip again with
+ * bone_map_file = path maps it the same way. Threads: the clip's context's. */
+POISE_API poise_status poise_clip_write_bone_map(const poise_clip* clip, const char* path);
+
+/* Since 0.3: the i-th warning about the clip (0 <= index < warning_count), one sentence: a
+ * stature outside 1.0-2.3 m (a unit or bone map problem, or not a human) or a retarget joint
+ * distance RMS above 30 mm. The same sentences go to the context's log (POISE_LOG_WARNING)
+ * when the clip is loaded and into the reports' source.warnings. Owns: the clip owns the
+ * string; valid until the clip is destroyed. Threads: the clip's context's. */
+POISE_API poise_status poise_clip_get_warning(const poise_clip* clip, int32_t index, const char** text);
+
 /* Writes the JSON report of the clip's current state (rig, reference, retarget quality) to
  * path, atomically: on failure the file that was there is left untouched. Never over the
  * clip's file or bone map file ("Files written" above): POISE_ERROR_IO.
@@ -386,7 +415,7 @@ typedef struct poise_scene_info {
   int32_t humanoid;          /* 1 when a bone map (preset or shape) fits */
   double declared_unit;      /* metres per unit the file declares; 0 when it declares none */
   char format[16];           /* "bvh", "fbx", "gltf", "collada", ... */
-  char bone_map[64];         /* the detected map ("cmu_motionbuilder", ..., "topology"), or "" */
+  char bone_map[64];         /* the detected map ("cmu_motionbuilder", ..., "names", "topology"), or "" */
   char not_humanoid[256];    /* when humanoid == 0: why, NUL-terminated */
 } poise_scene_info;
 
@@ -399,6 +428,10 @@ typedef struct poise_animation_info {
   int32_t channel_count;     /* animated nodes */
   int32_t reserved;
   char name[128];            /* as in the file (truncated), NUL-terminated */
+  /* Since 0.3: the file's own sampling, as poise_clip_info.source_frame_rate. */
+  double frame_rate;         /* 0 when no channel has two keys */
+  int32_t frame_count;       /* frames at frame_rate from the first key through duration */
+  int32_t morph_channel_count; /* morph target weight channels */
 } poise_animation_info;
 
 /* The index-th animation: pass its name or index to poise_scene_load_clip / poise_clip_load. */
@@ -431,13 +464,58 @@ typedef struct poise_export_def {
   int32_t rig_skeleton;      /* 1: write the rig itself (a node and a box per link) instead
                                 of the source skeleton, for debugging a mapping; default 0 */
   int32_t reserved;          /* 0 */
+  /* Since 0.3 (struct_size >= 40; a 0.2 caller's 32 bytes get the defaults below): */
+  int32_t keep_units;        /* 0 (default): joint translations in metres, Y up, with no
+                                scaled parent (meshes and inverse bind matrices scaled to
+                                match); 1: joints in the source's units under a root node
+                                "poise_units" carrying the unit scale and up rotation (0.2) */
+  int32_t root_motion;       /* POISE_ROOT_MOTION_*: where the travel goes; default HIPS */
+  /* Since 0.3 (struct_size >= 48): frames per second of the written animation. 0 (default):
+   * the source's own rate (poise_clip_info.source_frame_rate; the solve's rate when the file
+   * has none). > 0 (at most 1000): resampled to that rate. At another rate than the solve's
+   * the file's animation is sampled again at that rate: the reference is retargeted again
+   * from it (an export of the reference at the source rate gives back the source's keys); a
+   * cleanup result is resampled in time (positions linear, rotations slerp) while the bones
+   * no link drives keep their source animation. Morph target weights are carried at the same
+   * rate. */
+  double frame_rate;
+  /* Since 0.3 (struct_size >= 56): */
+  int32_t range_only;        /* 0 (default): a result of a range of the clip (a cleanup,
+                                an edit that keeps the cycle's length) is written as the
+                                WHOLE clip at the clip's frame times: the source's animation
+                                outside the range, the result inside, and for
+                                seam_blend_frames frames outside each end of the range the
+                                result's offset from the source at that end fading out
+                                (rotations slerped, translations lerped, weight
+                                0.5 (1 + cos(pi k / (seam_blend_frames + 1))) k frames from
+                                the end), so the range is exactly the result and the frames
+                                past the blend exactly the source. 1: the range's frames
+                                alone, from time 0 (0.2's behaviour). The reference (result
+                                NULL), a transition's result, an edit that changes the
+                                cycle's length and rig_skeleton write their own frames
+                                either way. */
+  int32_t seam_blend_frames; /* 6 (default; 0.1 s at 60 fps); 0 cuts without a blend; 0..120 */
 } poise_export_def;
+
+/* Root motion of an export (poise_export_def.root_motion; docs/export.md). */
+#define POISE_ROOT_MOTION_HIPS      0  /* as the source: the hips carry the travel */
+#define POISE_ROOT_MOTION_ROOT_BONE 1  /* a new bone "root" on the floor under the hips, parent
+                                          of the source's roots, carries the hips' floor
+                                          projection and heading (yaw, averaged over 0.5 s):
+                                          what Unreal's root motion extraction takes */
+#define POISE_ROOT_MOTION_IN_PLACE  2  /* the hips' straight-line horizontal travel from the
+                                          first frame to the last taken off, in proportion to
+                                          time: sway, bob and turns stay, the cycle loops */
 
 POISE_API void poise_export_def_default(poise_export_def* def);
 
 /* Writes the motion onto the clip's SOURCE skeleton as a .glb at path: mapped bones follow
  * the rig links, the root follows the pelvis, other bones keep their source animation; in
- * metres, Y up. Written to a temporary file and renamed when complete; never over an input
+ * metres, Y up; at the source's frame rate unless def->frame_rate says otherwise (since
+ * 0.3), with the file's morph targets and this animation's morph target weights. The file
+ * always has a skin over the skeleton (the meshes' own, or without a skinned mesh one with no
+ * mesh, its inverse bind matrices from the rest pose), so importers such as Blender's build
+ * one armature. Written to a temporary file and renamed when complete; never over an input
  * of the clip or of def->result ("Files written" above: POISE_ERROR_IO). The path must end in
  * .glb (any case): the file is glTF binary, and a name such as .fbx, .bvh or .gltf would have
  * the next tool read it as another format (POISE_ERROR_INVALID_ARGUMENT, nothing written).
@@ -452,11 +530,44 @@ POISE_API poise_status poise_clip_export_gltf(const poise_clip* clip, const char
  * gets a one-triangle placeholder mesh "poise_skeleton" bound to the root, since importers
  * build an armature only from skinned bones) or .bvh (text: the rest pose world-aligned, Z X Y
  * rotation channels on every joint, positions on the roots and on joints whose offset moves,
- * metres, Y up). docs/export-fbx-bvh.md says what each format keeps and loses. Any other
+ * Y up). The motion is the one poise_clip_export_gltf writes for the same def: its frame rate
+ * (def->frame_rate), a cleaned range in its whole clip (def->range_only), metres baked into the
+ * joints or kept (def->keep_units: FBX's UnitScaleFactor then carries the unit; BVH, having
+ * no scale, is in metres either way), def->root_motion. FBX and BVH hold no morph targets.
+ * docs/export.md says what each format keeps and loses. Any other
  * extension: POISE_ERROR_INVALID_ARGUMENT naming the three, nothing written. def->rig_skeleton
  * writes .glb only. Written as poise_clip_export_gltf writes (temporary file, rename, never
  * over an input). Errors: INVALID_ARGUMENT, INVALID_HANDLE, IO. */
 POISE_API poise_status poise_clip_export(const poise_clip* clip, const char* path, const poise_export_def* def);
+
+/* Since 0.3: one animation of a multi-animation export (poise_export_gltf_multi). */
+typedef struct poise_export_item {
+  uint32_t struct_size;      /* sizeof(poise_export_item) */
+  int32_t reserved;          /* 0 */
+  const poise_clip* clip;    /* required */
+  const poise_result* result;/* NULL: the clip's retargeted reference; else a cleanup result of
+                                this clip */
+  const char* animation_name;/* NULL or "": the clip's animation name (or "poise") */
+} poise_export_item;
+
+/* Fills *item with defaults (no clip). NULL is ignored. */
+POISE_API void poise_export_item_default(poise_export_item* item);
+
+/* Since 0.3: writes `count` animations into one .glb at path, in the order given, with
+ * their names: for instance every animation of a file, each loaded as its own clip
+ * (poise_scene_load_clip with each index) and optionally cleaned. All clips must come from
+ * one file (the same skeleton: bone names and parents), which gives the nodes, meshes,
+ * morph targets, materials and textures, once; each animation carries its own morph target
+ * weights. `items` is an array of `count` structs of items[0].struct_size bytes each (set
+ * each one's struct_size; start from poise_export_item_default). def may be NULL;
+ * def->include_meshes and def->frame_rate apply to every animation; def->result and
+ * def->animation_name must be NULL and def->rig_skeleton 0. Errors: INVALID_ARGUMENT (count
+ * < 1, a NULL clip, clips of different skeletons, a result not cleaned from its item's clip,
+ * two animations with one name, a path not ending in .glb, the def fields above), 
+ * INVALID_HANDLE, IO (as poise_clip_export_gltf, never over an input of any item). The
+ * context of errors is the first clip's. Threads: that context's. */
+POISE_API poise_status poise_export_gltf_multi(const poise_export_item* items, int32_t count, const char* path,
+                                               const poise_export_def* def);
 
 /* ---- Cleanup: the physically valid motion ----------------------------------------- */
 

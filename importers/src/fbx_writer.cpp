@@ -67,7 +67,7 @@ std::vector<std::vector<aiVertexWeight>> weightsByJoint(const SourceMesh& m) {
   return out;
 }
 
-aiMesh* meshOf(const SourceMesh& s, const Eigen::Matrix3d& turn, unsigned material) {
+aiMesh* meshOf(const SourceMesh& s, const Eigen::Matrix3d& turn, double scale, unsigned material) {
   auto* m = new aiMesh();
   m->mName = aiName(s.name);
   m->mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
@@ -75,7 +75,7 @@ aiMesh* meshOf(const SourceMesh& s, const Eigen::Matrix3d& turn, unsigned materi
   m->mNumVertices = static_cast<unsigned>(s.positions.size());
   m->mVertices = newArray<aiVector3D>(s.positions.size());
   for (size_t v = 0; v < s.positions.size(); ++v) {
-    const Eigen::Vector3d p = turn * s.positions[v].cast<double>();
+    const Eigen::Vector3d p = scale * (turn * s.positions[v].cast<double>());
     m->mVertices[v] = aiVector3D(p.x(), p.y(), p.z());
   }
   if (s.normals.size() == s.positions.size()) {
@@ -280,11 +280,17 @@ std::string fbxBinary(const SourceScene* scene, const WrittenMotion& w, const Fb
   std::vector<aiMesh*> meshes;
   std::vector<aiMaterial*> materials;
   std::vector<aiTexture*> textures;
-  const bool with_meshes = options.include_meshes && scene && scene->skeleton.bones.size() == nb &&
-                           scene->bone_meshes.size() == nb;
+  // The source meshes' bones by their written index (a root bone may have been added).
+  const size_t ns = w.written_of_source.empty() ? nb : w.written_of_source.size();
+  auto written = [&](int source_bone) {
+    return w.written_of_source.empty() ? source_bone : w.written_of_source[static_cast<size_t>(source_bone)];
+  };
+  const bool with_meshes = options.include_meshes && scene && scene->skeleton.bones.size() == ns &&
+                           scene->bone_meshes.size() == ns;
   std::vector<char> in_skin(nb, 0);
   int first_skinned = -1;
-  const Eigen::Matrix3d turn_m = turn.toRotationMatrix();
+  // Skinned vertices go where the joints went: turned up and in the written units.
+  const Eigen::Matrix3d turn_m = w.mesh_rotation.normalized().toRotationMatrix();
   Eigen::Matrix4d unturn = Eigen::Matrix4d::Identity();
   unturn.topLeftCorner<3, 3>() = turn_m.transpose();
   if (with_meshes) {
@@ -316,24 +322,28 @@ std::string fbxBinary(const SourceScene* scene, const WrittenMotion& w, const Fb
       materials.push_back(mat);
     }
     std::vector<aiNode*> mesh_nodes;
-    for (size_t b = 0; b < nb; ++b)
-      for (int mi : scene->bone_meshes[b]) {
+    for (size_t sb = 0; sb < ns; ++sb)
+      for (int mi : scene->bone_meshes[sb]) {
+        const size_t b = static_cast<size_t>(written(static_cast<int>(sb)));
         const SourceMesh& sm = scene->meshes[mi];
         if (sm.indices.empty() || sm.positions.empty()) continue;
         unsigned material = 0;
         if (sm.material >= 0 && sm.material < static_cast<int>(materials.size())) material = sm.material;
         else material = static_cast<unsigned>(materials.size());  // the default one, added below
         const bool skinned = !sm.joints.empty() && sm.vertex_joints.size() == sm.positions.size();
-        aiMesh* m = meshOf(sm, skinned ? turn_m : Eigen::Matrix3d::Identity(), material);
+        aiMesh* m = meshOf(sm, skinned ? turn_m : Eigen::Matrix3d::Identity(), w.mesh_scale, material);
         if (skinned) {
           const auto weights = weightsByJoint(sm);
           std::vector<aiBone*> bones;
           std::set<int> seen;
           for (size_t j = 0; j < sm.joints.size(); ++j) {
-            const int bone = sm.joints[j];
-            if (bone < 0 || bone >= static_cast<int>(nb) || !seen.insert(bone).second) continue;
+            if (sm.joints[j] < 0 || sm.joints[j] >= static_cast<int>(ns)) continue;
+            const int bone = written(sm.joints[j]);
+            if (!seen.insert(bone).second) continue;
             in_skin[bone] = 1;
-            bones.push_back(boneOf(name[bone], sm.inverse_bind[j] * unturn, weights[j]));
+            Eigen::Matrix4d inv = sm.inverse_bind[j];
+            inv.block<3, 1>(0, 3) *= w.mesh_scale;  // s * IBM * s^-1: the units now in the joints
+            bones.push_back(boneOf(name[bone], inv * unturn, weights[j]));
           }
           setBones(m, bones);
           if (first_skinned < 0) first_skinned = static_cast<int>(meshes.size());
@@ -357,7 +367,7 @@ std::string fbxBinary(const SourceScene* scene, const WrittenMotion& w, const Fb
     tri.name = kFbxPlaceholderMesh;
     tri.positions = {p.cast<float>(), (p + Eigen::Vector3d(e, 0, 0)).cast<float>(), (p + Eigen::Vector3d(0, 0, e)).cast<float>()};
     tri.indices = {0, 1, 2};
-    aiMesh* m = meshOf(tri, Eigen::Matrix3d::Identity(), static_cast<unsigned>(materials.size()));
+    aiMesh* m = meshOf(tri, Eigen::Matrix3d::Identity(), 1.0, static_cast<unsigned>(materials.size()));
     setBones(m, {boneOf(name[0], rest_world[0].inverse(), {aiVertexWeight(0, 1), aiVertexWeight(1, 1), aiVertexWeight(2, 1)})});
     in_skin[0] = 1;
     first_skinned = static_cast<int>(meshes.size());

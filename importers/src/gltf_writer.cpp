@@ -1,6 +1,8 @@
-// A small glTF 2.0 binary writer: nodes for the source tree under a units root, one
-// animation sampled at the clip's rate (LINEAR), meshes with skins, materials and embedded
-// images. Everything lives in one binary buffer; every bufferView is 4-byte aligned.
+// A small glTF 2.0 binary writer: nodes for the skeleton the export stage gives
+// (export_skeleton.hpp: units, root motion), a skin over its joints, one or more animations
+// sampled at a fixed rate (LINEAR, morph target weights too), meshes with skins, morph
+// targets, materials and embedded images. Everything lives in one binary buffer; every
+// bufferView is 4-byte aligned.
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -145,10 +147,64 @@ struct MeshOut {
   int rigid_mesh = -1;        // unskinned primitives of a node that also has skinned ones
 };
 
+// The target count all of a glTF mesh's primitives share (glTF requires one), else 0: then
+// none of them gets its morph targets.
+int sharedTargetCount(const SourceScene& scene, const std::vector<int>& sources) {
+  if (sources.empty()) return 0;
+  const size_t n = scene.meshes[sources[0]].morph_targets.size();
+  for (int mi : sources)
+    if (scene.meshes[mi].morph_targets.size() != n) return 0;
+  return static_cast<int>(n);
+}
+
+// Morph targets of a primitive: position offsets (with the bounds glTF requires) and normal
+// offsets when every target has them.
+void writeTargets(JsonWriter& w, Glb& glb, const SourceMesh& m, float scale) {
+  bool normals = m.normals.size() == m.positions.size();
+  for (const MorphTarget& t : m.morph_targets) normals = normals && t.normal_deltas.size() == m.positions.size();
+  w.key("targets").beginArray();
+  for (const MorphTarget& t : m.morph_targets) {
+    std::vector<float> d, n;
+    for (const auto& v : t.position_deltas) d.insert(d.end(), {scale * v.x(), scale * v.y(), scale * v.z()});
+    w.beginObject().field("POSITION", glb.addFloats(d, 3, "VEC3", true, kArrayBuffer));
+    if (normals) {
+      for (const auto& v : t.normal_deltas) n.insert(n.end(), {v.x(), v.y(), v.z()});
+      w.field("NORMAL", glb.addFloats(n, 3, "VEC3", false, kArrayBuffer));
+    }
+    w.endObject();
+  }
+  w.endArray();
+}
+
+// The mesh object around its primitives: the rest weights and target names of a mesh with
+// morph targets (names in extras.targetNames, the convention Blender and three.js read).
+// The mesh keeps its source's name: importers such as Blender's name the object after it.
+std::string meshJson(const SourceScene& scene, const std::vector<int>& sources, const std::string& primitives) {
+  const int targets = sharedTargetCount(scene, sources);
+  const SourceMesh& first = scene.meshes[sources[0]];
+  JsonWriter w;
+  w.beginObject();
+  if (!first.name.empty()) w.field("name", first.name);
+  w.key("primitives");
+  w.raw(primitives);
+  if (targets == 0) {
+    w.endObject();
+    return w.str();
+  }
+  w.key("weights").beginArray();
+  for (int k = 0; k < targets; ++k) w.value(k < static_cast<int>(first.morph_weights.size()) ? first.morph_weights[k] : 0.0);
+  w.endArray().key("extras").beginObject().key("targetNames").beginArray();
+  for (const MorphTarget& t : first.morph_targets) w.value(t.name);
+  w.endArray().endObject().endObject();
+  return w.str();
+}
+
 // Primitive attributes of one source mesh. Skin joints are remapped into the node's skin.
-void writePrimitive(JsonWriter& w, Glb& glb, const SourceMesh& m, const std::vector<int>& joint_slot, int material) {
+// Positions and morph position offsets are multiplied by `scale` (the units baked into the joints).
+void writePrimitive(JsonWriter& w, Glb& glb, const SourceMesh& m, const std::vector<int>& joint_slot, int material,
+                    float scale, bool targets = false) {
   std::vector<float> pos, nrm, uv;
-  for (const auto& p : m.positions) pos.insert(pos.end(), {p.x(), p.y(), p.z()});
+  for (const auto& p : m.positions) pos.insert(pos.end(), {scale * p.x(), scale * p.y(), scale * p.z()});
   for (const auto& n : m.normals) nrm.insert(nrm.end(), {n.x(), n.y(), n.z()});
   // assimp turns texture coordinates to OpenGL's bottom-left origin; glTF's is top-left.
   for (const auto& t : m.uvs) uv.insert(uv.end(), {t.x(), 1.0f - t.y()});
@@ -184,6 +240,7 @@ void writePrimitive(JsonWriter& w, Glb& glb, const SourceMesh& m, const std::vec
     w.field("WEIGHTS_0", glb.addFloats(ws, 4, "VEC4", false, kArrayBuffer));
   }
   w.endObject();
+  if (targets && !m.morph_targets.empty()) writeTargets(w, glb, m, scale);
   const bool small = m.positions.size() <= 65535;
   if (small) {
     std::vector<uint16_t> idx(m.indices.begin(), m.indices.end());
@@ -199,17 +256,35 @@ void writePrimitive(JsonWriter& w, Glb& glb, const SourceMesh& m, const std::vec
 
 std::string gltfBinary(const SourceScene* scene, const SourceClip& clip, const std::vector<BoneTransform>& locals,
                        int frames, double dt, const GltfExportOptions& options) {
+  ExportAnimation a;
+  a.name = options.animation_name;
+  a.locals = locals;
+  a.frames = frames;
+  a.dt = dt;
+  return gltfBinary(scene, clip, std::vector<ExportAnimation>{std::move(a)}, options);
+}
+
+std::string gltfBinary(const SourceScene* scene, const SourceClip& clip, const std::vector<ExportAnimation>& animations,
+                       const GltfExportOptions& options) {
   const size_t nb = clip.skeleton.bones.size();
-  if (frames < 1 || locals.size() != static_cast<size_t>(frames) * nb || !(dt > 0.0))
-    throw Error(ErrorCode::InvalidArgument, "gltf export: no frames, or poses that do not match the skeleton");
+  if (animations.empty()) throw Error(ErrorCode::InvalidArgument, "gltf export: no animation to write");
+  for (const ExportAnimation& a : animations)
+    if (a.frames < 1 || a.locals.size() != static_cast<size_t>(a.frames) * nb || !(a.dt > 0.0))
+      throw Error(ErrorCode::InvalidArgument, "gltf export: no frames, or poses that do not match the skeleton");
   const bool meshes = options.include_meshes && scene && scene->skeleton.bones.size() == nb &&
                       scene->bone_meshes.size() == nb;
+  // The export stage per animation; the written skeleton is the same for all of them.
+  std::vector<ExportSkeleton> stages;
+  for (const ExportAnimation& a : animations)
+    stages.push_back(exportSkeleton(clip, a.locals, a.frames, a.dt, options.skeleton));
+  const ExportSkeleton& es = stages.front();
+  const size_t nw = es.skeleton.bones.size();
+  const float mesh_scale = static_cast<float>(es.mesh_scale);
   Glb glb;
   JsonWriter w;
   w.beginObject();
   w.key("asset").beginObject().field("version", "2.0").field("generator", "Poise").endObject();
   w.field("scene", 0);
-  w.key("scenes").beginArray().beginObject().key("nodes").beginArray().value(0).endArray().endObject().endArray();
 
   // Meshes and skins per bone, decided before the nodes are written.
   std::vector<MeshOut> mesh_of(nb);
@@ -217,6 +292,7 @@ std::string gltfBinary(const SourceScene* scene, const SourceClip& clip, const s
   std::vector<std::vector<Eigen::Matrix4d>> skin_ibm;
   int mesh_count = 0;
   std::string mesh_array;
+  std::vector<std::vector<int>> mesh_sources;  // per glTF mesh: the source meshes in it
   if (meshes) {
     std::vector<std::string> prims;  // per glTF mesh: its JSON
     for (size_t b = 0; b < nb; ++b) {
@@ -232,19 +308,24 @@ std::string gltfBinary(const SourceScene* scene, const SourceClip& clip, const s
             if (!slot_of_bone.count(m.joints[j])) {
               slot_of_bone[m.joints[j]] = static_cast<int>(joints.size());
               joints.push_back(m.joints[j]);
-              ibm.push_back(m.inverse_bind[j]);
+              Eigen::Matrix4d inv = m.inverse_bind[j];
+              inv.block<3, 1>(0, 3) *= es.mesh_scale;  // s * IBM * s^-1: the units now in the joints
+              ibm.push_back(inv);
             }
         }
         JsonWriter pw;
         pw.beginArray();
+        const bool targets = sharedTargetCount(*scene, skinned) > 0;
         for (int mi : skinned) {
           const SourceMesh& m = scene->meshes[mi];
           std::vector<int> slot(m.joints.size());
           for (size_t j = 0; j < m.joints.size(); ++j) slot[j] = slot_of_bone[m.joints[j]];
-          writePrimitive(pw, glb, m, slot, m.material >= 0 && m.material < static_cast<int>(scene->materials.size()) ? m.material : -1);
+          writePrimitive(pw, glb, m, slot, m.material >= 0 && m.material < static_cast<int>(scene->materials.size()) ? m.material : -1,
+                         mesh_scale, targets);
         }
         pw.endArray();
         prims.push_back(pw.str());
+        mesh_sources.push_back(skinned);
         mesh_of[b].mesh = mesh_count++;
         mesh_of[b].skin = static_cast<int>(skin_joints.size());
         skin_joints.push_back(joints);
@@ -253,51 +334,62 @@ std::string gltfBinary(const SourceScene* scene, const SourceClip& clip, const s
       if (!rigid.empty()) {
         JsonWriter pw;
         pw.beginArray();
+        const bool targets = sharedTargetCount(*scene, rigid) > 0;
         for (int mi : rigid) {
           const SourceMesh& m = scene->meshes[mi];
-          writePrimitive(pw, glb, m, {}, m.material >= 0 && m.material < static_cast<int>(scene->materials.size()) ? m.material : -1);
+          writePrimitive(pw, glb, m, {}, m.material >= 0 && m.material < static_cast<int>(scene->materials.size()) ? m.material : -1,
+                         mesh_scale, targets);
         }
         pw.endArray();
         prims.push_back(pw.str());
+        mesh_sources.push_back(rigid);
         (skinned.empty() ? mesh_of[b].mesh : mesh_of[b].rigid_mesh) = mesh_count++;
       }
     }
-    for (size_t i = 0; i < prims.size(); ++i) mesh_array += (i ? "," : "") + std::string("{\"primitives\":") + prims[i] + "}";
+    for (size_t i = 0; i < prims.size(); ++i) mesh_array += (i ? "," : "") + meshJson(*scene, mesh_sources[i], prims[i]);
   }
 
-  // Nodes: 0 = units root, 1 + b = bone b, then one extra child per node with both kinds.
-  std::vector<std::vector<int>> children(nb);
+  // Nodes: an optional top node (the units with keep_units, or a plain parent when the
+  // skeleton has several roots, since a skin's joints need a common root), then the written
+  // bones, then one extra child per bone with both kinds of mesh.
+  std::vector<std::vector<int>> children(nw);
   std::vector<int> roots;
-  for (size_t b = 0; b < nb; ++b) {
-    const int p = clip.skeleton.bones[b].parent;
+  for (size_t b = 0; b < nw; ++b) {
+    const int p = es.skeleton.bones[b].parent;
     (p < 0 ? roots : children[p]).push_back(static_cast<int>(b));
   }
-  int extra = 1 + static_cast<int>(nb);
+  const bool top = !es.top_is_identity || roots.size() > 1;
+  const int first_bone = top ? 1 : 0;
+  auto nodeOf = [&](size_t written) { return first_bone + static_cast<int>(written); };
+  int extra = first_bone + static_cast<int>(nw);
   std::vector<int> rigid_node(nb, -1);
   for (size_t b = 0; b < nb; ++b)
     if (mesh_of[b].rigid_mesh >= 0) rigid_node[b] = extra++;
+  w.key("scenes").beginArray().beginObject().key("nodes").beginArray();
+  if (top) w.value(0);
+  else
+    for (int r : roots) w.value(nodeOf(r));
+  w.endArray().endObject().endArray();
   w.key("nodes").beginArray();
-  {
-    BoneTransform units;
-    units.rotation = Eigen::Quaterniond(clip.to_rig_space.rotation()).normalized();
-    units.scale = Eigen::Vector3d::Constant(clip.unit_scale);
-    w.beginObject().field("name", "poise_units");
-    trs(w, units);
+  if (top) {
+    w.beginObject().field("name", es.top_is_identity ? "poise_root" : "poise_units");
+    trs(w, es.top);
     w.key("children").beginArray();
-    for (int r : roots) w.value(1 + r);
+    for (int r : roots) w.value(nodeOf(r));
     w.endArray().endObject();
   }
-  for (size_t b = 0; b < nb; ++b) {
-    w.beginObject().field("name", clip.skeleton.bones[b].name);
-    trs(w, clip.skeleton.bones[b].rest);
-    if (!children[b].empty() || rigid_node[b] >= 0) {
+  for (size_t wb = 0; wb < nw; ++wb) {
+    const int b = es.source_of_written[wb];
+    w.beginObject().field("name", es.skeleton.bones[wb].name);
+    trs(w, es.skeleton.bones[wb].rest);
+    if (!children[wb].empty() || (b >= 0 && rigid_node[b] >= 0)) {
       w.key("children").beginArray();
-      for (int c : children[b]) w.value(1 + c);
-      if (rigid_node[b] >= 0) w.value(rigid_node[b]);
+      for (int c : children[wb]) w.value(nodeOf(c));
+      if (b >= 0 && rigid_node[b] >= 0) w.value(rigid_node[b]);
       w.endArray();
     }
-    if (mesh_of[b].mesh >= 0) w.field("mesh", mesh_of[b].mesh);
-    if (mesh_of[b].skin >= 0) w.field("skin", mesh_of[b].skin);
+    if (b >= 0 && mesh_of[b].mesh >= 0) w.field("mesh", mesh_of[b].mesh);
+    if (b >= 0 && mesh_of[b].skin >= 0) w.field("skin", mesh_of[b].skin);
     w.endObject();
   }
   for (size_t b = 0; b < nb; ++b)
@@ -305,25 +397,59 @@ std::string gltfBinary(const SourceScene* scene, const SourceClip& clip, const s
       w.beginObject().field("name", clip.skeleton.bones[b].name + "_rigid").field("mesh", mesh_of[b].rigid_mesh).endObject();
   w.endArray();
 
-  if (!skin_joints.empty()) {
-    w.key("skins").beginArray();
-    for (size_t s = 0; s < skin_joints.size(); ++s) {
-      std::vector<float> m;
-      for (const Eigen::Matrix4d& ibm : skin_ibm[s])
-        for (int c = 0; c < 4; ++c)
-          for (int r = 0; r < 4; ++r) m.push_back(static_cast<float>(ibm(r, c)));  // column-major
-      w.beginObject().field("inverseBindMatrices", glb.addFloats(m, 16, "MAT4", false));
-      w.key("joints").beginArray();
-      for (int j : skin_joints[s]) w.value(1 + j);
-      w.endArray().endObject();
+  // Without a skinned mesh, one skin over every bone with no mesh using it: importers build
+  // their armature from skins, and turn a bare node tree into loose empties.
+  if (skin_joints.empty()) {
+    const std::vector<Eigen::Affine3d> rest = es.restWorld();
+    std::vector<int> joints;
+    std::vector<Eigen::Matrix4d> ibm;
+    for (size_t wb = 0; wb < nw; ++wb) {
+      joints.push_back(static_cast<int>(wb));
+      ibm.push_back(rest[wb].inverse().matrix());
     }
-    w.endArray();
+    skin_joints.push_back(joints);
+    skin_ibm.push_back(ibm);
+  } else {
+    for (auto& joints : skin_joints)
+      for (int& j : joints) j = es.written_of_source[j];
   }
+  w.key("skins").beginArray();
+  for (size_t sk = 0; sk < skin_joints.size(); ++sk) {
+    std::vector<float> m;
+    for (const Eigen::Matrix4d& ibm : skin_ibm[sk])
+      for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) m.push_back(static_cast<float>(ibm(r, c)));  // column-major
+    w.beginObject().field("inverseBindMatrices", glb.addFloats(m, 16, "MAT4", false));
+    w.key("joints").beginArray();
+    for (int j : skin_joints[sk]) w.value(nodeOf(j));
+    w.endArray().endObject();
+  }
+  w.endArray();
 
-  // The animation: every bone whose transform moves or differs from its rest.
-  {
-    std::vector<float> times(frames);
-    for (int f = 0; f < frames; ++f) times[f] = static_cast<float>(f * dt);
+  // The animations. A bone that moves, or differs from its rest, in any of them has its
+  // channels in all of them, so switching animations never leaves a bone where another put it.
+  std::vector<char> moves(nw, 0), scale_moves(nw, 0);
+  for (const ExportSkeleton& st : stages)
+    for (size_t b = 0; b < nw; ++b) {
+      bool m = false, sm = false;
+      for (int f = 0; f < st.frames && !(m && sm); ++f) m = differs(st.locals[f * nw + b], es.skeleton.bones[b].rest, sm) || m;
+      moves[b] = moves[b] || m;
+      scale_moves[b] = scale_moves[b] || sm;
+    }
+  // The node carrying each glTF mesh and its morph target count, for the weight channels.
+  std::vector<int> node_of_mesh(mesh_count, -1);
+  for (size_t b = 0; b < nb; ++b) {
+    if (mesh_of[b].mesh >= 0) node_of_mesh[mesh_of[b].mesh] = nodeOf(es.written_of_source[b]);
+    if (mesh_of[b].rigid_mesh >= 0) node_of_mesh[mesh_of[b].rigid_mesh] = rigid_node[b];
+  }
+  JsonWriter anims;
+  anims.beginArray();
+  int written = 0;
+  for (size_t k = 0; k < animations.size(); ++k) {
+    const ExportAnimation& a = animations[k];
+    const ExportSkeleton& st = stages[k];
+    std::vector<float> times(a.frames);
+    for (int f = 0; f < a.frames; ++f) times[f] = static_cast<float>(f * a.dt);
     const int input = glb.addFloats(times, 1, "SCALAR", true);
     JsonWriter samplers, channels;
     samplers.beginArray();
@@ -334,14 +460,12 @@ std::string gltfBinary(const SourceScene* scene, const SourceClip& clip, const s
       channels.beginObject().field("sampler", sampler++).key("target").beginObject().field("node", node)
           .field("path", path).endObject().endObject();
     };
-    for (size_t b = 0; b < nb; ++b) {
-      bool moves = false, scale_moves = false;
-      for (int f = 0; f < frames && !moves; ++f) moves = differs(locals[f * nb + b], clip.skeleton.bones[b].rest, scale_moves);
-      if (!moves) continue;
+    for (size_t b = 0; b < nw; ++b) {
+      if (!moves[b]) continue;
       std::vector<float> tr, rot, sc;
-      Eigen::Quaterniond prev = locals[b].rotation;
-      for (int f = 0; f < frames; ++f) {
-        const BoneTransform& l = locals[f * nb + b];
+      Eigen::Quaterniond prev = st.locals[b].rotation;
+      for (int f = 0; f < a.frames; ++f) {
+        const BoneTransform& l = st.locals[f * nw + b];
         Eigen::Quaterniond q = l.rotation.normalized();
         if (q.dot(prev) < 0.0) q.coeffs() = -q.coeffs();  // shortest way for LINEAR
         prev = q;
@@ -351,20 +475,38 @@ std::string gltfBinary(const SourceScene* scene, const SourceClip& clip, const s
         rot.insert(rot.end(), {qf[0], qf[1], qf[2], qf[3]});
         sc.insert(sc.end(), {float(l.scale.x()), float(l.scale.y()), float(l.scale.z())});
       }
-      channel(1 + static_cast<int>(b), "translation", glb.addFloats(tr, 3, "VEC3", false));
-      channel(1 + static_cast<int>(b), "rotation", glb.addFloats(rot, 4, "VEC4", false));
-      if (scale_moves) channel(1 + static_cast<int>(b), "scale", glb.addFloats(sc, 3, "VEC3", false));
+      channel(nodeOf(b), "translation", glb.addFloats(tr, 3, "VEC3", false));
+      channel(nodeOf(b), "rotation", glb.addFloats(rot, 4, "VEC4", false));
+      if (scale_moves[b]) channel(nodeOf(b), "scale", glb.addFloats(sc, 3, "VEC3", false));
+    }
+    // Morph weights: one channel per node, on the glTF mesh holding the track's meshes.
+    std::vector<char> weighted(mesh_count, 0);
+    for (const MorphTrack& t : a.morphs) {
+      if (!meshes || t.meshes.empty() || t.targets < 1 || t.weights.size() != static_cast<size_t>(a.frames) * t.targets) continue;
+      for (int g = 0; g < mesh_count; ++g) {
+        const auto& src = mesh_sources[g];
+        if (weighted[g] || node_of_mesh[g] < 0 || std::find(src.begin(), src.end(), t.meshes[0]) == src.end() ||
+            sharedTargetCount(*scene, src) != t.targets)
+          continue;
+        weighted[g] = 1;
+        channel(node_of_mesh[g], "weights", glb.addFloats(t.weights, 1, "SCALAR", false));
+      }
     }
     samplers.endArray();
     channels.endArray();
-    if (sampler > 0) {
-      w.key("animations").beginArray().beginObject().field("name", options.animation_name);
-      w.key("samplers");
-      w.raw(samplers.str());
-      w.key("channels");
-      w.raw(channels.str());
-      w.endObject().endArray();
-    }
+    if (sampler == 0) continue;
+    anims.beginObject().field("name", a.name.empty() ? std::string("poise") : a.name);
+    anims.key("samplers");
+    anims.raw(samplers.str());
+    anims.key("channels");
+    anims.raw(channels.str());
+    anims.endObject();
+    ++written;
+  }
+  anims.endArray();
+  if (written > 0) {
+    w.key("animations");
+    w.raw(anims.str());
   }
 
   if (meshes && mesh_count > 0) {
@@ -431,9 +573,36 @@ void exportGltf(const std::string& path, const SourceScene* scene, const SourceC
   guarded.add(clip.source_path);
   guarded.refuse(path, "the glTF export");
   requireGlbPath(path);
-  const std::vector<BoneTransform> locals = sourcePoseFromRig(clip, rt, motion, first_clip_frame, options.ground_shift);
-  writeOutputFile(path, gltfBinary(scene, clip, locals, motion.frames(), motion.dt(), options), guarded,
-                  "the glTF export");
+  ExportMotion m;
+  m.clip = &clip;
+  m.retarget = &rt;
+  m.motion = &motion == &rt.reference ? nullptr : &motion;
+  m.first_clip_frame = first_clip_frame;
+  m.ground_shift = options.ground_shift;
+  m.animation_index = options.animation_index;
+  m.name = options.animation_name;
+  m.whole_clip = options.whole_clip;
+  m.seam_blend_frames = options.seam_blend_frames;
+  GltfExportOptions o = options;
+  o.skeleton = skeletonOptionsFor(clip, rt, options.skeleton);
+  exportGltfAnimations(path, scene, clip, {exportAnimation(scene, m, options.frame_rate)}, o, inputs);
+}
+
+ExportSkeletonOptions skeletonOptionsFor(const SourceClip& clip, const RetargetResult& rt, ExportSkeletonOptions options) {
+  if (options.hips_bone < 0) options.hips_bone = resolveBoneMap(clip.skeleton, rt.map).joint[kPelvis];
+  options.floor_height = -rt.ground_offset;  // the source's floor, in its own coordinates
+  return options;
+}
+
+void exportGltfAnimations(const std::string& path, const SourceScene* scene, const SourceClip& clip,
+                          const std::vector<ExportAnimation>& animations, const GltfExportOptions& options,
+                          const InputFiles& inputs) {
+  if (path.empty()) throw Error(ErrorCode::InvalidArgument, "gltf export: the output path is empty");
+  InputFiles guarded = inputs;
+  guarded.add(clip.source_path);
+  guarded.refuse(path, "the glTF export");
+  requireGlbPath(path);
+  writeOutputFile(path, gltfBinary(scene, clip, animations, options), guarded, "the glTF export");
 }
 
 }  // namespace poise

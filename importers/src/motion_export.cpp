@@ -10,16 +10,19 @@
 
 namespace poise {
 
-WrittenMotion writtenMotion(const SourceClip& clip, const RetargetResult& retarget, const LinkTrajectory& motion,
-                            int first_clip_frame, double ground_shift, const std::string& animation_name) {
+WrittenMotion writtenMotion(const SourceClip& clip, const ExportAnimation& animation,
+                            const ExportSkeletonOptions& options) {
+  const ExportSkeleton es = exportSkeleton(clip, animation.locals, animation.frames, animation.dt, options);
   WrittenMotion w;
-  w.skeleton = clip.skeleton;
-  w.locals = sourcePoseFromRig(clip, retarget, motion, first_clip_frame, ground_shift);
-  w.frames = motion.frames();
-  w.dt = motion.dt();
-  w.top.rotation = Eigen::Quaterniond(clip.to_rig_space.rotation()).normalized();
-  w.top.scale = Eigen::Vector3d::Constant(clip.unit_scale);
-  w.animation_name = animation_name;
+  w.skeleton = es.skeleton;
+  w.locals = es.locals;
+  w.frames = es.frames;
+  w.dt = animation.dt;
+  w.top = es.top;
+  w.animation_name = animation.name.empty() ? "poise" : animation.name;
+  w.written_of_source = es.written_of_source;
+  w.mesh_rotation = Eigen::Quaterniond(clip.to_rig_space.rotation()).normalized();
+  w.mesh_scale = es.mesh_scale;
   return w;
 }
 
@@ -46,20 +49,47 @@ const char* motionFormatName(MotionFormat format) {
   return "glTF binary";
 }
 
-void exportMotion(const std::string& path, const SourceScene* scene, const SourceClip& clip,
-                  const RetargetResult& retarget, const LinkTrajectory& motion, int first_clip_frame,
-                  const GltfExportOptions& options, const InputFiles& inputs) {
+MotionFormat checkExportPath(const std::string& path, const SourceClip& clip, const InputFiles& inputs) {
   if (path.empty()) throw Error(ErrorCode::InvalidArgument, "export: the output path is empty");
   InputFiles guarded = inputs;
   guarded.add(clip.source_path);
   guarded.refuse(path, "the export");
-  const MotionFormat format = motionFormatOf(path);
-  if (format == MotionFormat::Glb) {
+  return motionFormatOf(path);
+}
+
+void exportMotion(const std::string& path, const SourceScene* scene, const SourceClip& clip,
+                  const RetargetResult& retarget, const LinkTrajectory& motion, int first_clip_frame,
+                  const GltfExportOptions& options, const InputFiles& inputs) {
+  if (checkExportPath(path, clip, inputs) == MotionFormat::Glb) {
     exportGltf(path, scene, clip, retarget, motion, first_clip_frame, options, inputs);
     return;
   }
-  const WrittenMotion w =
-      writtenMotion(clip, retarget, motion, first_clip_frame, options.ground_shift, options.animation_name);
+  ExportMotion m;
+  m.clip = &clip;
+  m.retarget = &retarget;
+  m.motion = &motion == &retarget.reference ? nullptr : &motion;
+  m.first_clip_frame = first_clip_frame;
+  m.ground_shift = options.ground_shift;
+  m.animation_index = options.animation_index;
+  m.name = options.animation_name;
+  m.whole_clip = options.whole_clip;
+  m.seam_blend_frames = options.seam_blend_frames;
+  GltfExportOptions o = options;
+  o.skeleton = skeletonOptionsFor(clip, retarget, options.skeleton);
+  exportAnimationFile(path, scene, clip, exportAnimation(scene, m, options.frame_rate), o, inputs);
+}
+
+void exportAnimationFile(const std::string& path, const SourceScene* scene, const SourceClip& clip,
+                         const ExportAnimation& animation, const GltfExportOptions& options,
+                         const InputFiles& inputs) {
+  const MotionFormat format = checkExportPath(path, clip, inputs);
+  if (format == MotionFormat::Glb) {
+    exportGltfAnimations(path, scene, clip, {animation}, options, inputs);
+    return;
+  }
+  InputFiles guarded = inputs;
+  guarded.add(clip.source_path);
+  const WrittenMotion w = writtenMotion(clip, animation, options.skeleton);
   if (format == MotionFormat::Bvh) {
     writeOutputFile(path, bvhText(w), guarded, "the BVH export");
   } else {

@@ -5,7 +5,7 @@
 # reference at three times. The reference is the same retarget written as .glb (whose round
 # trip through Poise's importer the export tests check to 0.1 mm), evaluated here from its
 # nodes and animation. The file also holds the one-triangle placeholder mesh that makes
-# assimp write the bones as LimbNodes (docs/export-fbx-bvh.md): one mesh object, no empties.
+# assimp write the bones as LimbNodes (docs/export.md): one mesh object, no empties.
 #
 #   check_fbx_import.py POISE BLENDER_IMPORT_PY CLIP OUT_DIR
 import json

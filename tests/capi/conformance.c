@@ -87,7 +87,10 @@ static void test_abi_layout(void) {
   CHECK(offsetof(poise_import_def, unit_scale) == 32);
   CHECK(offsetof(poise_import_def, bone_map_file) == 40); /* 40 = the first layout's size */
   CHECK(offsetof(poise_import_def, bone_map_json) == 48);
-  CHECK(sizeof(poise_clip_info) == 288);
+  CHECK(sizeof(poise_clip_info) == 320);
+  CHECK(offsetof(poise_clip_info, warning_count) == 288); /* 288 = the 0.1 layout's size */
+  CHECK(offsetof(poise_clip_info, source_frame_rate) == 296);
+  CHECK(offsetof(poise_clip_info, source_frame_count) == 312);
   CHECK(offsetof(poise_clip_info, retarget_rms_mm) == 56);
   CHECK(offsetof(poise_clip_info, animation_name) == 144);
   CHECK(offsetof(poise_clip_info, animation_index) == 272); /* 272 = the first layout's size */
@@ -97,10 +100,18 @@ static void test_abi_layout(void) {
   CHECK(sizeof(poise_scene_info) == 368);
   CHECK(offsetof(poise_scene_info, declared_unit) == 24);
   CHECK(offsetof(poise_scene_info, not_humanoid) == 112);
-  CHECK(sizeof(poise_animation_info) == 152);
+  CHECK(sizeof(poise_animation_info) == 168);
+  CHECK(offsetof(poise_animation_info, frame_rate) == 152); /* 152 = the 0.1 layout's size */
   CHECK(offsetof(poise_animation_info, name) == 24);
   CHECK(sizeof(poise_bone_info) == 144);
-  CHECK(sizeof(poise_export_def) == 32);
+  CHECK(sizeof(poise_export_def) == 56);
+  CHECK(offsetof(poise_export_def, keep_units) == 32); /* 32 = the 0.1 layout's size */
+  CHECK(offsetof(poise_export_def, root_motion) == 36);
+  CHECK(offsetof(poise_export_def, frame_rate) == 40);
+  CHECK(offsetof(poise_export_def, range_only) == 48);
+  CHECK(offsetof(poise_export_def, seam_blend_frames) == 52);
+  CHECK(sizeof(poise_export_item) == 32);
+  CHECK(offsetof(poise_export_item, animation_name) == 24);
   CHECK(offsetof(poise_export_def, rig_skeleton) == 24);
   CHECK(offsetof(poise_export_def, result) == 8);
   CHECK(sizeof(poise_rig_info) == 64);
@@ -277,7 +288,11 @@ static void test_clip(poise_context* ctx) {
   rig.struct_size = sizeof rig;
   CHECK_STATUS(poise_clip_get_rig(clip, &rig), POISE_OK);
   CHECK(rig.link_count == 20 && rig.joint_count == 19 && rig.contact_count == 8 && rig.dof == 63);
-  CHECK(rig.total_mass == 70.0);
+  /* No mass given: 24 kg/m^2 x stature^2; no warning for this ordinary clip. */
+  CHECK(fabs(rig.total_mass - 24.0 * rig.height * rig.height) < 1e-9);
+  CHECK(info.mass_from_stature == 1 && info.warning_count == 0);
+  CHECK_STATUS(poise_clip_get_warning(clip, 0, &name), POISE_ERROR_OUT_OF_RANGE);
+  CHECK_STATUS(poise_clip_get_warning(clip, 0, NULL), POISE_ERROR_INVALID_ARGUMENT);
   CHECK(rig.height > 1.4 && rig.height < 1.95);
   CHECK(rig.rest_com[1] > 0.5 * rig.height && rig.rest_com[1] < 0.6 * rig.height);
 
@@ -289,7 +304,7 @@ static void test_clip(poise_context* ctx) {
     CHECK(link.inertia[1] == link.inertia[3] && link.inertia[0] > 0.0);
     mass += link.mass;
   }
-  CHECK(mass > 69.999 && mass < 70.001);
+  CHECK(fabs(mass - rig.total_mass) < 1e-6);
   link.struct_size = sizeof link;
   CHECK_STATUS(poise_clip_get_link(clip, 0, &link), POISE_OK);
   CHECK(strcmp(link.name, "pelvis") == 0 && link.parent == -1);
@@ -580,8 +595,33 @@ static void test_cleanup(poise_context* ctx) {
       poise_export_def ex;
       poise_export_def_default(&ex);
       ex.result = result;
+      CHECK(ex.range_only == 0 && ex.seam_blend_frames == 6);
       CHECK_STATUS(poise_clip_export_gltf(clip, POISE_TEST_OUT "/conformance_clean.glb", &ex), POISE_OK);
       CHECK(file_starts_with(POISE_TEST_OUT "/conformance_clean.glb", "glTF"));
+      /* A range's result comes back as the whole clip by default, as the range alone with
+         range_only; a blend width outside 0..120 is refused and writes nothing. */
+      {
+        poise_clip* back = NULL;
+        poise_clip_info bi;
+        bi.struct_size = sizeof bi;
+        CHECK_STATUS(poise_clip_load(ctx, POISE_TEST_OUT "/conformance_clean.glb", NULL, &back), POISE_OK);
+        CHECK_STATUS(poise_clip_get_info(back, &bi), POISE_OK);
+        CHECK(bi.frame_count == 108);
+        CHECK_STATUS(poise_clip_destroy(back), POISE_OK);
+        ex.range_only = 1;
+        CHECK_STATUS(poise_clip_export_gltf(clip, POISE_TEST_OUT "/conformance_clean_range.glb", &ex), POISE_OK);
+        CHECK_STATUS(poise_clip_load(ctx, POISE_TEST_OUT "/conformance_clean_range.glb", NULL, &back), POISE_OK);
+        CHECK_STATUS(poise_clip_get_info(back, &bi), POISE_OK);
+        CHECK(bi.frame_count == 13);
+        CHECK_STATUS(poise_clip_destroy(back), POISE_OK);
+        ex.range_only = 0;
+        ex.seam_blend_frames = -1;
+        remove(POISE_TEST_OUT "/conformance_clean_bad.glb");
+        CHECK_STATUS(poise_clip_export_gltf(clip, POISE_TEST_OUT "/conformance_clean_bad.glb", &ex),
+                     POISE_ERROR_INVALID_ARGUMENT);
+        CHECK(strstr(poise_last_error(ctx), "seam_blend_frames") != NULL);
+        CHECK(fopen(POISE_TEST_OUT "/conformance_clean_bad.glb", "rb") == NULL);
+      }
     }
     CHECK_STATUS(poise_result_destroy(result), POISE_OK);
     CHECK_STATUS(poise_result_destroy(result), POISE_ERROR_INVALID_HANDLE);
@@ -723,6 +763,51 @@ static void test_bone_maps_and_export(poise_context* ctx) {
   CHECK_STATUS(poise_clip_get_bone_map_json(clip, &json), POISE_OK);
   CHECK(json != NULL && strstr(json, "\"LeftArm\"") != NULL);
 
+  /* The map written as a template and given back as a file maps the clip the same way. */
+  CHECK_STATUS(poise_clip_write_bone_map(clip, NULL), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_STATUS(poise_clip_write_bone_map(clip, default_clip()), POISE_ERROR_IO); /* never over the input */
+  CHECK(file_size(default_clip()) == input_size);
+  CHECK_STATUS(poise_clip_write_bone_map(clip, POISE_TEST_OUT "/conformance_map.json"), POISE_OK);
+  poise_import_def_default(&def);
+  def.bone_map_file = POISE_TEST_OUT "/conformance_map.json";
+  CHECK_STATUS(poise_clip_load(ctx, default_clip(), &def, &again), POISE_OK);
+  if (again) {
+    size_t need = 0, need_again = 0;
+    double *a, *b;
+    CHECK_STATUS(poise_clip_get_reference(clip, NULL, 0, &need), POISE_OK);
+    CHECK_STATUS(poise_clip_get_reference(again, NULL, 0, &need_again), POISE_OK);
+    CHECK(need == need_again && need > 0);
+    a = (double*)malloc(need * sizeof(double));
+    b = (double*)malloc(need * sizeof(double));
+    if (a && b && need == need_again) {
+      CHECK_STATUS(poise_clip_get_reference(clip, a, need, NULL), POISE_OK);
+      CHECK_STATUS(poise_clip_get_reference(again, b, need, NULL), POISE_OK);
+      CHECK(memcmp(a, b, need * sizeof(double)) == 0);
+    }
+    free(a);
+    free(b);
+    CHECK_STATUS(poise_clip_destroy(again), POISE_OK);
+  }
+  /* A given mass wins over the stature; a stature outside 1.0-2.3 m warns (here the unit is
+   * forced to 1.9 times CMU's, a 3 m figure). */
+  poise_import_def_default(&def);
+  def.total_mass = 80.0;
+  def.unit_scale = 0.0254 / 0.45 * 1.9;
+  CHECK_STATUS(poise_clip_load(ctx, default_clip(), &def, &again), POISE_OK);
+  if (again) {
+    const char* warning = NULL;
+    poise_rig_info big;
+    big.struct_size = sizeof big;
+    ci.struct_size = sizeof ci;
+    CHECK_STATUS(poise_clip_get_info(again, &ci), POISE_OK);
+    CHECK_STATUS(poise_clip_get_rig(again, &big), POISE_OK);
+    CHECK(big.total_mass == 80.0 && ci.mass_from_stature == 0 && big.height > 2.3);
+    CHECK(ci.warning_count == 1);
+    CHECK_STATUS(poise_clip_get_warning(again, 0, &warning), POISE_OK);
+    CHECK(warning != NULL && strstr(warning, "stature") != NULL && strstr(warning, "as given") != NULL);
+    CHECK_STATUS(poise_clip_destroy(again), POISE_OK);
+  }
+
   /* The map given back as JSON gives the same clip; broken maps get specific errors. */
   poise_import_def_default(&def);
   def.bone_map_json = json;
@@ -791,6 +876,24 @@ static void test_bone_maps_and_export(poise_context* ctx) {
   poise_export_def_default(&ex);
   ex.result = (const poise_result*)(size_t)0x5550u;
   CHECK_STATUS(poise_clip_export_gltf(clip, out, &ex), POISE_ERROR_INVALID_HANDLE);
+  /* Since 0.3: units and root motion; bad values refused; a 0.2 caller's 32 bytes still work. */
+  poise_export_def_default(&ex);
+  CHECK(ex.keep_units == 0 && ex.root_motion == POISE_ROOT_MOTION_HIPS);
+  ex.root_motion = 3;
+  CHECK_STATUS(poise_clip_export_gltf(clip, out, &ex), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_MESSAGE(ctx, "root_motion");
+  ex.root_motion = POISE_ROOT_MOTION_ROOT_BONE;
+  ex.keep_units = 2;
+  CHECK_STATUS(poise_clip_export_gltf(clip, out, &ex), POISE_ERROR_INVALID_ARGUMENT);
+  ex.keep_units = 1;
+  CHECK_STATUS(poise_clip_export_gltf(clip, POISE_TEST_OUT "/conformance_root_bone.glb", &ex), POISE_OK);
+  ex.root_motion = POISE_ROOT_MOTION_IN_PLACE;
+  ex.keep_units = 0;
+  CHECK_STATUS(poise_clip_export_gltf(clip, POISE_TEST_OUT "/conformance_in_place.glb", &ex), POISE_OK);
+  poise_export_def_default(&ex);
+  ex.struct_size = 32;
+  ex.root_motion = 99; /* beyond a 0.2 struct: not read */
+  CHECK_STATUS(poise_clip_export_gltf(clip, out, &ex), POISE_OK);
   poise_export_def_default(&ex);
   ex.rig_skeleton = 1;
   CHECK_STATUS(poise_clip_export_gltf(clip, POISE_TEST_OUT "/conformance_rig.glb", &ex), POISE_OK);
@@ -1155,7 +1258,7 @@ static void test_clip_load_more(poise_context* ctx) {
   /* Import options out of range are refused before any work, each by name. */
   poise_import_def_default(NULL); /* ignored, no crash */
   poise_import_def_default(&def);
-  CHECK(def.struct_size == sizeof def && def.sample_rate == 60.0 && def.total_mass == 70.0);
+  CHECK(def.struct_size == sizeof def && def.sample_rate == 60.0 && def.total_mass == 0.0);
   def.sample_rate = 0.0;
   CHECK_STATUS(poise_clip_load(ctx, default_clip(), &def, &clip), POISE_ERROR_INVALID_ARGUMENT);
   CHECK_MESSAGE(ctx, "poise_clip_load");
@@ -1889,6 +1992,110 @@ static void test_bad_files_in_process(void) {
  * is repeated solves and ragdoll playbacks, each of which costs minutes under memcheck: the
  * progress contract, the ragdoll validation and the edits and transitions. They run in the
  * normal and the sanitizer builds. */
+/* Since 0.3: the source's own rate in the infos, and every animation of a file in one export. */
+static void test_rates_and_multi_export(poise_context* ctx) {
+  poise_scene* scene = NULL;
+  poise_animation_info anim;
+  poise_clip* clips[3] = {NULL, NULL, NULL};
+  poise_clip* bvh = NULL;
+  poise_clip_info ci;
+  poise_export_item items[3];
+  poise_export_def ex;
+  const char* out = POISE_TEST_OUT "/conformance_multi.glb";
+  int i;
+
+  CHECK_STATUS(poise_clip_load(ctx, default_clip(), NULL, &bvh), POISE_OK);
+  if (!bvh) return;
+  ci.struct_size = sizeof ci;
+  CHECK_STATUS(poise_clip_get_info(bvh, &ci), POISE_OK);
+  CHECK(ci.frame_rate == 60.0 && ci.source_frame_rate == 120.0 && ci.source_frame_count == 216);
+  CHECK(ci.source_duration > 1.79 && ci.source_duration < 1.8);
+  ci.struct_size = 288; /* a 0.1 caller: the new fields are not written */
+  CHECK_STATUS(poise_clip_get_info(bvh, &ci), POISE_OK);
+
+  CHECK_STATUS(poise_scene_load(ctx, POISE_TEST_DATA "/multi_anim_morph.glb", &scene), POISE_OK);
+  if (!scene) return;
+  anim.struct_size = sizeof anim;
+  CHECK_STATUS(poise_scene_get_animation(scene, 1, &anim), POISE_OK);
+  CHECK(strcmp(anim.name, "Nod") == 0 && anim.frame_rate == 24.0 && anim.frame_count == 13 && anim.morph_channel_count == 1);
+  anim.struct_size = 152; /* the 0.1 layout still works */
+  CHECK_STATUS(poise_scene_get_animation(scene, 1, &anim), POISE_OK);
+  for (i = 0; i < 3; ++i) {
+    poise_import_def def;
+    poise_import_def_default(&def);
+    def.animation_index = i;
+    CHECK_STATUS(poise_scene_load_clip(scene, &def, &clips[i]), POISE_OK);
+    poise_export_item_default(&items[i]);
+    items[i].clip = clips[i];
+  }
+  CHECK_STATUS(poise_scene_destroy(scene), POISE_OK);
+  if (!clips[0] || !clips[1] || !clips[2]) return;
+
+  CHECK_STATUS(poise_export_gltf_multi(items, 3, out, NULL), POISE_OK);
+  CHECK(file_starts_with(out, "glTF"));
+  CHECK_STATUS(poise_scene_load(ctx, out, &scene), POISE_OK);
+  if (scene) {
+    poise_scene_info si;
+    si.struct_size = sizeof si;
+    CHECK_STATUS(poise_scene_get_info(scene, &si), POISE_OK);
+    CHECK(si.animation_count == 3 && si.mesh_count == 1);
+    for (i = 0; i < 3; ++i) {
+      static const char* const names[3] = {"Wave", "Nod", "Squat"};
+      static const double rates[3] = {30.0, 24.0, 25.0};
+      anim.struct_size = sizeof anim;
+      CHECK_STATUS(poise_scene_get_animation(scene, i, &anim), POISE_OK);
+      CHECK(strcmp(anim.name, names[i]) == 0 && anim.frame_rate == rates[i] && anim.morph_channel_count == 1);
+    }
+    CHECK_STATUS(poise_scene_destroy(scene), POISE_OK);
+  }
+  /* An explicit rate and names of the caller's. */
+  poise_export_def_default(&ex);
+  ex.frame_rate = 50.0;
+  items[0].animation_name = "first";
+  CHECK_STATUS(poise_export_gltf_multi(items, 2, POISE_TEST_OUT "/conformance_multi50.glb", &ex), POISE_OK);
+
+  /* Refused: nothing, a NULL clip, two of one name, clips of two files, per-item fields in
+     the def, a bad struct size, a rate out of range, a name that is not .glb, an input. */
+  CHECK_STATUS(poise_export_gltf_multi(NULL, 1, out, NULL), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_STATUS(poise_export_gltf_multi(items, 0, out, NULL), POISE_ERROR_INVALID_ARGUMENT);
+  items[1].clip = NULL;
+  CHECK_STATUS(poise_export_gltf_multi(items, 2, out, NULL), POISE_ERROR_INVALID_ARGUMENT);
+  items[1].clip = clips[1];
+  items[1].animation_name = "first";
+  CHECK_STATUS(poise_export_gltf_multi(items, 2, out, NULL), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_MESSAGE(ctx, "first");
+  items[1].animation_name = NULL;
+  items[2].clip = bvh;
+  CHECK_STATUS(poise_export_gltf_multi(items, 3, out, NULL), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_MESSAGE(ctx, "skeleton");
+  items[2].clip = clips[2];
+  poise_export_def_default(&ex);
+  ex.rig_skeleton = 1;
+  CHECK_STATUS(poise_export_gltf_multi(items, 3, out, &ex), POISE_ERROR_INVALID_ARGUMENT);
+  poise_export_def_default(&ex);
+  ex.frame_rate = 5000.0;
+  CHECK_STATUS(poise_export_gltf_multi(items, 3, out, &ex), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_STATUS(poise_clip_export_gltf(bvh, out, &ex), POISE_ERROR_INVALID_ARGUMENT);
+  ex.frame_rate = 0.0;
+  ex.struct_size = 8;
+  CHECK_STATUS(poise_export_gltf_multi(items, 3, out, &ex), POISE_ERROR_STRUCT_SIZE);
+  items[0].struct_size = 4;
+  CHECK_STATUS(poise_export_gltf_multi(items, 3, out, NULL), POISE_ERROR_STRUCT_SIZE);
+  items[0].struct_size = sizeof items[0];
+  items[2].struct_size = 0;
+  CHECK_STATUS(poise_export_gltf_multi(items, 3, out, NULL), POISE_ERROR_STRUCT_SIZE);
+  items[2].struct_size = sizeof items[2];
+  CHECK_STATUS(poise_export_gltf_multi(items, 3, POISE_TEST_OUT "/conformance_multi.fbx", NULL), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_STATUS(poise_export_gltf_multi(items, 3, POISE_TEST_DATA "/multi_anim_morph.glb", NULL), POISE_ERROR_IO);
+  /* A 0.1 export def (32 bytes) exports at the source's rate. */
+  poise_export_def_default(&ex);
+  ex.struct_size = 32;
+  CHECK_STATUS(poise_clip_export_gltf(bvh, POISE_TEST_OUT "/conformance_source_rate.glb", &ex), POISE_OK);
+  for (i = 0; i < 3; ++i) CHECK_STATUS(poise_clip_destroy(clips[i]), POISE_OK);
+  CHECK_STATUS(poise_clip_destroy(bvh), POISE_OK);
+  poise_export_item_default(NULL);
+}
+
 int main(int argc, char** argv) {
   poise_context* ctx = NULL;
   const int memcheck = argc > 1 && strcmp(argv[1], "--memcheck") == 0;
@@ -1900,6 +2107,7 @@ int main(int argc, char** argv) {
   test_clip(ctx);
   test_scene(ctx);
   test_bone_maps_and_export(ctx);
+  test_rates_and_multi_export(ctx);
   test_bad_files(ctx);
   test_bad_files_in_process();
   test_cleanup(ctx);

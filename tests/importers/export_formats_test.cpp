@@ -38,6 +38,16 @@ struct RoundTrip {
   size_t joints = 0;
 };
 
+// What every writer is given: the reference at the clip's rate through the export stage
+// (metres baked into the joints, root motion on the hips).
+ExportSkeleton stageOf(const SourceScene& scene, const SourceClip& clip, const RetargetResult& r) {
+  ExportMotion m;
+  m.clip = &clip;
+  m.retarget = &r;
+  const ExportAnimation a = exportAnimation(&scene, m, 0.0);
+  return exportSkeleton(clip, a.locals, a.frames, a.dt, skeletonOptionsFor(clip, r));
+}
+
 RoundTrip roundTrip(const std::string& ext, SourceScene* back_out = nullptr, const std::string& path = defaultClip(),
                     const std::string& animation = "") {
   const SourceScene scene = readScene(path);
@@ -63,18 +73,16 @@ RoundTrip roundTrip(const std::string& ext, SourceScene* back_out = nullptr, con
       rt.link_mm = std::max(rt.link_mm, 1000.0 * (rb.reference.pose(t, l).p - r.reference.pose(t, l).p).norm());
       rt.link_deg = std::max(rt.link_deg, rb.reference.pose(t, l).q.angularDistance(r.reference.pose(t, l).q) * 180.0 / M_PI);
     }
-  // The source joints, both sides in rig space (metres, Y up): what was written against what
-  // came back, rotations relative to each side's rest (BVH's rest is world-aligned).
-  const WrittenMotion w = writtenMotion(clip, r, r.reference);
-  SourceClip written = clip;
-  written.local = w.locals;
-  written.frames = w.frames;
-  const auto rest_a = written.restWorld();
+  // The source joints, both sides in rig space (metres, Y up): what the export stage wrote
+  // against what came back, rotations relative to each side's rest (BVH's rest is world-aligned).
+  const ExportSkeleton w = stageOf(scene, clip, r);
+  const auto rest_a = w.restWorld();
   const auto rest_b = back_clip.restWorld();
   for (int t = 0; t < std::min(w.frames, back_clip.frames); ++t) {
-    const auto a = written.worldAt(t);
+    const auto a = w.worldAt(t);
     const auto b = back_clip.worldAt(t);
     for (size_t i = 0; i < clip.skeleton.bones.size(); ++i) {
+      const size_t k = static_cast<size_t>(w.written_of_source[i]);
       // A name met twice (glTF allows it) is written once as is and then suffixed.
       if (clip.skeleton.find(clip.skeleton.bones[i].name) != static_cast<int>(i)) continue;
       const int j = back_clip.skeleton.find(clip.skeleton.bones[i].name);
@@ -82,12 +90,14 @@ RoundTrip roundTrip(const std::string& ext, SourceScene* back_out = nullptr, con
         ADD_FAILURE() << "bone " << clip.skeleton.bones[i].name << " did not come back";
         continue;
       }
-      rt.joint_mm = std::max(rt.joint_mm, 1000.0 * (a[i].translation() - b[j].translation()).norm());
-      rt.joint_deg = std::max(rt.joint_deg, degrees(a[i].rotation() * rest_a[i].rotation().transpose(),
+      rt.joint_mm = std::max(rt.joint_mm, 1000.0 * (a[k].translation() - b[j].translation()).norm());
+      rt.joint_deg = std::max(rt.joint_deg, degrees(a[k].rotation() * rest_a[k].rotation().transpose(),
                                                     b[j].rotation() * rest_b[j].rotation().transpose()));
       ++rt.joints;
     }
   }
+  std::printf("[export %s] ground offset %.5f -> %.5f m, unit %.6f -> %.6f\n", ext.c_str(), r.ground_offset,
+              rb.ground_offset, clip.unit_scale, back_clip.unit_scale);
   std::printf("[export %s %s] %d frames | reference %.5f mm %.6f deg | %zu joint poses %.5f mm %.6f deg\n", ext.c_str(),
               out.c_str(), r.reference.frames(), rt.link_mm, rt.link_deg, rt.joints, rt.joint_mm, rt.joint_deg);
   if (back_out) *back_out = back;
@@ -119,7 +129,7 @@ TEST(ExportFormats, FbxReimportsToTheSameMotion) {
   EXPECT_EQ(back.meshes[0].name, kFbxPlaceholderMesh);
   EXPECT_EQ(back.meshes[0].positions.size(), 3u);
   // No key reduction: every bone keyed at every frame (rotations as float Euler angles,
-  // docs/export-fbx-bvh.md), and the stack's length is the clip's, not whole seconds.
+  // docs/export.md), and the stack's length is the clip's, not whole seconds.
   ASSERT_EQ(back.animations.size(), 1u);
   EXPECT_NEAR(back.animations[0].duration, 107.0 / 60.0, 1e-6);
   size_t full = 0;
@@ -146,7 +156,7 @@ TEST_P(ExportFormatsShared, ReimportsToTheSameMotion) {
 INSTANTIATE_TEST_SUITE_P(
     Examples, ExportFormatsShared,
     ::testing::Combine(::testing::Values("CesiumMan.glb", "cmu_02_01_walk_mb.bvh", "cmu_07_01_walk_isaacgym.fbx"),
-                       ::testing::Values(""), ::testing::Values(".fbx", ".bvh")),
+                       ::testing::Values(""), ::testing::Values(".fbx", ".bvh", ".glb")),
     [](const auto& info) {
       std::string n = std::string(std::get<0>(info.param)) + std::get<2>(info.param);
       for (char& ch : n)
@@ -249,7 +259,7 @@ TEST(ExportFormats, BvhAnglesAreContinuousAndExactThroughTheGimbalLock) {
   EXPECT_LT(jump, 30.0);
 }
 
-// A known loss of assimp 5.2.5's FBX exporter (docs/export-fbx-bvh.md): a skin's bind pose
+// A known loss of assimp 5.2.5's FBX exporter (docs/export.md): a skin's bind pose
 // (its clusters' TransformLink) is written from the bones' rest transforms, not from the
 // source's inverse bind matrices, so a file whose bind pose is not its rest pose (CesiumMan)
 // comes back bound at the rest pose. This test holds that, so a fix shows.
@@ -271,7 +281,7 @@ TEST(ExportFormats, FbxSkinIsBoundAtTheRestPose) {
   // The source's inverse bind matrices as the file should hold them: its up rotation is baked
   // into the roots, so they take its inverse on the right.
   Eigen::Matrix4d unturn = Eigen::Matrix4d::Identity();
-  unturn.topLeftCorner<3, 3>() = writtenMotion(clip, r, r.reference).top.rotation.toRotationMatrix().transpose();
+  unturn.topLeftCorner<3, 3>() = clip.to_rig_space.rotation().transpose();
   double from_rest = 0.0, from_source = 0.0;
   for (size_t j = 0; j < m.joints.size(); ++j) {
     from_rest = std::max(from_rest, (m.inverse_bind[j] - rest[m.joints[j]].matrix().inverse()).cwiseAbs().maxCoeff());
@@ -283,5 +293,50 @@ TEST(ExportFormats, FbxSkinIsBoundAtTheRestPose) {
   std::printf("[export fbx skin] inverse bind matrices: %.2e from the rest pose's, %.3f from the source's\n", from_rest,
               from_source);
   EXPECT_LT(from_rest, 1e-4);
-  EXPECT_GT(from_source, 0.1) << "the source's bind pose came through: update docs/export-fbx-bvh.md";
+  EXPECT_GT(from_source, 0.1) << "the source's bind pose came through: update docs/export.md";
+}
+
+// FBX and BVH get the motion glTF gets: the export stage's units and root motion and the
+// export's frame rate. Every source joint read back sits where the stage put it.
+TEST(ExportFormats, UnitsRootMotionAndFrameRateAreTheStagesAsForGltf) {
+  const SourceScene scene = readScene(defaultClip());
+  SourceClip clip = sampleClip(scene);
+  const RetargetResult r = retarget(clip, detectBoneMap(scene.skeleton, scene.is_joint));
+  struct Case { const char* ext; bool keep_units; RootMotion root; double fps; };
+  for (const Case c : {Case{".fbx", true, RootMotion::Hips, 0.0}, Case{".fbx", false, RootMotion::RootBone, 30.0},
+                       Case{".bvh", true, RootMotion::Hips, 30.0}, Case{".bvh", false, RootMotion::RootBone, 0.0}}) {
+    GltfExportOptions o;
+    o.skeleton.keep_units = c.keep_units;
+    o.skeleton.root_motion = c.root;
+    o.frame_rate = c.fps;
+    const std::string out = outPath(std::string("stage_") + (c.keep_units ? "kept" : "baked") + "_" +
+                                    rootMotionName(c.root) + "_" + std::to_string(int(c.fps)) + c.ext);
+    exportMotion(out, &scene, clip, r, r.reference, 0, o);
+    ExportMotion m;
+    m.clip = &clip;
+    m.retarget = &r;
+    const ExportAnimation a = exportAnimation(&scene, m, c.fps);
+    const ExportSkeleton es = exportSkeleton(clip, a.locals, a.frames, a.dt, skeletonOptionsFor(clip, r, o.skeleton));
+    const SourceScene back = readScene(out);
+    ImportOptions io;
+    io.sample_rate = 1.0 / a.dt;
+    SourceClip bc = sampleClip(back, io);
+    retarget(bc, detectBoneMap(back.skeleton, back.is_joint));  // reads the file's units
+    EXPECT_EQ(bc.frames, a.frames) << out;
+    EXPECT_EQ(a.frames, c.fps == 30.0 ? 54 : 108) << out;
+    EXPECT_EQ(back.skeleton.find("root") >= 0, c.root == RootMotion::RootBone) << out;
+    double worst = 0.0;
+    for (int t = 0; t < std::min(bc.frames, a.frames); t += 5) {
+      const auto want = es.worldAt(t);
+      const auto got = bc.worldAt(t);
+      for (size_t i = 0; i < clip.skeleton.bones.size(); ++i) {
+        const int j = bc.skeleton.find(clip.skeleton.bones[i].name);
+        ASSERT_GE(j, 0) << clip.skeleton.bones[i].name;
+        worst = std::max(worst, (want[es.written_of_source[i]].translation() - got[j].translation()).norm());
+      }
+    }
+    std::printf("[export stage %s] %d frames at %.0f Hz, joints within %.5f mm of the stage\n", out.c_str(), bc.frames,
+                1.0 / a.dt, 1000.0 * worst);
+    EXPECT_LT(worst, 1e-4) << out;
+  }
 }

@@ -23,6 +23,7 @@
 #include "command_table.hpp"
 #include "context.hpp"
 #include "json_text.hpp"
+#include "outputs.hpp"
 #include "poise.h"
 #include "solve_options.hpp"
 
@@ -39,13 +40,16 @@ struct BatchArgs {
   int jobs = 1;
   bool force = false;
   bool html = true;  // an HTML report per clip (when the library can write them)
+  std::string format = "glb";  // the cleaned motion's: <file>.clean.<format>
   ProgressMode progress = ProgressMode::Auto;
   std::vector<std::string> clean_options;
+  bool all_animations = false;  // --anim all: a row (a child `poise clean`) per animation
 };
 
 // One clip's line of the summary.
 struct Row {
-  std::string clip, input, report, log, html;
+  std::string clip, input, report, log, html, motion;
+  std::string anim;  // --anim all: the index of the row's animation in its file
   std::string status = "pending";  // report status, or "failed" / "crashed" / "interrupted"
   std::string error;
   bool ok = false, skipped = false, have_report = false;
@@ -66,7 +70,9 @@ void onSignal(int) { g_interrupted = 1; }
 
 const OptionGroup kBatchOptions = {
     "batch",
-    {{"--output", "-o", "OUT_DIR", "where the reports, pages, logs, summary.json and index.html go (required)"},
+    {{"--output", "-o", "OUT_DIR",
+      "where the cleaned motions, reports, pages, logs, summary.json and index.html go (required)"},
+     {"--format", nullptr, "glb|fbx|bvh", "the cleaned motion's format: <file>.clean.glb, .fbx or .bvh (default glb)"},
      {"--jobs", "-j", "N", "clips cleaned at once (default 1)"},
      {"--force", nullptr, nullptr, "clean again the clips whose reports are already in OUT_DIR"},
      {"--no-html", nullptr, nullptr, "no HTML report per clip"},
@@ -74,7 +80,8 @@ const OptionGroup kBatchOptions = {
 
 // The clean option groups batch passes on to every clip (not the outputs: batch names them).
 const std::vector<const OptionGroup*> kCleanGroups = {&kInputOptions,   &kRangeOption,    &kCleanupOptions,
-                                                      &kSolveOptions,   &kValidateOption, &kRagdollOptions};
+                                                      &kSolveOptions,   &kValidateOption, &kRagdollOptions,
+                                                      &kExportOptions, &kRangeOnlyOption};
 
 std::vector<const OptionGroup*> batchOptionGroups() {
   std::vector<const OptionGroup*> groups = {&kBatchOptions};
@@ -96,6 +103,11 @@ bool readBatchArgs(const Invocation& inv, BatchArgs& a) {
   if (a.out_dir.empty()) return badValue(inv, "-o OUT_DIR is required");
   a.force = inv.has("--force");
   a.html = !inv.has("--no-html");
+  if (const std::string* format = inv.last("--format")) {
+    // The child `poise clean -o <file>.clean.<format>` picks the writer by that extension.
+    if (*format != "glb" && *format != "fbx" && *format != "bvh") return badValue(inv, "--format takes glb, fbx or bvh, not '" + *format + "'");
+    a.format = *format;
+  }
   if (const std::string* progress = inv.last("--progress")) {
     if (*progress == "json") a.progress = ProgressMode::Json;
     else if (*progress == "bar") a.progress = ProgressMode::Bar;
@@ -106,15 +118,38 @@ bool readBatchArgs(const Invocation& inv, BatchArgs& a) {
   InputSettings input;
   SolveOptions solve;
   RagdollSettings ragdoll;
-  if (!readInputSettings(inv, input) || !readSolveOptions(inv, solve) || !readRagdollSettings(inv, ragdoll))
+  OutputFiles export_settings;  // --root-motion's value, checked once
+  if (!readInputSettings(inv, input) || !readSolveOptions(inv, solve) || !readRagdollSettings(inv, ragdoll) ||
+      !readOutputFiles(inv, export_settings))
     return false;
+  a.all_animations = input.all_animations();
   for (const GivenOption& given : inv.options) {
     if (!isCleanOption(given.spec)) continue;
+    if (a.all_animations && std::string(given.spec->name) == "--anim") continue;  // each row names its own
     a.clean_options.push_back(given.spec->name);
     if (given.spec->value_name) a.clean_options.push_back(given.value);
   }
   if (inv.import_in_process) a.clean_options.push_back(kImportInProcess);
   return true;
+}
+
+// The names of a file's animations (a repeated or empty one gets its index), read in the
+// import worker; empty when the file cannot be read.
+std::vector<std::string> animationNames(poise_context* ctx, const std::string& path) {
+  SceneHandle scene;
+  if (poise_scene_load(ctx, path.c_str(), receive(scene)) != POISE_OK) return {};
+  poise_scene_info info;
+  info.struct_size = sizeof info;
+  if (poise_scene_get_info(scene.get(), &info) != POISE_OK) return {};
+  std::vector<std::string> names;
+  for (int32_t i = 0; i < info.animation_count; ++i) {
+    poise_animation_info ai;
+    ai.struct_size = sizeof ai;
+    std::string name = poise_scene_get_animation(scene.get(), i, &ai) == POISE_OK ? ai.name : "";
+    if (name.empty() || std::find(names.begin(), names.end(), name) != names.end()) name += "_" + std::to_string(i);
+    names.push_back(name);
+  }
+  return names;
 }
 
 bool isMotionFile(const std::string& name) {
@@ -196,6 +231,7 @@ bool readReport(poise_context* ctx, Row& r) {
 // its page not) is run again. The child writes its report last, so the report marks the rest.
 bool complete(poise_context* ctx, Row& r, const BatchArgs& a) {
   if (a.html && !exists(r.html)) return false;
+  if (!exists(r.motion)) return false;
   return exists(r.report) && readReport(ctx, r);
 }
 
@@ -235,6 +271,7 @@ std::string rowJson(const Row& r) {
     << ", \"deviation_link_position_rms_mm\": " << jsonNumber(r.link_position_rms_mm)
     << ", \"deviation_com_rms_mm\": " << jsonNumber(r.com_rms_mm)
     << ", \"deviation_orientation_rms_deg\": " << jsonNumber(r.orientation_rms_deg)
+    << ", \"motion\": " << (exists(r.motion) ? jsonString(r.motion) : "null")
     << ", \"report\": " << (r.have_report ? jsonString(r.report) : "null")
     << ", \"html\": " << (exists(r.html) ? jsonString(r.html) : "null") << ", \"log\": "
     << (exists(r.log) ? jsonString(r.log) : "null") << ", \"error\": " << jsonString(r.error) << "}";
@@ -347,7 +384,8 @@ void printTable(const std::vector<Row>& rows) {
 // Starts `poise clean` on one clip; its stdout and stderr go to the clip's log (renamed into
 // place when it ends).
 bool launch(const std::string& self, const BatchArgs& a, Row& r) {
-  std::vector<std::string> args = {self, "clean", r.input, "--report", r.report, "--quiet"};
+  std::vector<std::string> args = {self, "clean", r.input, "-o", r.motion, "--report", r.report, "--quiet"};
+  if (!r.anim.empty()) args.insert(args.end(), {"--anim", r.anim});
   if (a.html) args.insert(args.end(), {"--html", r.html});
   args.insert(args.end(), a.clean_options.begin(), a.clean_options.end());
   std::vector<char*> argv;
@@ -416,6 +454,7 @@ std::vector<IndexRow> indexRows(const std::vector<Row>& rows) {
     i.output_force_residual_max_bw = r.force_max_bw;
     i.deviation_link_position_rms_mm = r.link_position_rms_mm;
     i.link = exists(r.html) ? base(r.html) : r.have_report ? base(r.report) : "";
+    i.motion = exists(r.motion) ? base(r.motion) : "";
     out.push_back(i);
   }
   return out;
@@ -436,6 +475,14 @@ int runBatch(const Invocation& inv) {
                  std::strerror(errno));
     return 2;
   }
+  // The cleaned motions are motion files: in IN_DIR the next run would take them for clips.
+  struct stat in_st {}, out_st {};
+  if (stat(a.in_dir.c_str(), &in_st) == 0 && stat(a.out_dir.c_str(), &out_st) == 0 && in_st.st_dev == out_st.st_dev &&
+      in_st.st_ino == out_st.st_ino) {
+    std::fprintf(stderr, "poise batch: OUT_DIR must be another folder than IN_DIR: the cleaned motions written "
+                         "there would be taken for clips by the next run\n");
+    return 2;
+  }
   const std::string self = selfPath();
   if (self.empty()) {
     std::fprintf(stderr, "poise batch: cannot find its own executable (/proc/self/exe)\n");
@@ -453,14 +500,31 @@ int runBatch(const Invocation& inv) {
   // Several clips at once on few cores: one BLAS thread per child unless the user chose.
   if (a.jobs > 1) setenv("OPENBLAS_NUM_THREADS", "1", 0);
 
-  std::vector<Row> rows(names.size());
-  for (size_t i = 0; i < names.size(); ++i) {
-    Row& r = rows[i];
-    r.clip = names[i];
-    r.input = a.in_dir + "/" + names[i];
-    r.report = a.out_dir + "/" + names[i] + ".report.json";
-    r.log = a.out_dir + "/" + names[i] + ".log";
-    r.html = a.out_dir + "/" + names[i] + ".report.html";
+  std::vector<Row> rows;
+  for (const std::string& name : names) {
+    Row r;
+    r.clip = name;
+    r.input = a.in_dir + "/" + name;
+    if (!a.all_animations) {
+      rows.push_back(r);
+      continue;
+    }
+    // --anim all: a row per animation, "<file>_<animation>"; a file that cannot be read (or
+    // has no animation) keeps one row, whose clean says why.
+    const std::vector<std::string> anims = animationNames(ctx.get(), r.input);
+    if (anims.empty()) rows.push_back(r);
+    for (size_t k = 0; k < anims.size(); ++k) {
+      Row ra = r;
+      ra.clip = perAnimationPath(name, anims[k]);
+      ra.anim = std::to_string(k);
+      rows.push_back(ra);
+    }
+  }
+  for (Row& r : rows) {
+    r.report = a.out_dir + "/" + r.clip + ".report.json";
+    r.log = a.out_dir + "/" + r.clip + ".log";
+    r.html = a.out_dir + "/" + r.clip + ".report.html";
+    r.motion = a.out_dir + "/" + r.clip + ".clean." + a.format;
   }
 
   struct sigaction sa {};
@@ -556,12 +620,16 @@ const Command kBatchCommand = {
     "batch IN_DIR -o OUT_DIR [options]",
     "Clean every .bvh/.fbx/.gltf/.glb file of IN_DIR (not recursive), one child `poise clean`\n"
     "process per clip, N at a time (default 1), so a crash in one clip never stops the others.\n"
-    "Per clip OUT_DIR gets <file>.report.json, the HTML report <file>.report.html (unless\n"
-    "--no-html) and <file>.log; at the end a table on stdout, OUT_DIR/summary.json and\n"
-    "OUT_DIR/index.html (a sortable table linking every report). A clip whose report is already\n"
-    "in OUT_DIR is skipped (its row comes from that report) unless --force. Progress goes to\n"
+    "Per clip OUT_DIR gets the cleaned motion <file>.clean.glb (.fbx, .bvh with --format; with --range the whole\n"
+    "clip, the range in place, unless --range-only), <file>.report.json, the HTML report\n"
+    "<file>.report.html (unless --no-html) and <file>.log; at the end a table on stdout,\n"
+    "OUT_DIR/summary.json and OUT_DIR/index.html (a sortable table linking every report and\n"
+    "motion). A clip whose outputs are all in OUT_DIR is skipped (its row comes from its report,\n"
+    "nothing of it is rewritten) unless --force. Progress goes to\n"
     "stderr: a bar on a terminal, one line per clip otherwise, JSON lines with --progress json.\n"
     "The clean options apply to every clip (an input, --report, -o and --html are set by batch).\n"
+    "--anim all: every animation of every file is a clip of its own, <file>_<animation>, solved\n"
+    "in its own child process.\n"
     "Inputs are only read; every output is written atomically.\n",
     batchOptionGroups(),
     runBatch};

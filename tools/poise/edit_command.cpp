@@ -197,6 +197,7 @@ int runEdit(const Invocation& inv) {
   if (!readInputSettings(inv, in) || !readSolveOptions(inv, job.solve) || !readEditParameters(inv, job.edit) ||
       !readRagdollSettings(inv, job.ragdoll) || !readOutputFiles(inv, job.out) || !readSweep(inv, sweep))
     return 2;
+  if (in.all_animations()) return usageError(inv, "--anim all is for retarget, clean, batch and info; edit takes one animation");
   if (!sweep.param.empty() && (!job.out.report.empty() || !job.out.html.empty()))
     return usageError(inv, "--report and --html are for a single edit; a sweep names a report per value");
   job.solve.cyclic = true;
@@ -250,7 +251,7 @@ const Command kEditCommand = {
     "(OUT from -o, default the input's name with .edit). Without --sweep it writes OUT.glb and\n"
     "the report (default OUT.report.json).\n",
     {&kInputOptions, &kRangeOption, &kCleanupOptions, &kSolveOptions, &kEditParameterOptions, &kSweepOption,
-     &kEditWeightOptions, &kValidateOption, &kRagdollOptions, &kReportOption, &kGltfOptions, &kHtmlOption},
+     &kEditWeightOptions, &kValidateOption, &kRagdollOptions, &kReportOption, &kGltfOptions, &kExportOptions, &kRangeOnlyOption, &kHtmlOption},
     runEdit};
 
 }  // namespace poise_cli

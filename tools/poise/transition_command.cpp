@@ -74,6 +74,7 @@ int runTransition(const Invocation& inv) {
       !readSolveOptions(inv, solve) || !readTransitionSettings(inv, transition) ||
       !readRagdollSettings(inv, ragdoll) || !readOutputFiles(inv, out))
     return 2;
+  if (shared.all_animations()) return usageError(inv, "--anim all is for retarget, clean, batch and info; a transition takes one animation per input");
   if (out.gltf.empty()) out.gltf = stem(inputs[0].path) + ".transition.glb";
   if (out.report.empty()) out.report = stem(out.gltf) + ".report.json";
 
@@ -112,7 +113,7 @@ const Command kTransitionCommand = {
     "the input they follow. Writes OUT.glb (default <A>.transition.glb) and its report (default\n"
     "<OUT>.report.json).\n",
     {&kInputOptions, &kRangeOption, &kTransitionOptions, &kSolveOptions, &kEditWeightOptions, &kValidateOption,
-     &kRagdollOptions, &kReportOption, &kGltfOptions, &kHtmlOption},
+     &kRagdollOptions, &kReportOption, &kGltfOptions, &kExportOptions, &kHtmlOption},
     runTransition};
 
 }  // namespace poise_cli
