@@ -71,6 +71,7 @@ def main():
             "bones": len(obj.data.bones),
             "bone_names": [b.name for b in obj.data.bones],
             "action": action.name if action else None,
+            "scale": list(obj.matrix_world.to_scale()),  # the armature object's, as the importer set it
             "positions": [],
         }
         start = action.frame_range[0] if action else scene.frame_start

@@ -122,6 +122,11 @@ def main():
         failures.append("Blender plays it at %g fps, the file's rate is %g" % (report["fps"], 1.0 / (times[1] - times[0])))
     if arms:
         arm = arms[0]
+        # Metres baked into the joints: the FBX says metres (UnitScaleFactor 100), so Blender's
+        # importer puts no scale on the armature object.
+        print("[blender fbx] armature object scale %s" % ["%.4f" % v for v in arm["scale"]])
+        if any(abs(v - 1.0) > 1e-4 for v in arm["scale"]):
+            failures.append("the armature is scaled %s, expected 1 (metres in the joints)" % arm["scale"])
         if str(arm["bones"]) != bones:
             failures.append("%d bones, expected %s (the source's joints)" % (arm["bones"], bones))
         worst, where = 0.0, ""
