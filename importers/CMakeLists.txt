@@ -22,6 +22,9 @@ add_library(poise_importers STATIC
   src/range_blend.cpp
   src/gltf_writer.cpp
   src/rig_gltf.cpp
+  src/motion_export.cpp
+  src/bvh_writer.cpp
+  src/fbx_writer.cpp
   src/scene_wire.cpp
   src/isolated_import.cpp
 )

@@ -1,11 +1,14 @@
-// glTF export of a clip's reference or of a cleanup result, onto the clip's source skeleton,
-// and of several of them (every animation of a file) into one file.
+// Export of a clip's reference or of a cleanup result onto the clip's source skeleton: glTF
+// binary only (poise_clip_export_gltf), the format the path's extension names
+// (poise_clip_export: .glb, .fbx, .bvh), and several of them (every animation of a file)
+// into one .glb.
 #include <cstddef>
 #include <set>
 
 #include "capi_objects.hpp"
 #include "poise/importers/gltf_export.hpp"
 #include "poise/importers/import.hpp"
+#include "poise/importers/motion_export.hpp"
 
 using namespace poise;
 using namespace poise::capi;
@@ -128,46 +131,72 @@ POISE_API void poise_export_item_default(poise_export_item* item) {
   item->animation_name = nullptr;
 }
 
-POISE_API poise_status poise_clip_export_gltf(const poise_clip* handle, const char* path, const poise_export_def* def) {
-  if (!handle) return fail(nullptr, POISE_ERROR_INVALID_ARGUMENT, "poise_clip_export_gltf: clip is NULL");
+}  // extern "C"
+
+namespace {
+
+// Both exports; `by_extension` picks the writer from the path (poise_clip_export).
+poise_status exportClip(const char* fn, const poise_clip* handle, const char* path, const poise_export_def* def,
+                        bool by_extension) {
+  const std::string name = fn;
+  if (!handle) return fail(nullptr, POISE_ERROR_INVALID_ARGUMENT, name + ": clip is NULL");
   auto clip = findHandle<Clip>(handle, HandleKind::Clip);
-  if (!clip) return fail(ownerContext(handle).get(), POISE_ERROR_INVALID_HANDLE, "poise_clip_export_gltf: not a live clip handle");
+  if (!clip) return fail(ownerContext(handle).get(), POISE_ERROR_INVALID_HANDLE, name + ": not a live clip handle");
   auto ctx = findHandle<Context>(reinterpret_cast<const void*>(clip->context), HandleKind::Context);
-  return guarded(ctx.get(), "poise_clip_export_gltf", [&]() -> poise_status {
+  return guarded(ctx.get(), fn, [&]() -> poise_status {
     if (!path || !*path)
-      return fail(ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_clip_export_gltf: path is NULL or empty");
+      return fail(ctx.get(), POISE_ERROR_INVALID_ARGUMENT, name + ": path is NULL or empty");
     poise_export_def d;
     poise_export_def_default(&d);
     if (def && !readDef(def, d, kExportDefV1))
-      return structSizeError(ctx.get(), "poise_clip_export_gltf: def", def->struct_size, kExportDefV1, sizeof d);
-    if (poise_status s = checkExportDef(ctx.get(), "poise_clip_export_gltf", d)) return s;
+      return structSizeError(ctx.get(), name + ": def", def->struct_size, kExportDefV1, sizeof d);
+    if (poise_status s = checkExportDef(ctx.get(), name, d)) return s;
     InputFiles inputs = clip->inputs;
+    if (d.rig_skeleton && by_extension && motionFormatOf(path) != MotionFormat::Glb)
+      return fail(ctx.get(), POISE_ERROR_INVALID_ARGUMENT, name + ": def->rig_skeleton writes glTF binary only (.glb)");
     if (d.rig_skeleton) {
       const LinkTrajectory* motion = &clip->retarget.reference;
       if (d.result) {
         auto result = findHandle<Result>(d.result, HandleKind::Result);
-        if (!result) return fail(ctx.get(), POISE_ERROR_INVALID_HANDLE, "poise_clip_export_gltf: def->result is not a live result");
+        if (!result) return fail(ctx.get(), POISE_ERROR_INVALID_HANDLE, name + ": def->result is not a live result");
         if (result->clip != clip->id)
-          return fail(ctx.get(), POISE_ERROR_INVALID_ARGUMENT, "poise_clip_export_gltf: def->result was not cleaned from this clip");
+          return fail(ctx.get(), POISE_ERROR_INVALID_ARGUMENT, name + ": def->result was not cleaned from this clip");
         motion = &result->run.solve.solution.trajectory;
         inputs.add(result->inputs);
       }
       exportRigGltf(path, inputs, clip->retarget.rig, *motion);
     } else {
       // The output is checked before anything is resampled or retargeted again.
-      InputFiles guarded_inputs = inputs;
-      guarded_inputs.add(clip->source.source_path);
-      guarded_inputs.refuse(path, "the glTF export");
-      requireGlbPath(path);
+      if (by_extension) {
+        checkExportPath(path, clip->source, inputs);
+      } else {
+        InputFiles guarded_inputs = inputs;
+        guarded_inputs.add(clip->source.source_path);
+        guarded_inputs.refuse(path, "the glTF export");
+        requireGlbPath(path);
+      }
       ExportAnimation a;
-      if (poise_status s = exportOf(ctx.get(), "poise_clip_export_gltf: def->result", *clip, d.result, d.animation_name,
+      if (poise_status s = exportOf(ctx.get(), (name + ": def->result").c_str(), *clip, d.result, d.animation_name,
                                     d.frame_rate, d, inputs, a))
         return s;
-      exportGltfAnimations(path, clip->scene.get(), clip->source, {std::move(a)}, exportOptions(d, *clip), inputs);
+      if (by_extension) exportAnimationFile(path, clip->scene.get(), clip->source, a, exportOptions(d, *clip), inputs);
+      else exportGltfAnimations(path, clip->scene.get(), clip->source, {std::move(a)}, exportOptions(d, *clip), inputs);
     }
     if (ctx) ctx->log(POISE_LOG_INFO, "wrote '" + std::string(path) + "'");
     return POISE_OK;
   });
+}
+
+}  // namespace
+
+extern "C" {
+
+POISE_API poise_status poise_clip_export_gltf(const poise_clip* handle, const char* path, const poise_export_def* def) {
+  return exportClip("poise_clip_export_gltf", handle, path, def, false);
+}
+
+POISE_API poise_status poise_clip_export(const poise_clip* handle, const char* path, const poise_export_def* def) {
+  return exportClip("poise_clip_export", handle, path, def, true);
 }
 
 POISE_API poise_status poise_export_gltf_multi(const poise_export_item* items, int32_t count, const char* path,

@@ -23,6 +23,7 @@ static class CleanClip {
     {"poise_validation_info", typeof(ValidationInfo)},
     {"poise_edit_def", typeof(EditDef)}, {"poise_transition_def", typeof(TransitionDef)},
     {"poise_edit_info", typeof(EditInfo)}, {"poise_edit_increment", typeof(EditIncrement)},
+    {"poise_export_def", typeof(ExportDef)},
   };
 
   static int CheckLayouts(string path) {
@@ -154,6 +155,21 @@ static class CleanClip {
                         " mm RMS");
       if (ff.played != 1 || ff.feedforward != 1 || (ulong)frames != (ulong)ff.frames || ff.frames < 1) {
         Console.Error.WriteLine("unexpected validation info");
+        return 1;
+      }
+      // The cleaned range exported as BVH by its extension (the whole clip, metres in the joints),
+      // and an extension the library does not write refused.
+      var xdef = new ExportDef();
+      Native.poise_export_def_default(ref xdef);
+      xdef.result = result;
+      string bvh = Path.Combine(Path.GetDirectoryName(Path.GetFullPath(args[1])), "csharp_clean.bvh");
+      Check(Native.poise_clip_export(clip, bvh, ref xdef), ctx, "poise_clip_export");
+      int wrong = Native.poise_clip_export(clip, Path.ChangeExtension(bvh, ".obj"), ref xdef);
+      bool bvhOk = File.ReadAllText(bvh).StartsWith("HIERARCHY");
+      Console.WriteLine("export binding: " + Path.GetFileName(bvh) + (bvhOk ? " is BVH" : " is not BVH") +
+                        ", .obj: " + Native.StatusName(wrong));
+      if (!bvhOk || wrong != Status.InvalidArgument || xdef.seam_blend_frames != 6) {
+        Console.Error.WriteLine("unexpected export binding behaviour");
         return 1;
       }
       // The editing binding: its defaults come back as the header gives them, and an edit

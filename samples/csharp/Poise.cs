@@ -196,6 +196,21 @@ public struct ValidationInfo {
   [MarshalAs(UnmanagedType.ByValArray, SizeConst = 3)] public RagdollRun[] runs;
 }
 
+// Export onto the source skeleton (docs/export.md); start from poise_export_def_default.
+public static class RootMotion { public const int Hips = 0, RootBone = 1, InPlace = 2; }
+
+[StructLayout(LayoutKind.Sequential)]
+public struct ExportDef {
+  public uint struct_size;
+  public int include_meshes;
+  public IntPtr result;              // NULL: the clip's reference; else a cleanup result of the clip
+  public IntPtr animation_name;      // NULL or a UTF-8 string kept alive over the call
+  public int rig_skeleton, reserved;
+  public int keep_units, root_motion;  // since 0.3
+  public double frame_rate;            // since 0.3; 0: the source's rate
+  public int range_only, seam_blend_frames;  // since 0.3
+}
+
 // Motion editing and transitions (docs/editing.md).
 [StructLayout(LayoutKind.Sequential)]
 public struct EditDef {
@@ -284,6 +299,15 @@ public static class Native {
   public static extern int poise_clip_get_warning(IntPtr clip, int index, out IntPtr text);
   [DllImport(Lib, CallingConvention = C)]
   public static extern int poise_clip_check_output(IntPtr clip, [MarshalAs(UnmanagedType.LPStr)] string path);
+
+  [DllImport(Lib, CallingConvention = C)] public static extern void poise_export_def_default(ref ExportDef def);
+  [DllImport(Lib, CallingConvention = C)]
+  public static extern int poise_clip_export_gltf(IntPtr clip, [MarshalAs(UnmanagedType.LPStr)] string path,
+                                                  ref ExportDef def);
+  // Since 0.3: .glb, .fbx or .bvh by the path's extension.
+  [DllImport(Lib, CallingConvention = C)]
+  public static extern int poise_clip_export(IntPtr clip, [MarshalAs(UnmanagedType.LPStr)] string path,
+                                             ref ExportDef def);
 
   [DllImport(Lib, CallingConvention = C)] public static extern void poise_cleanup_def_default(ref CleanupDef def);
   [DllImport(Lib, CallingConvention = C)]

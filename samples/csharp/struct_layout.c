@@ -71,6 +71,11 @@ int main(void) {
   OFFSET(poise_edit_info, slope_deg);
   OFFSET(poise_edit_info, gravity);
   OFFSET(poise_edit_info, max_corner_share_mean);
+  SIZE(poise_export_def);
+  OFFSET(poise_export_def, result);
+  OFFSET(poise_export_def, keep_units);
+  OFFSET(poise_export_def, frame_rate);
+  OFFSET(poise_export_def, seam_blend_frames);
   SIZE(poise_edit_increment);
   OFFSET(poise_edit_increment, status);
   return 0;

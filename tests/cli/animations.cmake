@@ -98,6 +98,25 @@ if(EXISTS ${OUT}/split.glb)
   message(FATAL_ERROR "--split-anims also wrote the combined file")
 endif()
 
+# FBX and BVH hold one animation: --anim all to .fbx needs --split-anims (exit 2 before any
+# work), and with it each animation gets its own file at its own rate (no morph weights).
+run(2 retarget ${MULTI} --anim all -o ${OUT}/all.fbx)
+expect_in("${err}" "--split-anims")
+if(EXISTS ${OUT}/all.fbx OR EXISTS ${OUT}/all_Wave.fbx)
+  message(FATAL_ERROR "--anim all -o .fbx without --split-anims wrote a file")
+endif()
+run(0 retarget ${MULTI} --anim all --split-anims -o ${OUT}/split.bvh)
+foreach(entry "Wave 30 31" "Nod 24 13" "Squat 25 21")
+  string(REPLACE " " ";" fields "${entry}")
+  list(GET fields 0 name)
+  list(GET fields 1 rate)
+  list(GET fields 2 frames)
+  animations_of(${OUT}/split_${name}.bvh back)
+  if(NOT back MATCHES " ${rate} ${frames} 0;$")
+    message(FATAL_ERROR "split_${name}.bvh holds ${back}, want ${rate} Hz, ${frames} frames")
+  endif()
+endforeach()
+
 # clean --anim all: each animation solved on its own (a short range each), all in one file.
 run(0 clean ${MULTI} --anim all --range 0.0:0.1 -o ${OUT}/clean_all.glb --quiet)
 expect_in("${out}" "(3 animations)")

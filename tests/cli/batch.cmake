@@ -170,10 +170,10 @@ if(b_skipped OR NOT b_status STREQUAL "solved" OR NOT EXISTS ${OUT}/out/b.bvh.cl
   message(FATAL_ERROR "a clip without its motion: skipped ${b_skipped}, status ${b_status}: ${out} ${err}")
 endif()
 
-# --format: glb is the default; fbx and bvh are refused until their writers are in, anything
-# else too, with exit 2 and nothing written. OUT_DIR = IN_DIR is refused (the motions written
-# there would be clips to the next run).
-foreach(format fbx bvh obj)
+# --format: glb is the default, fbx and bvh are tested below; anything else is refused with
+# exit 2 and nothing written. OUT_DIR = IN_DIR is refused (the motions written there would be
+# clips to the next run).
+foreach(format obj gltf)
   execute_process(COMMAND ${POISE} batch ${OUT}/in -o ${OUT}/fmt_${format} --format ${format} ${opts}
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT rc EQUAL 2 OR NOT err MATCHES "--format" OR EXISTS ${OUT}/fmt_${format})
@@ -204,6 +204,23 @@ execute_process(COMMAND ${POISE} info ${OUT}/one_out/a.bvh.clean.glb --json OUTP
 string(JSON motion_seconds GET "${motion_info}" animations 0 duration)
 if(motion_seconds GREATER 0.05)
   message(FATAL_ERROR "batch --range-only: the motion lasts ${motion_seconds} s, want the range's 0.033 s")
+endif()
+
+# --format bvh: the child cleans with -o <file>.clean.bvh, a BVH of the whole clip (the range
+# in place), named as the motion in summary.json.
+execute_process(COMMAND ${POISE} batch ${OUT}/one -o ${OUT}/one_bvh --format bvh --no-html --progress none ${opts}
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT EXISTS ${OUT}/one_bvh/a.bvh.clean.bvh)
+  message(FATAL_ERROR "--format bvh: exit ${rc}, no a.bvh.clean.bvh: ${out} ${err}")
+endif()
+file(READ ${OUT}/one_bvh/a.bvh.clean.bvh bvh_head LIMIT 9)
+file(READ ${OUT}/one_bvh/summary.json json)
+string(JSON motion GET "${json}" clips 0 motion)
+execute_process(COMMAND ${POISE} info ${OUT}/one_bvh/a.bvh.clean.bvh --json OUTPUT_VARIABLE motion_info RESULT_VARIABLE rc)
+string(JSON motion_seconds GET "${motion_info}" animations 0 duration)
+if(NOT rc EQUAL 0 OR NOT bvh_head MATCHES "^HIERARCHY" OR NOT motion MATCHES "a\\.bvh\\.clean\\.bvh$"
+   OR motion_seconds LESS 1.7 OR motion_seconds GREATER 1.85)
+  message(FATAL_ERROR "--format bvh: '${bvh_head}', motion '${motion}', ${motion_seconds} s (want the whole clip, 1.79 s at its 120 Hz)")
 endif()
 
 # Bad usage exits 2 and writes nothing.

@@ -72,7 +72,7 @@ const OptionGroup kBatchOptions = {
     "batch",
     {{"--output", "-o", "OUT_DIR",
       "where the cleaned motions, reports, pages, logs, summary.json and index.html go (required)"},
-     {"--format", nullptr, "glb|fbx|bvh", "the cleaned motion's format: <file>.clean.glb (default glb)"},
+     {"--format", nullptr, "glb|fbx|bvh", "the cleaned motion's format: <file>.clean.glb, .fbx or .bvh (default glb)"},
      {"--jobs", "-j", "N", "clips cleaned at once (default 1)"},
      {"--force", nullptr, nullptr, "clean again the clips whose reports are already in OUT_DIR"},
      {"--no-html", nullptr, nullptr, "no HTML report per clip"},
@@ -104,12 +104,8 @@ bool readBatchArgs(const Invocation& inv, BatchArgs& a) {
   a.force = inv.has("--force");
   a.html = !inv.has("--no-html");
   if (const std::string* format = inv.last("--format")) {
-    // FBX and BVH come with their writers: `poise clean -o` then takes .fbx/.bvh and batch
-    // passes the name on unchanged.
-    if (*format == "fbx" || *format == "bvh")
-      return badValue(inv, "--format " + *format + ": this build writes the cleaned motion as glTF binary only "
-                           "(--format glb, the default)");
-    if (*format != "glb") return badValue(inv, "--format takes glb, fbx or bvh, not '" + *format + "'");
+    // The child `poise clean -o <file>.clean.<format>` picks the writer by that extension.
+    if (*format != "glb" && *format != "fbx" && *format != "bvh") return badValue(inv, "--format takes glb, fbx or bvh, not '" + *format + "'");
     a.format = *format;
   }
   if (const std::string* progress = inv.last("--progress")) {
@@ -624,7 +620,7 @@ const Command kBatchCommand = {
     "batch IN_DIR -o OUT_DIR [options]",
     "Clean every .bvh/.fbx/.gltf/.glb file of IN_DIR (not recursive), one child `poise clean`\n"
     "process per clip, N at a time (default 1), so a crash in one clip never stops the others.\n"
-    "Per clip OUT_DIR gets the cleaned motion <file>.clean.glb (--format; with --range the whole\n"
+    "Per clip OUT_DIR gets the cleaned motion <file>.clean.glb (.fbx, .bvh with --format; with --range the whole\n"
     "clip, the range in place, unless --range-only), <file>.report.json, the HTML report\n"
     "<file>.report.html (unless --no-html) and <file>.log; at the end a table on stdout,\n"
     "OUT_DIR/summary.json and OUT_DIR/index.html (a sortable table linking every report and\n"

@@ -34,7 +34,7 @@ int cleanAll(poise_context* ctx, const std::string& input, const InputSettings& 
     per.push_back(f);
   }
   if (!outputsAllowed(ctx, raw, outputs)) return 1;
-  if (!glbOutputAllowed(out.gltf)) return 2;
+  if (!motionOutputAllowed(out.gltf)) return 2;
   int rc = 0;
   std::vector<ResultHandle> results;
   std::vector<const poise_clip*> cleaned;
@@ -71,7 +71,7 @@ int runClean(const Invocation& inv) {
     return 2;
   if (out.report.empty()) out.report = stem(input) + ".report.json";
   if (!out.html.empty() && (out.html == out.report || out.html == out.gltf))
-    return usageError(inv, "--html must name a file of its own, not the report or the glTF output");
+    return usageError(inv, "--html must name a file of its own, not the report or the motion output");
 
   ContextHandle ctx = openContext(inv);
   if (!ctx) return 1;
@@ -79,7 +79,7 @@ int runClean(const Invocation& inv) {
   ClipHandle clip = loadClip(ctx.get(), input, in);
   if (!clip) return 1;
   if (!outputsAllowed(ctx.get(), {clip.get()}, {out.report, out.gltf, out.html})) return 1;
-  if (!glbOutputAllowed(out.gltf)) return 2;
+  if (!motionOutputAllowed(out.gltf)) return 2;
   printClipSummary(clip.get());
   poise_cleanup_def def;
   fillCleanupDef(solve, def);
@@ -96,11 +96,11 @@ const Command kCleanCommand = {
     "clean [IN] [options]",
     "Import IN (default: the bundled CMU 01_01 jump), retarget it, optimize it into a physically\n"
     "valid motion and write the JSON report (default: <name>.report.json); -o also writes the\n"
-    "cleaned motion on the source skeleton as glTF binary, --html a self-contained HTML report\n"
-    "that plays the input beside the cleaned motion (opens offline). The glTF keeps the source's\n"
+    "cleaned motion on the source skeleton (.glb, .fbx or .bvh), --html a self-contained HTML report\n"
+    "that plays the input beside the cleaned motion (opens offline). The motion keeps the source's\n"
     "frame rate (the solve runs at --solve-fps, default 60) unless --fps N.\n"
     "--anim all cleans every animation on its own: one glTF holding all of them under their names\n"
-    "(--split-anims: OUT_<animation>.glb each), and a report (and --html page) each, named\n"
+    "(--split-anims: OUT_<animation>.glb each; FBX and BVH need it), and a report (and --html page) each, named\n"
     "<name>_<animation>.report.json.\n"
     "With --range, -o holds the whole clip: the source outside the range, the cleaned range in\n"
     "place, its offset from the source fading out over 6 frames past each end (--range-only:\n"

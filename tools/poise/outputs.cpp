@@ -15,10 +15,10 @@ const OptionGroup kReportOption = {
 
 const OptionGroup kGltfOptions = {
     "glTF",
-    {{"--output", "-o", "OUT.glb", "write the motion on the source skeleton as glTF binary"},
+    {{"--output", "-o", "OUT.glb|.fbx|.bvh", "write the motion on the source skeleton, in the format of its extension"},
      {"--rig-skeleton", nullptr, nullptr, "the glTF holds the rig itself, a box per link (for debugging)"},
-     {"--fps", nullptr, "source|N", "the glTF's frame rate: the source's own (default) or N frames per second"},
-     {"--split-anims", nullptr, nullptr, "with --anim all: one file per animation, OUT_<animation>.glb, not one file"}}};
+     {"--fps", nullptr, "source|N", "the written motion's frame rate: the source's own (default) or N frames per second"},
+     {"--split-anims", nullptr, nullptr, "with --anim all: one file per animation, OUT_<animation>.glb (.fbx, .bvh), not one file"}}};
 
 const OptionGroup kExportOptions = {
     "export",
@@ -57,8 +57,18 @@ bool readOutputFiles(const Invocation& inv, OutputFiles& out) {
     return badValue(inv, "--fps takes 'source' or a rate in (0, 1000]");
   const std::string* anim = inv.last("--anim");
   if (out.split_anims && !(anim && *anim == "all")) return badValue(inv, "--split-anims is for --anim all");
-  if (out.split_anims && out.gltf.empty()) return badValue(inv, "--split-anims needs -o OUT.glb");
+  if (out.split_anims && out.gltf.empty()) return badValue(inv, "--split-anims needs -o OUT.glb|.fbx|.bvh");
   if (out.rig_skeleton && inv.has("--fps")) return badValue(inv, "--rig-skeleton writes the rig at the solve's rate; drop --fps");
+  const std::string ext = motionExtension(out.gltf);
+  if (out.rig_skeleton && (ext == ".fbx" || ext == ".bvh")) {
+    std::fprintf(stderr, "poise: -o %s: --rig-skeleton writes glTF binary only; name it .glb\n", out.gltf.c_str());
+    return false;
+  }
+  // An FBX or BVH file holds one animation.
+  if ((ext == ".fbx" || ext == ".bvh") && anim && *anim == "all" && !out.split_anims && !out.rig_skeleton)
+    return badValue(inv, "-o " + out.gltf + ": an " + (ext == ".fbx" ? std::string("FBX") : std::string("BVH")) +
+                             " file holds one animation; --anim all needs --split-anims (OUT_<animation>" + ext +
+                             " each) or -o OUT.glb (all in one file)");
   return true;
 }
 
@@ -73,12 +83,16 @@ bool outputsAllowed(const poise_context* ctx, const std::vector<const poise_clip
   return true;
 }
 
-bool glbOutputAllowed(const std::string& gltf) {
-  if (gltf.empty()) return true;
-  std::string ext = gltf.size() >= 4 ? gltf.substr(gltf.size() - 4) : "";
+std::string motionExtension(const std::string& path) {
+  std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : "";
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (ext == ".glb") return true;
-  std::fprintf(stderr, "poise: -o %s: the motion is written as glTF binary only; name it .glb\n", gltf.c_str());
+  return ext == ".glb" || ext == ".fbx" || ext == ".bvh" ? ext : "";
+}
+
+bool motionOutputAllowed(const std::string& path) {
+  if (path.empty() || !motionExtension(path).empty()) return true;
+  std::fprintf(stderr, "poise: -o %s: the motion is written as .glb (glTF binary), .fbx or .bvh; name it so\n",
+               path.c_str());
   return false;
 }
 
@@ -92,8 +106,9 @@ int exportGltf(poise_context* ctx, const poise_clip* clip, const std::string& pa
   def.root_motion = files.root_motion;
   def.frame_rate = files.fps;
   def.range_only = files.range_only ? 1 : 0;
-  if (poise_status s = poise_clip_export_gltf(clip, path.c_str(), &def)) return failWith(ctx, s);
-  std::printf("glTF: %s\n", path.c_str());
+  if (poise_status s = poise_clip_export(clip, path.c_str(), &def)) return failWith(ctx, s);
+  const std::string ext = motionExtension(path);
+  std::printf("%s: %s\n", ext == ".fbx" ? "FBX" : ext == ".bvh" ? "BVH" : "glTF", path.c_str());
   return 0;
 }
 

@@ -25,7 +25,7 @@ int retargetAll(poise_context* ctx, const std::string& input, const InputSetting
   }
   outputs.insert(outputs.end(), reports.begin(), reports.end());
   if (!outputsAllowed(ctx, raw, outputs)) return 1;
-  if (!glbOutputAllowed(out.gltf)) return 2;
+  if (!motionOutputAllowed(out.gltf)) return 2;
   for (const poise_clip* c : raw) printClipSummary(c);
   int rc = exportAnimations(ctx, raw, {}, out);
   for (size_t i = 0; i < reports.size(); ++i) {
@@ -49,7 +49,7 @@ int runRetarget(const Invocation& inv) {
   ClipHandle clip = loadClip(ctx.get(), input, in);
   if (!clip) return 1;
   if (!outputsAllowed(ctx.get(), {clip.get()}, {out.gltf, out.report})) return 1;
-  if (!glbOutputAllowed(out.gltf)) return 2;
+  if (!motionOutputAllowed(out.gltf)) return 2;
   printClipSummary(clip.get());
   int rc = 0;
   if (!out.gltf.empty()) rc = exportGltf(ctx.get(), clip.get(), out.gltf, nullptr, out);
@@ -66,11 +66,11 @@ const Command kRetargetCommand = {
     "retarget",
     "import and retarget only: a preview of the bone mapping",
     "retarget IN [options]",
-    "Import and retarget IN only: -o writes the retargeted reference on the source skeleton as glTF\n"
-    "binary (a preview of the mapping); the report holds the rig and the reference (written by\n"
-    "default, <name>.report.json, when there is no -o). The glTF keeps the source's frame rate\n"
+    "Import and retarget IN only: -o writes the retargeted reference on the source skeleton as .glb,\n"
+    ".fbx or .bvh (a preview of the mapping); the report holds the rig and the reference (written by\n"
+    "default, <name>.report.json, when there is no -o). The motion keeps the source's frame rate\n"
     "unless --fps N. --anim all retargets every animation: one glTF holding all of them under\n"
-    "their names (--split-anims: OUT_<animation>.glb each) and a report each (<name>_<animation>.report.json).\n",
+    "their names (--split-anims: OUT_<animation>.glb each; FBX and BVH need it) and a report each (<name>_<animation>.report.json).\n",
     {&kInputOptions, &kReportOption, &kGltfOptions, &kExportOptions},
     runRetarget};
 
