@@ -573,6 +573,14 @@ void exportGltf(const std::string& path, const SourceScene* scene, const SourceC
   guarded.add(clip.source_path);
   guarded.refuse(path, "the glTF export");
   requireGlbPath(path);
+  const ExportMotion m = exportMotionFor(clip, rt, motion, first_clip_frame, options);
+  GltfExportOptions o = options;
+  o.skeleton = skeletonOptionsFor(clip, rt, options.skeleton);
+  exportGltfAnimations(path, scene, clip, {exportAnimation(scene, m, options.frame_rate)}, o, inputs);
+}
+
+ExportMotion exportMotionFor(const SourceClip& clip, const RetargetResult& rt, const LinkTrajectory& motion,
+                             int first_clip_frame, const GltfExportOptions& options) {
   ExportMotion m;
   m.clip = &clip;
   m.retarget = &rt;
@@ -583,9 +591,7 @@ void exportGltf(const std::string& path, const SourceScene* scene, const SourceC
   m.name = options.animation_name;
   m.whole_clip = options.whole_clip;
   m.seam_blend_frames = options.seam_blend_frames;
-  GltfExportOptions o = options;
-  o.skeleton = skeletonOptionsFor(clip, rt, options.skeleton);
-  exportGltfAnimations(path, scene, clip, {exportAnimation(scene, m, options.frame_rate)}, o, inputs);
+  return m;
 }
 
 ExportSkeletonOptions skeletonOptionsFor(const SourceClip& clip, const RetargetResult& rt, ExportSkeletonOptions options) {

@@ -60,20 +60,8 @@ MotionFormat checkExportPath(const std::string& path, const SourceClip& clip, co
 void exportMotion(const std::string& path, const SourceScene* scene, const SourceClip& clip,
                   const RetargetResult& retarget, const LinkTrajectory& motion, int first_clip_frame,
                   const GltfExportOptions& options, const InputFiles& inputs) {
-  if (checkExportPath(path, clip, inputs) == MotionFormat::Glb) {
-    exportGltf(path, scene, clip, retarget, motion, first_clip_frame, options, inputs);
-    return;
-  }
-  ExportMotion m;
-  m.clip = &clip;
-  m.retarget = &retarget;
-  m.motion = &motion == &retarget.reference ? nullptr : &motion;
-  m.first_clip_frame = first_clip_frame;
-  m.ground_shift = options.ground_shift;
-  m.animation_index = options.animation_index;
-  m.name = options.animation_name;
-  m.whole_clip = options.whole_clip;
-  m.seam_blend_frames = options.seam_blend_frames;
+  checkExportPath(path, clip, inputs);  // before anything is resampled or retargeted again
+  const ExportMotion m = exportMotionFor(clip, retarget, motion, first_clip_frame, options);
   GltfExportOptions o = options;
   o.skeleton = skeletonOptionsFor(clip, retarget, options.skeleton);
   exportAnimationFile(path, scene, clip, exportAnimation(scene, m, options.frame_rate), o, inputs);

@@ -128,6 +128,11 @@ void exportGltfAnimations(const std::string& path, const SourceScene* scene, con
                           const std::vector<ExportAnimation>& animations, const GltfExportOptions& options = {},
                           const InputFiles& inputs = {});
 
+// The ExportMotion of `motion` (the retarget's reference or a result of `clip`) with the
+// frame, ground, animation and whole-clip settings of `options`.
+ExportMotion exportMotionFor(const SourceClip& clip, const RetargetResult& retarget, const LinkTrajectory& motion,
+                             int first_clip_frame, const GltfExportOptions& options);
+
 // `options` with the hips bone (when not given) and the floor height of `clip`'s retarget, as
 // the root-motion modes need them.
 ExportSkeletonOptions skeletonOptionsFor(const SourceClip& clip, const RetargetResult& retarget,
