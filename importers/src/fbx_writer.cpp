@@ -230,6 +230,26 @@ class FbxRecords {
   size_t head_ = 25;
 };
 
+// A bone's scale (its x factor, as a uniform scale) carried into its children's translations
+// instead, parents before children: a source whose scale sits on a node above the joints (the
+// CMU FBX's 100) otherwise leaves joint translations of a fraction of a millimetre once metres
+// are baked in, and assimp's FBX reader drops a Lcl Translation whose squared length is below
+// float epsilon. A uniform scale commutes with translations and rotations, so every joint's
+// world position and rotation stay exact; its world loses the factor returned per bone.
+std::vector<double> carryScales(const SourceSkeleton& sk, BoneTransform* pose) {
+  const size_t nb = sk.bones.size();
+  std::vector<double> carried(nb, 1.0);
+  for (size_t b = 0; b < nb; ++b) {
+    const int p = sk.bones[b].parent;
+    const double above = p < 0 ? 1.0 : carried[p];
+    const double k = pose[b].scale.x() > 0.0 && std::isfinite(pose[b].scale.x()) ? pose[b].scale.x() : 1.0;
+    pose[b].translation *= above;
+    pose[b].scale /= k;
+    carried[b] = above * k;
+  }
+  return carried;
+}
+
 }  // namespace
 
 std::string fbxBinary(const SourceScene* scene, const WrittenMotion& w, const FbxExportOptions& options) {
@@ -247,6 +267,17 @@ std::string fbxBinary(const SourceScene* scene, const WrittenMotion& w, const Fb
     for (int k = 2; !names.insert(name[b]).second; ++k) name[b] = base + "_" + std::to_string(k);
   }
 
+  std::vector<BoneTransform> rest(nb);
+  for (size_t b = 0; b < nb; ++b) rest[b] = sk.bones[b].rest;
+  std::vector<BoneTransform> locals = w.locals;
+  bool parents_first = true;
+  for (size_t b = 0; b < nb; ++b) parents_first = parents_first && sk.bones[b].parent < static_cast<int>(b);
+  std::vector<double> rest_carried(nb, 1.0);
+  if (parents_first) {
+    rest_carried = carryScales(sk, rest.data());
+    for (int f = 0; f < w.frames; ++f) carryScales(sk, &locals[static_cast<size_t>(f) * nb]);
+  }
+
   // The top's rotation goes onto the roots; its scale is the file's unit.
   const Eigen::Quaterniond turn = w.top.rotation.normalized();
   const double unit = w.top.scale.x();
@@ -260,7 +291,7 @@ std::string fbxBinary(const SourceScene* scene, const WrittenMotion& w, const Fb
   std::vector<Eigen::Matrix4d> rest_world(nb);
   for (size_t b = 0; b < nb; ++b) {
     const int p = sk.bones[b].parent;
-    const Eigen::Matrix4d local = onRoot(sk.bones[b].rest, static_cast<int>(b)).matrix().matrix();
+    const Eigen::Matrix4d local = onRoot(rest[b], static_cast<int>(b)).matrix().matrix();
     rest_world[b] = p < 0 ? local : Eigen::Matrix4d(rest_world[p] * local);
   }
 
@@ -271,7 +302,7 @@ std::string fbxBinary(const SourceScene* scene, const WrittenMotion& w, const Fb
   std::vector<aiNode*> top_kids;
   for (size_t b = 0; b < nb; ++b) {
     node[b] = new aiNode(name[b]);
-    node[b]->mTransformation = toAi(onRoot(sk.bones[b].rest, static_cast<int>(b)).matrix().matrix());
+    node[b]->mTransformation = toAi(onRoot(rest[b], static_cast<int>(b)).matrix().matrix());
     const int p = sk.bones[b].parent;
     (p < 0 ? top_kids : kids[p]).push_back(node[b]);
   }
@@ -343,6 +374,7 @@ std::string fbxBinary(const SourceScene* scene, const WrittenMotion& w, const Fb
             in_skin[bone] = 1;
             Eigen::Matrix4d inv = sm.inverse_bind[j];
             inv.block<3, 1>(0, 3) *= w.mesh_scale;  // s * IBM * s^-1: the units now in the joints
+            inv.topRows<3>() *= rest_carried[bone];  // the scale the joint no longer has
             bones.push_back(boneOf(name[bone], inv * unturn, weights[j]));
           }
           setBones(m, bones);
@@ -423,7 +455,7 @@ std::string fbxBinary(const SourceScene* scene, const WrittenMotion& w, const Fb
     ch->mRotationKeys = new aiQuatKey[w.frames];
     ch->mScalingKeys = new aiVectorKey[w.frames];
     for (int f = 0; f < w.frames; ++f) {
-      const BoneTransform l = onRoot(w.locals[f * nb + b], static_cast<int>(b));
+      const BoneTransform l = onRoot(locals[f * nb + b], static_cast<int>(b));
       const Eigen::Quaterniond q = l.rotation.normalized();
       ch->mPositionKeys[f] = aiVectorKey(f * w.dt, aiVector3D(l.translation.x(), l.translation.y(), l.translation.z()));
       ch->mRotationKeys[f] = aiQuatKey(f * w.dt, aiQuaternion(q.w(), q.x(), q.y(), q.z()));
