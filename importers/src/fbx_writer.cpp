@@ -233,9 +233,10 @@ class FbxRecords {
 // A bone's scale (its x factor, as a uniform scale) carried into its children's translations
 // instead, parents before children: a source whose scale sits on a node above the joints (the
 // CMU FBX's 100) otherwise leaves joint translations of a fraction of a millimetre once metres
-// are baked in, and assimp's FBX reader drops a Lcl Translation whose squared length is below
-// float epsilon. A uniform scale commutes with translations and rotations, so every joint's
-// world position and rotation stay exact; its world loses the factor returned per bone.
+// are baked in, and assimp's FBX reader drops a Lcl Translation that small (squared length
+// below float epsilon, it seems). A uniform scale commutes with translations and rotations,
+// so every joint's world position and rotation stay exact; its world loses the factor
+// returned per bone.
 std::vector<double> carryScales(const SourceSkeleton& sk, BoneTransform* pose) {
   const size_t nb = sk.bones.size();
   std::vector<double> carried(nb, 1.0);

@@ -10,6 +10,7 @@
 
 #include "error_of.hpp"
 #include "poise/error.hpp"
+#include "poise/output_file.hpp"
 #include "poise/importers/bone_map.hpp"
 #include "poise/importers/bvh_export.hpp"
 #include "poise/importers/fbx_export.hpp"
@@ -263,6 +264,54 @@ TEST(ExportFormats, BvhAnglesAreContinuousAndExactThroughTheGimbalLock) {
 // (its clusters' TransformLink) is written from the bones' rest transforms, not from the
 // source's inverse bind matrices, so a file whose bind pose is not its rest pose (CesiumMan)
 // comes back bound at the rest pose. This test holds that, so a fix shows.
+// A scaled node above the joints (the CMU FBX's 100 on its "07_01" node) with the joints'
+// translations in metres: written as they are, they are a hundredth of their length, and
+// assimp's FBX reader drops translations that small. The writer carries the scale into the
+// children's translations instead: every joint comes back where it was, at rest too.
+TEST(ExportFormats, FbxKeepsJointsBelowAScaledNode) {
+  WrittenMotion w;
+  w.frames = 2;
+  w.dt = 1.0 / 30.0;
+  const char* names[] = {"scaled", "hips", "finger", "tip"};
+  for (int b = 0; b < 4; ++b) {
+    SourceBone bone;
+    bone.name = names[b];
+    bone.parent = b - 1;
+    w.skeleton.bones.push_back(bone);
+  }
+  w.skeleton.bones[0].rest.scale = Eigen::Vector3d::Constant(100.0);
+  w.skeleton.bones[1].rest.translation = Eigen::Vector3d(0.0, 0.009, 0.0);    // 0.9 m
+  w.skeleton.bones[2].rest.translation = Eigen::Vector3d(0.0, 0.0003, 0.0);   // 30 mm
+  w.skeleton.bones[3].rest.translation = Eigen::Vector3d(0.0002, 0.0, 0.0);   // 20 mm
+  for (int f = 0; f < w.frames; ++f)
+    for (int b = 0; b < 4; ++b) {
+      BoneTransform l = w.skeleton.bones[b].rest;
+      if (b == 2) l.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(0.5 * f, Eigen::Vector3d::UnitZ()));
+      w.locals.push_back(l);
+    }
+  const std::string out = outPath("scaled_node.fbx");
+  writeOutputFile(out, fbxBinary(nullptr, w), {}, "the FBX export");
+  const SourceScene back = readScene(out);
+  ImportOptions io;
+  io.sample_rate = 1.0 / w.dt;
+  const SourceClip bc = sampleClip(back, io);
+  ASSERT_EQ(bc.frames, w.frames);
+  // The rest pose (what a retarget calibrates against) and every frame; -1: the rest.
+  double worst = 0.0;
+  for (int f = -1; f < w.frames; ++f) {
+    const auto got = f < 0 ? bc.restWorld() : bc.worldAt(f);
+    Eigen::Affine3d want = Eigen::Affine3d::Identity();
+    for (int b = 0; b < 4; ++b) {
+      want = want * (f < 0 ? w.skeleton.bones[b].rest : w.locals[static_cast<size_t>(f) * 4 + b]).matrix();
+      const int j = bc.skeleton.find(names[b]);
+      ASSERT_GE(j, 0) << names[b];
+      worst = std::max(worst, (want.translation() - got[j].translation()).norm());
+    }
+  }
+  std::printf("[export fbx scaled node] joints within %.5f mm\n", 1000.0 * worst);
+  EXPECT_LT(worst, 1e-4);
+}
+
 TEST(ExportFormats, FbxSkinIsBoundAtTheRestPose) {
   const std::string path = std::string(POISE_SHARED_DATA) + "/CesiumMan.glb";
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "needs " << path << "; not present here";
