@@ -565,14 +565,23 @@ void requireGlbPath(const std::string& path) {
                     "; .fbx and .bvh are written by poise_clip_export)");
 }
 
-void exportGltf(const std::string& path, const SourceScene* scene, const SourceClip& clip, const RetargetResult& rt,
-                const LinkTrajectory& motion, int first_clip_frame, const GltfExportOptions& options,
-                const InputFiles& inputs) {
+namespace {
+// The inputs an export may not write over (the clip's source file among them), after checking
+// that `path` is a .glb name that is none of them: before any work is done.
+InputFiles checkedGlbOutput(const std::string& path, const SourceClip& clip, const InputFiles& inputs) {
   if (path.empty()) throw Error(ErrorCode::InvalidArgument, "gltf export: the output path is empty");
   InputFiles guarded = inputs;
   guarded.add(clip.source_path);
   guarded.refuse(path, "the glTF export");
   requireGlbPath(path);
+  return guarded;
+}
+}  // namespace
+
+void exportGltf(const std::string& path, const SourceScene* scene, const SourceClip& clip, const RetargetResult& rt,
+                const LinkTrajectory& motion, int first_clip_frame, const GltfExportOptions& options,
+                const InputFiles& inputs) {
+  checkedGlbOutput(path, clip, inputs);  // before anything is resampled or retargeted again
   const ExportMotion m = exportMotionFor(clip, rt, motion, first_clip_frame, options);
   GltfExportOptions o = options;
   o.skeleton = skeletonOptionsFor(clip, rt, options.skeleton);
@@ -603,11 +612,7 @@ ExportSkeletonOptions skeletonOptionsFor(const SourceClip& clip, const RetargetR
 void exportGltfAnimations(const std::string& path, const SourceScene* scene, const SourceClip& clip,
                           const std::vector<ExportAnimation>& animations, const GltfExportOptions& options,
                           const InputFiles& inputs) {
-  if (path.empty()) throw Error(ErrorCode::InvalidArgument, "gltf export: the output path is empty");
-  InputFiles guarded = inputs;
-  guarded.add(clip.source_path);
-  guarded.refuse(path, "the glTF export");
-  requireGlbPath(path);
+  const InputFiles guarded = checkedGlbOutput(path, clip, inputs);
   writeOutputFile(path, gltfBinary(scene, clip, animations, options), guarded, "the glTF export");
 }
 
