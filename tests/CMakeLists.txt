@@ -266,3 +266,24 @@ if(POISE_MONO AND POISE_MCS AND NOT POISE_SANITIZE)
 elseif(NOT POISE_SANITIZE)
   message(WARNING "mono or mcs not found (tools/setup.sh installs them): samples.csharp not registered")
 endif()
+
+# The one-node Slurm cluster of tools/slurm/local-cluster.sh, started once for the slurm.*
+# tests and stopped after them even when one fails; a daemon that cannot start fails
+# slurm.cluster_start with its log lines (and the tests needing it do not run). Its own folder
+# and ports, so a cluster started by hand is left alone.
+set(POISE_TEST_SLURM_ENV POISE_SLURM_DIR=/tmp/poise-slurm-ctest POISE_SLURM_PORT=6837)
+add_test(NAME slurm.cluster_start COMMAND bash ${CMAKE_SOURCE_DIR}/tools/slurm/local-cluster.sh start)
+add_test(NAME slurm.cluster_stop
+  COMMAND sh -c "bash '${CMAKE_SOURCE_DIR}/tools/slurm/local-cluster.sh' stop && ! pgrep -f '^/usr/sbin/(slurmctld|slurmd|munged) .*/tmp/poise-slurm-ctest/'")
+set_tests_properties(slurm.cluster_start PROPERTIES FIXTURES_SETUP slurm_cluster RESOURCE_LOCK slurm_cluster
+  ENVIRONMENT "${POISE_TEST_SLURM_ENV}")
+set_tests_properties(slurm.cluster_stop PROPERTIES FIXTURES_CLEANUP slurm_cluster RESOURCE_LOCK slurm_cluster
+  ENVIRONMENT "${POISE_TEST_SLURM_ENV}")
+# `poise batch --scheduler slurm` against the same batch run locally, resubmission, a rerun,
+# --no-wait and --collect, a task cancelled twice.
+add_test(NAME slurm.batch
+  COMMAND ${CMAKE_COMMAND} -DPOISE=$<TARGET_FILE:poise_cli> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/slurm_batch
+          -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/slurm/batch.cmake)
+set_tests_properties(slurm.batch PROPERTIES FIXTURES_REQUIRED slurm_cluster RESOURCE_LOCK slurm_cluster TIMEOUT 900
+  ENVIRONMENT "SLURM_CONF=/tmp/poise-slurm-ctest/slurm.conf;POISE_SLURM_POLL_SECONDS=1")

@@ -16,6 +16,7 @@ PACKAGES=(
   mono-mcs mono-runtime                 # C# bindings sample (Unity's scripts run on Mono)
   chromium chromium-driver              # headless browser test of the HTML report
   blender python3-numpy                 # Blender import tests of the exports (tests/blender/)
+  slurm-wlm munge                       # the one-node Slurm cluster of the slurm.* tests (tools/slurm/)
 )
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"

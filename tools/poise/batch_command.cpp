@@ -19,6 +19,8 @@
 #include <sstream>
 
 #include "batch_index.hpp"
+#include "batch_progress.hpp"
+#include "batch_rows.hpp"
 #include "clip_input.hpp"
 #include "command_table.hpp"
 #include "context.hpp"
@@ -29,43 +31,10 @@
 
 namespace poise_cli {
 
+volatile sig_atomic_t g_interrupted = 0;
+
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-enum class ProgressMode { Auto, Bar, Json, None };
-
-struct BatchArgs {
-  std::string in_dir, out_dir;
-  int jobs = 1;
-  bool force = false;
-  bool html = true;  // an HTML report per clip (when the library can write them)
-  std::string format = "glb";  // the cleaned motion's: <file>.clean.<format>
-  ProgressMode progress = ProgressMode::Auto;
-  std::vector<std::string> clean_options;
-  bool all_animations = false;  // --anim all: a row (a child `poise clean`) per animation
-};
-
-// One clip's line of the summary.
-struct Row {
-  std::string clip, input, report, log, html, motion;
-  std::string anim;  // --anim all: the index of the row's animation in its file
-  std::string status = "pending";  // report status, or "failed" / "crashed" / "interrupted"
-  std::string error;
-  bool ok = false, skipped = false, have_report = false;
-  int exit_code = -1, signal = 0;
-  double wall_seconds = NAN;
-  double solve_seconds = NAN, iterations = NAN;
-  double input_hog_max = NAN, input_hog_mean = NAN;
-  double force_max_bw = NAN, torque_max_bwm = NAN, output_hog_max = NAN;
-  double link_position_rms_mm = NAN, com_rms_mm = NAN, orientation_rms_deg = NAN;
-  // while running
-  pid_t pid = -1;
-  Clock::time_point started;
-  struct timespec started_wall {};
-};
-
-volatile sig_atomic_t g_interrupted = 0;
 void onSignal(int) { g_interrupted = 1; }
 
 const OptionGroup kBatchOptions = {
@@ -76,7 +45,22 @@ const OptionGroup kBatchOptions = {
      {"--jobs", "-j", "N", "clips cleaned at once (default 1)"},
      {"--force", nullptr, nullptr, "clean again the clips whose reports are already in OUT_DIR"},
      {"--no-html", nullptr, nullptr, "no HTML report per clip"},
-     {"--progress", nullptr, "bar|json|none", "progress on stderr (default: a bar on a terminal, else a line per clip)"}}};
+     {"--progress", nullptr, "bar|json|none", "progress on stderr (default: a bar on a terminal, else a line per clip)"},
+     {"--scheduler", nullptr, "local|slurm",
+      "local: child processes on this machine (default); slurm: one Slurm job array, a task per clip"},
+     {"--partition", nullptr, "P", "slurm: the partition the tasks run in (default: the cluster's default)"},
+     {"--time-limit", nullptr, "T", "slurm: each task's time limit, as sbatch --time takes it (30, 2:00:00)"},
+     {"--no-wait", nullptr, nullptr, "slurm: return once submitted (prints the job id); --collect writes the summary"},
+     {"--collect", nullptr, nullptr,
+      "poise batch --collect OUT_DIR: wait for a submitted Slurm batch, resubmit what died, write its summary"}}};
+
+// What a Slurm task of `poise batch --scheduler slurm` is given (its sbatch script): not shown
+// in the help (a group without a title).
+const OptionGroup kSlurmTaskOptions = {nullptr,
+                                       {{"--task-clip", nullptr, "CLIP", "the row's clip"},
+                                        {"--task-input", nullptr, "FILE", "its motion file in IN_DIR"},
+                                        {"--task-anim", nullptr, "K", "--anim all: its animation"},
+                                        {"--task-status", nullptr, "FILE", "where the task's outcome goes"}}};
 
 // The clean option groups batch passes on to every clip (not the outputs: batch names them).
 const std::vector<const OptionGroup*> kCleanGroups = {&kInputOptions,   &kRangeOption,    &kCleanupOptions,
@@ -86,6 +70,7 @@ const std::vector<const OptionGroup*> kCleanGroups = {&kInputOptions,   &kRangeO
 std::vector<const OptionGroup*> batchOptionGroups() {
   std::vector<const OptionGroup*> groups = {&kBatchOptions};
   groups.insert(groups.end(), kCleanGroups.begin(), kCleanGroups.end());
+  groups.push_back(&kSlurmTaskOptions);
   return groups;
 }
 
@@ -101,7 +86,17 @@ bool readBatchArgs(const Invocation& inv, BatchArgs& a) {
   a.in_dir = inv.positionals[0];
   if (!readString(inv, "--output", a.out_dir) || !readInteger(inv, "--jobs", 1, 64, a.jobs)) return false;
   if (a.out_dir.empty()) return badValue(inv, "-o OUT_DIR is required");
+  a.jobs_given = inv.has("--jobs");
   a.force = inv.has("--force");
+  if (const std::string* scheduler = inv.last("--scheduler")) {
+    if (*scheduler != "local" && *scheduler != "slurm")
+      return badValue(inv, "--scheduler takes local or slurm, not '" + *scheduler + "'");
+    a.slurm = *scheduler == "slurm";
+  }
+  a.no_wait = inv.has("--no-wait");
+  if (!readString(inv, "--partition", a.partition) || !readString(inv, "--time-limit", a.time_limit)) return false;
+  if (!a.slurm && (a.no_wait || inv.has("--partition") || inv.has("--time-limit")))
+    return badValue(inv, "--no-wait, --partition and --time-limit go with --scheduler slurm");
   a.html = !inv.has("--no-html");
   if (const std::string* format = inv.last("--format")) {
     // The child `poise clean -o <file>.clean.<format>` picks the writer by that extension.
@@ -174,6 +169,8 @@ bool listClips(const std::string& dir, std::vector<std::string>& names) {
   return true;
 }
 
+}  // namespace
+
 bool makeDirs(const std::string& path) {
   std::string partial;
   std::stringstream ss(path);
@@ -193,6 +190,8 @@ bool exists(const std::string& path) {
   return stat(path.c_str(), &st) == 0;
 }
 
+namespace {
+
 // Whether `path` was modified at or after `since` (the child's start): a report left by an
 // earlier run must not be taken for this run's.
 bool modifiedSince(const std::string& path, const struct timespec& since) {
@@ -201,6 +200,8 @@ bool modifiedSince(const std::string& path, const struct timespec& since) {
   return st.st_mtim.tv_sec > since.tv_sec ||
          (st.st_mtim.tv_sec == since.tv_sec && st.st_mtim.tv_nsec >= since.tv_nsec);
 }
+
+}  // namespace
 
 // Fills the row's numbers from its report, read back through the C API; false when there is
 // no readable report.
@@ -234,6 +235,8 @@ bool complete(poise_context* ctx, Row& r, const BatchArgs& a) {
   if (!exists(r.motion)) return false;
   return exists(r.report) && readReport(ctx, r);
 }
+
+namespace {
 
 // The child's error: `poise clean` prints it as a "poise: ..." line (stderr, unbuffered, so
 // it may come before the buffered stdout in the log). Else the last non-empty line.
@@ -274,9 +277,15 @@ std::string rowJson(const Row& r) {
     << ", \"motion\": " << (exists(r.motion) ? jsonString(r.motion) : "null")
     << ", \"report\": " << (r.have_report ? jsonString(r.report) : "null")
     << ", \"html\": " << (exists(r.html) ? jsonString(r.html) : "null") << ", \"log\": "
-    << (exists(r.log) ? jsonString(r.log) : "null") << ", \"error\": " << jsonString(r.error) << "}";
+    << (exists(r.log) ? jsonString(r.log) : "null") << ", \"error\": " << jsonString(r.error);
+  if (r.attempts > 0)
+    o << ", \"host\": " << (r.host.empty() ? "null" : jsonString(r.host)) << ", \"attempts\": " << r.attempts
+      << ", \"slurm_task\": " << jsonString(r.slurm_task);
+  return o.str() + "}";
   return o.str();
 }
+
+}  // namespace
 
 // Temporary file + rename, so a reader never sees half a summary and a failure keeps the old.
 bool writeAtomically(const std::string& path, const std::string& text) {
@@ -306,56 +315,7 @@ std::string selfPath() {
   return buf;
 }
 
-class Progress {
- public:
-  Progress(ProgressMode mode, size_t total) : mode_(mode), total_(total) {
-    if (mode_ == ProgressMode::Auto) mode_ = isatty(STDERR_FILENO) ? ProgressMode::Bar : ProgressMode::None;
-    plain_ = mode == ProgressMode::Auto && mode_ == ProgressMode::None;
-  }
-  void started(const Row& r) {
-    if (mode_ == ProgressMode::Json)
-      std::fprintf(stderr, "{\"event\": \"start\", \"clip\": %s}\n", jsonString(r.clip).c_str());
-  }
-  void finished(const Row& r, size_t done, size_t failed, size_t running) {
-    if (mode_ == ProgressMode::Json) {
-      std::fprintf(stderr,
-                   "{\"event\": \"%s\", \"clip\": %s, \"status\": %s, \"ok\": %s, \"done\": %zu, \"total\": %zu, "
-                   "\"failed\": %zu}\n",
-                   r.skipped ? "skip" : "done", jsonString(r.clip).c_str(), jsonString(r.status).c_str(),
-                   r.ok ? "true" : "false", done, total_, failed);
-    } else if (plain_) {
-      std::fprintf(stderr, "poise batch: [%zu/%zu] %s: %s%s\n", done, total_, r.clip.c_str(), r.status.c_str(),
-                   r.skipped ? " (skipped: report exists)" : "");
-    } else if (mode_ == ProgressMode::Bar) {
-      bar(done, failed, running);
-    }
-    std::fflush(stderr);
-  }
-  void tick(size_t done, size_t failed, size_t running) {
-    if (mode_ == ProgressMode::Bar) bar(done, failed, running);
-  }
-  void end(size_t done, size_t failed) {
-    if (mode_ == ProgressMode::Bar) std::fprintf(stderr, "\n");
-    if (mode_ == ProgressMode::Json)
-      std::fprintf(stderr, "{\"event\": \"end\", \"done\": %zu, \"total\": %zu, \"failed\": %zu}\n", done, total_,
-                   failed);
-    std::fflush(stderr);
-  }
-
- private:
-  void bar(size_t done, size_t failed, size_t running) {
-    const int width = 30;
-    const int filled = total_ ? static_cast<int>(width * done / total_) : width;
-    const double s = std::chrono::duration<double>(Clock::now() - t0_).count();
-    std::fprintf(stderr, "\r[%s%s] %zu/%zu done, %zu failed, %zu running, %.0f s ", std::string(filled, '#').c_str(),
-                 std::string(width - filled, '.').c_str(), done, total_, failed, running, s);
-    std::fflush(stderr);
-  }
-  ProgressMode mode_;
-  size_t total_;
-  bool plain_ = false;
-  Clock::time_point t0_ = Clock::now();
-};
+namespace {
 
 std::string fmt(const char* spec, double v) {
   if (!std::isfinite(v)) return "-";
@@ -380,6 +340,8 @@ void printTable(const std::vector<Row>& rows) {
     if (!r.ok && !r.error.empty()) std::printf("%-*s    %s\n", static_cast<int>(w), "", r.error.c_str());
   }
 }
+
+}  // namespace
 
 // Starts `poise clean` on one clip; its stdout and stderr go to the clip's log (renamed into
 // place when it ends).
@@ -435,6 +397,8 @@ void collect(poise_context* ctx, Row& r, int wstatus) {
   if (r.exit_code == 127 && r.error.empty()) r.error = "could not run " + selfPath();
 }
 
+namespace {
+
 // The index's rows, linking each clip's page (or its JSON report) by file name: the index
 // sits beside them in OUT_DIR.
 std::vector<IndexRow> indexRows(const std::vector<Row>& rows) {
@@ -462,9 +426,76 @@ std::vector<IndexRow> indexRows(const std::vector<Row>& rows) {
 
 }  // namespace
 
+int writeSummary(const BatchArgs& a, std::vector<Row>& rows, const std::string& summary_extra) {
+  size_t failed = 0;
+  for (Row& r : rows) {
+    if (r.status == "pending") {
+      r.status = "interrupted";
+      r.error = "not run: the batch was interrupted";
+    }
+    failed += r.ok ? 0 : 1;
+  }
+  std::ostringstream summary;
+  summary << "{\n  \"in_dir\": " << jsonString(a.in_dir) << ",\n  \"out_dir\": " << jsonString(a.out_dir)
+          << summary_extra << ",\n  \"total\": " << rows.size() << ",\n  \"ok\": " << rows.size() - failed
+          << ",\n  \"failed\": " << failed << ",\n  \"clips\": [";
+  for (size_t i = 0; i < rows.size(); ++i) summary << (i ? ",\n    " : "\n    ") << rowJson(rows[i]);
+  summary << "\n  ]\n}\n";
+  const std::string summary_path = a.out_dir + "/summary.json";
+  const bool wrote = writeAtomically(summary_path, summary.str());
+
+  const std::string index_path = a.out_dir + "/index.html";
+  const bool wrote_index = writeAtomically(index_path, batchIndexHtml(a.in_dir, indexRows(rows)));
+
+  printTable(rows);
+  std::printf("%zu clips: %zu ok, %zu failed; summary: %s, index: %s\n", rows.size(), rows.size() - failed, failed,
+              wrote ? summary_path.c_str() : "(could not be written)",
+              wrote_index ? index_path.c_str() : "(could not be written)");
+  if (!wrote) std::fprintf(stderr, "poise batch: cannot write %s\n", summary_path.c_str());
+  if (!wrote_index) std::fprintf(stderr, "poise batch: cannot write %s\n", index_path.c_str());
+  if (g_interrupted) return 130;
+  return failed == 0 && wrote && wrote_index ? 0 : 1;
+}
+
 int runBatch(const Invocation& inv) {
+  if (inv.has("--collect")) {
+    ProgressMode progress = ProgressMode::Auto;
+    for (const GivenOption& given : inv.options) {
+      const std::string name = given.spec->name;
+      if (name == "--progress") {
+        if (given.value == "json") progress = ProgressMode::Json;
+        else if (given.value == "bar") progress = ProgressMode::Bar;
+        else if (given.value == "none") progress = ProgressMode::None;
+        else return usageError(inv, "--progress takes bar, json or none, not '" + given.value + "'");
+      } else if (name != "--collect") {
+        return usageError(inv, "--collect takes OUT_DIR and --progress only, not " + name);
+      }
+    }
+    if (inv.positionals.size() != 1) return usageError(inv, "--collect takes one folder, OUT_DIR");
+    ContextHandle ctx = openContext(inv, false);
+    if (!ctx) return 1;
+    return collectSlurmBatch(ctx.get(), inv.positionals[0], progress);
+  }
   BatchArgs a;
   if (!readBatchArgs(inv, a)) return 2;
+  std::string task_clip, task_input, task_anim, task_status;
+  if (!readString(inv, "--task-clip", task_clip) || !readString(inv, "--task-input", task_input) ||
+      !readString(inv, "--task-anim", task_anim) || !readString(inv, "--task-status", task_status))
+    return 2;
+  if (!task_clip.empty()) {  // a Slurm task: one row, as the local batch runs it
+    ContextHandle ctx = openContext(inv, false);
+    if (!ctx) return 1;
+    if (a.html && !poise_html_report_available()) a.html = false;
+    Row r;
+    r.clip = task_clip;
+    r.input = a.in_dir + "/" + task_input;
+    r.anim = task_anim;
+    r.report = a.out_dir + "/" + r.clip + ".report.json";
+    r.log = a.out_dir + "/" + r.clip + ".log";
+    r.html = a.out_dir + "/" + r.clip + ".report.html";
+    r.motion = a.out_dir + "/" + r.clip + ".clean." + a.format;
+    return runSlurmTask(ctx.get(), a, r, task_status);
+  }
   std::vector<std::string> names;
   if (!listClips(a.in_dir, names)) {
     std::fprintf(stderr, "poise batch: cannot read the folder '%s': %s\n", a.in_dir.c_str(), std::strerror(errno));
@@ -526,6 +557,7 @@ int runBatch(const Invocation& inv) {
     r.html = a.out_dir + "/" + r.clip + ".report.html";
     r.motion = a.out_dir + "/" + r.clip + ".clean." + a.format;
   }
+  if (a.slurm) return runSlurmBatch(ctx.get(), a, rows);
 
   struct sigaction sa {};
   sa.sa_handler = onSignal;
@@ -585,33 +617,7 @@ int runBatch(const Invocation& inv) {
     }
   }
   progress.end(done, failed);
-
-  for (Row& r : rows)
-    if (r.status == "pending") {
-      r.status = "interrupted";
-      r.error = "not run: the batch was interrupted";
-      ++failed;
-    }
-  std::ostringstream summary;
-  summary << "{\n  \"in_dir\": " << jsonString(a.in_dir) << ",\n  \"out_dir\": " << jsonString(a.out_dir)
-          << ",\n  \"total\": " << rows.size() << ",\n  \"ok\": " << rows.size() - failed
-          << ",\n  \"failed\": " << failed << ",\n  \"clips\": [";
-  for (size_t i = 0; i < rows.size(); ++i) summary << (i ? ",\n    " : "\n    ") << rowJson(rows[i]);
-  summary << "\n  ]\n}\n";
-  const std::string summary_path = a.out_dir + "/summary.json";
-  const bool wrote = writeAtomically(summary_path, summary.str());
-
-  const std::string index_path = a.out_dir + "/index.html";
-  const bool wrote_index = writeAtomically(index_path, batchIndexHtml(a.in_dir, indexRows(rows)));
-
-  printTable(rows);
-  std::printf("%zu clips: %zu ok, %zu failed; summary: %s, index: %s\n", rows.size(), rows.size() - failed, failed,
-              wrote ? summary_path.c_str() : "(could not be written)",
-              wrote_index ? index_path.c_str() : "(could not be written)");
-  if (!wrote) std::fprintf(stderr, "poise batch: cannot write %s\n", summary_path.c_str());
-  if (!wrote_index) std::fprintf(stderr, "poise batch: cannot write %s\n", index_path.c_str());
-  if (g_interrupted) return 130;
-  return failed == 0 && wrote && wrote_index ? 0 : 1;
+  return writeSummary(a, rows, "");
 }
 
 const Command kBatchCommand = {

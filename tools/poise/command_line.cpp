@@ -105,6 +105,7 @@ std::string commandHelp(const Command& command) {
   std::string text = std::string("usage: poise ") + command.synopsis + "\n\n" + command.description;
   const size_t column = 32, width = 100;
   for (const OptionGroup* group : command.options) {
+    if (!group->title) continue;  // internal options, given by poise to itself
     text += std::string("\n") + group->title + " options:\n";
     for (const OptionSpec& spec : group->options) {
       std::string left = std::string("  ") + (spec.alias ? std::string(spec.alias) + ", " : std::string()) + spec.name;
