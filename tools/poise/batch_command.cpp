@@ -623,7 +623,7 @@ int runBatch(const Invocation& inv) {
 const Command kBatchCommand = {
     "batch",
     "clean every motion file of a folder, one child process per clip",
-    "batch IN_DIR -o OUT_DIR [options]",
+    "batch IN_DIR -o OUT_DIR [options] | batch --collect OUT_DIR",
     "Clean every .bvh/.fbx/.gltf/.glb file of IN_DIR (not recursive), one child `poise clean`\n"
     "process per clip, N at a time (default 1), so a crash in one clip never stops the others.\n"
     "Per clip OUT_DIR gets the cleaned motion <file>.clean.glb (.fbx, .bvh with --format; with --range the whole\n"
@@ -636,6 +636,11 @@ const Command kBatchCommand = {
     "The clean options apply to every clip (an input, --report, -o and --html are set by batch).\n"
     "--anim all: every animation of every file is a clip of its own, <file>_<animation>, solved\n"
     "in its own child process.\n"
+    "--scheduler slurm: the clips go to one Slurm job array through sbatch, a task per clip (the\n"
+    "script in OUT_DIR/slurm/batch.sbatch), each cleaned as here; batch waits, resubmits once a\n"
+    "task that ended without its report, and writes the same outputs. --no-wait returns once\n"
+    "submitted (the job id on stdout); `poise batch --collect OUT_DIR` waits and writes them later.\n"
+    "IN_DIR, OUT_DIR and poise itself must be at the same paths on every node.\n"
     "Inputs are only read; every output is written atomically.\n",
     batchOptionGroups(),
     runBatch};
