@@ -132,7 +132,8 @@ bool queuedTasks(const std::vector<std::string>& jobs, std::map<std::string, Que
 }
 
 std::string taskEndReason(const std::string& job, int task) {
-  const CommandOutput run = runCommand({"scontrol", "-o", "show", "job", job + "_" + std::to_string(task)});
+  const CommandOutput run =
+      runCommand({"scontrol", "-o", "show", "job", task < 0 ? job : job + "_" + std::to_string(task)});
   if (run.exit_code != 0) return "";
   std::string reason;
   std::istringstream words(run.out);

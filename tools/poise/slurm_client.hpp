@@ -31,7 +31,8 @@ struct QueuedTask {
 bool queuedTasks(const std::vector<std::string>& jobs, std::map<std::string, QueuedTask>& out, std::string& error);
 
 // Why a task that left the queue ended, from `scontrol show job` ("JobState=TIMEOUT
-// Reason=None ExitCode=0:15"); "" when the controller has forgotten it.
+// Reason=None ExitCode=0:15"); "" when the controller has forgotten it. task < 0: a job that
+// is not an array.
 std::string taskEndReason(const std::string& job, int task);
 
 }  // namespace poise_cli
