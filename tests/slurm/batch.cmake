@@ -102,11 +102,14 @@ endif()
 # --no-wait prints the job id and returns; --collect waits and writes the summary.
 file(MAKE_DIRECTORY ${OUT}/one)
 file(COPY_FILE ${CLIP} ${OUT}/one/a.bvh)
-run(0 batch ${OUT}/one -o ${OUT}/nowait --scheduler slurm --no-wait --no-html ${opts})
+# --partition and --time-limit reach the script's #SBATCH lines.
+run(0 batch ${OUT}/one -o ${OUT}/nowait --scheduler slurm --no-wait --no-html --partition local --time-limit 10 ${opts})
 string(STRIP "${out}" job)
 if(NOT job MATCHES "^[0-9]+$" OR EXISTS ${OUT}/nowait/summary.json)
   message(FATAL_ERROR "--no-wait: printed '${out}' (want the job id), or wrote a summary already")
 endif()
+file(READ ${OUT}/nowait/slurm/batch.sbatch script)
+expect_in("${script}" "#SBATCH --partition=local\n#SBATCH --time=10\n")
 run(0 batch --collect ${OUT}/nowait --progress none)
 file(READ ${OUT}/nowait/summary.json json)
 string(JSON ok GET "${json}" ok)
@@ -116,6 +119,10 @@ if(NOT ok EQUAL 1 OR NOT task STREQUAL "${job}_0")
 endif()
 run(2 batch --collect ${OUT}/one)
 expect_in("${err}" "no submitted Slurm batch")
+# sbatch's refusal (a partition the cluster lacks) fails the batch with sbatch's message.
+run(1 batch ${OUT}/one -o ${OUT}/badpart --scheduler slurm --partition no_such_partition ${opts})
+expect_in("${err}" "sbatch failed")
+expect_in("${err}" "partition")
 
 # A task killed while it solves (scancel; the whole clip runs for minutes) is resubmitted
 # once; killed again, it is reported killed with Slurm's reason, and nothing is left running.
