@@ -284,6 +284,7 @@ set_tests_properties(slurm.cluster_stop PROPERTIES FIXTURES_CLEANUP slurm_cluste
 add_test(NAME slurm.batch
   COMMAND ${CMAKE_COMMAND} -DPOISE=$<TARGET_FILE:poise_cli> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/slurm_batch
           -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh
+          -DCLUSTER=${CMAKE_SOURCE_DIR}/tools/slurm/local-cluster.sh
           -P ${CMAKE_CURRENT_SOURCE_DIR}/slurm/batch.cmake)
 set_tests_properties(slurm.batch PROPERTIES FIXTURES_REQUIRED slurm_cluster RESOURCE_LOCK slurm_cluster TIMEOUT 900
-  ENVIRONMENT "SLURM_CONF=/tmp/poise-slurm-ctest/slurm.conf;POISE_SLURM_POLL_SECONDS=1")
+  ENVIRONMENT "${POISE_TEST_SLURM_ENV};SLURM_CONF=/tmp/poise-slurm-ctest/slurm.conf;POISE_SLURM_POLL_SECONDS=1")

@@ -11,6 +11,12 @@ file(COPY_FILE ${CLIP} ${OUT}/in/a.bvh)
 file(COPY_FILE ${CLIP} ${OUT}/in/b.bvh)
 file(WRITE ${OUT}/in/corrupt.bvh "HIERARCHY\nROOT Hips\n{\n OFFSET 1 2\n")
 set(opts --range 0:0.034)
+# The cluster is up (the fixture started it); start again is a no-op that says how to use it.
+execute_process(COMMAND bash ${CLUSTER} start RESULT_VARIABLE rc ERROR_VARIABLE started)
+execute_process(COMMAND bash ${CLUSTER} status RESULT_VARIABLE status_rc OUTPUT_VARIABLE status)
+if(NOT rc EQUAL 0 OR NOT started MATCHES "SLURM_CONF=" OR NOT status_rc EQUAL 0 OR NOT status MATCHES "idle|mix")
+  message(FATAL_ERROR "local-cluster.sh start again: ${rc} ${started}; status ${status_rc}: ${status}")
+endif()
 cmake_host_system_information(RESULT host QUERY HOSTNAME)
 string(REGEX REPLACE "\\..*" "" host "${host}")
 
