@@ -401,8 +401,8 @@ int runSlurmBatch(poise_context* ctx, const BatchArgs& given, std::vector<Row>& 
     std::fprintf(stderr, "poise batch: cannot write %s\n", s.path.c_str());
     return 1;
   }
-  if (a.no_wait) {
-    std::printf("%s\n", s.jobs.empty() ? "" : s.jobs.back().c_str());
+  if (a.no_wait && !s.jobs.empty()) {  // (nothing submitted: every clip is done, the summary is written now)
+    std::printf("%s\n", s.jobs.back().c_str());
     std::fprintf(stderr, "poise batch: poise batch --collect %s waits for it and writes the summary\n",
                  a.out_dir.c_str());
     return 0;
