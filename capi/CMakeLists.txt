@@ -8,6 +8,7 @@ add_library(poise_shared SHARED
   src/scene_api.cpp
   src/export_api.cpp
   src/cleanup_api.cpp
+  src/windows_api.cpp
   src/validate_api.cpp
   src/html_api.cpp
   src/edit_api.cpp

@@ -56,6 +56,9 @@ add_library(poise_sdk STATIC
   src/pipeline/transition_job.cpp
   src/pipeline/validate_job.cpp
   src/pipeline/report_job.cpp
+  src/pipeline/window_plan.cpp
+  src/pipeline/window_solve.cpp
+  src/pipeline/window_join.cpp
 )
 target_include_directories(poise_sdk
   PUBLIC  ${CMAKE_CURRENT_SOURCE_DIR}/include

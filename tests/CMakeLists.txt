@@ -241,6 +241,12 @@ add_test(NAME cli.range_export
           -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/range_export.cmake)
 
+# A take cleaned in three windows, joined, resumed, and with a window made to fail (short solves).
+add_test(NAME cli.windows
+  COMMAND ${CMAKE_COMMAND} -DPOISE=$<TARGET_FILE:poise_cli> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_windows
+          -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/windows.cmake)
+
 # Packaging: install into a temporary prefix, build a separate C project against it with
 # find_package(Poise) and with pkg-config, and run both.
 add_test(NAME install.find_package_and_pkg_config

@@ -3,7 +3,7 @@ add_executable(poise_cli poise/main.cpp poise/command_table.cpp poise/command_li
   poise/context.cpp poise/clip_input.cpp poise/solve_options.cpp poise/outputs.cpp poise/ragdoll_check.cpp
   poise/result_printing.cpp poise/json_text.cpp
   poise/clean_command.cpp poise/edit_command.cpp poise/transition_command.cpp poise/retarget_command.cpp
-  poise/info_command.cpp poise/validate_command.cpp poise/batch_command.cpp poise/batch_index.cpp
+  poise/info_command.cpp poise/validate_command.cpp poise/batch_command.cpp poise/batch_index.cpp poise/windows_command.cpp
   poise/version_command.cpp poise/help_command.cpp common/openblas_kernel.cpp)
 set_target_properties(poise_cli PROPERTIES OUTPUT_NAME poise
   BUILD_RPATH "${CMAKE_BINARY_DIR}/lib")

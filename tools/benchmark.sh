@@ -29,8 +29,8 @@ args_for() {  # the clean options of one run
     jump-*) echo "$root/tests/data/cmu_01_01_jump.bvh" ;;
     # Open segments of 131_01 from 2 s: 64, 128, 256 frames at 60 Hz; a few iterations only.
     scale-64) echo "$data/cmu_131_01_start_walk_stop_max.bvh --range 2:3.05 --max-iterations 12" ;;
-    scale-128) echo "$data/cmu_131_01_start_walk_stop_max.bvh --range 2:4.1167 --max-iterations 12" ;;
-    scale-256) echo "$data/cmu_131_01_start_walk_stop_max.bvh --range 2:6.25 --max-iterations 12" ;;
+    scale-128) echo "$data/cmu_131_01_start_walk_stop_max.bvh --range 2:4.1167 --max-iterations 12 --window off" ;;
+    scale-256) echo "$data/cmu_131_01_start_walk_stop_max.bvh --range 2:6.25 --max-iterations 12 --window off" ;;
     *) return 1 ;;
   esac
 }

@@ -718,6 +718,94 @@ POISE_API void poise_cleanup_def_default(poise_cleanup_def* def);
  * alive. Threads: the clip's context's; blocks; other threads' solves wait for this one. */
 POISE_API poise_status poise_clip_clean(poise_clip* clip, const poise_cleanup_def* def, poise_result** out);
 
+/* ---- Since 0.3: a long take cleaned in overlapping windows (docs/windows.md) ----------------
+ * Three stages, each callable from its own process (a farm's task), all keyed by a work folder
+ * that holds plan.json and every window's result: plan the take, solve window K (any order, in
+ * parallel across processes), join. Every stage takes the same clip (same file, animation and
+ * import settings) and the same cleanup def; a work folder planned for another take or other
+ * settings is refused with POISE_ERROR_INVALID_ARGUMENT, never overwritten. A window already
+ * solved is never solved again (resumable). Cyclic ranges and in-place input longer than one
+ * window are refused (INVALID_ARGUMENT): clean them as one problem. */
+typedef struct poise_windows_def {
+  uint32_t struct_size;          /* sizeof(poise_windows_def) */
+  int32_t reserved;              /* 0 */
+  double window_seconds;         /* a range longer than this is cut into windows; 0 = never
+                                    (one problem); default 2 */
+  double overlap_seconds;        /* shared by two neighbouring windows, > 0; default 0.25 */
+  const char* options;           /* the caller's text, kept in plan.json as "options" (the
+                                    command line, for a later stage to rebuild its clip and
+                                    def); NULL = "" */
+} poise_windows_def;
+
+typedef struct poise_windows_plan_info {
+  uint32_t struct_size;          /* set by the caller */
+  int32_t window_count;          /* 1: the range fits one window (nothing written: clean it
+                                    with poise_clip_clean) */
+  int32_t first_frame;           /* clip frame of the take's first frame */
+  int32_t frames;                /* of the whole take */
+  int32_t overlap_frames;
+  int32_t reserved;              /* 0 */
+  double window_seconds, overlap_seconds;
+} poise_windows_plan_info;
+
+typedef struct poise_window_info {
+  uint32_t struct_size;          /* set by the caller */
+  int32_t index, first_frame, frames;  /* first_frame: clip frame */
+  int32_t done;                  /* 1: its record is written (solved, or failed after its retry) */
+  int32_t ok;                    /* 1: solved or acceptable; its solution is used as it is */
+  int32_t reused;                /* 1: this call found it solved and solved nothing */
+  int32_t iterations;            /* both attempts' */
+  int32_t attempts;              /* 1, or 2 when the first failed and it was retried */
+  int32_t reserved;              /* 0 */
+  double seconds;                /* solve time, both attempts */
+  char status[32];               /* "pending", "solved", "acceptable", "max_iterations", ... */
+  char host[64];                 /* where it was solved */
+  char message[224];
+  char first_failure[224];       /* why the first attempt failed, when retried */
+  double peak_rss_mb;            /* peak resident memory of the process that solved it */
+} poise_window_info;
+
+/* Fills *def with defaults. NULL is ignored. Threads: any thread. */
+POISE_API void poise_windows_def_default(poise_windows_def* def);
+
+/* Plans the clip's range (def->range_start/end) in windows and, when there is more than one,
+ * writes work_dir/plan.json (creating the folder; the same plan already there is kept with its
+ * windows' results). *plan (struct_size set by the caller) receives the plan. Errors:
+ * INVALID_ARGUMENT (a bad window or overlap, a window too short for its overlap, a cyclic or
+ * in-place range longer than a window, a work folder of another plan), IO. Threads: the clip's
+ * context's. */
+POISE_API poise_status poise_clip_plan_windows(poise_clip* clip, const poise_cleanup_def* def,
+                                               const poise_windows_def* windows, const char* work_dir,
+                                               poise_windows_plan_info* plan);
+/* The plan in work_dir, without a clip; and its "options" text into the caller's buffer
+ * (NUL included in *required; buffer NULL: *required only). Errors: FILE_NOT_FOUND,
+ * IMPORT_FAILED (not a plan), BUFFER_TOO_SMALL. Threads: any thread. */
+POISE_API poise_status poise_windows_get_plan(const char* work_dir, poise_windows_plan_info* plan);
+POISE_API poise_status poise_windows_get_options(const char* work_dir, char* buffer, size_t capacity,
+                                                 size_t* required);
+/* Window `index`'s state as its files say (status "pending" before it is solved). Threads: any. */
+POISE_API poise_status poise_windows_get_window(const char* work_dir, int32_t index, poise_window_info* info);
+
+/* Solves window `index` (0-based) of the plan in work_dir, unless it is solved already (then
+ * reused = 1 and nothing is solved). A first attempt that does not reach a usable point is
+ * retried once, started from the neighbouring windows' solutions where they are solved (else
+ * from its own best point). Writes the window's result and its record atomically. POISE_OK when
+ * the window is solved or acceptable, POISE_ERROR_SOLVER_FAILED otherwise (*info says why);
+ * INVALID_ARGUMENT for an index outside the plan or a clip or def that is not the plan's. The
+ * def's progress callback sees the window's solve. info may be NULL. Threads: the clip's
+ * context's; blocks; solves are serialized process-wide as for poise_clip_clean. */
+POISE_API poise_status poise_clip_solve_window(poise_clip* clip, const poise_cleanup_def* def, const char* work_dir,
+                                               int32_t index, poise_window_info* info);
+
+/* Joins the plan's windows into one result over the whole take, as poise_clip_clean returns
+ * one: windows not solved yet are solved first, in this call; the overlaps are blended, each
+ * seam re-solved between its held neighbours, and the whole take validated. Its report gains
+ * "windows" and "seams" (docs/report.md); export it like any cleanup. POISE_OK when every
+ * window and seam is solved (as for poise_clip_clean, an acceptable one is not), else
+ * POISE_ERROR_SOLVER_FAILED with the result (its message names the windows that failed and why). Threads: as poise_clip_clean. */
+POISE_API poise_status poise_clip_join_windows(poise_clip* clip, const poise_cleanup_def* def, const char* work_dir,
+                                               poise_result** out);
+
 /* Destroys a result. NULL is a no-op; a destroyed or forged handle gets
  * POISE_ERROR_INVALID_HANDLE. Threads: its context's. */
 POISE_API poise_status poise_result_destroy(poise_result* result);

@@ -104,6 +104,13 @@ poise_status openContext(poise_context* handle, const char* fn, std::shared_ptr<
 
 // The report header's fields of a clip (file, animation, bone map, units, ground).
 RunSource runSourceOf(const Clip& clip);
+// A cleanup def (defaults filled in) as the core's settings, in-place options and range.
+struct CleanupJobDef {
+  SolveSettings settings;
+  InPlaceOptions in_place;
+  TimeRange range;
+};
+CleanupJobDef cleanupJobDef(const poise_cleanup_def& def);
 // Registers a finished run as a result's handle into *out and returns the status its solve
 // deserves (a solve that did not reach its optimum is a failure with the result kept).
 poise_status registerResult(const std::shared_ptr<Result>& result, Context* ctx, const char* fn, poise_result** out);

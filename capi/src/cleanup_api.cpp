@@ -59,6 +59,10 @@ void put(double* dst, const Eigen::Vector3d& v) {
 
 namespace poise::capi {
 
+CleanupJobDef cleanupJobDef(const poise_cleanup_def& def) {
+  return {optionsFrom(def), inPlaceFrom(def), TimeRange{def.range_start, def.range_end}};
+}
+
 RunSource runSourceOf(const Clip& clip) {
   RunSource s;
   s.path = clip.source.source_path;

@@ -142,6 +142,9 @@ static void test_abi_layout(void) {
   CHECK(sizeof(poise_ragdoll_run) == 48);
   CHECK(sizeof(poise_validation_info) == 8 + 3 * 48);
   CHECK(sizeof(poise_html_def) == 16);
+  CHECK(sizeof(poise_windows_def) == 32 && offsetof(poise_windows_def, options) == 24); /* added in 0.3 */
+  CHECK(sizeof(poise_windows_plan_info) == 40);
+  CHECK(sizeof(poise_window_info) == 600 && offsetof(poise_window_info, status) == 48);
   CHECK(offsetof(poise_html_def, title) == 8);
   CHECK(sizeof(poise_edit_def) == 656);
   CHECK(offsetof(poise_edit_def, settings) == 64);
@@ -2126,6 +2129,83 @@ static void test_rates_and_multi_export(poise_context* ctx) {
   poise_export_item_default(NULL);
 }
 
+/* The window stages (since 0.3): plan, the state of a window, a window solve that fails and is
+ * retried, the join of a take whose windows did not all solve; all cheap (one iteration a step). */
+static void test_windows(poise_context* ctx) {
+  const char* dir = POISE_TEST_OUT "/conformance_windows";
+  poise_clip* clip = NULL;
+  poise_cleanup_def def;
+  poise_windows_def w;
+  poise_windows_plan_info plan, again;
+  poise_window_info info;
+  poise_result* result = NULL;
+  char options[32];
+  size_t need = 0;
+  remove(POISE_TEST_OUT "/conformance_windows/plan.json");
+  remove(POISE_TEST_OUT "/conformance_windows/window_0.json");
+  remove(POISE_TEST_OUT "/conformance_windows/window_1.json");
+  remove(POISE_TEST_OUT "/conformance_windows/window_2.json");
+  CHECK_STATUS(poise_clip_load(ctx, default_clip(), NULL, &clip), POISE_OK);
+  if (!clip) return;
+  poise_cleanup_def_default(&def);
+  def.range_start = 1.0;
+  def.range_end = 1.8;
+  def.settings.max_iterations = 1;
+  poise_windows_def_default(&w);
+  CHECK(w.struct_size == sizeof w && w.window_seconds == 2.0 && w.overlap_seconds == 0.25);
+  memset(&plan, 0, sizeof plan);
+  plan.struct_size = sizeof plan;
+  /* 0.8 s fits one default window: nothing is planned. */
+  CHECK_STATUS(poise_clip_plan_windows(clip, &def, &w, dir, &plan), POISE_OK);
+  CHECK(plan.window_count == 1 && plan.frames == 49);
+  again.struct_size = sizeof again;
+  CHECK_STATUS(poise_windows_get_plan(dir, &again), POISE_ERROR_FILE_NOT_FOUND);
+  w.window_seconds = 0.2; /* 13 frames cannot hold two 6-frame overlaps and the seams' margins */
+  w.overlap_seconds = 0.1;
+  CHECK_STATUS(poise_clip_plan_windows(clip, &def, &w, dir, &plan), POISE_ERROR_INVALID_ARGUMENT);
+  w.window_seconds = 0.35;
+  w.options = "my options";
+  CHECK_STATUS(poise_clip_plan_windows(clip, &def, &w, dir, &plan), POISE_OK);
+  CHECK(plan.window_count == 3 && plan.first_frame == 60 && plan.frames == 49 && plan.overlap_frames == 6);
+  CHECK_STATUS(poise_windows_get_plan(dir, &again), POISE_OK);
+  CHECK(again.window_count == 3 && again.frames == 49);
+  CHECK_STATUS(poise_windows_get_options(dir, NULL, 0, &need), POISE_OK);
+  CHECK(need == 11);
+  CHECK_STATUS(poise_windows_get_options(dir, options, 4, &need), POISE_ERROR_BUFFER_TOO_SMALL);
+  CHECK_STATUS(poise_windows_get_options(dir, options, sizeof options, &need), POISE_OK);
+  CHECK(strcmp(options, "my options") == 0);
+  memset(&info, 0, sizeof info);
+  info.struct_size = sizeof info;
+  CHECK_STATUS(poise_windows_get_window(dir, 0, &info), POISE_OK);
+  CHECK(info.done == 0 && info.first_frame == 60 && strcmp(info.status, "pending") == 0);
+  CHECK_STATUS(poise_windows_get_window(dir, 3, &info), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_STATUS(poise_clip_solve_window(clip, &def, dir, 3, &info), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_STATUS(poise_clip_solve_window(clip, &def, NULL, 0, &info), POISE_ERROR_INVALID_ARGUMENT);
+  /* Another range in the same folder is refused, the plan kept. */
+  def.range_end = 1.85;
+  CHECK_STATUS(poise_clip_plan_windows(clip, &def, &w, dir, &plan), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK_STATUS(poise_clip_solve_window(clip, &def, dir, 0, &info), POISE_ERROR_INVALID_ARGUMENT);
+  def.range_end = 1.8;
+  /* One iteration a step: the window fails, is retried once, and says why. */
+  CHECK_STATUS(poise_clip_solve_window(clip, &def, dir, 0, &info), POISE_ERROR_SOLVER_FAILED);
+  CHECK(info.done == 1 && info.ok == 0 && info.attempts == 2 && info.reused == 0 && info.iterations > 0);
+  CHECK(strcmp(info.status, "max_iterations") == 0 && info.first_failure[0] != 0 && info.host[0] != 0);
+  CHECK_STATUS(poise_windows_get_window(dir, 0, &info), POISE_OK);
+  CHECK(info.done == 1 && info.ok == 0 && info.attempts == 2);
+  /* The join solves the others, re-solves the seams and still returns the whole take. */
+  CHECK_STATUS(poise_clip_join_windows(clip, &def, dir, &result), POISE_ERROR_SOLVER_FAILED);
+  CHECK(result != NULL);
+  if (result) {
+    poise_result_info ri;
+    ri.struct_size = sizeof ri;
+    CHECK_STATUS(poise_result_get_info(result, &ri), POISE_OK);
+    CHECK(ri.frame_count == 49 && ri.solved == 0 && strstr(ri.message, "window 0") != NULL);
+    poise_result_destroy(result);
+  }
+  CHECK_STATUS(poise_clip_join_windows(clip, &def, dir, NULL), POISE_ERROR_INVALID_ARGUMENT);
+  poise_clip_destroy(clip);
+}
+
 int main(int argc, char** argv) {
   poise_context* ctx = NULL;
   const int memcheck = argc > 1 && strcmp(argv[1], "--memcheck") == 0;
@@ -2146,6 +2226,7 @@ int main(int argc, char** argv) {
   test_clip_load_more(ctx);
   test_clip_queries_refuse_bad_arguments(ctx);
   test_cleanup_options_refused(ctx);
+  test_windows(ctx);
   test_solve_settings(ctx);
   test_result_calls(ctx);
   if (!memcheck) test_validation(ctx);

@@ -22,7 +22,7 @@ function(expect_match text regex what)
 endfunction()
 
 # The list of commands, with their summaries, on stdout.
-set(commands clean edit transition retarget info validate batch version help)
+set(commands clean edit transition retarget info validate batch window-solve window-join version help)
 run(0 --help)
 set(list "${out}")
 foreach(cmd IN LISTS commands)

@@ -9,6 +9,7 @@
 #include "outputs.hpp"
 #include "result_printing.hpp"
 #include "solve_options.hpp"
+#include "windows_command.hpp"
 
 namespace poise_cli {
 namespace {
@@ -66,8 +67,9 @@ int runClean(const Invocation& inv) {
   SolveOptions solve;
   RagdollSettings ragdoll;
   OutputFiles out;
+  WindowSettings windows;
   if (!readInputSettings(inv, in) || !readSolveOptions(inv, solve) || !readRagdollSettings(inv, ragdoll) ||
-      !readOutputFiles(inv, out))
+      !readOutputFiles(inv, out) || !readWindowSettings(inv, windows))
     return 2;
   if (out.report.empty()) out.report = stem(input) + ".report.json";
   if (!out.html.empty() && (out.html == out.report || out.html == out.gltf))
@@ -81,6 +83,8 @@ int runClean(const Invocation& inv) {
   if (!outputsAllowed(ctx.get(), {clip.get()}, {out.report, out.gltf, out.html})) return 1;
   if (!motionOutputAllowed(out.gltf)) return 2;
   printClipSummary(clip.get());
+  const int windowed = cleanInWindows(inv, ctx.get(), clip.get(), input, solve, windows, out, ragdoll);
+  if (windowed >= 0) return windowed;
   poise_cleanup_def def;
   fillCleanupDef(solve, def);
   ResultHandle result;
@@ -109,9 +113,14 @@ const Command kCleanCommand = {
     "--cyclic-offset gives the offset between cycles; then every frame of the range is optimized.\n"
     "The range is moved so its lowest foot corner touches the ground, unless --keep-ground.\n"
     "--load-spread W: a sole on one corner is valid but a ragdoll's box foot rolls off it\n"
-    "(docs/ragdoll.md). --validate plays the result on the Bullet ragdoll (see poise validate).\n",
+    "(docs/ragdoll.md). --validate plays the result on the Bullet ragdoll (see poise validate).\n"
+    "A range longer than --window (default 2 s) is cut into overlapping windows, each solved in\n"
+    "its own process (-j N at once; plan and results in the work folder, reused by a rerun), then\n"
+    "joined: the seams re-solved between held neighbours, the whole take validated, the report\n"
+    "with windows[] and seams[] (docs/windows.md). Cyclic and in-place ranges longer than a\n"
+    "window are refused: --window off cleans them as one problem.\n",
     {&kInputOptions, &kRangeOption, &kCleanupOptions, &kSolveOptions, &kValidateOption, &kRagdollOptions,
-     &kReportOption, &kGltfOptions, &kExportOptions, &kRangeOnlyOption, &kHtmlOption},
+     &kReportOption, &kGltfOptions, &kExportOptions, &kRangeOnlyOption, &kHtmlOption, &kWindowOptions},
     runClean,
     {{"--increment-schedule", "it is for edit and transition --b-heading; clean uses --schedule"}}};
 

@@ -5,7 +5,7 @@ namespace poise_cli {
 const std::vector<const Command*>& commandTable() {
   static const std::vector<const Command*> table = {
       &kCleanCommand, &kEditCommand,  &kTransitionCommand, &kRetargetCommand, &kInfoCommand,
-      &kValidateCommand, &kBatchCommand, &kVersionCommand, &kHelpCommand};
+      &kValidateCommand, &kBatchCommand, &kWindowSolveCommand, &kWindowJoinCommand, &kVersionCommand, &kHelpCommand};
   return table;
 }
 

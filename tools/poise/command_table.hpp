@@ -15,6 +15,8 @@ extern const Command kRetargetCommand;
 extern const Command kInfoCommand;
 extern const Command kValidateCommand;
 extern const Command kBatchCommand;
+extern const Command kWindowSolveCommand;
+extern const Command kWindowJoinCommand;
 extern const Command kVersionCommand;
 extern const Command kHelpCommand;
 

@@ -13,6 +13,7 @@
 #include "poise/retarget_quality.hpp"
 #include "poise/rig.hpp"
 #include "poise/transition.hpp"
+#include "poise/window_report.hpp"
 
 namespace poise {
 
@@ -60,6 +61,7 @@ struct CleanupReport {
   FootMetrics feet;                  // key "feet"
   const EditSection* edit = nullptr; // key "edit" when set
   const InPlaceSection* in_place = nullptr;  // key "in_place" when set (cleanups)
+  const WindowsSection* windows = nullptr;   // keys "windows" and "seams" when set (a take in windows)
 };
 
 std::string cleanupReportJson(const CleanupReport& report);

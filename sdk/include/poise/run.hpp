@@ -15,6 +15,7 @@
 #include "poise/rig.hpp"
 #include "poise/settings.hpp"
 #include "poise/validation.hpp"
+#include "poise/window_report.hpp"
 
 namespace poise {
 
@@ -60,6 +61,8 @@ struct Run {
   // Cleanups: what was found and done about in-place input (the report's "in_place"). When
   // the travel was applied, solve, checks and report hold the travelling motion.
   std::optional<InPlaceSection> in_place;
+  // A take cleaned in windows (poise/windows.hpp): its windows and seams.
+  std::optional<WindowsSection> windows;
 };
 
 // The motion an export writes: the solved frames, less the travel an in-place cleanup added

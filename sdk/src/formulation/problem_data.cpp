@@ -39,11 +39,15 @@ ProblemData::ProblemData(const Rig& rig, const LinkTrajectory& reference, const 
       init(start.solution ? start.solution->trajectory : reference),
       start(startForces(start.solution, rig)),
       target_offset(start.target_offset),
+      held_frames(start.held_frames),
       options(options),
       units(units),
       offset(offset),
       layout(rig, checkedFrames(reference, init, options), options),
-      dt(reference.dt() / units.time) {}
+      dt(reference.dt() / units.time) {
+  if (!held_frames.empty() && (held_frames.size() != static_cast<size_t>(frames()) || !start.solution))
+    throw Error(ErrorCode::InvalidArgument, "cleanup: held frames need a start motion and one entry per frame");
+}
 
 FrameMap ProblemData::neighbourMap(int t) const {
   FrameMap m;

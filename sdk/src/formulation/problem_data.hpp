@@ -1,6 +1,8 @@
 // What every term family reads when it adds its rows and costs: the rig, the targets, the
 // start, the settings, the units and the layout, fixed for the life of one problem.
 #pragma once
+#include <vector>
+
 #include "formulation/problem_layout.hpp"
 #include "formulation/quat.hpp"
 #include "formulation/units.hpp"
@@ -14,6 +16,10 @@ namespace poise::formulation {
 struct ProblemStart {
   const Solution* solution = nullptr;
   CyclicOffset target_offset;  // the targets' own offset between cycles (editing objectives)
+  // Frames whose link poses are held at the start's (a window seam's re-solve: its ends stay
+  // where the neighbouring windows put them, docs/windows.md); empty = none. Their forces
+  // stay free.
+  std::vector<char> held_frames;
 };
 
 struct ProblemData {
@@ -26,6 +32,7 @@ struct ProblemData {
   LinkTrajectory init;        // the start: the reference, or ProblemStart's motion
   const Solution* start;      // the start's forces; null when it has none
   CyclicOffset target_offset;
+  std::vector<char> held_frames;
   SolveSettings options;
   Units units;
   CyclicOffset offset;  // between cycles (physics.cyclic)
@@ -38,6 +45,9 @@ struct ProblemData {
   bool hasTarget(int t) const {
     return options.target_frames.empty() || (t >= 0 && t < static_cast<int>(options.target_frames.size()) &&
                                              options.target_frames[t] != 0);
+  }
+  bool held(int t) const {
+    return t >= 0 && t < static_cast<int>(held_frames.size()) && held_frames[t] != 0;
   }
   // The map that brings neighbour frame t (-1..T) in from the adjacent cycle: identity inside
   // the clip, the cyclic offset for frame T, its inverse for frame -1.

@@ -8,6 +8,10 @@ namespace poise::formulation {
 
 namespace {
 constexpr double kMaxSlipSpeed = 20.0;  // m/s
+// Half-width of a held frame's pose bounds: none, so that Ipopt takes the poses as fixed
+// parameters and the frames next to the held ones balance against exactly the neighbour's
+// poses (any play would show up in their residuals).
+constexpr double kHeldBox = 0.0;
 }  // namespace
 
 void addVariables(const ProblemData& d, nlp::Problem& nlp) {
@@ -21,14 +25,17 @@ void addVariables(const ProblemData& d, nlp::Problem& nlp) {
     for (int l = 0; l < kLinkCount; ++l) {
       const LinkPose& r = d.init.pose(t, l);
       for (int i = 0; i < 3; ++i) {
-        const double v = r.p[i] / L, box = limit_m / L;
+        const double v = r.p[i] / L, box = d.held(t) ? kHeldBox : limit_m / L;
         nlp.setInitial(at.p(t, l) + i, v);
         nlp.setBounds(at.p(t, l) + i, v - box, v + box);
       }
       const double qc[4] = {r.q.w(), r.q.x(), r.q.y(), r.q.z()};
       for (int i = 0; i < 4; ++i) {
         nlp.setInitial(at.q(t, l) + i, qc[i]);
-        nlp.setBounds(at.q(t, l) + i, -1.5, 1.5);
+        if (d.held(t))
+          nlp.setBounds(at.q(t, l) + i, qc[i] - kHeldBox, qc[i] + kHeldBox);
+        else
+          nlp.setBounds(at.q(t, l) + i, -1.5, 1.5);
       }
     }
     for (int k = 0; k < contacts; ++k) {

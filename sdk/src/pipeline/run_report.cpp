@@ -25,6 +25,7 @@ std::string reportJson(const Run& run) {
   report.feet = run.checks.feet;
   report.edit = run.edit ? &*run.edit : nullptr;
   report.in_place = run.in_place ? &*run.in_place : nullptr;
+  report.windows = run.windows ? &*run.windows : nullptr;
   report.ragdoll = run.ragdoll ? &*run.ragdoll : nullptr;
   return cleanupReportJson(report);
 }

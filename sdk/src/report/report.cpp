@@ -233,6 +233,25 @@ std::string cleanupReportJson(const CleanupReport& r) {
     }
     w.endArray().endObject();
   }
+  if (r.windows) {
+    const WindowsSection& ws = *r.windows;
+    w.key("window_settings").beginObject().field("window_s", ws.window_s).field("overlap_s", ws.overlap_s)
+        .field("velocity_jump_max_m_s", ws.velocity_jump_max_m_s).endObject();
+    w.key("windows").beginArray();
+    for (const WindowRecord& x : ws.windows)
+      w.beginObject().field("index", x.index).field("first_frame", x.first_frame).field("frames", x.frames)
+          .field("status", x.status).field("iterations", x.iterations).field("seconds", x.seconds)
+          .field("host", x.host).field("attempts", x.attempts).field("reused", x.reused)
+          .field("message", x.message).field("first_failure", x.first_failure)
+          .field("peak_rss_mb", x.peak_rss_mb).endObject();
+    w.endArray();
+    w.key("seams").beginArray();
+    for (const SeamRecord& x : ws.seams)
+      w.beginObject().field("frame", x.frame).field("force_max_bw", x.force_max_bw)
+          .field("torque_max_bwm", x.torque_max_bwm).field("velocity_jump_m_s", x.velocity_jump_m_s)
+          .field("status", x.status).field("iterations", x.iterations).field("seconds", x.seconds).endObject();
+    w.endArray();
+  }
   w.key("contacts").beginArray();
   for (int k = 0; k < contacts; ++k) {
     const ContactPoint& c = rig.contacts[k];

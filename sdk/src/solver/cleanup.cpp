@@ -9,6 +9,7 @@
 #include "poise/blas_kernel.hpp"
 #include "poise/cleanup.hpp"
 #include "poise/error.hpp"
+#include "solver/cleanup_from.hpp"
 #include "solver/continuation.hpp"
 
 namespace poise {
@@ -160,8 +161,11 @@ void runContinuation(formulation::CleanupProblem& problem, const SolveSettings& 
 
 }  // namespace solver
 
-CleanupResult cleanup(const Rig& rig, const LinkTrajectory& reference, const SolveSettings& options,
-                      const CleanupProgressFn& progress) {
+namespace {
+
+CleanupResult solveCleanup(const Rig& rig, const LinkTrajectory& reference, const SolveSettings& options,
+                           const Solution* start_motion, const std::vector<char>& held_frames,
+                           const CleanupProgressFn& progress) {
   validateCleanupOptions(rig, reference, options);
   const auto t0 = Clock::now();
   CleanupResult result;
@@ -188,7 +192,8 @@ CleanupResult cleanup(const Rig& rig, const LinkTrajectory& reference, const Sol
   formulation::Units units{result.scaling.mass_kg, result.scaling.length_m, result.scaling.time_s};
   SolveSettings opts = options;
   opts.physics = result.physics;
-  formulation::CleanupProblem problem(rig, frames, opts, units, result.physics.offset);
+  formulation::CleanupProblem problem(rig, frames, opts, units, result.physics.offset,
+                                      formulation::ProblemStart{start_motion, {}, held_frames});
   const nlp::Problem& nlp = problem.nlp();
   result.size = {nlp.variableCount(), nlp.rowCount(), static_cast<int>(nlp.jacobianRows().size()),
                  static_cast<int>(nlp.hessianRows().size())};
@@ -201,6 +206,25 @@ CleanupResult cleanup(const Rig& rig, const LinkTrajectory& reference, const Sol
                                                                   result.steps.empty() ? 0.0 : result.steps.back().param});
   result.total_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   return result;
+}
+
+}  // namespace
+
+CleanupResult cleanup(const Rig& rig, const LinkTrajectory& reference, const SolveSettings& options,
+                      const CleanupProgressFn& progress) {
+  return solveCleanup(rig, reference, options, nullptr, {}, progress);
+}
+
+CleanupResult cleanupFrom(const Rig& rig, const LinkTrajectory& reference, const SolveSettings& options,
+                          const Solution& start, const std::vector<char>& held_frames,
+                          const CleanupProgressFn& progress) {
+  if (options.physics.cyclic) throw Error(ErrorCode::InvalidArgument, "cleanup: a start motion is for non-cyclic solves");
+  if (start.trajectory.frames() != reference.frames())
+    throw Error(ErrorCode::InvalidArgument, "cleanup: the start motion has " + std::to_string(start.trajectory.frames()) +
+                                                " frames, the reference " + std::to_string(reference.frames()));
+  SolveSettings o = options;
+  o.ground_from_frames = false;  // the start stands on the reference's ground as given
+  return solveCleanup(rig, reference, o, &start, held_frames, progress);
 }
 
 }  // namespace poise
