@@ -294,3 +294,11 @@ add_test(NAME slurm.batch
           -P ${CMAKE_CURRENT_SOURCE_DIR}/slurm/batch.cmake)
 set_tests_properties(slurm.batch PROPERTIES FIXTURES_REQUIRED slurm_cluster RESOURCE_LOCK slurm_cluster TIMEOUT 900
   ENVIRONMENT "${POISE_TEST_SLURM_ENV};SLURM_CONF=/tmp/poise-slurm-ctest/slurm.conf;POISE_SLURM_POLL_SECONDS=1")
+# `poise clean --scheduler slurm`: a take in two windows, an array task per window and the join
+# after them, against the same take cleaned locally.
+add_test(NAME slurm.windows
+  COMMAND ${CMAKE_COMMAND} -DPOISE=$<TARGET_FILE:poise_cli> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/slurm_windows
+          -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/slurm/windows.cmake)
+set_tests_properties(slurm.windows PROPERTIES FIXTURES_REQUIRED slurm_cluster RESOURCE_LOCK slurm_cluster TIMEOUT 900
+  ENVIRONMENT "SLURM_CONF=/tmp/poise-slurm-ctest/slurm.conf;POISE_SLURM_POLL_SECONDS=1")

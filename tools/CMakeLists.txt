@@ -4,7 +4,7 @@ add_executable(poise_cli poise/main.cpp poise/command_table.cpp poise/command_li
   poise/result_printing.cpp poise/json_text.cpp
   poise/clean_command.cpp poise/edit_command.cpp poise/transition_command.cpp poise/retarget_command.cpp
   poise/info_command.cpp poise/validate_command.cpp poise/batch_command.cpp poise/batch_index.cpp poise/windows_command.cpp
-  poise/batch_slurm.cpp poise/slurm_client.cpp
+  poise/batch_slurm.cpp poise/slurm_client.cpp poise/windows_slurm.cpp
   poise/version_command.cpp poise/help_command.cpp common/openblas_kernel.cpp)
 set_target_properties(poise_cli PROPERTIES OUTPUT_NAME poise
   BUILD_RPATH "${CMAKE_BINARY_DIR}/lib")

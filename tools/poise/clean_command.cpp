@@ -10,6 +10,7 @@
 #include "result_printing.hpp"
 #include "solve_options.hpp"
 #include "windows_command.hpp"
+#include "windows_slurm.hpp"
 
 namespace poise_cli {
 namespace {
@@ -68,8 +69,9 @@ int runClean(const Invocation& inv) {
   RagdollSettings ragdoll;
   OutputFiles out;
   WindowSettings windows;
+  CleanScheduler scheduler;
   if (!readInputSettings(inv, in) || !readSolveOptions(inv, solve) || !readRagdollSettings(inv, ragdoll) ||
-      !readOutputFiles(inv, out) || !readWindowSettings(inv, windows))
+      !readOutputFiles(inv, out) || !readWindowSettings(inv, windows) || !readCleanScheduler(inv, scheduler))
     return 2;
   if (out.report.empty()) out.report = stem(input) + ".report.json";
   if (!out.html.empty() && (out.html == out.report || out.html == out.gltf))
@@ -85,6 +87,7 @@ int runClean(const Invocation& inv) {
   printClipSummary(clip.get());
   const int windowed = cleanInWindows(inv, ctx.get(), clip.get(), input, solve, windows, out, ragdoll);
   if (windowed >= 0) return windowed;
+  if (scheduler.slurm) std::printf("poise: the range is one problem: cleaned here, not through Slurm\n");
   poise_cleanup_def def;
   fillCleanupDef(solve, def);
   ResultHandle result;
@@ -120,7 +123,8 @@ const Command kCleanCommand = {
     "with windows[] and seams[] (docs/windows.md). Cyclic and in-place ranges longer than a\n"
     "window are refused: --window off cleans them as one problem.\n",
     {&kInputOptions, &kRangeOption, &kCleanupOptions, &kSolveOptions, &kValidateOption, &kRagdollOptions,
-     &kReportOption, &kGltfOptions, &kExportOptions, &kRangeOnlyOption, &kHtmlOption, &kWindowOptions},
+     &kReportOption, &kGltfOptions, &kExportOptions, &kRangeOnlyOption, &kHtmlOption, &kWindowOptions,
+     &kCleanSchedulerOptions},
     runClean,
     {{"--increment-schedule", "it is for edit and transition --b-heading; clean uses --schedule"}}};
 

@@ -20,6 +20,7 @@
 #include "context.hpp"
 #include "file_names.hpp"
 #include "result_printing.hpp"
+#include "windows_slurm.hpp"
 
 namespace poise_cli {
 
@@ -295,6 +296,8 @@ int cleanInWindows(const Invocation& inv, poise_context* ctx, poise_clip* clip, 
   std::printf("%d frames in %d windows of up to %.2f s, overlapping by %d frames; work folder %s\n", plan.frames,
               plan.window_count, plan.window_seconds, plan.overlap_frames, work_dir.c_str());
   std::fflush(stdout);
+  CleanScheduler scheduler;
+  if (readCleanScheduler(inv, scheduler) && scheduler.slurm) return cleanWindowsOnSlurm(work_dir, plan.window_count, scheduler);
   const int failed = solveWindows(work_dir, plan.window_count, windows.jobs);
   if (failed) std::printf("%d of %d windows failed; joining the rest with their best points\n", failed, plan.window_count);
   return joinAndWrite(ctx, clip, work_dir, solve, out, ragdoll);
