@@ -121,7 +121,9 @@ const Command kCleanCommand = {
     "its own process (-j N at once; plan and results in the work folder, reused by a rerun), then\n"
     "joined: the seams re-solved between held neighbours, the whole take validated, the report\n"
     "with windows[] and seams[] (docs/windows.md). Cyclic and in-place ranges longer than a\n"
-    "window are refused: --window off cleans them as one problem.\n",
+    "window are refused: --window off cleans them as one problem.\n"
+    "--scheduler slurm: the windows as one Slurm job array (window-solve), the join as a job after\n"
+    "it (window-join); waits and prints the join's output (--no-wait: returns once submitted).\n",
     {&kInputOptions, &kRangeOption, &kCleanupOptions, &kSolveOptions, &kValidateOption, &kRagdollOptions,
      &kReportOption, &kGltfOptions, &kExportOptions, &kRangeOnlyOption, &kHtmlOption, &kWindowOptions,
      &kCleanSchedulerOptions},
