@@ -39,6 +39,7 @@ add_library(poise_sdk STATIC
   src/formulation/cleanup_problem.cpp
   src/formulation/scaling.cpp
   src/solver/ipopt_adapter.cpp
+  src/solver/mumps_counting.cpp
   src/solver/cleanup.cpp
   src/editing/edit_parameters.cpp
   src/editing/time_warp.cpp
@@ -61,4 +62,7 @@ target_include_directories(poise_sdk
   PUBLIC  ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(poise_sdk PUBLIC Eigen3::Eigen PRIVATE PkgConfig::IPOPT PkgConfig::BULLET ${CMAKE_DL_LIBS})
+# The solver adapter interposes MUMPS's dmumps_c to count factorizations
+# (src/solver/mumps_counting.hpp): whatever links the SDK exports it so that Ipopt binds to it.
+target_link_options(poise_sdk INTERFACE -Wl,--export-dynamic-symbol=dmumps_c)
 include(${CMAKE_CURRENT_SOURCE_DIR}/report_viewer.cmake)

@@ -123,6 +123,22 @@ add_test(NAME capi.exported_symbols
           -DSONAME=libpoise.so.${POISE_ABI_MAJOR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/capi/check_symbols.cmake)
 
+# MUMPS's figures reach a host that dlopens libpoise (a few iterations of a short solve).
+add_executable(poise_capi_dlopen_host capi/dlopen_host.c)
+set_target_properties(poise_capi_dlopen_host PROPERTIES C_STANDARD 99)
+target_include_directories(poise_capi_dlopen_host PRIVATE ${PROJECT_SOURCE_DIR}/capi/include)
+target_link_libraries(poise_capi_dlopen_host PRIVATE ${CMAKE_DL_LIBS})
+add_dependencies(poise_capi_dlopen_host poise_shared)
+add_test(NAME capi.dlopen_host_counts_factorizations
+  COMMAND poise_capi_dlopen_host $<TARGET_FILE:poise_shared> ${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh)
+set_tests_properties(capi.dlopen_host_counts_factorizations PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
+
+# MUMPS's figures in the report and the summary of `poise clean` (a few iterations).
+add_test(NAME cli.solver_counts
+  COMMAND ${CMAKE_COMMAND} -DPOISE=$<TARGET_FILE:poise_cli> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_solver_counts
+          -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/solver_counts.cmake)
+
 # The command line without solving: help, version, unknown commands and options, bad numbers.
 add_test(NAME cli.usage
   COMMAND ${CMAKE_COMMAND} -DPOISE=$<TARGET_FILE:poise_cli> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_usage

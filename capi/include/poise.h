@@ -752,6 +752,14 @@ typedef struct poise_result_info {
   double input_hand_of_god_torque_max_bwm;  /* raw input's external moment need, bw x 1 m */
   double output_hand_of_god_mean_bw;
   double ground_shift_m;         /* vertical shift applied to the range (keep_ground = 0) */
+  /* Since 0.3: the linear solver's (MUMPS's) own figures over all continuation steps
+   * (docs/report.md, "solver"). factorizations is -1 (and the rest 0) when they were not
+   * counted: a host that bound another copy of MUMPS's dmumps_c before libpoise's. */
+  int32_t factorizations;        /* numeric factorizations of the KKT matrix (>= iterations) */
+  int32_t max_front_size;        /* order of the largest frontal matrix, MUMPS INFOG(11) */
+  double factorization_seconds;  /* wall clock inside the factorizations */
+  double factorization_flops;    /* floating-point operations of elimination, RINFOG(3) summed */
+  double factor_entries;         /* entries in the factors of one factorization (the largest), INFOG(29) */
 } poise_result_info;
 
 typedef struct poise_solver_step {
@@ -764,6 +772,12 @@ typedef struct poise_solver_step {
   double eval_seconds;           /* function and derivative evaluations */
   double linear_solver_seconds;
   char solver_status[48];
+  /* Since 0.3: the same figures as poise_result_info's, for this step alone. */
+  int32_t factorizations;
+  int32_t max_front_size;
+  double factorization_seconds;
+  double factorization_flops;
+  double factor_entries;
 } poise_solver_step;
 
 /* Summary and one continuation step (0 <= step < step_count) into the caller's struct

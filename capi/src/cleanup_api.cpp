@@ -16,7 +16,18 @@ namespace {
 // The first 0.2 layouts: struct sizes below these are refused.
 constexpr size_t kCleanupDefV1 = offsetof(poise_cleanup_def, in_place);
 constexpr size_t kResultInfoV1 = offsetof(poise_result_info, input_hand_of_god_torque_max_bwm);
-constexpr size_t kSolverStepV1 = sizeof(poise_solver_step);
+constexpr size_t kSolverStepV1 = offsetof(poise_solver_step, factorizations);
+
+// MUMPS's figures into poise_result_info or poise_solver_step: -1 and zeros when not counted.
+template <class Info>
+void putLinearSolverWork(Info& f, const LinearSolverWork& w) {
+  const bool c = w.counted();
+  f.factorizations = c ? w.factorizations : -1;
+  f.max_front_size = c ? w.max_front_size : 0;
+  f.factorization_seconds = c ? w.factorization_seconds : 0.0;
+  f.factorization_flops = c ? w.factorization_flops : 0.0;
+  f.factor_entries = c ? static_cast<double>(w.factor_entries) : 0.0;
+}
 
 // The C def as the core's settings; the core checks the values.
 SolveSettings optionsFrom(const poise_cleanup_def& d) {
@@ -212,6 +223,7 @@ POISE_API poise_status poise_result_get_info(const poise_result* handle, poise_r
     f.input_hand_of_god_torque_max_bwm = r.checks.input_hand_of_god.torque_max_bwm;
     f.output_hand_of_god_mean_bw = r.checks.output_hand_of_god.force_mean_bw;
     f.ground_shift_m = c.ground_shift_m;
+    putLinearSolverWork(f, c.linearSolverWork());
     if (!writeInfo(f, info, kResultInfoV1))
       return structSizeError(call.ctx.get(), "poise_result_get_info: info", info->struct_size, kResultInfoV1, sizeof f);
     return POISE_OK;
@@ -265,6 +277,7 @@ POISE_API poise_status poise_result_get_step(const poise_result* handle, int32_t
     f.eval_seconds = s.eval_seconds;
     f.linear_solver_seconds = s.linear_solver_seconds;
     copyString(f.solver_status, sizeof f.solver_status, s.ipopt_status);
+    putLinearSolverWork(f, s.linear_solver);
     if (!writeInfo(f, info, kSolverStepV1))
       return structSizeError(call.ctx.get(), "poise_result_get_step: info", info->struct_size, kSolverStepV1, sizeof f);
     return POISE_OK;

@@ -161,6 +161,8 @@ public struct ResultInfo {
   [MarshalAs(UnmanagedType.ByValTStr, SizeConst = 32)] public string status;
   [MarshalAs(UnmanagedType.ByValTStr, SizeConst = 224)] public string message;
   public double input_hand_of_god_torque_max_bwm, output_hand_of_god_mean_bw, ground_shift_m;
+  public int factorizations, max_front_size;  // since 0.3: MUMPS's figures (-1: not counted)
+  public double factorization_seconds, factorization_flops, factor_entries;
 }
 
 [StructLayout(LayoutKind.Sequential, CharSet = CharSet.Ansi)]
@@ -169,6 +171,8 @@ public struct SolverStep {
   public int iterations;
   public double param, seconds, objective, complementarity_max, eval_seconds, linear_solver_seconds;
   [MarshalAs(UnmanagedType.ByValTStr, SizeConst = 48)] public string solver_status;
+  public int factorizations, max_front_size;  // since 0.3
+  public double factorization_seconds, factorization_flops, factor_entries;
 }
 
 // Ragdoll validation (poise_result_validate): run indices of ValidationInfo.runs.

@@ -50,8 +50,10 @@ int main(void) {
   OFFSET(poise_result_info, status);
   OFFSET(poise_result_info, message);
   OFFSET(poise_result_info, ground_shift_m);
+  OFFSET(poise_result_info, factor_entries);
   SIZE(poise_solver_step);
   OFFSET(poise_solver_step, solver_status);
+  OFFSET(poise_solver_step, factorizations);
   SIZE(poise_validate_def);
   OFFSET(poise_validate_def, pd_frequency_hz);
   SIZE(poise_ragdoll_run);

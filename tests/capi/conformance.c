@@ -131,12 +131,15 @@ static void test_abi_layout(void) {
   CHECK(offsetof(poise_cleanup_def, progress) == 640);
   CHECK(offsetof(poise_cleanup_def, in_place) == 656); /* added in 0.3 */
   CHECK(sizeof(poise_in_place_info) == 312);
-  CHECK(sizeof(poise_result_info) == 480);
+  CHECK(sizeof(poise_result_info) == 512);
   CHECK(offsetof(poise_result_info, status) == 200);
   CHECK(offsetof(poise_result_info, input_hand_of_god_torque_max_bwm) == 456); /* added in 0.1.x */
   CHECK(offsetof(poise_result_info, output_hand_of_god_mean_bw) == 464);
   CHECK(offsetof(poise_result_info, ground_shift_m) == 472);
-  CHECK(sizeof(poise_solver_step) == 104);
+  CHECK(offsetof(poise_result_info, factorizations) == 480); /* added in 0.3 */
+  CHECK(offsetof(poise_result_info, factor_entries) == 504);
+  CHECK(sizeof(poise_solver_step) == 136);
+  CHECK(offsetof(poise_solver_step, factorizations) == 104); /* added in 0.3 */
   CHECK(sizeof(poise_validate_def) == 40);
   CHECK(offsetof(poise_validate_def, pd_frequency_hz) == 24);
   CHECK(sizeof(poise_ragdoll_run) == 48);

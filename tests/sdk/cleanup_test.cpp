@@ -109,6 +109,13 @@ TEST(Cleanup, ShortStandingWindowSolvesAndValidates) {
     std::printf("rho %g: %d iterations, %.2f s, objective %.4g, compl %.2g, %s\n", s.param, s.iterations, s.seconds,
                 s.objective, s.complementarity_max, s.ipopt_status.c_str());
   EXPECT_EQ(res.status, SolveStatus::Solved) << res.message;
+  // MUMPS's own figures, counted by the adapter in an executable that links the SDK statically.
+  const LinearSolverWork work = res.linearSolverWork();
+  EXPECT_GE(work.factorizations, res.total_iterations);
+  EXPECT_GT(work.factor_entries, 0);
+  EXPECT_GT(work.factorization_flops, 0.0);
+  EXPECT_GT(work.max_front_size, 0);
+  for (const SolverStep& s : res.steps) EXPECT_GE(s.linear_solver.factorizations, s.iterations);
   const ResidualReport rr = checkResiduals(r.rig, res.solution, res.physics);
   std::printf("residuals: force %.3g bw, torque %.3g bwm, gap %.3g mm, penetration %.3g mm\n", rr.force_max_bw,
               rr.torque_max_bwm, rr.joint_gap_max_mm, rr.penetration_max_mm);

@@ -2,7 +2,8 @@
  * MUMPS call Ipopt makes and writes, at exit, the count and seconds of analyses,
  * factorizations and back-solves, the factor size and the peak resident memory as one JSON
  * object to $POISE_MUMPS_STATS. Ipopt 3.11's own linear-solver timers read 0 with MUMPS,
- * so this is the only way to split a solve's time (docs/benchmarks.md).
+ * so this is the way to split the solve's time of a build older than the report's own counts
+ * (solver.factorizations, docs/report.md), and to compare builds alike (docs/benchmarks.md).
  *   POISE_MUMPS_STATS=out.json LD_PRELOAD=build/lib/poise_mumps_timer.so poise clean ...
  * For experiments with MUMPS controls Ipopt 3.11 does not expose, POISE_MUMPS_ICNTL="35=2,12=2"
  * and POISE_MUMPS_CNTL="7=1e-8" override ICNTL(i) / CNTL(i) before every analysis and
@@ -21,8 +22,8 @@
 static double seconds[4];
 static long calls[4];
 static long long factor_entries, analysis_estimate;
-static double factor_flops;
-static int order_n;
+static double factor_flops, factor_flops_total;
+static int order_n, max_front;
 
 static double now(void) {
   struct timespec t;
@@ -40,9 +41,9 @@ static void report(void) {
           "{\"kkt_order\": %d, \"analyses\": %ld, \"analysis_seconds\": %.4f, \"factorizations\": %ld, "
           "\"factorization_seconds\": %.4f, \"solves\": %ld, \"solve_seconds\": %.4f, "
           "\"factor_entries\": %lld, \"factor_entries_estimate\": %lld, \"factorization_flops\": %.4g, "
-          "\"peak_rss_mb\": %.1f}\n",
+          "\"factorization_flops_total\": %.6g, \"max_front_size\": %d, \"peak_rss_mb\": %.1f}\n",
           order_n, calls[1], seconds[1], calls[2], seconds[2], calls[3], seconds[3], factor_entries,
-          analysis_estimate, factor_flops, (double)ru.ru_maxrss / 1024.0);
+          analysis_estimate, factor_flops, factor_flops_total, max_front, (double)ru.ru_maxrss / 1024.0);
   fclose(f);
 }
 
@@ -164,5 +165,7 @@ void dmumps_c(DMUMPS_STRUC_C* id) {
   if (job == 2 || job == 4 || job == 5 || job == 6) {
     factor_entries = id->infog[28] >= 0 ? id->infog[28] : -1000000LL * id->infog[28]; /* INFOG(29) */
     factor_flops = id->rinfog[2];                                                    /* RINFOG(3) */
+    factor_flops_total += id->rinfog[2];
+    if (id->infog[10] > max_front) max_front = id->infog[10]; /* INFOG(11) */
   }
 }

@@ -22,15 +22,22 @@ void printResult(const poise_result* result) {
   poise_result_info info;
   info.struct_size = sizeof info;
   poise_result_get_info(result, &info);
-  std::printf("%s in %.1f s, %d iterations, %d steps: %s\n", info.status, info.total_seconds, info.total_iterations,
-              info.step_count, info.message);
+  std::printf("%s in %.1f s, %d iterations, %d factorizations, %d steps: %s\n", info.status, info.total_seconds,
+              info.total_iterations, info.factorizations, info.step_count, info.message);
   for (int32_t i = 0; i < info.step_count; ++i) {
     poise_solver_step st;
     st.struct_size = sizeof st;
     if (poise_result_get_step(result, i, &st) == POISE_OK)
-      std::printf("  step %d: param %-8g %4d iterations %7.2f s  objective %-10.5g complementarity %.2g\n", i + 1,
-                  st.param, st.iterations, st.seconds, st.objective, st.complementarity_max);
+      std::printf("  step %d: param %-8g %4d iterations %4d factorizations %7.2f s  objective %-10.5g "
+                  "complementarity %.2g\n",
+                  i + 1, st.param, st.iterations, st.factorizations, st.seconds, st.objective, st.complementarity_max);
   }
+  if (info.factorizations > 0)
+    std::printf("linear solver: %d factorizations (%.2f per iteration), %.3f s each, %.3g M factor entries, "
+                "%.3g GFLOP each, largest front %d\n",
+                info.factorizations, info.factorizations / (info.total_iterations > 0 ? info.total_iterations : 1.0),
+                info.factorization_seconds / info.factorizations, info.factor_entries / 1e6,
+                info.factorization_flops / info.factorizations / 1e9, info.max_front_size);
   std::printf("residuals: force %.2g bw, torque %.2g bw m, joint gap %.3g mm, penetration %.3g mm, "
               "complementarity %.2g\n",
               info.force_max_bw, info.torque_max_bwm, info.joint_gap_max_mm, info.penetration_max_mm,

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "poise/linear_solver_work.hpp"
 #include "poise/motion.hpp"
 #include "poise/rig.hpp"
 #include "poise/scaling.hpp"
@@ -23,6 +24,7 @@ struct SolverStep {
   double complementarity_max = 0.0;  // largest complementarity product, reference units (8 kg, 0.5 m, 0.025 s)
   double eval_seconds = 0.0;
   double linear_solver_seconds = 0.0;
+  LinearSolverWork linear_solver;    // MUMPS's factorizations, their time, fill and flops
   std::string ipopt_status;
 };
 
@@ -65,6 +67,12 @@ struct CleanupResult {
   std::string blas_kernel;  // blasKernelName() during the solve
   std::shared_ptr<const SolverState> solver_state;
   bool solved() const { return status == SolveStatus::Solved; }
+  // MUMPS's work over all steps (uncounted when no step was counted).
+  LinearSolverWork linearSolverWork() const {
+    LinearSolverWork w;
+    for (const SolverStep& s : steps) w.add(s.linear_solver);
+    return w;
+  }
 };
 
 CleanupResult cleanup(const Rig& rig, const LinkTrajectory& reference, const SolveSettings& options,

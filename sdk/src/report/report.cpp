@@ -126,6 +126,17 @@ std::string reportJson(const ReportHeader& h, const Rig& rig, const LinkTrajecto
 namespace poise {
 
 
+// MUMPS's figures of a step or a whole solve; null where they were not counted.
+static void writeLinearSolverWork(JsonWriter& w, const LinearSolverWork& work) {
+  const double none = std::nan("");
+  const bool c = work.counted();
+  w.field("factorizations", c ? static_cast<double>(work.factorizations) : none)
+      .field("factorization_seconds", c ? work.factorization_seconds : none)
+      .field("factorization_flops", c ? work.factorization_flops : none)
+      .field("factor_entries", c ? static_cast<double>(work.factor_entries) : none)
+      .field("max_front_size", c ? static_cast<double>(work.max_front_size) : none);
+}
+
 std::string cleanupReportJson(const CleanupReport& r) {
   const CleanupResult& res = *r.result;
   const Rig& rig = *r.rig;
@@ -158,11 +169,14 @@ std::string cleanupReportJson(const CleanupReport& r) {
     linear += s.linear_solver_seconds;
     w.beginObject().field("param", s.param).field("iterations", s.iterations).field("seconds", s.seconds)
         .field("objective", s.objective).field("complementarity_max", s.complementarity_max)
-        .field("ipopt_status", s.ipopt_status).endObject();
+        .field("ipopt_status", s.ipopt_status);
+    writeLinearSolverWork(w, s.linear_solver);
+    w.endObject();
   }
   w.endArray();
   w.field("total_seconds", res.total_seconds).field("total_iterations", res.total_iterations);
   w.field("eval_seconds", eval).field("linear_solver_seconds", linear).field("blas_kernel", res.blas_kernel);
+  writeLinearSolverWork(w, res.linearSolverWork());
   w.key("scaling").beginObject().field("enabled", res.scaling.enabled).field("mass_kg", res.scaling.mass_kg)
       .field("length_m", res.scaling.length_m).field("time_s", res.scaling.time_s).endObject();
   w.key("size").beginObject().field("variables", res.size.variables).field("constraints", res.size.constraints)

@@ -1,6 +1,7 @@
 #include "poise/report_reader.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -186,6 +187,17 @@ LoadedCleanup readCleanupReport(const std::string& path) {
     step.objective = in.optional(s["objective"], "solver.steps[].objective", 0.0);
     step.complementarity_max = in.optional(s["complementarity_max"], "solver.steps[].complementarity_max", 0.0);
     step.ipopt_status = s["ipopt_status"].string();
+    // MUMPS's figures (reports since 0.3; absent or null: not counted).
+    if (s["factorizations"].type() != JsonValue::Type::Null) {
+      step.linear_solver.factorizations = in.count(s["factorizations"], "solver.steps[].factorizations");
+      step.linear_solver.factorization_seconds =
+          in.optional(s["factorization_seconds"], "solver.steps[].factorization_seconds", 0.0);
+      step.linear_solver.factorization_flops =
+          in.optional(s["factorization_flops"], "solver.steps[].factorization_flops", 0.0);
+      step.linear_solver.factor_entries = static_cast<long long>(
+          std::clamp(in.optional(s["factor_entries"], "solver.steps[].factor_entries", 0.0), 0.0, 1e15));
+      step.linear_solver.max_front_size = in.count(s["max_front_size"], "solver.steps[].max_front_size");
+    }
     res.steps.push_back(step);
     res.total_iterations += step.iterations;
     res.total_seconds += step.seconds;

@@ -110,6 +110,7 @@ void runContinuation(formulation::CleanupProblem& problem, const SolveSettings& 
     rec.objective = r.objective;
     rec.eval_seconds = r.eval_seconds;
     rec.linear_solver_seconds = r.linear_solver_seconds;
+    rec.linear_solver = r.linear_solver;
     rec.ipopt_status = r.status_name;
     if (!r.solution.x.empty()) rec.complementarity_max = problem.complementarityMax(r.solution.x.data());
     const bool usable = continuationStepUsable(r, step + 1 == plan.size());

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "poise/error.hpp"
+#include "solver/mumps_counting.hpp"
 
 namespace poise::solver {
 
@@ -264,7 +265,11 @@ IpoptResult solveWithIpopt(const nlp::Problem& problem, const IpoptStart& start,
 
   if (!std::getenv("POISE_SCOTCH_UNSEEDED")) reseedScotch();  // the hook: to measure the difference
   Ipopt::SmartPtr<Ipopt::TNLP> tnlp = new ProblemTnlp(problem, start, on_iteration, s.max_seconds, result);
-  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(tnlp);
+  Ipopt::ApplicationReturnStatus status;
+  {
+    MumpsCounting counting(result.linear_solver);
+    status = app->OptimizeTNLP(tnlp);
+  }
   result.status = static_cast<int>(status);
   result.status_name = statusName(status);
   // Only Ipopt's optimal status counts; "acceptable" is a stall at a looser tolerance.

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "nlp/problem.hpp"
+#include "poise/linear_solver_work.hpp"
 
 namespace poise::solver {
 
@@ -49,6 +50,7 @@ struct IpoptResult {
   double seconds = 0.0;
   double eval_seconds = 0.0;          // function and derivative evaluations
   double linear_solver_seconds = 0.0; // factorizations and back-solves
+  LinearSolverWork linear_solver;     // MUMPS's own figures (solver/mumps_counting.hpp)
   IpoptStart solution;          // the last iterate (the best point Ipopt had), with multipliers
 };
 

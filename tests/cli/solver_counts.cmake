@@ -1,0 +1,37 @@
+# MUMPS's own figures in the report and the summary of `poise clean` (a few iterations of the
+# default clip's 6-frame window): at least one factorization per iteration, factors not empty,
+# the steps' counts adding up to the solve's.
+cmake_minimum_required(VERSION 3.20)
+include(${CMAKE_CURRENT_LIST_DIR}/cli_helpers.cmake)
+file(REMOVE_RECURSE ${OUT})
+file(MAKE_DIRECTORY ${OUT})
+execute_process(COMMAND ${POISE} clean ${CLIP} --range 1.0:1.1 --max-iterations 8 --report ${OUT}/counts.json
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT EXISTS ${OUT}/counts.json)
+  message(FATAL_ERROR "clean (${rc}) wrote no report: ${out} ${err}")
+endif()
+file(READ ${OUT}/counts.json json)
+foreach(f total_iterations factorizations factorization_seconds factorization_flops factor_entries max_front_size)
+  string(JSON ${f} GET "${json}" solver ${f})
+endforeach()
+if(NOT total_iterations GREATER 0 OR factorizations LESS total_iterations)
+  message(FATAL_ERROR "${factorizations} factorizations in ${total_iterations} iterations")
+endif()
+if(NOT factor_entries GREATER 0 OR NOT factorization_flops GREATER 0 OR NOT max_front_size GREATER 0
+   OR NOT factorization_seconds GREATER 0)
+  message(FATAL_ERROR "factor entries ${factor_entries}, flops ${factorization_flops}, front ${max_front_size}, "
+                      "${factorization_seconds} s")
+endif()
+string(JSON steps LENGTH "${json}" solver steps)
+set(sum 0)
+math(EXPR last "${steps} - 1")
+foreach(i RANGE ${last})
+  string(JSON n GET "${json}" solver steps ${i} factorizations)
+  math(EXPR sum "${sum} + ${n}")
+endforeach()
+if(NOT sum EQUAL factorizations)
+  message(FATAL_ERROR "the steps' factorizations add up to ${sum}, the solve's are ${factorizations}")
+endif()
+expect_in("${out}" "${total_iterations} iterations, ${factorizations} factorizations")
+expect_in("${out}" "linear solver: ${factorizations} factorizations")
+message(STATUS "${factorizations} factorizations in ${total_iterations} iterations, ${factor_entries} factor entries")
