@@ -163,7 +163,9 @@ void dmumps_c(DMUMPS_STRUC_C* id) {
     analysis_estimate = id->infog[19] >= 0 ? id->infog[19] : -1000000LL * id->infog[19];
   }
   if (job == 2 || job == 4 || job == 5 || job == 6) {
-    factor_entries = id->infog[28] >= 0 ? id->infog[28] : -1000000LL * id->infog[28]; /* INFOG(29) */
+    /* INFOG(29), the largest over the run (as the report's solver.factor_entries) */
+    const long long entries = id->infog[28] >= 0 ? id->infog[28] : -1000000LL * id->infog[28];
+    if (entries > factor_entries) factor_entries = entries;
     factor_flops = id->rinfog[2];                                                    /* RINFOG(3) */
     factor_flops_total += id->rinfog[2];
     if (id->infog[10] > max_front) max_front = id->infog[10]; /* INFOG(11) */

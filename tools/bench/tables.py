@@ -2,11 +2,108 @@
 """Turns the benchmark's reports (build/bench/*.json and their *.mumps.json timings) into
 docs/benchmarks.md: our versions of the chapter's Tables 4.7.1-4.7.5, plus problem sizes,
 where the time goes and how it scales. Runs that are missing are listed as not run.
-    python3 tools/bench/tables.py build/bench docs/benchmarks.md"""
+    python3 tools/bench/tables.py build/bench docs/benchmarks.md
+With --compare, prints the side-by-side table of `tools/benchmark.sh --against` instead: per
+case each figure of the old and the new build (the median over the rounds) and new/old.
+    python3 tools/bench/tables.py --compare build/bench/against-COMMIT ROUNDS CASE..."""
 import json
 import os
+import statistics
 import sys
 import time
+
+
+def load_run(folder, name):
+    """A run's report with its timer's figures (None when the run wrote no report)."""
+    try:
+        with open(os.path.join(folder, name + ".json")) as f:
+            r = json.load(f)
+    except (OSError, ValueError):
+        return None
+    try:
+        with open(os.path.join(folder, name + ".mumps.json")) as f:
+            r["_mumps"] = json.load(f)
+    except (OSError, ValueError):
+        r["_mumps"] = None
+    return r
+
+
+def figures(r):
+    """The compared figures of one run: the report's own MUMPS counts where it has them
+    (solver.factorizations, since 0.3), else the preloaded timer's."""
+    s, m = r["solver"], r["_mumps"] or {}
+    fact = s.get("factorizations")
+    if fact is None:
+        fact = m.get("factorizations")
+    fsec = s.get("factorization_seconds") if s.get("factorizations") is not None else m.get("factorization_seconds")
+    entries = s.get("factor_entries") if s.get("factorizations") is not None else m.get("factor_entries")
+    flops = s.get("factorization_flops") if s.get("factorizations") is not None else m.get("factorization_flops_total")
+    it = s["total_iterations"]
+    res, dev = r["residuals"], r["deviation"]
+    return {
+        "wall s": s["total_seconds"],
+        "iterations": it,
+        "factorizations": fact,
+        "factorizations / iteration": fact / it if fact is not None and it else None,
+        "s / factorization": fsec / fact if fact and fsec is not None else None,
+        "factor entries": entries,
+        "GFLOP (all factorizations)": flops / 1e9 if flops is not None else None,
+        "objective": s["steps"][-1]["objective"] if s["steps"] else None,
+        "Newton residual max / bw": res["force_max_bw"],
+        "Euler residual max / bw m": res["torque_max_bwm"],
+        "complementarity max": res["complementarity_max"],
+        "link position RMS / mm": dev["link_position_rms_mm"],
+        "status": r["status"],
+    }
+
+
+def compare(folder, rounds, cases):
+    def median(values):
+        nums = [v for v in values if isinstance(v, (int, float))]
+        return statistics.median(nums) if nums else None
+
+    def show(v):
+        if v is None:
+            return "-"
+        if isinstance(v, str):
+            return v
+        return f"{v:.4g}" if abs(v) < 1e6 or isinstance(v, float) else f"{v:,}"
+
+    def rev(which):
+        try:
+            with open(os.path.join(folder, which + ".rev")) as f:
+                return f.read().strip()
+        except OSError:
+            return which
+
+    out = [f"new: {rev('new')}, old: {rev('old')}; the median of {rounds} round(s), run alternately", ""]
+    for case in cases:
+        runs = {w: [load_run(os.path.join(folder, f"{w}-{k}"), case) for k in range(1, rounds + 1)] for w in ("old", "new")}
+        figs = {w: [figures(r) for r in runs[w] if r] for w in runs}
+        out.append(f"## {case}")
+        out.append("")
+        if not figs["old"] or not figs["new"]:
+            out.append("not run (no report; see the .log files in " + folder + ")")
+            out.append("")
+            continue
+        out.append("| figure | old | new | new / old |")
+        out.append("|---|---|---|---|")
+        for key in figs["new"][0]:
+            if key == "status":
+                o = ", ".join(f["status"] for f in figs["old"])
+                n = ", ".join(f["status"] for f in figs["new"])
+                out.append(f"| status | {o} | {n} | |")
+                continue
+            o, n = median(f[key] for f in figs["old"]), median(f[key] for f in figs["new"])
+            ratio = f"{n / o:.3f}" if o not in (None, 0) and n is not None else ""
+            out.append(f"| {key} | {show(o)} | {show(n)} | {ratio} |")
+        out.append("")
+    print("\n".join(out))
+
+
+if len(sys.argv) > 1 and sys.argv[1] == "--compare":
+    compare(sys.argv[2], int(sys.argv[3]), sys.argv[4:])
+    sys.exit(0)
 
 bench, out_path = sys.argv[1], sys.argv[2]
 
