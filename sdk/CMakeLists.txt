@@ -15,6 +15,8 @@ add_library(poise_sdk STATIC
   src/validation/deviation.cpp
   src/validation/bullet_ragdoll.cpp
   src/validation/ragdoll_playback.cpp
+  src/validation/balance_layer.cpp
+  src/validation/contact_distribution.cpp
   src/validation/foot_metrics.cpp
   src/util/json_writer.cpp
   src/util/json_value.cpp

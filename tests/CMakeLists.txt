@@ -21,6 +21,7 @@ add_executable(poise_tests
   sdk/validation_test.cpp
   sdk/nnls_test.cpp
   sdk/ragdoll_test.cpp
+  sdk/tracking_controller_test.cpp
   sdk/in_place_test.cpp
   importers/import_test.cpp
   importers/retarget_test.cpp

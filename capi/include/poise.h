@@ -839,12 +839,28 @@ typedef struct poise_validate_def {
   int32_t reserved;              /* 0 */
   double pd_frequency_hz;        /* joint PD natural frequency; default 40 (gains: docs/ragdoll.md) */
   double pd_damping_ratio;       /* default 1 */
+  /* Since 0.3: */
+  int32_t controller;            /* POISE_CONTROLLER_PD (0, the default and the only one before
+                                    0.3): runs CLEANED_FF, CLEANED_PD, INPUT_PD; or
+                                    POISE_CONTROLLER_TRACKING: those and the tracking controller's
+                                    CLEANED_TRACKING, INPUT_TRACKING (docs/ragdoll.md) */
+  int32_t reserved_0_3;          /* 0 */
 } poise_validate_def;
+
+/* poise_validate_def.controller */
+#define POISE_CONTROLLER_PD       0  /* joint PD, plus the optimizer's torques for a cleaned motion */
+#define POISE_CONTROLLER_TRACKING 1  /* that plus a balance layer: whole-body momentum through the feet
+                                        touching, contact forces in their friction cones, joint torques
+                                        from the rig's inverse dynamics; never a force on the root */
 
 /* The runs of a validation, in poise_validation_info and for poise_result_get_tracking_curve. */
 #define POISE_RAGDOLL_CLEANED_FF 0  /* cleaned motion, PD + the optimizer's joint torques */
 #define POISE_RAGDOLL_CLEANED_PD 1  /* cleaned motion, PD only */
 #define POISE_RAGDOLL_INPUT_PD   2  /* raw retargeted input, PD only (it has no torques) */
+/* Since 0.3, with POISE_CONTROLLER_TRACKING (in poise_validation_info.tracking_runs[run - 3]): */
+#define POISE_RAGDOLL_CLEANED_TRACKING 3  /* cleaned motion, the tracking controller */
+#define POISE_RAGDOLL_INPUT_TRACKING   4  /* raw input, the tracking controller (its feedforward: the
+                                             rig's inverse dynamics of its motion) */
 
 typedef struct poise_ragdoll_run {
   int32_t played;                /* 0: this run was not made (cleaned runs of poise_clip_validate) */
@@ -861,6 +877,9 @@ typedef struct poise_validation_info {
   uint32_t struct_size;          /* sizeof(poise_validation_info), set by the caller */
   int32_t reserved;
   poise_ragdoll_run runs[3];     /* indexed by POISE_RAGDOLL_* */
+  /* Since 0.3: */
+  poise_ragdoll_run tracking_runs[2]; /* [POISE_RAGDOLL_CLEANED_TRACKING - 3], [..._INPUT_TRACKING - 3];
+                                         played 0 unless def.controller is TRACKING */
 } poise_validation_info;
 
 /* Fills *def with defaults. NULL is ignored. Threads: any thread. */
@@ -881,9 +900,10 @@ POISE_API poise_status poise_result_validate(poise_result* result, const poise_v
 POISE_API poise_status poise_clip_validate(poise_clip* clip, const poise_validate_def* def,
                                            poise_validation_info* info);
 
-/* Per-frame tracking error (mm, RMS over links) of one run of the last poise_result_validate,
- * one double per frame played; buffer rules as poise_result_get_trajectory.
- * POISE_ERROR_INVALID_ARGUMENT when the result was not validated or run is unknown. */
+/* Per-frame tracking error (mm, RMS over links) of one run (POISE_RAGDOLL_*) of the last
+ * poise_result_validate, one double per frame played; buffer rules as poise_result_get_trajectory.
+ * POISE_ERROR_INVALID_ARGUMENT when the result was not validated, run is unknown, or a tracking
+ * run was asked of a validation made with POISE_CONTROLLER_PD. */
 POISE_API poise_status poise_result_get_tracking_curve(const poise_result* result, int32_t run, double* buffer,
                                                        size_t capacity, size_t* required);
 

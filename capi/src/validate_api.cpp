@@ -1,5 +1,6 @@
 // Validation by Bullet ragdoll playback (docs/ragdoll.md), and results read back from reports.
 #include <cmath>
+#include <cstddef>
 #include <filesystem>
 
 #include "capi_objects.hpp"
@@ -10,8 +11,8 @@ using namespace poise::capi;
 
 namespace {
 
-constexpr size_t kValidateDefV1 = sizeof(poise_validate_def);
-constexpr size_t kValidationInfoV1 = sizeof(poise_validation_info);
+constexpr size_t kValidateDefV1 = offsetof(poise_validate_def, controller);
+constexpr size_t kValidationInfoV1 = offsetof(poise_validation_info, tracking_runs);
 
 // The caller's def (NULL: defaults) as options, after both structs' sizes are checked; the
 // ranges of substeps, cycles and the gains are checked by playRagdoll.
@@ -27,6 +28,9 @@ poise_status readOptions(Context* ctx, const char* fn, const poise_validate_def*
     throw Error(ErrorCode::InvalidArgument, std::string(fn) + ": self_collision must be 0 or 1");
   if (d.solver_iterations < 1 || d.solver_iterations > 10000)
     throw Error(ErrorCode::InvalidArgument, std::string(fn) + ": solver_iterations must be 1..10000");
+  if (d.controller != POISE_CONTROLLER_PD && d.controller != POISE_CONTROLLER_TRACKING)
+    throw Error(ErrorCode::InvalidArgument, std::string(fn) + ": controller must be POISE_CONTROLLER_PD or _TRACKING");
+  o.controller = d.controller == POISE_CONTROLLER_TRACKING ? RagdollController::Tracking : RagdollController::Pd;
   o.substeps = d.substeps;
   o.cycles = d.cycles;
   o.self_collision = d.self_collision != 0;
@@ -58,6 +62,8 @@ poise_status fillInfo(Context* ctx, const char* fn, const RagdollValidation& v, 
   f.runs[POISE_RAGDOLL_CLEANED_FF] = runInfo(v.cleaned_ff, v.has_cleaned);
   f.runs[POISE_RAGDOLL_CLEANED_PD] = runInfo(v.cleaned_pd, v.has_cleaned);
   f.runs[POISE_RAGDOLL_INPUT_PD] = runInfo(v.input_pd, true);
+  f.tracking_runs[POISE_RAGDOLL_CLEANED_TRACKING - 3] = runInfo(v.cleaned_tracking, v.has_cleaned && v.has_tracking);
+  f.tracking_runs[POISE_RAGDOLL_INPUT_TRACKING - 3] = runInfo(v.input_tracking, v.has_tracking);
   if (!writeInfo(f, info, kValidationInfoV1))
     return structSizeError(ctx, std::string(fn) + ": info", info->struct_size, kValidationInfoV1, sizeof f);
   return POISE_OK;
@@ -76,6 +82,7 @@ POISE_API void poise_validate_def_default(poise_validate_def* def) {
   def->solver_iterations = o.solver_iterations;
   def->pd_frequency_hz = o.pd_frequency_hz;
   def->pd_damping_ratio = o.pd_damping_ratio;
+  def->controller = o.controller == RagdollController::Tracking ? POISE_CONTROLLER_TRACKING : POISE_CONTROLLER_PD;
 }
 
 POISE_API poise_status poise_result_validate(poise_result* handle, const poise_validate_def* def,
@@ -126,11 +133,16 @@ POISE_API poise_status poise_result_get_tracking_curve(const poise_result* handl
     if (!r.ragdoll)
       return fail(ctx, POISE_ERROR_INVALID_ARGUMENT,
                   "poise_result_get_tracking_curve: the result was not validated (poise_result_validate)");
-    if (run < POISE_RAGDOLL_CLEANED_FF || run > POISE_RAGDOLL_INPUT_PD)
+    if (run < POISE_RAGDOLL_CLEANED_FF || run > POISE_RAGDOLL_INPUT_TRACKING)
       return fail(ctx, POISE_ERROR_INVALID_ARGUMENT, "poise_result_get_tracking_curve: unknown run " + std::to_string(run));
-    const RagdollRun& which = run == POISE_RAGDOLL_CLEANED_FF   ? r.ragdoll->cleaned_ff
-                              : run == POISE_RAGDOLL_CLEANED_PD ? r.ragdoll->cleaned_pd
-                                                                : r.ragdoll->input_pd;
+    if (run >= POISE_RAGDOLL_CLEANED_TRACKING && !r.ragdoll->has_tracking)
+      return fail(ctx, POISE_ERROR_INVALID_ARGUMENT,
+                  "poise_result_get_tracking_curve: the validation did not use POISE_CONTROLLER_TRACKING");
+    const RagdollRun& which = run == POISE_RAGDOLL_CLEANED_FF         ? r.ragdoll->cleaned_ff
+                              : run == POISE_RAGDOLL_CLEANED_PD       ? r.ragdoll->cleaned_pd
+                              : run == POISE_RAGDOLL_INPUT_PD         ? r.ragdoll->input_pd
+                              : run == POISE_RAGDOLL_CLEANED_TRACKING ? r.ragdoll->cleaned_tracking
+                                                                      : r.ragdoll->input_tracking;
     const size_t n = which.error_mm.size();
     if (required) *required = n;
     if (!buffer) {

@@ -137,10 +137,12 @@ static void test_abi_layout(void) {
   CHECK(offsetof(poise_result_info, output_hand_of_god_mean_bw) == 464);
   CHECK(offsetof(poise_result_info, ground_shift_m) == 472);
   CHECK(sizeof(poise_solver_step) == 104);
-  CHECK(sizeof(poise_validate_def) == 40);
+  CHECK(sizeof(poise_validate_def) == 48);
+  CHECK(offsetof(poise_validate_def, controller) == 40); /* added in 0.3 */
   CHECK(offsetof(poise_validate_def, pd_frequency_hz) == 24);
   CHECK(sizeof(poise_ragdoll_run) == 48);
-  CHECK(sizeof(poise_validation_info) == 8 + 3 * 48);
+  CHECK(sizeof(poise_validation_info) == 8 + 5 * 48);
+  CHECK(offsetof(poise_validation_info, tracking_runs) == 8 + 3 * 48); /* added in 0.3 */
   CHECK(sizeof(poise_html_def) == 16);
   CHECK(offsetof(poise_html_def, title) == 8);
   CHECK(sizeof(poise_edit_def) == 656);

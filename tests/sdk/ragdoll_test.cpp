@@ -1,6 +1,6 @@
 // Bullet ragdoll playback: the multibody agrees with the rig's own kinematics and conventions,
 // Bullet's precision matches its headers, the controller is deterministic, and a cleaned
-// window plays with feedforward where PD alone does worse.
+// window plays with feedforward (and under the tracking controller) where PD alone does worse.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -225,12 +225,20 @@ TEST(Ragdoll, CleanedWindowWithFeedforwardTracksBetterThanTheInput) {
   const LinkTrajectory ref = window(r.reference, 0, 12);
   const CleanupResult res = cleanup(r.rig, ref, SolveSettings{});
   ASSERT_TRUE(res.solved()) << res.message;
-  const RagdollValidation v = validateOnRagdoll(r.rig, res.solution, res.reference, res.physics, RagdollOptions{});
-  for (const RagdollRun* run : {&v.cleaned_ff, &v.cleaned_pd, &v.input_pd})
+  RagdollOptions options;
+  options.controller = RagdollController::Tracking;  // all five runs
+  const RagdollValidation v = validateOnRagdoll(r.rig, res.solution, res.reference, res.physics, options);
+  ASSERT_TRUE(v.has_tracking);
+  for (const RagdollRun* run : {&v.cleaned_ff, &v.cleaned_pd, &v.input_pd, &v.cleaned_tracking, &v.input_tracking})
     std::printf("%s: rms %.2f mm, max %.2f mm, drift %.4f m, fell %d at %.2f s\n", run->name.c_str(),
                 run->tracking_rms_mm, run->tracking_max_mm, run->root_drift_m, run->fell, run->fell_at_s);
   EXPECT_FALSE(v.cleaned_ff.fell);
   EXPECT_LT(v.cleaned_ff.tracking_rms_mm, v.input_pd.tracking_rms_mm);
   EXPECT_LT(v.cleaned_ff.tracking_rms_mm, v.cleaned_pd.tracking_rms_mm);
   EXPECT_LT(v.cleaned_ff.tracking_rms_mm, 20.0);
+  // The tracking controller: up, closer than joint PD alone, and the cleaned motion closer than
+  // the raw input under the same controller.
+  EXPECT_FALSE(v.cleaned_tracking.fell);
+  EXPECT_LT(v.cleaned_tracking.tracking_rms_mm, v.cleaned_pd.tracking_rms_mm);
+  EXPECT_LT(v.cleaned_tracking.tracking_rms_mm, v.input_tracking.tracking_rms_mm);
 }

@@ -7,12 +7,12 @@
 namespace poise_cli {
 
 void printValidation(const poise_validation_info& info) {
-  static const char* names[3] = {"cleaned_ff", "cleaned_pd", "input_pd"};
-  std::printf("ragdoll (Bullet)   tracking RMS   max       root drift  fell\n");
-  for (int i = 0; i < 3; ++i) {
-    const poise_ragdoll_run& r = info.runs[i];
+  static const char* names[5] = {"cleaned_ff", "cleaned_pd", "input_pd", "cleaned_tracking", "input_tracking"};
+  std::printf("ragdoll (Bullet)       tracking RMS   max       root drift  fell\n");
+  for (int i = 0; i < 5; ++i) {
+    const poise_ragdoll_run& r = i < 3 ? info.runs[i] : info.tracking_runs[i - 3];
     if (!r.played) continue;
-    std::printf("  %-12s %10.1f mm %8.1f mm %8.3f m   ", names[i], r.tracking_rms_mm, r.tracking_max_mm,
+    std::printf("  %-16s %10.1f mm %8.1f mm %8.3f m   ", names[i], r.tracking_rms_mm, r.tracking_max_mm,
                 r.root_drift_m);
     if (r.fell) std::printf("yes, at %.2f s\n", r.fell_at_s);
     else std::printf("no\n");

@@ -71,7 +71,9 @@ const OptionGroup kRagdollOptions = {
     {{"--cycles", nullptr, "N", "cycles played (default: the library's)"},
      {"--substeps", nullptr, "N", "physics substeps per frame (default: the library's)"},
      {"--pd-hz", nullptr, "F", "joint motor PD frequency"},
-     {"--no-self-collision", nullptr, nullptr, "links do not collide with each other"}}};
+     {"--no-self-collision", nullptr, nullptr, "links do not collide with each other"},
+     {"--controller", nullptr, "pd|tracking",
+      "pd: joint PD (+ the cleaned motion's torques); tracking: also the balance controller's runs (default pd)"}}};
 
 namespace {
 
@@ -218,6 +220,11 @@ bool readTransitionSettings(const Invocation& inv, TransitionSettings& out) {
 bool readRagdollSettings(const Invocation& inv, RagdollSettings& out) {
   out.validate = inv.has("--validate");
   out.no_self_collision = inv.has("--no-self-collision");
+  if (const std::string* c = inv.last("--controller")) {
+    if (*c == "pd") out.controller = POISE_CONTROLLER_PD;
+    else if (*c == "tracking") out.controller = POISE_CONTROLLER_TRACKING;
+    else return badValue(inv, "--controller is pd or tracking, not '" + *c + "'");
+  }
   return readInteger(inv, "--cycles", 1, 1000, out.cycles) && readInteger(inv, "--substeps", 1, 1000, out.substeps) &&
          readNonNegative(inv, "--pd-hz", out.pd_hz);
 }
@@ -281,6 +288,7 @@ poise_validate_def validateDef(const RagdollSettings& settings) {
   if (settings.substeps > 0) d.substeps = settings.substeps;
   if (settings.pd_hz >= 0.0) d.pd_frequency_hz = settings.pd_hz;
   if (settings.no_self_collision) d.self_collision = 0;
+  if (settings.controller >= 0) d.controller = settings.controller;
   return d;
 }
 

@@ -18,7 +18,7 @@ extern const OptionGroup kEditWeightOptions;     // --knee, --foot-velocity, sep
 extern const OptionGroup kEditParameterOptions;  // --slope, --heading, --stride, --frames
 extern const OptionGroup kTransitionOptions;     // --gap, --blend, --gap-angular-velocity, --b-heading
 extern const OptionGroup kValidateOption;        // --validate
-extern const OptionGroup kRagdollOptions;        // --cycles, --substeps, --pd-hz, --no-self-collision
+extern const OptionGroup kRagdollOptions;        // --cycles, --substeps, --pd-hz, --no-self-collision, --controller
 
 struct TimeRange {
   double start = 0.0, end = 0.0;  // seconds; end <= start: the whole clip
@@ -69,6 +69,7 @@ struct RagdollSettings {
   int cycles = 0, substeps = 0;  // 0: the library's defaults
   double pd_hz = -1.0;           // < 0: the default
   bool no_self_collision = false;
+  int controller = -1;           // POISE_CONTROLLER_*; < 0: the library's default
 };
 
 // "START:END" in seconds, END > START.

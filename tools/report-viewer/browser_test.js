@@ -34,7 +34,8 @@ function withBulletKey(page, copy) {
     fell_at_s: fell ? 0.5 : null, error_mm: Array.from({ length: frames }, (_, t) => scale * (5 + t)),
   });
   const had = Boolean(data.report.bullet);
-  data.report.bullet = { cleaned_ff: run(1, false), cleaned_pd: run(0.5, false), input_pd: run(4, true) };
+  data.report.bullet = { cleaned_ff: run(1, false), cleaned_pd: run(0.5, false), input_pd: run(4, true),
+    cleaned_tracking: run(0.3, false), input_tracking: run(3, true) };
   const json = JSON.stringify(data).replace(/<\//g, '<\\/');
   fs.writeFileSync(copy, html.slice(0, start) + json + html.slice(end));
   return { copy, had };
@@ -169,9 +170,10 @@ async function main() {
     });
     const wantPlots = hadBullet ? plots : plots + 1;
     if (bulletPlots !== wantPlots) fail(`bullet: ${bulletPlots} plots, want ${wantPlots}`);
-    if (bulletRuns.join() !== 'cleaned_ff,cleaned_pd,input_pd') fail(`bullet table rows: ${bulletRuns.join()}`);
+    if (bulletRuns.join() !== 'cleaned_ff,cleaned_pd,input_pd,cleaned_tracking,input_tracking') fail(`bullet table rows: ${bulletRuns.join()}`);
     const ragdollLine = await page.evaluate(() => document.getElementById('verdict').innerText);
     if (!/ragdoll with feedforward: stayed up/.test(ragdollLine)) fail(`the verdict lacks the ragdoll: ${ragdollLine}`);
+    if (!/tracking controller: stayed up/.test(ragdollLine)) fail(`the verdict lacks the tracking run: ${ragdollLine}`);
     for (const e of errors) fail('with bullet: ' + e);
     if (!process.exitCode) console.log(`bullet key: a tracking plot and a table of ${bulletRuns.join(', ')}`);
     if (!process.exitCode) console.log(`passed: ${plots} plots, ${rows} table rows, screenshots in ${outDir}`);

@@ -2,6 +2,7 @@
 // with joint motors and no force or torque on the root. Answers "will this play on my ragdoll
 // without a hand of god?" (docs/ragdoll.md).
 #pragma once
+#include <Eigen/Core>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,12 @@
 #include "poise/solution.hpp"
 
 namespace poise {
+
+// How the ragdoll follows the motion (docs/ragdoll.md): joint PD (with the optimizer's torques
+// as feedforward for a cleaned motion), or that plus a balance layer that asks the feet touching
+// the ground for the whole-body momentum rate the motion needs, with feedback on the centre of
+// mass and root orientation. Neither ever pushes the root.
+enum class RagdollController { Pd, Tracking };
 
 struct RagdollOptions {
   // Frames are the motion's own (60 Hz from the importers); each is this many Bullet steps.
@@ -24,11 +31,21 @@ struct RagdollOptions {
   // the rest pose or in some frame of the motion played; adjacent links never collide.
   bool self_collision = true;
   int solver_iterations = 50;  // Bullet's constraint solver iterations per step
+  // Pd: the runs cleaned_ff, cleaned_pd, input_pd. Tracking: those and cleaned_tracking,
+  // input_tracking.
+  RagdollController controller = RagdollController::Pd;
+  // The tracking controller's feedback (natural frequencies, critically damped): centre of mass
+  // position/velocity and root orientation/angular velocity against the target.
+  double balance_com_frequency_hz = 2.0;
+  double balance_orientation_frequency_hz = 3.0;
+  // A shove at the start of playback (m/s, world), added to every link's initial velocity: how
+  // the controllers recover from a push (the tests use it; zero in every validation).
+  Eigen::Vector3d push_velocity = Eigen::Vector3d::Zero();
 };
 
 // One playback: how closely the ragdoll's link COMs followed the target.
 struct RagdollRun {
-  std::string name;                 // "cleaned_ff", "cleaned_pd", "input_pd"
+  std::string name;                 // "cleaned_ff", "cleaned_pd", "input_pd", "cleaned_tracking", ...
   bool feedforward = false;         // the optimizer's joint torques were applied
   int frames = 0;                   // frames played (all cycles)
   std::vector<double> error_mm;     // per frame played: RMS over links of |p_sim - p_target|
@@ -44,7 +61,12 @@ struct RagdollValidation {
   RagdollRun cleaned_ff;  // cleaned motion, PD + the optimizer's joint torques
   RagdollRun cleaned_pd;  // cleaned motion, PD only
   RagdollRun input_pd;    // raw retargeted input, PD only (it has no torques)
+  // With RagdollController::Tracking: the same motions under the tracking controller (the raw
+  // input's feedforward is the rig's inverse dynamics of its motion; it has no torques of its own).
+  RagdollRun cleaned_tracking;
+  RagdollRun input_tracking;
   bool has_cleaned = false;  // false when only the input was played
+  bool has_tracking = false;  // the tracking runs were played
   double frame_rate_hz = 60.0;  // of the motion played
 };
 
@@ -53,10 +75,14 @@ struct RagdollValidation {
 // (world frame, on the child). Deterministic: the same input gives the same numbers.
 // Throws poise::Error(InvalidArgument) for a trajectory of fewer than 3 frames, non-finite
 // values, torques that do not match the trajectory or bad options.
+// `controller` picks the controller of this run (options.controller picks the runs of a
+// validation).
 RagdollRun playRagdoll(const Rig& rig, const LinkTrajectory& target, const Solution* feedforward,
-                       const PhysicsSettings& physics, const RagdollOptions& options, const std::string& name);
+                       const PhysicsSettings& physics, const RagdollOptions& options, const std::string& name,
+                       RagdollController controller = RagdollController::Pd);
 
-// The three runs of the validation: cleaned with and without feedforward, raw input PD only.
+// The runs of the validation: cleaned with and without feedforward, raw input PD only; with the
+// tracking controller also cleaned and raw under it.
 RagdollValidation validateOnRagdoll(const Rig& rig, const Solution& cleaned, const LinkTrajectory& input,
                                     const PhysicsSettings& physics, const RagdollOptions& options);
 

@@ -75,12 +75,20 @@ void writeRagdoll(JsonWriter& w, const RagdollValidation& v) {
   w.key("options").beginObject().field("substeps", v.options.substeps).field("cycles", v.options.cycles)
       .field("pd_frequency_hz", v.options.pd_frequency_hz).field("pd_damping_ratio", v.options.pd_damping_ratio)
       .field("self_collision", v.options.self_collision).field("solver_iterations", v.options.solver_iterations)
-      .field("frame_rate_hz", v.frame_rate_hz).endObject();
+      .field("frame_rate_hz", v.frame_rate_hz)
+      .field("controller", std::string(v.has_tracking ? "tracking" : "pd"))
+      .field("balance_com_frequency_hz", v.options.balance_com_frequency_hz)
+      .field("balance_orientation_frequency_hz", v.options.balance_orientation_frequency_hz)
+      .endObject();
   if (v.has_cleaned) {
     writeRun(w, v.cleaned_ff);
     writeRun(w, v.cleaned_pd);
   }
   writeRun(w, v.input_pd);
+  if (v.has_tracking) {
+    if (v.has_cleaned) writeRun(w, v.cleaned_tracking);
+    writeRun(w, v.input_tracking);
+  }
   w.endObject();
 }
 

@@ -8,6 +8,7 @@
 
 #include "poise/error.hpp"
 #include "poise/ragdoll.hpp"
+#include "validation/balance_layer.hpp"
 #include "validation/bullet_ragdoll.hpp"
 
 namespace poise {
@@ -89,7 +90,8 @@ void checkFinite(const LinkTrajectory& traj) {
 }  // namespace
 
 RagdollRun playRagdoll(const Rig& rig, const LinkTrajectory& target_traj, const Solution* feedforward,
-                       const PhysicsSettings& physics, const RagdollOptions& options, const std::string& name) {
+                       const PhysicsSettings& physics, const RagdollOptions& options, const std::string& name,
+                       RagdollController controller) {
   const int T = target_traj.frames();
   if (T < 3) throw Error(ErrorCode::InvalidArgument, "ragdoll: a motion of " + std::to_string(T) +
                                                          " frames cannot be played (3 or more needed)");
@@ -105,7 +107,7 @@ RagdollRun playRagdoll(const Rig& rig, const LinkTrajectory& target_traj, const 
       throw Error(ErrorCode::InvalidArgument, "ragdoll: the rig's joints are not in the 20-link tree's order");
   if (options.substeps < 1 || options.substeps > 1000 || options.cycles < 1 || options.cycles > 1000 ||
       !(options.pd_frequency_hz >= 0.0) || !std::isfinite(options.pd_frequency_hz) ||
-      !(options.pd_damping_ratio >= 0.0) || !std::isfinite(options.pd_damping_ratio))
+      !(options.pd_damping_ratio >= 0.0) || !std::isfinite(options.pd_damping_ratio) || !options.push_velocity.allFinite())
     throw Error(ErrorCode::InvalidArgument,
                 "ragdoll: substeps and cycles must be 1..1000, PD frequency and damping finite and >= 0");
   if (!physics.gravity.allFinite() || !(physics.friction >= 0.0) || !std::isfinite(physics.friction))
@@ -114,6 +116,12 @@ RagdollRun playRagdoll(const Rig& rig, const LinkTrajectory& target_traj, const 
   if (feedforward &&
       static_cast<int>(feedforward->joint_torque.size()) != T * kJointCount)
     throw Error(ErrorCode::InvalidArgument, "ragdoll: the joint torques do not match the motion's frames");
+  if (feedforward && controller == RagdollController::Tracking &&
+      feedforward->contact_force.size() != static_cast<size_t>(T) * rig.contacts.size())
+    throw Error(ErrorCode::InvalidArgument, "ragdoll: the contact forces do not match the motion's frames");
+  if (!(options.balance_com_frequency_hz >= 0.0) || !std::isfinite(options.balance_com_frequency_hz) ||
+      !(options.balance_orientation_frequency_hz >= 0.0) || !std::isfinite(options.balance_orientation_frequency_hz))
+    throw Error(ErrorCode::InvalidArgument, "ragdoll: the balance frequencies must be finite and >= 0");
 
   // One playback at a time in the process: Bullet keeps process-wide state (its profiler,
   // contact thresholds, the broadphase's static counters) that we do not rely on being
@@ -138,6 +146,30 @@ RagdollRun playRagdoll(const Rig& rig, const LinkTrajectory& target_traj, const 
     const int t = physics.cyclic ? ((k % T) + T) % T : std::clamp(k, 1, T - 2);
     return target_traj.pose(t, j + 1).q.conjugate() * feedforward->jointTorque(t, j);
   };
+  // Tracking: the target's momentum and the joint torques that move it with no contact force
+  // ("free"). A cleaned motion's are its own torques with the optimizer's contact forces taken
+  // back out (tau_ff + J^T f, in the same cycle-invariant child frames); the raw input's, the
+  // rig's inverse dynamics of its motion by finite differences.
+  const bool tracking = controller == RagdollController::Tracking;
+  validation::BalanceGains gains;
+  gains.com_frequency_hz = options.balance_com_frequency_hz;
+  gains.orientation_frequency_hz = options.balance_orientation_frequency_hz;
+  auto reference = [&](int k) {
+    const int at = physics.cyclic ? k : std::clamp(k, 1, T - 2);  // open: end frames have no dynamics
+    validation::ReferenceMomentum r = validation::referenceMomentum(
+        rig, target.frame(at - 1), target.frame(at), target.frame(at + 1), target_traj.dt(), physics.gravity);
+    if (feedforward) {
+      const int t = physics.cyclic ? ((k % T) + T) % T : at;
+      const RigPose base = target_traj.frame(t);
+      std::vector<Eigen::Vector3d> forces(rig.contacts.size());
+      for (size_t c = 0; c < rig.contacts.size(); ++c)
+        forces[c] = feedforward->contactForce(t, static_cast<int>(c), static_cast<int>(rig.contacts.size()));
+      const std::vector<Eigen::Vector3d> contact = validation::contactJointTorques(rig, base, forces);
+      for (int j = 0; j < kJointCount; ++j)
+        r.free_torque[j] = ffTorque(k, j) + base[j + 1].q.conjugate() * contact[j];
+    }
+    return r;
+  };
 
   // Gains are the subtree's inertia tensor times w^2 and 2 zeta w: a limb's twist axis, whose
   // moment is tens of times smaller than its swing axes', gets gains as much smaller (scalar
@@ -156,7 +188,7 @@ RagdollRun playRagdoll(const Rig& rig, const LinkTrajectory& target_traj, const 
     const JointPose prev = jointTarget(first - 1), now = jointTarget(first), next = jointTarget(first + 1);
     RagdollState s;
     s.pose = now;
-    s.root_velocity = (next.root_position - prev.root_position) / (2.0 * h);
+    s.root_velocity = (next.root_position - prev.root_position) / (2.0 * h) + options.push_velocity;
     s.root_omega = rotationVector(next.root_orientation * prev.root_orientation.conjugate()) / (2.0 * h);
     s.joint_omega.resize(kJointCount);
     for (int j = 0; j < kJointCount; ++j)
@@ -203,16 +235,22 @@ RagdollRun playRagdoll(const Rig& rig, const LinkTrajectory& target_traj, const 
   // Per frame: the target's relative angular velocity and the feedforward at both ends; per
   // substep only what changes within the frame.
   std::vector<Eigen::Vector3d> want_omega(kJointCount), ff_from(kJointCount), ff_to(kJointCount);
+  validation::ReferenceMomentum ref_from, ref_to;
+  if (tracking) ref_to = reference(first);
   Eigen::VectorXd rhs(3 * kJointCount), tau = Eigen::VectorXd::Zero(3 * kJointCount);
   for (int k = first; k < last && !blew_up; ++k) {
     want = target.frame(k + 1);
     const JointPose to = jointPoseFromLinks(rig, want);
     for (int j = 0; j < kJointCount; ++j) {
       want_omega[j] = rotationVector(from.rotation[j].conjugate() * to.rotation[j]) / h;
-      if (feedforward) {
+      if (feedforward && !tracking) {
         ff_from[j] = ffTorque(k, j);
         ff_to[j] = ffTorque(k + 1, j);
       }
+    }
+    if (tracking) {
+      ref_from = std::move(ref_to);
+      ref_to = reference(k + 1);
     }
     for (int s = 0; s < n; ++s) {
       const double a = static_cast<double>(s) / n, mid = (s + 0.5) / n;
@@ -246,7 +284,13 @@ RagdollRun playRagdoll(const Rig& rig, const LinkTrajectory& target_traj, const 
       }
       for (int j = 0; j < kJointCount; ++j) {
         torque[j] = tau.segment<3>(3 * j);
-        if (feedforward) torque[j] += (1.0 - mid) * ff_from[j] + mid * ff_to[j];
+        if (feedforward && !tracking) torque[j] += (1.0 - mid) * ff_from[j] + mid * ff_to[j];
+      }
+      if (tracking) {
+        const validation::ReferenceMomentum ref = validation::blend(ref_from, ref_to, mid);
+        const validation::BalanceCommand balance =
+            validation::balanceCommand(rig, ragdoll.linkPoses(), now, ref, physics.gravity, physics.friction, gains);
+        for (int j = 0; j < kJointCount; ++j) torque[j] += ref.free_torque[j] + balance.joint_torque[j];
       }
       ragdoll.step(hs, torque);
     }
@@ -271,6 +315,12 @@ RagdollValidation validateOnRagdoll(const Rig& rig, const Solution& cleaned, con
   v.cleaned_ff = playRagdoll(rig, cleaned.trajectory, &cleaned, physics, options, "cleaned_ff");
   v.cleaned_pd = playRagdoll(rig, cleaned.trajectory, nullptr, physics, options, "cleaned_pd");
   v.input_pd = playRagdoll(rig, input, nullptr, physics, options, "input_pd");
+  if (options.controller == RagdollController::Tracking) {
+    v.has_tracking = true;
+    v.cleaned_tracking = playRagdoll(rig, cleaned.trajectory, &cleaned, physics, options, "cleaned_tracking",
+                                     RagdollController::Tracking);
+    v.input_tracking = playRagdoll(rig, input, nullptr, physics, options, "input_tracking", RagdollController::Tracking);
+  }
   return v;
 }
 
@@ -280,6 +330,10 @@ RagdollValidation validateInputOnRagdoll(const Rig& rig, const LinkTrajectory& i
   v.options = options;
   v.frame_rate_hz = 1.0 / input.dt();
   v.input_pd = playRagdoll(rig, input, nullptr, physics, options, "input_pd");
+  if (options.controller == RagdollController::Tracking) {
+    v.has_tracking = true;
+    v.input_tracking = playRagdoll(rig, input, nullptr, physics, options, "input_tracking", RagdollController::Tracking);
+  }
   return v;
 }
 

@@ -74,11 +74,12 @@ function renderVerdict() {
   status.className = 'info';
   status.textContent = `solver: ${report.status}`;
   list.appendChild(status);
-  const ff = report.bullet && report.bullet.cleaned_ff;
-  if (ff) {
+  for (const [key, label] of [['cleaned_ff', 'ragdoll with feedforward'], ['cleaned_tracking', 'ragdoll, tracking controller']]) {
+    const ff = report.bullet && report.bullet[key];
+    if (!ff) continue;
     const li = document.createElement('li');
     li.className = 'info';
-    li.textContent = `ragdoll with feedforward: ${ff.fell ? `fell at ${fmt(ff.fell_at_s)} s` : 'stayed up'}`
+    li.textContent = `${label}: ${ff.fell ? `fell at ${fmt(ff.fell_at_s)} s` : 'stayed up'}`
       + `, tracking RMS ${fmt(ff.tracking_rms_mm)} mm`;
     list.appendChild(li);
   }
@@ -176,7 +177,8 @@ linePlot(plots, [
 
 const bullet = report.bullet;
 if (bullet) {
-  const colors = { cleaned_ff: '#3a7be0', cleaned_pd: '#6a4be0', input_pd: '#e0803a' };
+  const colors = { cleaned_ff: '#3a7be0', cleaned_pd: '#6a4be0', input_pd: '#e0803a', cleaned_tracking: '#2a9d4a',
+    input_tracking: '#c0392b' };
   const series = Object.entries(bullet).filter(([, b]) => b && Array.isArray(b.error_mm))
     .map(([name, b]) => ({ name, color: colors[name] || '#555', points: frameAxis(b.error_mm) }));
   if (series.length)
@@ -232,9 +234,12 @@ table('Continuation steps (chapter Tables 4.7.2-4.7.3)', ['step', 'param', 'iter
   'complementarity', 'status'], steps.map((s, i) => [i + 1, s.param, s.iterations, s.seconds, s.objective,
   s.complementarity_max, s.ipopt_status]));
 if (bullet) {
-  table('Bullet ragdoll playback', ['run', 'tracking RMS (mm)', 'tracking max (mm)', 'root drift (m)', 'fell', 'fell at (s)'],
+  // Both controllers' runs side by side: pd (cleaned_ff, cleaned_pd, input_pd) and tracking.
+  table('Bullet ragdoll playback', ['run', 'controller', 'tracking RMS (mm)', 'tracking max (mm)', 'root drift (m)',
+    'fell', 'fell at (s)'],
     Object.entries(bullet).filter(([, b]) => b && Array.isArray(b.error_mm))  // the runs, not "options"
-      .map(([name, b]) => [name, b.tracking_rms_mm, b.tracking_max_mm, b.root_drift_m, b.fell, b.fell_at_s]));
+      .map(([name, b]) => [name, name.endsWith('_tracking') ? 'tracking' : 'pd', b.tracking_rms_mm, b.tracking_max_mm,
+        b.root_drift_m, b.fell, b.fell_at_s]));
 }
 const src = report.source || {};
 table('Source', null, [['file', src.path], ['animation', src.animation], ['bone map', src.bone_map],
