@@ -55,6 +55,28 @@ if(EXISTS ${OUT}/short.html)
 elseif(NOT err MATCHES "POISE_ERROR_UNAVAILABLE")  # a build without three.js says so
   message(FATAL_ERROR "validate --html wrote no page (${rc}): ${out} ${err}")
 endif()
+# --controller tracking: both controllers' runs in the report; the cleaned motion stays up and
+# tracks closer than the raw input under the same controller. A bad name is a usage error.
+execute_process(COMMAND ${POISE} validate ${OUT}/short.json --cycles 2 --controller tracking --report ${OUT}/tracking.json
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "cleaned_tracking" OR NOT out MATCHES "input_tracking")
+  message(FATAL_ERROR "validate --controller tracking failed (${rc}): ${out} ${err}")
+endif()
+file(READ ${OUT}/tracking.json json4)
+string(JSON tr_rms GET "${json4}" bullet cleaned_tracking tracking_rms_mm)
+string(JSON tr_fell GET "${json4}" bullet cleaned_tracking fell)
+string(JSON tr_in_rms GET "${json4}" bullet input_tracking tracking_rms_mm)
+string(JSON tr_ff GET "${json4}" bullet cleaned_ff tracking_rms_mm)
+string(JSON controller GET "${json4}" bullet options controller)
+if(tr_fell OR NOT tr_rms LESS tr_in_rms OR NOT controller STREQUAL "tracking")
+  message(FATAL_ERROR "tracking runs: fell=${tr_fell} cleaned ${tr_rms} mm, input ${tr_in_rms} mm, controller ${controller}")
+endif()
+message(STATUS "validate --controller tracking: cleaned_tracking ${tr_rms} mm RMS, input_tracking ${tr_in_rms} mm RMS")
+execute_process(COMMAND ${POISE} validate ${OUT}/short.json --controller magic --report ${OUT}/magic.json
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "pd or tracking")
+  message(FATAL_ERROR "--controller magic: rc ${rc}: ${err}")
+endif()
 execute_process(COMMAND ${POISE} validate ${OUT}/short.json --report ${OUT}/short.json
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(rc EQUAL 0)

@@ -95,6 +95,8 @@ const Command kValidateCommand = {
     "raw input, written with a \"bullet\" section to --report (default <name>.validated.json;\n"
     "--html: its page, with the tracking); a motion file: its raw retargeted input, PD only (its\n"
     "report only with --report). Exit 1 when the cleaned motion with feedforward fell.\n"
+    "--controller tracking adds the runs cleaned_tracking and input_tracking: PD and feedforward\n"
+    "plus a balance layer through the feet touching the ground (docs/ragdoll.md).\n"
     "`clean --validate` (same ragdoll options) adds the section to the clean's report.\n",
     {&kInputOptions, &kRagdollOptions, &kReportOption, &kHtmlOption},
     runValidate};
