@@ -1152,7 +1152,7 @@ static void test_validation(poise_context* ctx) {
   poise_result* loaded = NULL;
   poise_cleanup_def def;
   poise_validate_def vd;
-  poise_validation_info vi, again;
+  poise_validation_info vi, again, tr;
   poise_result_info info;
   size_t n = 0;
   double curve[64];
@@ -1166,6 +1166,7 @@ static void test_validation(poise_context* ctx) {
   poise_validate_def_default(&vd);
   CHECK(vd.struct_size == sizeof vd && vd.substeps == 8 && vd.cycles == 5 && vd.self_collision == 1);
   CHECK(vd.pd_frequency_hz > 0.0 && vd.pd_damping_ratio > 0.0 && vd.solver_iterations > 0);
+  CHECK(vd.controller == POISE_CONTROLLER_PD); /* 0.2's behaviour stays the default */
 
   poise_cleanup_def_default(&def);
   def.range_end = 0.2; /* 13 frames, a few iterations: a motion with torques to play */
@@ -1213,6 +1214,36 @@ static void test_validation(poise_context* ctx) {
   CHECK(curve[0] >= 0.0 && curve[0] <= vi.runs[POISE_RAGDOLL_CLEANED_FF].tracking_max_mm);
   CHECK_STATUS(poise_result_get_tracking_curve(result, 3, curve, 64, NULL), POISE_ERROR_INVALID_ARGUMENT);
   CHECK_STATUS(poise_result_get_tracking_curve(result, -1, curve, 64, NULL), POISE_ERROR_INVALID_ARGUMENT);
+  CHECK(vi.tracking_runs[0].played == 0 && vi.tracking_runs[1].played == 0);
+
+  /* The tracking controller (0.3): two more runs; an unknown controller is refused; a 0.2-sized
+   * def (no controller field) and info (no tracking runs) still work, as PD. */
+  poise_validate_def_default(&vd);
+  vd.controller = 7;
+  CHECK_STATUS(poise_result_validate(result, &vd, &vi), POISE_ERROR_INVALID_ARGUMENT);
+  vd.controller = POISE_CONTROLLER_TRACKING;
+  vd.struct_size = (uint32_t)offsetof(poise_validate_def, controller);
+  memset(&tr, 0xab, sizeof tr);
+  tr.struct_size = (uint32_t)offsetof(poise_validation_info, tracking_runs);
+  CHECK_STATUS(poise_result_validate(result, &vd, &tr), POISE_OK);
+  CHECK(tr.runs[POISE_RAGDOLL_CLEANED_FF].played == 1);
+  CHECK(tr.tracking_runs[0].played == (int32_t)0xabababab); /* beyond the caller's struct: untouched */
+  CHECK_STATUS(poise_result_get_tracking_curve(result, POISE_RAGDOLL_CLEANED_TRACKING, curve, 64, NULL),
+               POISE_ERROR_INVALID_ARGUMENT); /* the short def read as PD */
+  poise_validate_def_default(&vd);
+  vd.controller = POISE_CONTROLLER_TRACKING;
+  tr.struct_size = sizeof tr;
+  CHECK_STATUS(poise_result_validate(result, &vd, &tr), POISE_OK);
+  for (i = 0; i < 2; ++i) {
+    CHECK(tr.tracking_runs[i].played == 1 && tr.tracking_runs[i].frames == 12);
+    CHECK(tr.tracking_runs[i].tracking_rms_mm >= 0.0 &&
+          tr.tracking_runs[i].tracking_rms_mm <= tr.tracking_runs[i].tracking_max_mm);
+  }
+  CHECK(tr.tracking_runs[POISE_RAGDOLL_CLEANED_TRACKING - 3].feedforward == 1);
+  CHECK_STATUS(poise_result_get_tracking_curve(result, POISE_RAGDOLL_INPUT_TRACKING, curve, 64, &n), POISE_OK);
+  CHECK(n == 12);
+  CHECK_STATUS(poise_result_get_tracking_curve(result, 5, curve, 64, NULL), POISE_ERROR_INVALID_ARGUMENT);
+  poise_validate_def_default(&vd);
 
   /* The report gains "bullet"; read back, it plays the same. */
   CHECK_STATUS(poise_result_write_report(result, report), POISE_OK);
