@@ -41,7 +41,7 @@ bool readCleanScheduler(const Invocation& inv, CleanScheduler& out) {
 
 namespace {
 
-constexpr int kMaxSubmissions = 2;  // a window task that died is resubmitted once
+constexpr int kMaxSubmissions = 2;  // a join (with its missing windows) that died is resubmitted once
 
 std::string ownPath() {
   char buf[PATH_MAX];
@@ -143,8 +143,9 @@ int cleanWindowsOnSlurm(const std::string& work_dir, int window_count, const Cle
       std::fprintf(stderr, "poise: %s\n", error.c_str());
       return 1;
     }
-    std::printf("submitted Slurm job %s (%zu windows of %d) and its join, job %s (after the array); scripts in %s\n",
-                array.empty() ? "-" : array.c_str(), todo.size(), window_count, join.c_str(), dir.c_str());
+    std::printf("submitted Slurm job %s (%zu windows of %d) and its join, job %s%s; scripts in %s\n",
+                array.empty() ? "-" : array.c_str(), todo.size(), window_count, join.c_str(),
+                array.empty() ? "" : " (after the array)", dir.c_str());
     std::fflush(stdout);
     if (s.no_wait) {
       std::printf("%s\n", join.c_str());
@@ -186,13 +187,16 @@ int cleanWindowsOnSlurm(const std::string& work_dir, int window_count, const Cle
       if (!join_queued) break;
       sleep(static_cast<unsigned>(pollSeconds()));
     }
-    // A window whose task died is solved again, once, and joined again.
+    // The join solves first any window whose task died; a join that died itself (no exit
+    // code) is submitted again once, with the windows it left unsolved.
+    const std::string rc_text = readText(dir + "/join_" + join + ".rc");
     bool again = false;
     for (int k = 0; k < window_count; ++k)
       again = again || (!windowInfo(work_dir, k).done && submissions[k] < kMaxSubmissions);
-    const std::string rc_text = readText(dir + "/join_" + join + ".rc");
+    if (rc_text.empty() && round + 1 < kMaxSubmissions) again = true;
     if (again) {
-      std::printf("resubmitting the windows whose tasks ended without their result\n");
+      std::printf("the join, Slurm job %s, ended without its exit code (%s): submitting again\n", join.c_str(),
+                  taskEndReason(join, -1).c_str());
       continue;
     }
     std::fputs(readText(dir + "/join_" + join + ".out").c_str(), stdout);

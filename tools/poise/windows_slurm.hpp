@@ -18,8 +18,8 @@ struct CleanScheduler {
 bool readCleanScheduler(const Invocation& inv, CleanScheduler& out);
 
 // Submits the windows of the plan in work_dir not solved yet and the join; unless no_wait,
-// waits for the join (a window task that ended without its result is resubmitted once, with a
-// new join), prints its output and returns its exit code.
+// waits for the join (which solves first a window whose task died; a join that died is
+// submitted again once), prints its output and returns its exit code.
 int cleanWindowsOnSlurm(const std::string& work_dir, int window_count, const CleanScheduler& s);
 
 }  // namespace poise_cli
