@@ -22,6 +22,7 @@ add_executable(poise_tests
   sdk/nnls_test.cpp
   sdk/ragdoll_test.cpp
   sdk/in_place_test.cpp
+  sdk/window_plan_test.cpp
   importers/import_test.cpp
   importers/retarget_test.cpp
   importers/bone_map_names_test.cpp

@@ -1,8 +1,8 @@
 # `poise clean --window`: 0.5 s of the default clip cut into two windows (two processes at
 # once), joined; the report's windows[] and seams[], the seam as clean as the windows' insides,
-# every frame of the range; the stage commands, which solve no window again; a window made to
+# every frame of the range; window-solve of a solved window solves nothing; a window made to
 # fail (POISE_WINDOW_MAX_ITERATIONS) is retried, reported, and fails the take, whose other
-# window is reused from the first run.
+# window is reused from the first run; window-join of that folder solves no window again.
 cmake_minimum_required(VERSION 3.20)
 include(${CMAKE_CURRENT_LIST_DIR}/cli_helpers.cmake)
 file(REMOVE_RECURSE ${OUT})
@@ -56,33 +56,22 @@ foreach(k RANGE ${seams_end})
 endforeach()
 message(STATUS "whole take ${whole_force} bw, inside windows ${inside} bw, largest velocity change ${jump_max} m/s")
 
-# The stage commands: a solved window is not solved again; the join reuses both windows (their
-# records untouched) and writes the same take.
-file(TIMESTAMP ${OUT}/take.windows/window_0.json before)
+# The stage commands: a solved window is not solved again.
 run(0 window-solve ${OUT}/take.windows 1)
 expect_in("${out}" "(reused)")
 run(1 window-solve ${OUT}/take.windows 7)
 expect_in("${err}" "no window 7")
-run(0 window-join ${OUT}/take.windows)
-file(TIMESTAMP ${OUT}/take.windows/window_0.json after)
-file(READ ${OUT}/take.json again)
-string(JSON r GET "${again}" windows 1 reused)
-string(JSON it0 GET "${report}" windows 0 iterations)
-string(JSON it1 GET "${again}" windows 0 iterations)
-string(JSON f2 GET "${again}" frames)
-if(NOT r OR NOT before STREQUAL after OR NOT it0 EQUAL it1 OR NOT f2 EQUAL 31)
-  message(FATAL_ERROR "window-join: reused ${r}, record ${before} -> ${after}, iterations ${it0} -> ${it1}, ${f2} frames")
-endif()
 # Another take's options in the same folder are refused, nothing overwritten.
-run(1 clean ${CLIP} --range 1.0:1.45 --window 0.15 --overlap 0.05 --quiet --work-dir ${OUT}/take.windows
+run(1 clean ${CLIP} --range 1.0:1.45 --window 0.35 --overlap 0.1 --quiet --work-dir ${OUT}/take.windows
     --report ${OUT}/other.json)
 expect_in("${err}" "another take or other options")
 
 # Window 1 given one iteration: retried once from its neighbour, still failing; the take fails
-# and says which window and why. Window 0 is reused from the first take (the iteration limit is
-# not part of the plan); the seam next to the failed window is not re-solved.
+# and says which window and why. Window 0's files, copied from the first take, are reused (the
+# same plan: the iteration limit is not part of it); the seam next to the failed window is not
+# re-solved.
 file(MAKE_DIRECTORY ${OUT}/fail)
-foreach(f plan.json window_0.json window_0.report.json)
+foreach(f window_0.json window_0.report.json)
   file(COPY ${OUT}/take.windows/${f} DESTINATION ${OUT}/fail)
 endforeach()
 execute_process(COMMAND ${CMAKE_COMMAND} -E env POISE_WINDOW_MAX_ITERATIONS=1=1
@@ -104,6 +93,19 @@ if(NOT st STREQUAL "max_iterations" OR NOT attempts EQUAL 2 OR why STREQUAL "" O
   message(FATAL_ERROR "failed window: status ${st}, ${attempts} attempts, first failure '${why}', window 0 reused ${r0}, seam ${seam}")
 endif()
 expect_in("${message}" "window 1 (frames 73+18) max_iterations")
+
+# window-join of that folder: the same failure from the files alone, no window solved again
+# (the records untouched).
+file(TIMESTAMP ${OUT}/fail/window_1.json before)
+run(1 window-join ${OUT}/fail)
+file(TIMESTAMP ${OUT}/fail/window_1.json after)
+file(READ ${OUT}/fail.json again)
+string(JSON it_before GET "${report}" windows 1 iterations)
+string(JSON it_after GET "${again}" windows 1 iterations)
+string(JSON f2 GET "${again}" frames)
+if(NOT before STREQUAL after OR NOT it_before EQUAL it_after OR NOT f2 EQUAL 31)
+  message(FATAL_ERROR "window-join: record ${before} -> ${after}, iterations ${it_before} -> ${it_after}, ${f2} frames")
+endif()
 
 # Documented where a user looks.
 run(0 clean --help)

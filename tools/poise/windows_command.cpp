@@ -5,6 +5,7 @@
 
 #include <fcntl.h>
 #include <limits.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -121,15 +122,31 @@ void printWindow(const poise_window_info& w, int count) {
   std::fflush(stdout);
 }
 
+volatile sig_atomic_t g_stop = 0;
+void onStop(int) { g_stop = 1; }
+
 // Runs `self window-solve WORK K` for every window not solved yet, `jobs` at once, each
-// logging to WORK/window_K.log. Returns how many failed.
+// logging to WORK/window_K.log. Returns how many failed (-1 when interrupted: the running
+// windows are stopped too; the solved ones stay solved).
 int solveWindows(const std::string& work_dir, int count, int jobs) {
   const std::string self = selfPath();
+  struct sigaction sa {};
+  sa.sa_handler = onStop;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
   if (jobs > 1) setenv("OPENBLAS_NUM_THREADS", "1", 0);
   std::vector<pid_t> running(count, -1);
   int next = 0, active = 0, failed = 0;
   while (next < count || active > 0) {
-    while (next < count && active < jobs) {
+    if (g_stop) {
+      for (pid_t pid : running)
+        if (pid > 0) kill(pid, SIGTERM);
+      while (active > 0 && waitpid(-1, nullptr, 0) > 0) --active;
+      std::printf("interrupted: the windows solved so far are kept in %s\n", work_dir.c_str());
+      return -1;
+    }
+    while (!g_stop && next < count && active < jobs) {
       const int k = next++;
       poise_window_info w{};
       w.struct_size = sizeof w;
@@ -296,6 +313,7 @@ int cleanInWindows(const Invocation& inv, poise_context* ctx, poise_clip* clip, 
               plan.window_count, plan.window_seconds, plan.overlap_frames, work_dir.c_str());
   std::fflush(stdout);
   const int failed = solveWindows(work_dir, plan.window_count, windows.jobs);
+  if (failed < 0) return 130;
   if (failed) std::printf("%d of %d windows failed; joining the rest with their best points\n", failed, plan.window_count);
   return joinAndWrite(ctx, clip, work_dir, solve, out, ragdoll);
 }

@@ -120,7 +120,7 @@ EditResult editCycle(const Rig& rig, const EditBase& base, const CleanupResult& 
     const Solution init = bendCycle(rig, resized ? warped : current, current_offset, opts.physics.offset);
 
     formulation::CleanupProblem problem(rig, targets, opts, units, opts.physics.offset,
-                                        formulation::ProblemStart{&init, base.offset, {}});
+                                        formulation::ProblemStart{&init, base.offset});
     const nlp::Problem& nlp = problem.nlp();
     solver::IpoptStart warm;
     const bool warm_ok = state && !resized && state->variables == nlp.variableCount() && state->rows == nlp.rowCount();

@@ -13,8 +13,9 @@ namespace poise::formulation {
 // The families add their terms in this order, which fixes the Jacobian's and the Hessian's
 // sparsity order; the rows' places are the layout's whatever the order.
 CleanupProblem::CleanupProblem(const Rig& rig, const LinkTrajectory& reference, const SolveSettings& options,
-                               const Units& units, const CyclicOffset& offset, const ProblemStart& start)
-    : data_(rig, reference, options, units, offset, start) {
+                               const Units& units, const CyclicOffset& offset, const ProblemStart& start,
+                               const std::vector<char>& held_frames)
+    : data_(rig, reference, options, units, offset, start, held_frames) {
   addVariables(data_, nlp_);
   nlp_.addRows(data_.layout.rowCount(), 0.0, 0.0);  // equalities unless a family bounds them otherwise
   addKinematicRows(data_, nlp_);

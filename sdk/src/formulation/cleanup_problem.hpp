@@ -19,8 +19,10 @@ class CleanupProblem {
  public:
   // `reference` holds exactly the frames to optimize (the targets); `offset` is used when
   // physics.cyclic.
+  // `held_frames`: as for ProblemData.
   CleanupProblem(const Rig& rig, const LinkTrajectory& reference, const SolveSettings& options, const Units& units,
-                 const CyclicOffset& offset, const ProblemStart& start = {});
+                 const CyclicOffset& offset, const ProblemStart& start = {},
+                 const std::vector<char>& held_frames = {});
 
   nlp::Problem& nlp() { return nlp_; }
   const nlp::Problem& nlp() const { return nlp_; }

@@ -33,13 +33,14 @@ const Solution* startForces(const Solution* s, const Rig& rig) {
 }  // namespace
 
 ProblemData::ProblemData(const Rig& rig, const LinkTrajectory& reference, const SolveSettings& options,
-                         const Units& units, const CyclicOffset& offset, const ProblemStart& start)
+                         const Units& units, const CyclicOffset& offset, const ProblemStart& start,
+                         const std::vector<char>& held)
     : rig(rig),
       ref(reference),
       init(start.solution ? start.solution->trajectory : reference),
       start(startForces(start.solution, rig)),
       target_offset(start.target_offset),
-      held_frames(start.held_frames),
+      held_frames(held),
       options(options),
       units(units),
       offset(offset),

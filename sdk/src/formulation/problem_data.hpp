@@ -16,16 +16,15 @@ namespace poise::formulation {
 struct ProblemStart {
   const Solution* solution = nullptr;
   CyclicOffset target_offset;  // the targets' own offset between cycles (editing objectives)
-  // Frames whose link poses are held at the start's (a window seam's re-solve: its ends stay
-  // where the neighbouring windows put them, docs/windows.md); empty = none. Their forces
-  // stay free.
-  std::vector<char> held_frames;
 };
 
 struct ProblemData {
-  // Checks that the targets, the start and the options fit together.
+  // Checks that the targets, the start and the options fit together. `held_frames` (empty, or
+  // one entry per frame) flags frames whose link poses stay the start's (a window seam's
+  // re-solve: its ends stay where the neighbouring windows put them, docs/windows.md); their
+  // forces stay free.
   ProblemData(const Rig& rig, const LinkTrajectory& reference, const SolveSettings& options, const Units& units,
-              const CyclicOffset& offset, const ProblemStart& start);
+              const CyclicOffset& offset, const ProblemStart& start, const std::vector<char>& held_frames = {});
 
   const Rig& rig;
   const LinkTrajectory& ref;  // the targets

@@ -193,7 +193,7 @@ CleanupResult solveCleanup(const Rig& rig, const LinkTrajectory& reference, cons
   SolveSettings opts = options;
   opts.physics = result.physics;
   formulation::CleanupProblem problem(rig, frames, opts, units, result.physics.offset,
-                                      formulation::ProblemStart{start_motion, {}, held_frames});
+                                      formulation::ProblemStart{start_motion, {}}, held_frames);
   const nlp::Problem& nlp = problem.nlp();
   result.size = {nlp.variableCount(), nlp.rowCount(), static_cast<int>(nlp.jacobianRows().size()),
                  static_cast<int>(nlp.hessianRows().size())};
