@@ -22,15 +22,21 @@ void printResult(const poise_result* result) {
   poise_result_info info;
   info.struct_size = sizeof info;
   poise_result_get_info(result, &info);
-  std::printf("%s in %.1f s, %d iterations, %d factorizations, %d steps: %s\n", info.status, info.total_seconds,
-              info.total_iterations, info.factorizations, info.step_count, info.message);
+  // Factorizations are not counted in a result read from an older report (-1).
+  char factorizations[48] = "";
+  if (info.factorizations >= 0)
+    std::snprintf(factorizations, sizeof factorizations, "%d factorizations, ", info.factorizations);
+  std::printf("%s in %.1f s, %d iterations, %s%d steps: %s\n", info.status, info.total_seconds,
+              info.total_iterations, factorizations, info.step_count, info.message);
   for (int32_t i = 0; i < info.step_count; ++i) {
     poise_solver_step st;
     st.struct_size = sizeof st;
-    if (poise_result_get_step(result, i, &st) == POISE_OK)
-      std::printf("  step %d: param %-8g %4d iterations %4d factorizations %7.2f s  objective %-10.5g "
-                  "complementarity %.2g\n",
-                  i + 1, st.param, st.iterations, st.factorizations, st.seconds, st.objective, st.complementarity_max);
+    char step_factorizations[32] = "";
+    if (poise_result_get_step(result, i, &st) != POISE_OK) continue;
+    if (st.factorizations >= 0)
+      std::snprintf(step_factorizations, sizeof step_factorizations, "%4d factorizations", st.factorizations);
+    std::printf("  step %d: param %-8g %4d iterations %s %7.2f s  objective %-10.5g complementarity %.2g\n", i + 1,
+                st.param, st.iterations, step_factorizations, st.seconds, st.objective, st.complementarity_max);
   }
   if (info.factorizations > 0)
     std::printf("linear solver: %d factorizations (%.2f per iteration), %.3f s each, %.3g M factor entries, "
