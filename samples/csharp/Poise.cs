@@ -174,13 +174,18 @@ public struct SolverStep {
 // Ragdoll validation (poise_result_validate): run indices of ValidationInfo.runs.
 public static class Ragdoll {
   public const int CleanedFeedforward = 0, CleanedPd = 1, InputPd = 2;
+  public const int CleanedTracking = 3, InputTracking = 4;  // ValidationInfo.tracking_runs[run - 3]
 }
+
+// ValidateDef.controller (docs/ragdoll.md).
+public static class Controller { public const int Pd = 0, Tracking = 1; }
 
 [StructLayout(LayoutKind.Sequential)]
 public struct ValidateDef {
   public uint struct_size;
   public int substeps, cycles, self_collision, solver_iterations, reserved;
   public double pd_frequency_hz, pd_damping_ratio;
+  public int controller, reserved_0_3;  // since 0.3
 }
 
 [StructLayout(LayoutKind.Sequential)]
@@ -194,6 +199,7 @@ public struct ValidationInfo {
   public uint struct_size;
   public int reserved;
   [MarshalAs(UnmanagedType.ByValArray, SizeConst = 3)] public RagdollRun[] runs;
+  [MarshalAs(UnmanagedType.ByValArray, SizeConst = 2)] public RagdollRun[] tracking_runs;  // since 0.3
 }
 
 // Export onto the source skeleton (docs/export.md); start from poise_export_def_default.

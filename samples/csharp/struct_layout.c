@@ -54,10 +54,12 @@ int main(void) {
   OFFSET(poise_solver_step, solver_status);
   SIZE(poise_validate_def);
   OFFSET(poise_validate_def, pd_frequency_hz);
+  OFFSET(poise_validate_def, controller);
   SIZE(poise_ragdoll_run);
   OFFSET(poise_ragdoll_run, tracking_rms_mm);
   SIZE(poise_validation_info);
   OFFSET(poise_validation_info, runs);
+  OFFSET(poise_validation_info, tracking_runs);
   SIZE(poise_edit_def);
   OFFSET(poise_edit_def, frames_step);
   OFFSET(poise_edit_def, settings);
