@@ -1,6 +1,7 @@
-// The playback controller and its metrics (docs/ragdoll.md). Joint PD toward the target's
+// The playback controllers and their metrics (docs/ragdoll.md). Joint PD toward the target's
 // relative orientations plus, for a cleaned motion, the optimizer's joint torques as
-// feedforward; nothing ever pushes the root.
+// feedforward; the tracking controller adds the balance layer (balance_layer.hpp). Nothing
+// ever pushes the root.
 #include <algorithm>
 #include <Eigen/LU>
 #include <cmath>
