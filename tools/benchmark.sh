@@ -101,7 +101,8 @@ compare_against() {
     git -C "$root" worktree add --detach "$tree" "$sha" >/dev/null
   fi
   if [ "${POISE_BENCH_KEEP:-0}" != 1 ]; then
-    trap 'git -C "$root" worktree remove --force "$tree" >/dev/null 2>&1 || true' EXIT
+    # shellcheck disable=SC2064  # expanded now: $tree is local to this function
+    trap "git -C '$root' worktree remove --force '$tree' >/dev/null 2>&1 || true" EXIT
   fi
   echo "benchmark: building this checkout and $rev ($short) in $tree"
   bash "$root/tools/build.sh"
