@@ -42,7 +42,9 @@ TEST(WindowPlan, WindowsCoverTheRangeWithTheirOverlap) {
   for (size_t k = 0; k < p.windows.size(); ++k) {
     EXPECT_EQ(p.windows[k].index, static_cast<int>(k));
     EXPECT_LE(p.windows[k].frames, 22);  // 0.35 s at 60 Hz, both ends
-    if (k > 0) EXPECT_EQ(p.windows[k - 1].first_frame + p.windows[k - 1].frames - p.windows[k].first_frame, 6);
+    if (k > 0) {
+      EXPECT_EQ(p.windows[k - 1].first_frame + p.windows[k - 1].frames - p.windows[k].first_frame, 6);
+    }
   }
   EXPECT_TRUE(p.units.enabled);
   EXPECT_GT(p.units.mass_kg, 0.0);
