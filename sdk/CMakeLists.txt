@@ -40,6 +40,7 @@ add_library(poise_sdk STATIC
   src/formulation/scaling.cpp
   src/solver/ipopt_adapter.cpp
   src/solver/cleanup.cpp
+  src/solver/coarse_to_fine.cpp
   src/editing/edit_parameters.cpp
   src/editing/time_warp.cpp
   src/editing/bend_cycle.cpp

@@ -17,6 +17,7 @@ add_executable(poise_tests
   sdk/formulation_test.cpp
   sdk/problem_layout_test.cpp
   sdk/cleanup_test.cpp
+  sdk/coarse_to_fine_test.cpp
   sdk/edit_test.cpp
   sdk/validation_test.cpp
   sdk/nnls_test.cpp

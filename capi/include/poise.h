@@ -687,6 +687,14 @@ typedef struct poise_cleanup_def {
   int32_t in_place;              /* POISE_IN_PLACE_*; default AUTO */
   int32_t keep_travel;           /* 0 (default): exports of the result come back in place, as
                                     the input was; 1: they keep the travel added */
+  /* Since 0.3: coarse to fine in time, >= 0. Every continuation step but the last is solved at
+   * about this rate (frames per second, over the same span or cycle period), and its optimum,
+   * interpolated to the solve's own rate, starts the last step there; the result is at the
+   * solve's rate. 0 (default) = off: every step at the solve's rate. 30 takes fewer iterations
+   * but found a worse optimum on the default clip's 0.5 s window (docs/solver.md, "Coarse to
+   * fine in time"). No effect on a clip solved at or below 4/3 of this rate, with fewer than 4
+   * frames at it, or with a one-step schedule. */
+  double coarse_fps;
 } poise_cleanup_def;
 
 /* poise_cleanup_def.in_place (since 0.3). AUTO: cleaned travelling when the range's planted

@@ -31,6 +31,7 @@ SolveSettings optionsFrom(const poise_cleanup_def& d) {
   o.ground_from_frames = d.keep_ground == 0;
   o.physics.offset.yaw = d.cyclic_yaw;
   o.physics.offset.translation = Eigen::Vector3d(d.cyclic_translation[0], 0.0, d.cyclic_translation[2]);
+  o.coarse_fps = d.coarse_fps;
   validateSettings(o);
   return o;
 }
@@ -125,6 +126,7 @@ POISE_API void poise_cleanup_def_default(poise_cleanup_def* def) {
   def->struct_size = sizeof *def;
   def->offset_from_reference = 1;
   poise_solve_settings_default(&def->settings);
+  def->coarse_fps = SolveSettings{}.coarse_fps;
 }
 
 POISE_API poise_status poise_clip_clean(poise_clip* handle, const poise_cleanup_def* def, poise_result** out) {

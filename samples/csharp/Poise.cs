@@ -146,6 +146,7 @@ public struct CleanupDef {
   public IntPtr progress;            // Marshal.GetFunctionPointerForDelegate(a ProgressFn kept alive)
   public IntPtr progress_user_data;
   public int in_place, keep_travel;  // since 0.3: POISE_IN_PLACE_* (0 auto, 1 yes, 2 no); 1: exports keep the travel
+  public double coarse_fps;          // since 0.3: coarse-to-fine rate, e.g. 30; 0 = off (default)
 }
 
 [StructLayout(LayoutKind.Sequential, CharSet = CharSet.Ansi)]

@@ -45,6 +45,7 @@ int main(void) {
   OFFSET(poise_cleanup_def, progress);
   OFFSET(poise_cleanup_def, progress_user_data);
   OFFSET(poise_cleanup_def, in_place);
+  OFFSET(poise_cleanup_def, coarse_fps);
   SIZE(poise_result_info);
   OFFSET(poise_result_info, total_seconds);
   OFFSET(poise_result_info, status);

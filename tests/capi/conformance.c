@@ -127,9 +127,10 @@ static void test_abi_layout(void) {
   CHECK(offsetof(poise_solve_settings, friction) == 400);
   CHECK(offsetof(poise_solve_settings, reserved) == 512);
   CHECK(offsetof(poise_cleanup_def, settings) == 64);
-  CHECK(sizeof(poise_cleanup_def) == 664);
+  CHECK(sizeof(poise_cleanup_def) == 672);
   CHECK(offsetof(poise_cleanup_def, progress) == 640);
   CHECK(offsetof(poise_cleanup_def, in_place) == 656); /* added in 0.3 */
+  CHECK(offsetof(poise_cleanup_def, coarse_fps) == 664); /* added in 0.3 */
   CHECK(sizeof(poise_in_place_info) == 312);
   CHECK(sizeof(poise_result_info) == 480);
   CHECK(offsetof(poise_result_info, status) == 200);

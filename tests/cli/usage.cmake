@@ -96,7 +96,8 @@ expect_match("${err}" "unknown option --bogus" "clean --bogus")
 run(2 clean ${CLIP} --max-iterations 12x)
 expect_match("${err}" "poise: clean: --max-iterations .*'12x'" "--max-iterations 12x")
 foreach(bad "--max-iterations;1.5" "--mass;70kg" "--mass;nan" "--max-seconds;inf" "--range;0:1x" "--range; 0:1"
-            "--friction;0.5,0.6" "--cycles;2.5" "--cyclic-offset;0,0,0x" "--schedule;1e3,,1e5")
+            "--friction;0.5,0.6" "--cycles;2.5" "--cyclic-offset;0,0,0x" "--schedule;1e3,,1e5" "--coarse-fps;30x"
+            "--coarse-fps;0" "--coarse-fps;on")
   run(2 clean ${CLIP} ${bad})
   list(GET bad 0 option)
   expect_match("${err}" "poise: clean: ${option} " "clean ${bad}")

@@ -1,6 +1,7 @@
 #include "solve_options.hpp"
 
 #include <cstdio>
+#include <cstdlib>
 
 namespace poise_cli {
 
@@ -21,7 +22,10 @@ const OptionGroup kCleanupOptions = {
      {"--in-place", nullptr, "auto|yes|no",
       "in-place input (hips stay, stance feet slide back): clean it travelling (default auto: when detected)"},
      {"--keep-travel", nullptr, nullptr,
-      "the export of in-place input keeps the travel added (default: it comes back in place)"}}};
+      "the export of in-place input keeps the travel added (default: it comes back in place)"},
+     {"--coarse-fps", nullptr, "N|off",
+      "solve every continuation step but the last at about N fps first, then finish at the solve's rate "
+      "(default off: every step at the solve's rate)"}}};
 
 const OptionGroup kSolveOptions = {
     "solve",
@@ -194,6 +198,16 @@ bool readSolveOptions(const Invocation& inv, SolveOptions& out) {
     out.in_place = *in_place == "yes" ? POISE_IN_PLACE_YES : *in_place == "no" ? POISE_IN_PLACE_NO : POISE_IN_PLACE_AUTO;
   }
   if (inv.has("--keep-travel")) out.keep_travel = true;
+  if (const std::string* coarse = inv.last("--coarse-fps")) {
+    if (*coarse == "off") {
+      out.coarse_fps = 0.0;
+    } else {
+      char* end = nullptr;
+      out.coarse_fps = std::strtod(coarse->c_str(), &end);
+      if (coarse->empty() || *end != '\0' || !(out.coarse_fps > 0.0 && out.coarse_fps <= 1000.0))
+        return badValue(inv, "--coarse-fps takes a rate in (0, 1000] or off, not '" + *coarse + "'");
+    }
+  }
   if (inv.has("--quiet")) out.quiet = true;
   out.given_friction = inv.has("--friction");
   return readNumber(inv, "--friction", out.friction) &&
@@ -230,6 +244,7 @@ void fillCleanupDef(const SolveOptions& s, poise_cleanup_def& def) {
   def.keep_ground = s.keep_ground ? 1 : 0;
   def.in_place = s.in_place;
   def.keep_travel = s.keep_travel ? 1 : 0;
+  if (s.coarse_fps >= 0.0) def.coarse_fps = s.coarse_fps;
   if (s.given_offset) {
     def.offset_from_reference = 0;
     def.cyclic_yaw = s.yaw_deg * 3.14159265358979323846 / 180.0;

@@ -35,6 +35,7 @@ struct SolveOptions {
   int method = POISE_METHOD_PENALTY;
   bool cyclic = false, scaling = true, keep_ground = false;
   int in_place = POISE_IN_PLACE_AUTO;  // --in-place
+  double coarse_fps = -1.0;            // --coarse-fps; < 0: the library's default
   bool keep_travel = false;
   bool given_offset = false;
   double yaw_deg = 0.0, dx = 0.0, dz = 0.0;

@@ -24,6 +24,10 @@ struct SolverStep {
   double eval_seconds = 0.0;
   double linear_solver_seconds = 0.0;
   std::string ipopt_status;
+  // The rate and frame count the step solved at: below the solve's own rate for the coarse
+  // stage of a coarse-to-fine solve.
+  double fps = 0.0;
+  int frames = 0;
 };
 
 struct ProblemSize {

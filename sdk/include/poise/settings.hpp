@@ -68,6 +68,13 @@ struct SolveSettings {
   int max_iterations = 3000;           // per continuation step
   double max_seconds = 0.0;            // whole cleanup, wall clock; 0 = none
   double tolerance = 1e-8;
+  // Coarse to fine in time (cleanup, not transitions): the penalty or relaxation schedule's
+  // steps but the last `fine_steps` are solved at about this rate, and their optimum,
+  // interpolated to the solve's own rate, starts the rest (docs/solver.md). 0 = off (the
+  // default: fewer iterations, but a worse optimum on the default clip's 0.5 s window); no
+  // effect on clips at or below 4/3 of the rate, or too short.
+  double coarse_fps = 0.0;
+  int fine_steps = 1;
 
   // Motion editing and synthesis (docs/editing.md).
   // Position terms relative to the whole-body COM in a frame turned by the COM velocity's

@@ -25,6 +25,7 @@ class CleanupProblem {
   nlp::Problem& nlp() { return nlp_; }
   const nlp::Problem& nlp() const { return nlp_; }
   const ProblemLayout& layout() const { return data_.layout; }
+  const Units& units() const { return data_.units; }
   int frames() const { return data_.frames(); }
 
   void setPenalty(double rho);        // exact penalty weight (solver units)

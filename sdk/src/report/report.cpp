@@ -158,7 +158,7 @@ std::string cleanupReportJson(const CleanupReport& r) {
     linear += s.linear_solver_seconds;
     w.beginObject().field("param", s.param).field("iterations", s.iterations).field("seconds", s.seconds)
         .field("objective", s.objective).field("complementarity_max", s.complementarity_max)
-        .field("ipopt_status", s.ipopt_status).endObject();
+        .field("ipopt_status", s.ipopt_status).field("fps", s.fps).field("frames", s.frames).endObject();
   }
   w.endArray();
   w.field("total_seconds", res.total_seconds).field("total_iterations", res.total_iterations);

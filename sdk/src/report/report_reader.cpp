@@ -185,6 +185,8 @@ LoadedCleanup readCleanupReport(const std::string& path) {
     step.seconds = in.optional(s["seconds"], "solver.steps[].seconds", 0.0);
     step.objective = in.optional(s["objective"], "solver.steps[].objective", 0.0);
     step.complementarity_max = in.optional(s["complementarity_max"], "solver.steps[].complementarity_max", 0.0);
+    step.fps = in.optional(s["fps"], "solver.steps[].fps", 0.0);
+    step.frames = static_cast<int>(in.optional(s["frames"], "solver.steps[].frames", 0.0));
     step.ipopt_status = s["ipopt_status"].string();
     res.steps.push_back(step);
     res.total_iterations += step.iterations;

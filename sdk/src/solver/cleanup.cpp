@@ -9,6 +9,7 @@
 #include "poise/blas_kernel.hpp"
 #include "poise/cleanup.hpp"
 #include "poise/error.hpp"
+#include "solver/coarse_to_fine.hpp"
 #include "solver/continuation.hpp"
 
 namespace poise {
@@ -194,9 +195,82 @@ CleanupResult cleanup(const Rig& rig, const LinkTrajectory& reference, const Sol
                  static_cast<int>(nlp.hessianRows().size())};
 
   const bool penalty = options.method == ComplementarityMethod::ExactPenalty;
+  const std::vector<double>& schedule = penalty ? options.penalty_schedule : options.relaxation_schedule;
+  const int total_steps = static_cast<int>(schedule.size());
+  // The progress of a stage of `count` steps from step `first`, as steps of the whole schedule.
+  auto stageProgress = [&](int first, int count) -> CleanupProgressFn {
+    if (!progress) return {};
+    return [&progress, first, count, total_steps](const CleanupProgress& p) {
+      CleanupProgress q = p;
+      q.step = first + p.step;
+      q.steps = total_steps;
+      q.fraction = (first + p.fraction * count) / total_steps;
+      return progress(q);
+    };
+  };
+  auto tagSteps = [&](size_t from, double dt, int count) {
+    for (size_t i = from; i < result.steps.size(); ++i) {
+      result.steps[i].fps = 1.0 / dt;
+      result.steps[i].frames = count;
+    }
+  };
+
   solver::IpoptStart start;
-  solver::runContinuation(problem, options, penalty ? options.penalty_schedule : options.relaxation_schedule, start,
-                          false, progress, result);
+  std::vector<double> fine_schedule = schedule;
+  const bool coarse_applies = opts.coarse_fps > 0.0 && total_steps > opts.fine_steps &&
+                              !options.editing_objectives && options.target_frames.empty();
+  const solver::CoarseGrid grid = coarse_applies ? solver::coarseGrid(frames.frames(), frames.dt(),
+                                                                      result.physics.cyclic, opts.coarse_fps)
+                                                 : solver::CoarseGrid{};
+  std::string coarse_note;
+  if (grid.frames > 0) {
+    const int split = total_steps - opts.fine_steps;
+    const std::vector<double> coarse_schedule(schedule.begin(), schedule.begin() + split);
+    const LinkTrajectory coarse_ref = solver::coarseReference(frames, grid, result.physics.cyclic, result.physics.offset);
+    formulation::CleanupProblem coarse(rig, coarse_ref, opts, units, result.physics.offset);
+    CleanupResult stage;
+    solver::IpoptStart coarse_point;
+    solver::runContinuation(coarse, opts, coarse_schedule, coarse_point, false, stageProgress(0, split), stage);
+    result.steps = stage.steps;
+    result.total_iterations = stage.total_iterations;
+    tagSteps(0, grid.dt, grid.frames);
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "steps 1-%d at %.4g fps (%d frames)", split, 1.0 / grid.dt, grid.frames);
+    coarse_note = buf;
+    if (!coarse_point.x.empty())
+      start = solver::interpolateStart(rig, coarse, problem, coarse_point.x, grid.dt, frames.dt(), result.physics.offset);
+    if (stage.solved()) {
+      fine_schedule.assign(schedule.begin() + split, schedule.end());
+      // The start carries no multipliers: from an interpolated point Ipopt's own
+      // initialization converges sooner than the coarse multipliers carried over would
+      // (docs/benchmarks.md).
+    } else if (stage.status == SolveStatus::Cancelled || stage.status == SolveStatus::TimeLimit) {
+      // Stopped: the coarse stage's point, carried to the solve's rate, is the result.
+      result.status = stage.status;
+      result.message = stage.message + " (coarse to fine: " + coarse_note + ")";
+      const std::vector<double>& x = start.x.empty() ? nlp.initial() : start.x;
+      result.solution = problem.solution(x.data());
+      for (int g = 0; g < nlp.groupCount(); ++g)
+        result.objective_terms.push_back({nlp.groupName(g), nlp.groupObjective(x.data(), g)});
+      result.solver_state = std::make_shared<SolverState>(
+          SolverState{start, nlp.variableCount(), nlp.rowCount(), stage.steps.empty() ? 0.0 : stage.steps.back().param});
+      result.total_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+      return result;
+    } else {
+      // The coarse stage failed: the whole schedule at the solve's rate, from the reference.
+      coarse_note += " failed (" + stage.message + "); solved again at the solve's rate";
+      start = solver::IpoptStart{};
+    }
+  }
+  SolveSettings fine_opts = opts;
+  if (options.max_seconds > 0.0)
+    fine_opts.max_seconds = std::max(options.max_seconds - std::chrono::duration<double>(Clock::now() - t0).count(), 1e-3);
+  const size_t fine_first = result.steps.size();
+  const int fine_offset = total_steps - static_cast<int>(fine_schedule.size());
+  solver::runContinuation(problem, fine_opts, fine_schedule, start, false,
+                          stageProgress(fine_offset, static_cast<int>(fine_schedule.size())), result);
+  tagSteps(fine_first, frames.dt(), frames.frames());
+  if (!coarse_note.empty()) result.message += "; coarse to fine: " + coarse_note;
   result.solver_state = std::make_shared<SolverState>(SolverState{start, nlp.variableCount(), nlp.rowCount(),
                                                                   result.steps.empty() ? 0.0 : result.steps.back().param});
   result.total_seconds = std::chrono::duration<double>(Clock::now() - t0).count();

@@ -76,6 +76,9 @@ void validateSettings(const SolveSettings& o) {
   nonNegative("min_hand_hip_separation_m", o.min_hand_hip_separation_m);
   if (o.min_foot_separation_m > 1.0) refuse("min_foot_separation_m", "in [0, 1]", o.min_foot_separation_m);
   if (o.min_hand_hip_separation_m > 1.0) refuse("min_hand_hip_separation_m", "in [0, 1]", o.min_hand_hip_separation_m);
+  nonNegative("coarse_fps", o.coarse_fps);
+  if (o.coarse_fps > 1000.0) refuse("coarse_fps", "in [0, 1000]", o.coarse_fps);
+  if (o.fine_steps < 1) refuse("fine_steps", ">= 1", o.fine_steps);
 }
 
 }  // namespace poise
