@@ -26,6 +26,10 @@ struct SolverStep {
   double linear_solver_seconds = 0.0;
   LinearSolverWork linear_solver;    // MUMPS's factorizations, their time, fill and flops
   std::string ipopt_status;
+  // The rate and frame count the step solved at: below the solve's own rate for the coarse
+  // stage of a coarse-to-fine solve.
+  double fps = 0.0;
+  int frames = 0;
 };
 
 struct ProblemSize {

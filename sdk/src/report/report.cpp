@@ -177,7 +177,7 @@ std::string cleanupReportJson(const CleanupReport& r) {
     linear += s.linear_solver_seconds;
     w.beginObject().field("param", s.param).field("iterations", s.iterations).field("seconds", s.seconds)
         .field("objective", s.objective).field("complementarity_max", s.complementarity_max)
-        .field("ipopt_status", s.ipopt_status);
+        .field("ipopt_status", s.ipopt_status).field("fps", s.fps).field("frames", s.frames);
     writeLinearSolverWork(w, s.linear_solver);
     w.endObject();
   }
