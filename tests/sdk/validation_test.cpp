@@ -433,3 +433,27 @@ TEST(ValidationFootLoad, SharesOfTheMostLoadedCorner) {
   EXPECT_EQ(m.stance_foot_frames, 0);
   EXPECT_EQ(m.max_corner_share_mean, 0.0);
 }
+
+// A known displacement of one link at one frame shows up in that link's and that frame's
+// figures and nowhere else, and the breakdown adds up to the totals.
+TEST(ValidationDeviation, BreakdownByLinkAndFrame) {
+  const Rig rig = defaultRig();
+  const LinkTrajectory reference = standing(rig, 4);
+  LinkTrajectory result = reference;
+  result.pose(2, kFootR).p += Eigen::Vector3d(0.0, 0.0, 0.012);
+  result.pose(2, kFootR).q = Eigen::Quaterniond(Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX()));
+  const Deviation d = deviationFrom(rig, result, reference);
+  ASSERT_EQ(d.link_position_rms_mm_by_link.size(), size_t(kLinkCount));
+  ASSERT_EQ(d.orientation_rms_deg_by_link.size(), size_t(kLinkCount));
+  ASSERT_EQ(d.com_mm_by_frame.size(), 4u);
+  for (int l = 0; l < kLinkCount; ++l) {
+    EXPECT_NEAR(d.link_position_rms_mm_by_link[l], l == kFootR ? 12.0 / 2.0 : 0.0, 1e-9);  // RMS over 4 frames
+    EXPECT_NEAR(d.orientation_rms_deg_by_link[l], l == kFootR ? 0.1 * 180.0 / kPi / 2.0 : 0.0, 1e-9);
+  }
+  for (int t = 0; t < 4; ++t) {
+    EXPECT_NEAR(d.link_position_rms_mm_by_frame[t], t == 2 ? 12.0 / std::sqrt(double(kLinkCount)) : 0.0, 1e-9);
+    EXPECT_NEAR(d.com_mm_by_frame[t], t == 2 ? 12.0 * rig.links[kFootR].mass / rig.total_mass : 0.0, 1e-9);
+  }
+  EXPECT_NEAR(d.link_position_rms_mm, 12.0 / std::sqrt(4.0 * kLinkCount), 1e-9);
+  EXPECT_NEAR(d.com_rms_mm, d.com_mm_by_frame[2] / 2.0, 1e-9);
+}

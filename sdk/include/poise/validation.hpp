@@ -60,6 +60,10 @@ struct Deviation {
   double link_position_rms_mm = 0.0;
   double com_rms_mm = 0.0;
   double orientation_rms_deg = 0.0;
+  // The same broken down, to see where a deviation comes from (a link, the stance, a cycle's
+  // seam): per link the RMS over frames, per frame the RMS over links and the COM distance.
+  std::vector<double> link_position_rms_mm_by_link, orientation_rms_deg_by_link;  // kLinkCount each
+  std::vector<double> link_position_rms_mm_by_frame, orientation_rms_deg_by_frame, com_mm_by_frame;
 };
 Deviation deviationFrom(const Rig& rig, const LinkTrajectory& result, const LinkTrajectory& reference);
 

@@ -192,7 +192,18 @@ std::string cleanupReportJson(const CleanupReport& r) {
   w.key("deviation").beginObject()
       .field("link_position_rms_mm", r.deviation.link_position_rms_mm)
       .field("com_rms_mm", r.deviation.com_rms_mm)
-      .field("orientation_rms_deg", r.deviation.orientation_rms_deg).endObject();
+      .field("orientation_rms_deg", r.deviation.orientation_rms_deg);
+  w.key("links").beginArray();
+  for (size_t l = 0; l < r.deviation.link_position_rms_mm_by_link.size() && l < rig.links.size(); ++l)
+    w.beginObject().field("name", rig.links[l].name)
+        .field("position_rms_mm", r.deviation.link_position_rms_mm_by_link[l])
+        .field("orientation_rms_deg", r.deviation.orientation_rms_deg_by_link[l]).endObject();
+  w.endArray().key("frames").beginArray();
+  for (size_t t = 0; t < r.deviation.com_mm_by_frame.size(); ++t)
+    w.beginObject().field("link_position_rms_mm", r.deviation.link_position_rms_mm_by_frame[t])
+        .field("com_mm", r.deviation.com_mm_by_frame[t])
+        .field("orientation_rms_deg", r.deviation.orientation_rms_deg_by_frame[t]).endObject();
+  w.endArray().endObject();
 
   w.key("feet").beginObject()
       .field("sliding_mm_per_contact_frame", r.feet.sliding_mm_per_contact_frame)
