@@ -109,7 +109,9 @@ const Command kCleanCommand = {
     "--cyclic-offset gives the offset between cycles; then every frame of the range is optimized.\n"
     "The range is moved so its lowest foot corner touches the ground, unless --keep-ground.\n"
     "--load-spread W: a sole on one corner is valid but a ragdoll's box foot rolls off it\n"
-    "(docs/ragdoll.md). --validate plays the result on the Bullet ragdoll (see poise validate).\n",
+    "(docs/ragdoll.md; default 1e-4). Foot velocity near the ground is weighed 10 by default\n"
+    "(--weight foot_ground_velocity=W); --load-spread 0 --weight foot_ground_velocity=0 is 0.2's\n"
+    "objective. --validate plays the result on the Bullet ragdoll (see poise validate).\n",
     {&kInputOptions, &kRangeOption, &kCleanupOptions, &kSolveOptions, &kValidateOption, &kRagdollOptions,
      &kReportOption, &kGltfOptions, &kExportOptions, &kRangeOnlyOption, &kHtmlOption},
     runClean,
