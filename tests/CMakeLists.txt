@@ -190,12 +190,6 @@ add_test(NAME cli.load_spread
           -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/load_spread.cmake)
 
-# The defaults' flat, still stance feet against 0.2's objective on the take-off (two short solves).
-add_test(NAME cli.flat_feet
-  COMMAND ${CMAKE_COMMAND} -DPOISE=$<TARGET_FILE:poise_cli> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_flat_feet
-          -DCLIP=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu_01_01_jump.bvh -DRANGE=0.8:1.2
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/flat_feet.cmake)
-
 # In-place input end to end: detected, cleaned travelling, exported in place (one short solve).
 add_test(NAME cli.in_place
   COMMAND ${CMAKE_COMMAND} -DPOISE=$<TARGET_FILE:poise_cli> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_in_place

@@ -588,10 +588,10 @@ POISE_API poise_status poise_export_gltf_multi(const poise_export_item* items, i
 #define POISE_WEIGHT_TORQUE               4  /* 1e-5 */
 #define POISE_WEIGHT_CONTACT_VARIABILITY  5  /* 2e-5 */
 #define POISE_WEIGHT_TORQUE_VARIABILITY   6  /* 2e-6 */
-#define POISE_WEIGHT_FOOT_LOAD_SPREAD     7  /* 1e-4 (0 before 0.3): spread of each foot's load over its corners */
+#define POISE_WEIGHT_FOOT_LOAD_SPREAD     7  /* 0: spread of each foot's load over its corners */
 #define POISE_WEIGHT_COM_OVER_FEET        8  /* 10: COM over the feet (editing terms only) */
 #define POISE_WEIGHT_KNEE_DIRECTION       9  /* 0 / 0 / 1000 */
-#define POISE_WEIGHT_FOOT_GROUND_VELOCITY 10 /* 10 (cleanup: 0 before 0.3): foot velocity near the ground */
+#define POISE_WEIGHT_FOOT_GROUND_VELOCITY 10 /* 0 / 10 / 10: foot velocity near the ground */
 #define POISE_WEIGHT_GAP_ANGULAR_VELOCITY 11 /* 0 / 0 / 0.1: a transition gap's joint angular
                                                 velocities against the initial blend's */
 #define POISE_WEIGHT_COUNT                12 /* the weights this version has */

@@ -557,9 +557,7 @@ static void test_cleanup(poise_context* ctx) {
   CHECK(def.struct_size == sizeof def && def.settings.method == POISE_METHOD_PENALTY && def.settings.scaling == 1);
   CHECK(def.settings.weights[POISE_WEIGHT_LINK_POSITION] == 50.0 && def.settings.weights[POISE_WEIGHT_TORQUE] == 1e-5);
   CHECK(def.settings.friction == 1.0 && def.settings.gravity[1] == -9.81);
-  /* Since 0.3 cleanups put stance soles down flat and still by default (docs/method.md). */
-  CHECK(def.settings.weights[POISE_WEIGHT_FOOT_LOAD_SPREAD] == 1e-4);
-  CHECK(def.settings.weights[POISE_WEIGHT_FOOT_GROUND_VELOCITY] == 10.0);
+  CHECK(def.settings.weights[POISE_WEIGHT_FOOT_LOAD_SPREAD] == 0.0); /* cleanups keep the chapter's objective */
 
   CHECK_STATUS(poise_clip_clean(NULL, &def, &result), POISE_ERROR_INVALID_ARGUMENT);
   CHECK(result == NULL);
@@ -1865,8 +1863,8 @@ static void test_edit_and_transition(poise_context* ctx) {
   CHECK(tdef.struct_size == sizeof tdef && tdef.gap_frames == 30);
   CHECK(tdef.settings.weights[POISE_WEIGHT_KNEE_DIRECTION] > 0.0 && tdef.settings.min_foot_separation_m > 0.0);
   CHECK(tdef.settings.weights[POISE_WEIGHT_FOOT_GROUND_VELOCITY] == 10.0);
-  /* The load-spread term is on by default, as for cleanups (docs/method.md). */
-  CHECK(def.settings.weights[POISE_WEIGHT_FOOT_LOAD_SPREAD] == 1e-4 && tdef.settings.weights[POISE_WEIGHT_FOOT_LOAD_SPREAD] == 1e-4);
+  /* The load-spread term is off by default (docs/ragdoll.md: it did not stop the falls). */
+  CHECK(def.settings.weights[POISE_WEIGHT_FOOT_LOAD_SPREAD] == 0.0 && tdef.settings.weights[POISE_WEIGHT_FOOT_LOAD_SPREAD] == 0.0);
   /* The gap's relative angular velocities are held to the blend's (docs/editing.md). */
   CHECK(tdef.settings.weights[POISE_WEIGHT_GAP_ANGULAR_VELOCITY] == 0.1);
 

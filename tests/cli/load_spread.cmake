@@ -1,5 +1,4 @@
-# (--mass 70: the mass these figures were measured at, before the stature rule's 61 kg; the
-# foot-velocity term off, as it was then: on, it alone keeps this cycle off single corners.)
+# (--mass 70: the mass these figures were measured at, before the stature rule's 61 kg.)
 # `--load-spread`: the spread of each foot's load over its corners reaches the solve, leaves the
 # motion physically valid, puts the soles down flat instead of on a corner, and the ragdoll
 # tracks the result more closely: on one corner its error grows from cycle to cycle (an
@@ -9,7 +8,7 @@
 file(REMOVE_RECURSE ${OUT})
 file(MAKE_DIRECTORY ${OUT})
 foreach(w 0 1e-4)
-  execute_process(COMMAND ${POISE} clean ${CLIP} --range 0:0.1333 --cyclic --cyclic-offset 0,0,0 --mass 70 --load-spread ${w} --weight foot_ground_velocity=0
+  execute_process(COMMAND ${POISE} clean ${CLIP} --range 0:0.1333 --cyclic --cyclic-offset 0,0,0 --mass 70 --load-spread ${w}
                           --validate --cycles 10 --report ${OUT}/stand${w}.json --quiet
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)

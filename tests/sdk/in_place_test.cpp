@@ -124,10 +124,6 @@ TEST(InPlace, CleanupOfTheTreadmillWalkStandsItsFeetStillAndExportsInPlace) {
   // The right foot stands on its heel; a shorter open window is cheaper solved as a hop.
   const TimeRange range{0.7, 0.95};
   SolveSettings o;
-  // Detection alone, as in 0.2: with the foot terms on, the window cleaned in place hops off
-  // its sliding feet instead (no contact frames left to compare).
-  o.weights.foot_ground_velocity = 0.0;
-  o.weights.foot_load_spread = 0.0;
   const poise::Run with = runCleanup(r.rig, r.reference, range, RunSource{}, o);
   InPlaceOptions no;
   no.mode = InPlaceMode::No;

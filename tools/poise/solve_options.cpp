@@ -35,7 +35,7 @@ const OptionGroup kSolveOptions = {
      {"--max-iterations", nullptr, "N", "per continuation step (default 3000)"},
      {"--max-seconds", nullptr, "S", "wall clock limit of the whole solve (default none)"},
      {"--load-spread", nullptr, "W",
-      "weighs how unevenly each foot's load falls on its corners (1/N^2, default 1e-4; 0 = off)"},
+      "weighs how unevenly each foot's load falls on its corners (1/N^2, default 0; 1e-5 spreads it)"},
      {"--weight", nullptr, "NAME=W",
       "an objective weight by its name, as poise_weight_name() gives them (link_position, torque, ...); repeatable"},
      {"--quiet", nullptr, nullptr, "no solver progress on stderr"}}};

@@ -29,9 +29,9 @@ struct EditBase {
   Eigen::Vector3d gravity = Eigen::Vector3d(0.0, -9.81, 0.0);
 };
 
-// Edits and transitions weigh foot velocity near the ground at 10 (since 0.3 the cleanup's
-// default too): on the benchmark walk edited with the editing terms it cut sliding from 5.41
-// to 0.02 mm per contact frame (docs/editing.md).
+// Edits and transitions weigh foot velocity near the ground at 10 (the cleanup at 0): on the
+// benchmark walk edited with the editing terms it cut sliding from 5.41 to 0.02 mm per
+// contact frame (docs/editing.md).
 constexpr double kEditFootGroundVelocityWeight = 10.0;
 inline SolveSettings editSolveDefaults() {
   SolveSettings o;

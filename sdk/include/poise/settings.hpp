@@ -23,14 +23,11 @@ struct ObjectiveWeights {
   // with editing_objectives only; the other two whenever they are positive.
   double com_over_feet = 10.0;       // sum |P_g(c) - mid feet - target|^2, heading frame  (m^2)
   double knee_direction = 0.0;       // sum phi^2 for a knee bending against the foot (1)
-  // sum (1 - y/H)^2 |v_xz|^2 per foot corner below H (s^2/m^2 . m^2/s^2). On by default since
-  // 0.3: the world-space terms alone let corners near the ground skate (docs/method.md).
-  double foot_ground_velocity = 10.0;
+  double foot_ground_velocity = 0.0; // sum (1 - y/H)^2 |v_xz|^2 per foot corner below H (s^2/m^2 . m^2/s^2)
   // sum over frames and feet of sum_c (lambda_c - mean lambda)^2, the spread of a foot's load
   // over its four corners (1/N^2). A foot standing on one corner is a valid support for the
-  // optimizer but an unstable one for a rigid box foot in Bullet (docs/ragdoll.md); on by
-  // default since 0.3 so that stance soles are put down flat.
-  double foot_load_spread = 1e-4;
+  // optimizer but an unstable one for a rigid box foot in Bullet (docs/ragdoll.md).
+  double foot_load_spread = 0.0;
   // Over frame pairs without targets (a transition's gap): sum over joints of |w_rel -
   // w_rel,start|^2, each link's angular velocity relative to its parent against the start's
   // (the transition's blend) (rad^2/s^2). Without it the gap is free to swing light links at
