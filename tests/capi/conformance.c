@@ -2148,8 +2148,8 @@ static void test_windows(poise_context* ctx) {
   CHECK_STATUS(poise_clip_load(ctx, default_clip(), NULL, &clip), POISE_OK);
   if (!clip) return;
   poise_cleanup_def_default(&def);
-  def.range_start = 1.0;
-  def.range_end = 1.8;
+  def.range_start = 0.9;
+  def.range_end = 1.7;
   def.settings.max_iterations = 1;
   poise_windows_def_default(&w);
   CHECK(w.struct_size == sizeof w && w.window_seconds == 2.0 && w.overlap_seconds == 0.25);
@@ -2166,7 +2166,7 @@ static void test_windows(poise_context* ctx) {
   w.window_seconds = 0.35;
   w.options = "my options";
   CHECK_STATUS(poise_clip_plan_windows(clip, &def, &w, dir, &plan), POISE_OK);
-  CHECK(plan.window_count == 3 && plan.first_frame == 60 && plan.frames == 49 && plan.overlap_frames == 6);
+  CHECK(plan.window_count == 3 && plan.first_frame == 54 && plan.frames == 49 && plan.overlap_frames == 6);
   CHECK_STATUS(poise_windows_get_plan(dir, &again), POISE_OK);
   CHECK(again.window_count == 3 && again.frames == 49);
   CHECK_STATUS(poise_windows_get_options(dir, NULL, 0, &need), POISE_OK);
@@ -2177,15 +2177,15 @@ static void test_windows(poise_context* ctx) {
   memset(&info, 0, sizeof info);
   info.struct_size = sizeof info;
   CHECK_STATUS(poise_windows_get_window(dir, 0, &info), POISE_OK);
-  CHECK(info.done == 0 && info.first_frame == 60 && strcmp(info.status, "pending") == 0);
+  CHECK(info.done == 0 && info.first_frame == 54 && strcmp(info.status, "pending") == 0);
   CHECK_STATUS(poise_windows_get_window(dir, 3, &info), POISE_ERROR_INVALID_ARGUMENT);
   CHECK_STATUS(poise_clip_solve_window(clip, &def, dir, 3, &info), POISE_ERROR_INVALID_ARGUMENT);
   CHECK_STATUS(poise_clip_solve_window(clip, &def, NULL, 0, &info), POISE_ERROR_INVALID_ARGUMENT);
   /* Another range in the same folder is refused, the plan kept. */
-  def.range_end = 1.85;
+  def.range_end = 1.65;
   CHECK_STATUS(poise_clip_plan_windows(clip, &def, &w, dir, &plan), POISE_ERROR_INVALID_ARGUMENT);
   CHECK_STATUS(poise_clip_solve_window(clip, &def, dir, 0, &info), POISE_ERROR_INVALID_ARGUMENT);
-  def.range_end = 1.8;
+  def.range_end = 1.7;
   /* One iteration a step: the window fails, is retried once, and says why. */
   CHECK_STATUS(poise_clip_solve_window(clip, &def, dir, 0, &info), POISE_ERROR_SOLVER_FAILED);
   CHECK(info.done == 1 && info.ok == 0 && info.attempts == 2 && info.reused == 0 && info.iterations > 0);
