@@ -24,6 +24,8 @@ static class CleanClip {
     {"poise_edit_def", typeof(EditDef)}, {"poise_transition_def", typeof(TransitionDef)},
     {"poise_edit_info", typeof(EditInfo)}, {"poise_edit_increment", typeof(EditIncrement)},
     {"poise_export_def", typeof(ExportDef)},
+    {"poise_windows_def", typeof(WindowsDef)}, {"poise_windows_plan_info", typeof(WindowsPlanInfo)},
+    {"poise_window_info", typeof(WindowInfo)},
   };
 
   static int CheckLayouts(string path) {

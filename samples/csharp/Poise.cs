@@ -267,6 +267,34 @@ public struct EditIncrement {
   [MarshalAs(UnmanagedType.ByValTStr, SizeConst = 32)] public string status;
 }
 
+// A long take in windows (docs/windows.md): plan, solve window K (any process), join.
+[StructLayout(LayoutKind.Sequential)]
+public struct WindowsDef {
+  public uint struct_size;
+  public int reserved;
+  public double window_seconds, overlap_seconds;
+  public IntPtr options;  // const char*, kept in plan.json; IntPtr.Zero = ""
+}
+
+[StructLayout(LayoutKind.Sequential)]
+public struct WindowsPlanInfo {
+  public uint struct_size;
+  public int window_count, first_frame, frames, overlap_frames, reserved;
+  public double window_seconds, overlap_seconds;
+}
+
+[StructLayout(LayoutKind.Sequential, CharSet = CharSet.Ansi)]
+public struct WindowInfo {
+  public uint struct_size;
+  public int index, first_frame, frames, done, ok, reused, iterations, attempts, reserved;
+  public double seconds;
+  [MarshalAs(UnmanagedType.ByValTStr, SizeConst = 32)] public string status;
+  [MarshalAs(UnmanagedType.ByValTStr, SizeConst = 64)] public string host;
+  [MarshalAs(UnmanagedType.ByValTStr, SizeConst = 224)] public string message;
+  [MarshalAs(UnmanagedType.ByValTStr, SizeConst = 224)] public string first_failure;
+  public double peak_rss_mb;
+}
+
 public static class Native {
   const string Lib = "poise";  // libpoise.so on Linux, poise.dll on Windows
   const CallingConvention C = CallingConvention.Cdecl;
@@ -323,6 +351,17 @@ public static class Native {
   [DllImport(Lib, CallingConvention = C)] public static extern void poise_cleanup_def_default(ref CleanupDef def);
   [DllImport(Lib, CallingConvention = C)]
   public static extern int poise_clip_clean(IntPtr clip, ref CleanupDef def, out IntPtr result);
+  [DllImport(Lib, CallingConvention = C)] public static extern void poise_windows_def_default(ref WindowsDef def);
+  [DllImport(Lib, CallingConvention = C)]
+  public static extern int poise_clip_plan_windows(IntPtr clip, ref CleanupDef def, ref WindowsDef windows, string work_dir, ref WindowsPlanInfo plan);
+  [DllImport(Lib, CallingConvention = C)] public static extern int poise_windows_get_plan(string work_dir, ref WindowsPlanInfo plan);
+  [DllImport(Lib, CallingConvention = C)]
+  public static extern int poise_windows_get_options(string work_dir, byte[] buffer, UIntPtr capacity, out UIntPtr required);
+  [DllImport(Lib, CallingConvention = C)] public static extern int poise_windows_get_window(string work_dir, int index, ref WindowInfo info);
+  [DllImport(Lib, CallingConvention = C)]
+  public static extern int poise_clip_solve_window(IntPtr clip, ref CleanupDef def, string work_dir, int index, ref WindowInfo info);
+  [DllImport(Lib, CallingConvention = C)]
+  public static extern int poise_clip_join_windows(IntPtr clip, ref CleanupDef def, string work_dir, out IntPtr result);
   [DllImport(Lib, CallingConvention = C)] public static extern int poise_result_destroy(IntPtr result);
   [DllImport(Lib, CallingConvention = C)]
   public static extern int poise_result_get_info(IntPtr result, ref ResultInfo info);

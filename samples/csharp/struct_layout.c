@@ -81,6 +81,16 @@ int main(void) {
   OFFSET(poise_export_def, keep_units);
   OFFSET(poise_export_def, frame_rate);
   OFFSET(poise_export_def, seam_blend_frames);
+  SIZE(poise_windows_def);
+  OFFSET(poise_windows_def, overlap_seconds);
+  OFFSET(poise_windows_def, options);
+  SIZE(poise_windows_plan_info);
+  OFFSET(poise_windows_plan_info, overlap_seconds);
+  SIZE(poise_window_info);
+  OFFSET(poise_window_info, seconds);
+  OFFSET(poise_window_info, host);
+  OFFSET(poise_window_info, first_failure);
+  OFFSET(poise_window_info, peak_rss_mb);
   SIZE(poise_edit_increment);
   OFFSET(poise_edit_increment, status);
   return 0;
