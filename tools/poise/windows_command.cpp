@@ -116,7 +116,7 @@ void applyWindowOverride(int index, poise_cleanup_def& def) {
 }
 
 void printWindow(const poise_window_info& w, int count) {
-  std::printf("window %d/%d (frames %d+%d): %s, %d iterations, %.1f s, %.0f MB on %s%s%s\n", w.index + 1, count,
+  std::printf("window %d of 0..%d (frames %d+%d): %s, %d iterations, %.1f s, %.0f MB on %s%s%s\n", w.index, count - 1,
               w.first_frame, w.frames, w.status, w.iterations, w.seconds, w.peak_rss_mb, w.host,
               w.reused ? " (reused)" : "", w.attempts > 1 ? " (retried)" : "");
   if (!w.ok && w.message[0]) std::printf("  %s\n", w.message);
@@ -197,7 +197,7 @@ int solveWindows(const std::string& work_dir, int count, int jobs) {
       if (known && w.done) {
         printWindow(w, count);
       } else {
-        std::printf("window %d/%d: its process ended without a result (%s); see %s/window_%d.log\n", k + 1, count,
+        std::printf("window %d of 0..%d: its process ended without a result (%s); see %s/window_%d.log\n", k, count - 1,
                     WIFSIGNALED(status) ? strsignal(WTERMSIG(status)) : ("exit " + std::to_string(WEXITSTATUS(status))).c_str(),
                     work_dir.c_str(), k);
       }

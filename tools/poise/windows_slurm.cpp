@@ -173,12 +173,12 @@ int cleanWindowsOnSlurm(const std::string& work_dir, int window_count, const Cle
         if (!w.done && queued) continue;
         reported[static_cast<size_t>(k)] = true;
         if (w.done)
-          std::printf("window %d/%d (frames %d+%d): %s, %d iterations, %.1f s on %s (Slurm task %s_%d)\n", k + 1,
-                      window_count, w.first_frame, w.frames, w.status, w.iterations, w.seconds, w.host, array.c_str(),
+          std::printf("window %d of 0..%d (frames %d+%d): %s, %d iterations, %.1f s on %s (Slurm task %s_%d)\n", k,
+                      window_count - 1, w.first_frame, w.frames, w.status, w.iterations, w.seconds, w.host, array.c_str(),
                       k);
         else
-          std::printf("window %d/%d: Slurm task %s_%d ended without its result (%s); see %s/window_%s_%d.out\n",
-                      k + 1, window_count, array.c_str(), k, taskEndReason(array, k).c_str(), dir.c_str(),
+          std::printf("window %d of 0..%d: Slurm task %s_%d ended without its result (%s); see %s/window_%s_%d.out\n",
+                      k, window_count - 1, array.c_str(), k, taskEndReason(array, k).c_str(), dir.c_str(),
                       array.c_str(), k);
         std::fflush(stdout);
       }
