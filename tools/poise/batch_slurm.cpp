@@ -62,17 +62,7 @@ std::string lastLine(const std::string& path) {
   return last;
 }
 
-// "0-3,5,7-8" for the array's task ids.
-std::string arraySpec(const std::vector<size_t>& ids) {
-  std::string spec;
-  for (size_t i = 0; i < ids.size();) {
-    size_t j = i;
-    while (j + 1 < ids.size() && ids[j + 1] == ids[j] + 1) ++j;
-    spec += (spec.empty() ? "" : ",") + std::to_string(ids[i]) + (j > i ? "-" + std::to_string(ids[j]) : "");
-    i = j + 1;
-  }
-  return spec;
-}
+std::vector<int> taskIds(const std::vector<size_t>& rows) { return std::vector<int>(rows.begin(), rows.end()); }
 
 std::string inputName(const BatchArgs& a, const Row& r) { return r.input.substr(a.in_dir.size() + 1); }
 
@@ -286,7 +276,7 @@ int waitAndSummarize(poise_context* ctx, const BatchArgs& a, std::vector<Row>& r
     }
     if (!again.empty()) {
       std::string submit_error;
-      const std::string job = submitJob(s.script, arraySpec(again), "", submit_error);
+      const std::string job = submitJob(s.script, arraySpec(taskIds(again)), "", submit_error);
       for (size_t i : again) {
         if (job.empty()) {
           rows[i].error += "; its resubmission failed: " + submit_error;
@@ -384,7 +374,7 @@ int runSlurmBatch(poise_context* ctx, const BatchArgs& given, std::vector<Row>& 
   }
   if (!todo.empty()) {
     std::string error;
-    std::string array = arraySpec(todo);
+    std::string array = arraySpec(taskIds(todo));
     if (a.jobs_given) array += "%" + std::to_string(a.jobs);
     const std::string job = submitJob(s.script, array, "", error);
     if (job.empty()) {

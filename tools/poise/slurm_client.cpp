@@ -144,4 +144,15 @@ std::string taskEndReason(const std::string& job, int task) {
   return reason;
 }
 
+std::string arraySpec(const std::vector<int>& ids) {
+  std::string spec;
+  for (size_t i = 0; i < ids.size();) {
+    size_t j = i;
+    while (j + 1 < ids.size() && ids[j + 1] == ids[j] + 1) ++j;
+    spec += (spec.empty() ? "" : ",") + std::to_string(ids[i]) + (j > i ? "-" + std::to_string(ids[j]) : "");
+    i = j + 1;
+  }
+  return spec;
+}
+
 }  // namespace poise_cli

@@ -18,6 +18,9 @@ struct CommandOutput {
 // Runs argv[0] (looked up in PATH) with no input; its stdout and stderr captured.
 CommandOutput runCommand(const std::vector<std::string>& argv);
 
+// "0-3,5,7-8": a job array's task ids (ascending) as sbatch --array takes them.
+std::string arraySpec(const std::vector<int>& ids);
+
 // sbatch --parsable [--array=ARRAY] [--dependency=DEP] SCRIPT: the job id, or "" with the
 // reason in `error`.
 std::string submitJob(const std::string& script, const std::string& array, const std::string& dependency,

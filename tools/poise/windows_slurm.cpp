@@ -82,17 +82,6 @@ std::string header(const std::string& name, const std::string& output, const Cle
   return h + "export OPENBLAS_NUM_THREADS=\"${OPENBLAS_NUM_THREADS:-1}\"\n";
 }
 
-std::string arraySpec(const std::vector<int>& ids) {
-  std::string spec;
-  for (size_t i = 0; i < ids.size();) {
-    size_t j = i;
-    while (j + 1 < ids.size() && ids[j + 1] == ids[j] + 1) ++j;
-    spec += (spec.empty() ? "" : ",") + std::to_string(ids[i]) + (j > i ? "-" + std::to_string(ids[j]) : "");
-    i = j + 1;
-  }
-  return spec;
-}
-
 poise_window_info windowInfo(const std::string& work_dir, int k) {
   poise_window_info w{};
   w.struct_size = sizeof w;
