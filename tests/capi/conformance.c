@@ -2058,10 +2058,10 @@ static void test_bad_files_in_process(void) {
   CHECK_STATUS(poise_context_destroy(local), POISE_OK);
 }
 
-/* `--memcheck` (the valgrind run, tests/CMakeLists.txt) leaves out the three groups whose time
+/* `--memcheck` (the valgrind run, tests/CMakeLists.txt) leaves out the four groups whose time
  * is repeated solves and ragdoll playbacks, each of which costs minutes under memcheck: the
- * progress contract, the ragdoll validation and the edits and transitions. They run in the
- * normal and the sanitizer builds. */
+ * progress contract, the windows of a take, the ragdoll validation and the edits and
+ * transitions. They run in the normal and the sanitizer builds. */
 /* Since 0.3: the source's own rate in the infos, and every animation of a file in one export. */
 static void test_rates_and_multi_export(poise_context* ctx) {
   poise_scene* scene = NULL;
@@ -2263,7 +2263,7 @@ int main(int argc, char** argv) {
   test_clip_load_more(ctx);
   test_clip_queries_refuse_bad_arguments(ctx);
   test_cleanup_options_refused(ctx);
-  test_windows(ctx);
+  if (!memcheck) test_windows(ctx);
   test_solve_settings(ctx);
   test_result_calls(ctx);
   if (!memcheck) test_validation(ctx);
