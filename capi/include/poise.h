@@ -690,9 +690,8 @@ typedef struct poise_cleanup_def {
   /* Since 0.3: coarse to fine in time, >= 0. Every continuation step but the last is solved at
    * about this rate (frames per second, over the same span or cycle period), and its optimum,
    * interpolated to the solve's own rate, starts the last step there; the result is at the
-   * solve's rate. 0 (default) = off: every step at the solve's rate. 30 takes fewer iterations
-   * but found a worse optimum on the default clip's 0.5 s window (docs/solver.md, "Coarse to
-   * fine in time"). No effect on a clip solved at or below 4/3 of this rate, with fewer than 4
+   * solve's rate. 0 (default) = off: every step at the solve's rate. At 30 it ended at worse
+   * optima than the single-rate solve (docs/solver.md, "Coarse to fine in time"). No effect on a clip solved at or below 4/3 of this rate, with fewer than 4
    * frames at it, or with a one-step schedule. */
   double coarse_fps;
 } poise_cleanup_def;

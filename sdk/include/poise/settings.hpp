@@ -71,7 +71,7 @@ struct SolveSettings {
   // Coarse to fine in time (cleanup, not transitions): the penalty or relaxation schedule's
   // steps but the last `fine_steps` are solved at about this rate, and their optimum,
   // interpolated to the solve's own rate, starts the rest (docs/solver.md). 0 = off (the
-  // default: fewer iterations, but a worse optimum on the default clip's 0.5 s window); no
+  // default: it ended at worse optima, docs/benchmarks.md); no
   // effect on clips at or below 4/3 of the rate, or too short.
   double coarse_fps = 0.0;
   int fine_steps = 1;
