@@ -23,7 +23,7 @@ if(NOT status STREQUAL "solved" OR NOT frames EQUAL 31 OR NOT nw EQUAL 2 OR NOT 
   message(FATAL_ERROR "status ${status}, ${frames} frames, ${nw} windows, ${ns} seams; want solved, 31, 2, 1")
 endif()
 string(JSON whole_force GET "${report}" residuals force_max_bw)
-string(JSON jump_max GET "${report}" window_settings velocity_jump_max_m_s)
+string(JSON jump_max GET "${report}" window_settings reference_velocity_jump_max_m_s)
 # Inside a window: the largest residual any window's own solve left.
 set(inside 0)
 foreach(k 0 1)
@@ -46,15 +46,15 @@ foreach(k RANGE ${seams_end})
   string(JSON jump GET "${report}" seams ${k} velocity_jump_m_s)
   string(JSON frame GET "${report}" seams ${k} frame)
   # At machine precision like the windows' insides (1e-9 bw is a thousandth of a gram-force
-  # on this 70-kg rig), and no jump larger than the motion's own largest.
+  # on this 70-kg rig), and no jump larger than the input motion's own largest.
   if(force GREATER 1e-6 OR torque GREATER 1e-6 OR (force GREATER 1e-9 AND force GREATER "${inside}"))
     message(FATAL_ERROR "seam at ${frame}: residuals ${force} bw, ${torque} bwm; inside the windows ${inside}")
   endif()
   if(jump GREATER jump_max)
-    message(FATAL_ERROR "seam at ${frame}: velocity jump ${jump} m/s above the take's largest ${jump_max}")
+    message(FATAL_ERROR "seam at ${frame}: velocity jump ${jump} m/s above the input motion's largest, ${jump_max}")
   endif()
 endforeach()
-message(STATUS "whole take ${whole_force} bw, inside windows ${inside} bw, largest velocity change ${jump_max} m/s")
+message(STATUS "whole take ${whole_force} bw, inside windows ${inside} bw, input's largest velocity change ${jump_max} m/s")
 
 # The stage commands: a solved window is not solved again.
 run(0 window-solve ${OUT}/take.windows 1)

@@ -34,9 +34,10 @@ struct WindowsSection {
   double window_s = 0.0, overlap_s = 0.0;
   std::vector<WindowRecord> windows;
   std::vector<SeamRecord> seams;
-  // The same velocity jump, largest over every frame of the joined take: what a seam's is
-  // compared with.
+  // The same velocity jump at its largest over every frame of the joined take, and over the
+  // input motion (the reference): a seam's should not exceed the motion's own.
   double velocity_jump_max_m_s = 0.0;
+  double reference_velocity_jump_max_m_s = 0.0;
 };
 
 }  // namespace poise

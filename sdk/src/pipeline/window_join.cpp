@@ -4,6 +4,7 @@
 // single solve.
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include "pipeline/run_checks.hpp"
 #include "pipeline/windows_files.hpp"
@@ -14,13 +15,10 @@
 
 namespace poise {
 
-namespace {
+using windows::kSeamHeld;
+using windows::kSeamMargin;
 
-// A seam's re-solve spans its overlap and four frames on each side: two free, to bridge the two
-// windows' states, and two held where its neighbours put them (the plan leaves them room:
-// window_plan.cpp).
-constexpr int kSeamHeld = 2;
-constexpr int kSeamMargin = 4;
+namespace {
 
 bool usable(SolveStatus s) { return s == SolveStatus::Solved || s == SolveStatus::Acceptable; }
 
@@ -198,8 +196,12 @@ Run joinWindows(const WindowJob& job, const CleanupProgressFn& progress) {
     seam.torque_max_bwm = rr.torque_max_bwm;
     seam.velocity_jump_m_s = velocityJump(joined.trajectory, f);
   }
-  for (int t = 1; t + 1 < take.frames(); ++t)
+  // What a seam's jump is compared with: the largest over the joined take, and the largest the
+  // input motion itself has (its landings and take-offs), which a seam should not exceed.
+  for (int t = 1; t + 1 < take.frames(); ++t) {
     section.velocity_jump_max_m_s = std::max(section.velocity_jump_max_m_s, velocityJump(joined.trajectory, t));
+    section.reference_velocity_jump_max_m_s = std::max(section.reference_velocity_jump_max_m_s, velocityJump(take, t));
+  }
   run.ground_offset_m = job.source.ground_offset_m + plan.ground_shift_m;
   run.checks = pipeline::checkRun(*job.rig, whole);
   run.windows = section;

@@ -21,12 +21,9 @@
 
 namespace poise {
 
-namespace {
+using windows::kSeamMargin;
 
-// Frames a seam's re-solve reaches beyond its overlap on each side (window_join.cpp): two free,
-// to bridge the two windows' states, then two held where the neighbour put them (a pose and a
-// velocity continuous with it).
-constexpr int kSeamMargin = 4;
+namespace {
 
 [[noreturn]] void bad(const std::string& m) { throw Error(ErrorCode::InvalidArgument, "windows: " + m); }
 

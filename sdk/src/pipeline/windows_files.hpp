@@ -7,6 +7,12 @@
 
 namespace poise::windows {
 
+// Frames a seam's re-solve reaches beyond its overlap on each side: two free, to bridge the
+// two windows' states, then two held where the neighbour put them (a pose and a velocity
+// continuous with it). The plan leaves every window room for them.
+constexpr int kSeamMargin = 4;
+constexpr int kSeamHeld = 2;
+
 std::string planPath(const std::string& dir);
 std::string resultPath(const std::string& dir, int k);  // the window's report (its solution)
 std::string recordPath(const std::string& dir, int k);  // its record, written last: it is done

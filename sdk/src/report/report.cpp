@@ -269,7 +269,8 @@ std::string cleanupReportJson(const CleanupReport& r) {
   if (r.windows) {
     const WindowsSection& ws = *r.windows;
     w.key("window_settings").beginObject().field("window_s", ws.window_s).field("overlap_s", ws.overlap_s)
-        .field("velocity_jump_max_m_s", ws.velocity_jump_max_m_s).endObject();
+        .field("velocity_jump_max_m_s", ws.velocity_jump_max_m_s)
+        .field("reference_velocity_jump_max_m_s", ws.reference_velocity_jump_max_m_s).endObject();
     w.key("windows").beginArray();
     for (const WindowRecord& x : ws.windows)
       w.beginObject().field("index", x.index).field("first_frame", x.first_frame).field("frames", x.frames)
